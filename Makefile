@@ -1,0 +1,38 @@
+# embryo-viewer: `make run` opens the main job on the bundled demo, `make test` runs the tests.
+# Both create .venv and install what is missing (Python packages; as root, the
+# Debian packages for the virtual screen).
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed-stamp
+
+.PHONY: run test lint system-deps benchmarks docs-figures clean
+
+$(STAMP): pyproject.toml
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	@touch $(STAMP)
+
+system-deps:
+	@bash scripts/system-deps.sh
+
+run: $(STAMP)
+	$(BIN)/embryo-viewer
+
+lint: $(STAMP)
+	$(BIN)/python -m ruff check embryo_viewer tests benchmarks
+
+test: $(STAMP) system-deps lint
+	$(BIN)/python -m pytest
+
+benchmarks: $(STAMP)
+	$(BIN)/python benchmarks/run_all.py
+
+docs-figures: $(STAMP)
+	$(BIN)/embryo-viewer fig3 -o docs/img/fig3.png
+	$(BIN)/embryo-viewer fig4 resources/demo/limb/limb.evp.json -o docs/img/fig4.png
+
+clean:
+	rm -rf $(VENV) .pytest_cache .ruff_cache

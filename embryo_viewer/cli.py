@@ -1,0 +1,367 @@
+"""The ``embryo-viewer`` command line.
+
+Every command has ``--help``; long steps show a progress bar on a terminal;
+exit status 0 on success, 2 on bad input with a one-line message on stderr
+(the traceback only with ``--debug``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import sys
+import traceback
+from collections.abc import Callable, Sequence
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from embryo_viewer import __version__
+from embryo_viewer.errors import InputError
+
+PROG = "embryo-viewer"
+
+
+def bundled_demo() -> Path:
+    """The bundled same-connectivity limb project (resources/demo/limb)."""
+    here = Path(__file__).resolve().parent
+    for base in (here.parent / "resources", here / "resources"):
+        p = base / "demo" / "limb" / "limb.evp.json"
+        if p.exists():
+            return p
+    raise InputError("the bundled demo (resources/demo/limb) is missing; run "
+                     f"'{PROG} demo-limb --out resources/demo/limb' from the source tree")
+
+
+@contextmanager
+def _bar(total: int, desc: str):  # type: ignore[no-untyped-def]
+    from tqdm import tqdm
+
+    bar = tqdm(total=total, desc=desc, unit="step", leave=False, disable=None, file=sys.stderr)
+    try:
+        yield bar
+    finally:
+        bar.close()
+
+
+def _fit_progress(bar: Any) -> Callable[[int, int, str], None]:
+    def cb(done: int, total: int, name: str) -> None:
+        bar.total = total
+        bar.n = done
+        bar.set_postfix_str(name, refresh=False)
+        bar.refresh()
+
+    return cb
+
+
+def _load(path: str):  # type: ignore[no-untyped-def]
+    from embryo_viewer.io.project import load_project
+
+    return load_project(path)
+
+
+def _morphs(project: Any, methods: Sequence[str]) -> dict[str, Any]:
+    from embryo_viewer.core.morph import build_morphs
+
+    src, dst = project.landmark_arrays()
+    with _bar(15, "fitting W'") as bar:
+        return build_morphs(
+            project.source, project.target, src, dst, project.landmark_names, methods,
+            progress=_fit_progress(bar),
+        )
+
+
+def _landmark_residual_rms(project: Any, morph: Any) -> float:
+    """RMS distance between the source landmarks carried by W(1) and the target landmarks."""
+    from embryo_viewer.core.closest import closest_points
+
+    src, dst = project.landmark_arrays()
+    if len(src) == 0:
+        return float("nan")
+    V, F = project.source.V, project.source.F
+    pts, face, _ = closest_points(V, F, src)
+    a, b, c = (V[F[face, i]] for i in range(3))
+    bary = _barycentric(pts, a, b, c)
+    end = morph.evaluate(1.0)
+    carried = sum(bary[:, i : i + 1] * end[F[face, i]] for i in range(3))
+    return float(np.sqrt(np.mean(np.sum((carried - dst) ** 2, axis=1))))
+
+
+def _barycentric(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    v0, v1, v2 = b - a, c - a, p - a
+    d00 = np.einsum("ij,ij->i", v0, v0)
+    d01 = np.einsum("ij,ij->i", v0, v1)
+    d11 = np.einsum("ij,ij->i", v1, v1)
+    d20 = np.einsum("ij,ij->i", v2, v0)
+    d21 = np.einsum("ij,ij->i", v2, v1)
+    den = d00 * d11 - d01 * d01
+    den[den == 0] = 1.0
+    v = (d11 * d20 - d01 * d21) / den
+    w = (d00 * d21 - d01 * d20) / den
+    return np.column_stack([1.0 - v - w, v, w])
+
+
+# --------------------------------------------------------------------------- commands
+
+
+def cmd_morph(args: argparse.Namespace) -> int:
+    from embryo_viewer.io.atomic import atomic_write_text
+    from embryo_viewer.io.meshes import write_ply
+
+    if args.steps < 1:
+        raise InputError(f"--steps must be at least 1, got {args.steps}")
+    project = _load(args.project)
+    morph = _morphs(project, [args.method])[args.method]
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    names = []
+    with _bar(args.steps + 1, "writing frames") as bar:
+        for k in range(args.steps + 1):
+            name = f"frame_{k:04d}.ply"
+            write_ply(out / name, morph.evaluate(k / args.steps), project.source.F)
+            names.append(name)
+            bar.update()
+    info: dict[str, Any] = {
+        "method": args.method,
+        "steps": args.steps,
+        "t": [k / args.steps for k in range(args.steps + 1)],
+        "frames": names,
+        "project": str(Path(args.project).resolve()),
+    }
+    if morph.fit is not None:
+        info["order"] = list(morph.fit.order)
+        info["residual_rms"] = morph.fit.residual_rms
+        info["warp"] = morph.fit.deformation.to_dict()
+    atomic_write_text(out / "frames.json", json.dumps(info, indent=2) + "\n")
+    print(f"wrote {len(names)} frames ({args.method}) to {out}")
+    return 0
+
+
+def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str, Any]]:
+    """The numbers of ``embryo-viewer evaluate`` for both methods."""
+    morphs = _morphs(project, ["linear", "proposed"])
+    result: dict[str, dict[str, Any]] = {}
+    for method, morph in morphs.items():
+        with _bar(steps + 1, f"criterion ({method})") as bar:
+            crit = morph.evaluate_criterion(
+                project.source.edges, steps, eps, progress=lambda k, n: bar.update()
+            )
+        row: dict[str, Any] = dict(crit.summary())
+        row["landmark_residual_rms"] = _landmark_residual_rms(project, morph)
+        if morph.fit is not None:
+            row["order"] = "-".join(morph.fit.order)
+            row["fit_residual_rms"] = morph.fit.residual_rms
+            row["residuals"] = morph.fit.residuals
+        result[method] = row
+    return result
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    if args.steps < 1:
+        raise InputError(f"--steps must be at least 1, got {args.steps}")
+    if args.eps < 0:
+        raise InputError(f"--eps must be >= 0, got {args.eps}")
+    project = _load(args.project)
+    result = evaluate_project(project, args.steps, args.eps)
+    if args.json:
+        print(json.dumps(result))
+        return 0
+    keys = ["monotone_edge_ratio", "edges", "non_monotone_edges", "max_sign_changes",
+            "landmark_residual_rms"]
+    print(f"{'':24s}{'linear':>14s}{'proposed':>14s}")
+    for key in keys:
+        cells = []
+        for method in ("linear", "proposed"):
+            v = result[method][key]
+            cells.append(f"{v:14.6f}" if isinstance(v, float) else f"{v:14d}")
+        print(f"{key:24s}{''.join(cells)}")
+    prop = result["proposed"]
+    print(f"\nproposed: order {prop['order']} (W' = {' then '.join(prop['order'].split('-'))}), "
+          f"landmark fit RMS {prop['fit_residual_rms']:.6g}")
+    print("fit RMS of every order:")
+    for name, v in sorted(prop["residuals"].items(), key=lambda kv: kv[1]):
+        mark = "  <- chosen" if name == prop["order"] else ""
+        print(f"  {name:20s}{v:14.6g}{mark}")
+    return 0
+
+
+def cmd_fig3(args: argparse.Namespace) -> int:
+    from embryo_viewer.figures import fig3_figure, save_figure
+
+    save_figure(fig3_figure(), args.output)
+    print(f"wrote {args.output}")
+    return 0
+
+
+def _parse_edges(values: Sequence[str], n_vertices: int) -> np.ndarray:
+    out = []
+    for text in values:
+        parts = text.replace(",", "-").split("-")
+        if len(parts) != 2 or not all(p.strip().isdigit() for p in parts):
+            raise InputError(f"--edges: {text!r} is not of the form I-J (two vertex indices)")
+        i, j = (int(p) for p in parts)
+        for v in (i, j):
+            if v >= n_vertices:
+                raise InputError(
+                    f"--edges {text}: vertex {v} is out of range (the source has {n_vertices} "
+                    "vertices)"
+                )
+        if i == j:
+            raise InputError(f"--edges {text}: joins a vertex to itself")
+        out.append((i, j))
+    return np.array(out, dtype=np.int64).reshape(-1, 2)
+
+
+def cmd_fig4(args: argparse.Namespace) -> int:
+    from embryo_viewer.figures import choose_observed_edges, edge_labels, fig4_figure, save_figure
+
+    if args.steps < 1:
+        raise InputError(f"--steps must be at least 1, got {args.steps}")
+    project = _load(args.project)
+    morphs = _morphs(project, ["linear", "proposed"])
+    if args.edges:
+        pairs = _parse_edges(args.edges, project.source.n_vertices)
+    elif len(project.observed_edges):
+        pairs = project.observed_edges
+    else:
+        pairs = choose_observed_edges(morphs["linear"], project.source, 4, args.steps)
+    fig, rates = fig4_figure(project.source, morphs, pairs, args.steps)
+    save_figure(fig, args.output)
+    print(f"wrote {args.output}")
+    if args.csv:
+        from embryo_viewer.io.atomic import atomic_write_text
+
+        labels = edge_labels(len(pairs))
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(["step", "t"] + [f"{m}_{lab}" for m in ("linear", "proposed") for lab in labels])
+        for k in range(args.steps):
+            w.writerow([k, k / args.steps]
+                       + [repr(float(rates[m][k, j])) for m in ("linear", "proposed")
+                          for j in range(len(labels))])
+        buf.write("# edges: " + "; ".join(f"{lab}={i}-{j}" for lab, (i, j) in
+                                         zip(labels, pairs.tolist(), strict=True)) + "\n")
+        atomic_write_text(args.csv, buf.getvalue())
+        print(f"wrote {args.csv}")
+    return 0
+
+
+def cmd_demo_limb(args: argparse.Namespace) -> int:
+    from embryo_viewer.models.limb_demo import write_limb_demo
+
+    path = write_limb_demo(args.out)
+    print(f"wrote {path} (synthetic model, not medical data)")
+    return 0
+
+
+def cmd_default(args: argparse.Namespace) -> int:
+    """No command: the main job. Until the desktop app lands, a tour of the bundled demo."""
+    from embryo_viewer.figures import fig3_figure, fig4_figure, save_figure
+
+    demo = bundled_demo()
+    out = Path(args.out)
+    print(f"embryo-viewer {__version__}: the desktop app is not available in this version;\n"
+          f"evaluating the bundled demo {demo} (synthetic model, not medical data)\n")
+    eval_args = argparse.Namespace(project=str(demo), steps=100, eps=1e-6, json=False)
+    cmd_evaluate(eval_args)
+    project = _load(str(demo))
+    morphs = _morphs(project, ["linear", "proposed"])
+    out.mkdir(parents=True, exist_ok=True)
+    save_figure(fig3_figure(), out / "fig3.png")
+    fig, _ = fig4_figure(project.source, morphs, project.observed_edges)
+    save_figure(fig, out / "fig4.png")
+    print(f"\nwrote {out / 'fig3.png'} and {out / 'fig4.png'}")
+    return 0
+
+
+# --------------------------------------------------------------------------- parser
+
+
+def build_parser() -> argparse.ArgumentParser:
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--debug", action="store_true", help="show the traceback on errors")
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description="Medically valid 3D morphing of human-embryo growth (Carnegie stages 13-23).",
+        parents=[common],
+    )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    parser.add_argument("--out", default="embryo-viewer-out",
+                        help="(no command) where the demo tour writes its figures")
+    parser.set_defaults(func=cmd_default)
+    sub = parser.add_subparsers(title="commands", metavar="COMMAND")
+
+    p = sub.add_parser("morph", parents=[common], help="write the intermediate meshes as PLY",
+                       description="Write DIR/frame_0000.ply ... DIR/frame_{N:04d}.ply for "
+                       "t = k/N (binary PLY, the source's faces) and DIR/frames.json.")
+    p.add_argument("project", help="project file (*.evp.json)")
+    p.add_argument("--method", choices=["proposed", "linear"], default="proposed")
+    p.add_argument("--steps", type=int, default=10, help="N: frames at t = k/N (default 10)")
+    p.add_argument("--out", required=True, help="output directory")
+    p.set_defaults(func=cmd_morph)
+
+    p = sub.add_parser("evaluate", parents=[common],
+                       help="monotone-edge criterion for linear and proposed",
+                       description="Rates of every edge at N steps, the monotone edge ratio, "
+                       "sign changes and the landmark residuals, for both methods.")
+    p.add_argument("project", help="project file (*.evp.json)")
+    p.add_argument("--steps", type=int, default=100, help="N (default 100)")
+    p.add_argument("--eps", type=float, default=1e-6, help="rate tolerance (default 1e-6)")
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("fig3", parents=[common], help="the paper's Fig. 3 (rotated rectangle)",
+                       description="Two equal rectangles, the target rotated: intermediates "
+                       "by linear interpolation and the proposed method, and the rate plot.")
+    p.add_argument("-o", "--output", default="fig3.png", help="PNG file (default fig3.png)")
+    p.set_defaults(func=cmd_fig3)
+
+    p = sub.add_parser("fig4", parents=[common], help="the paper's Fig. 4 (rates of edges a-d)",
+                       description="(a) the source with the observed edges, (b) their change "
+                       "rates under linear interpolation, (c) under the proposed method.")
+    p.add_argument("project", help="project file (*.evp.json)")
+    p.add_argument("-o", "--output", default="fig4.png", help="PNG file (default fig4.png)")
+    p.add_argument("--csv", help="also write the rates as CSV")
+    p.add_argument("--edges", nargs="+", metavar="I-J",
+                   help="observed edges as source vertex pairs (default: the project's, "
+                   "else the 4 most non-monotone under linear)")
+    p.add_argument("--steps", type=int, default=100, help="N (default 100)")
+    p.set_defaults(func=cmd_fig4)
+
+    p = sub.add_parser("demo-limb", parents=[common],
+                       help="write the synthetic same-connectivity limb project",
+                       description="Write source.ply, target.ply and limb.evp.json (synthetic "
+                       "model, not medical data).")
+    p.add_argument("--out", required=True, help="output directory")
+    p.set_defaults(func=cmd_demo_limb)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except InputError as exc:
+        if args.debug:
+            traceback.print_exc()
+        print(f"{PROG}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # a bug: say so in one line unless --debug
+        if args.debug:
+            traceback.print_exc()
+        else:
+            print(f"{PROG}: internal error: {type(exc).__name__}: {exc} (run with --debug "
+                  "for the traceback)", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())

@@ -1,0 +1,72 @@
+"""Closest points on a triangle mesh (landmark snapping).
+
+Exact point-triangle distance (Ericson, Real-Time Collision Detection §5.1.5),
+vectorised over all faces for each query point.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["closest_points"]
+
+
+def _closest_on_triangles(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Closest point to ``p`` (3,) on each triangle (a, b, c each (m, 3)) -> (m, 3)."""
+    ab, ac, ap = b - a, c - a, p - a
+    d1 = np.einsum("ij,ij->i", ab, ap)
+    d2 = np.einsum("ij,ij->i", ac, ap)
+    bp = p - b
+    d3 = np.einsum("ij,ij->i", ab, bp)
+    d4 = np.einsum("ij,ij->i", ac, bp)
+    cp = p - c
+    d5 = np.einsum("ij,ij->i", ab, cp)
+    d6 = np.einsum("ij,ij->i", ac, cp)
+    va = d3 * d6 - d5 * d4
+    vb = d5 * d2 - d1 * d6
+    vc = d1 * d4 - d3 * d2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        denom = va + vb + vc
+        v = np.where(denom != 0, vb / denom, 0.0)
+        w = np.where(denom != 0, vc / denom, 0.0)
+        out = a + ab * v[:, None] + ac * w[:, None]
+        # edges and vertices, later ones taking precedence as in Ericson's order
+        bc_w = (d4 - d3) / ((d4 - d3) + (d5 - d6))
+        m = (va <= 0) & ((d4 - d3) >= 0) & ((d5 - d6) >= 0)
+        out = np.where(m[:, None], b + (c - b) * np.nan_to_num(bc_w)[:, None], out)
+        ac_w = d2 / (d2 - d6)
+        m = (vb <= 0) & (d2 >= 0) & (d6 <= 0)
+        out = np.where(m[:, None], a + ac * np.nan_to_num(ac_w)[:, None], out)
+        m = (d6 >= 0) & (d5 <= d6)
+        out = np.where(m[:, None], c, out)
+        ab_v = d1 / (d1 - d3)
+        m = (vc <= 0) & (d1 >= 0) & (d3 <= 0)
+        out = np.where(m[:, None], a + ab * np.nan_to_num(ab_v)[:, None], out)
+        m = (d3 >= 0) & (d4 <= d3)
+        out = np.where(m[:, None], b, out)
+        m = (d1 <= 0) & (d2 <= 0)
+        out = np.where(m[:, None], a, out)
+    return out
+
+
+def closest_points(
+    V: np.ndarray, F: np.ndarray, points: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Closest surface points of the mesh (V (n, 3), F (m, 3)) to ``points`` (k, 3).
+
+    Returns:
+        closest: (k, 3) float64 points on the surface.
+        face: (k,) int64 index of the face each lies on.
+        distance: (k,) float64 distances from the query points.
+    """
+    pts = np.atleast_2d(np.asarray(points, dtype=np.float64))
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    closest = np.empty_like(pts)
+    face = np.empty(len(pts), dtype=np.int64)
+    dist = np.empty(len(pts))
+    for i, p in enumerate(pts):  # loop over the few query points; vectorised over faces
+        q = _closest_on_triangles(p, a, b, c)
+        d2 = np.einsum("ij,ij->i", q - p, q - p)
+        j = int(np.argmin(d2))
+        closest[i], face[i], dist[i] = q[j], j, np.sqrt(d2[j])
+    return closest, face, dist

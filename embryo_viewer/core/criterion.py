@@ -1,0 +1,191 @@
+"""Edge-length change rates and the monotone-edge criterion (METHOD.md §2).
+
+Definitions (fixed for the whole project):
+
+- ``t_k = k / N``, ``k = 0..N`` (default ``N = 100``);
+- ``l_e(t)`` the Euclidean length of edge ``e`` of ``W(t) V``;
+- rate ``r_e(k) = (l_e(t_{k+1}) - l_e(t_k)) / l_e(t_k)``, ``k = 0..N-1``;
+- ``e`` is monotone when ``max_k r_e(k) <= eps`` or ``min_k r_e(k) >= -eps``;
+- sign changes: the number of ``k`` where the sign of ``r`` (ignoring
+  ``|r| <= eps``) differs from the previous non-zero sign.
+
+Everything is vectorised over edges; :class:`RateAccumulator` consumes one
+step at a time so that 300k edges x 101 steps never need the full array.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "CriterionResult",
+    "RateAccumulator",
+    "edge_lengths",
+    "edge_rates",
+    "evaluate_trajectory",
+    "monotone_mask",
+    "sign_changes",
+]
+
+
+def edge_lengths(points: np.ndarray, edges: np.ndarray) -> np.ndarray:
+    """Lengths of ``edges`` (e, 2) int64 of ``points`` (n, 3) -> (e,) float64."""
+    d = points[edges[:, 0]] - points[edges[:, 1]]
+    return np.sqrt(np.einsum("ij,ij->i", d, d))
+
+
+def _rate(prev: np.ndarray, cur: np.ndarray) -> np.ndarray:
+    out = np.zeros_like(cur)
+    np.divide(cur - prev, prev, out=out, where=prev > 0)
+    return out
+
+
+def edge_rates(lengths: np.ndarray) -> np.ndarray:
+    """Change rates from lengths (N + 1, e) -> (N, e) float64; 0 where a length is 0."""
+    lengths = np.asarray(lengths, dtype=np.float64)
+    return _rate(lengths[:-1], lengths[1:])
+
+
+def _signs(rates: np.ndarray, eps: float) -> np.ndarray:
+    return np.where(rates > eps, 1, np.where(rates < -eps, -1, 0)).astype(np.int8)
+
+
+def monotone_mask(rates: np.ndarray, eps: float = 1e-6) -> np.ndarray:
+    """(N, e) rates -> (e,) bool: the edge never takes both signs beyond ``eps``."""
+    return (rates.max(axis=0) <= eps) | (rates.min(axis=0) >= -eps)
+
+
+def sign_changes(rates: np.ndarray, eps: float = 1e-6) -> np.ndarray:
+    """(N, e) rates -> (e,) int64 number of sign changes (zeros within eps ignored)."""
+    acc = RateAccumulator(rates.shape[1], eps)
+    for r in rates:
+        acc.add_rates(r)
+    return acc.sign_changes
+
+
+class RateAccumulator:
+    """Streaming monotonicity statistics over the steps of a trajectory.
+
+    Feed lengths (``add_lengths``, (e,) per step t_0, t_1, ...) or rates
+    (``add_rates``). Tracks per edge the max and min rate, the last non-zero
+    sign and the number of sign changes, and keeps the full rate history of
+    the ``observed`` edge indices.
+    """
+
+    def __init__(self, n_edges: int, eps: float = 1e-6, observed: np.ndarray | None = None):
+        self.eps = float(eps)
+        self.max_rate = np.full(n_edges, -np.inf)
+        self.min_rate = np.full(n_edges, np.inf)
+        self.last_sign = np.zeros(n_edges, dtype=np.int8)
+        self.sign_changes = np.zeros(n_edges, dtype=np.int64)
+        self.observed = None if observed is None else np.asarray(observed, dtype=np.int64)
+        self.observed_rates: list[np.ndarray] = []
+        self._prev: np.ndarray | None = None
+        self.steps = 0
+
+    def add_lengths(self, lengths: np.ndarray) -> None:
+        if self._prev is not None:
+            self.add_rates(_rate(self._prev, lengths))
+        self._prev = lengths
+
+    def add_rates(self, r: np.ndarray) -> None:
+        np.maximum(self.max_rate, r, out=self.max_rate)
+        np.minimum(self.min_rate, r, out=self.min_rate)
+        s = _signs(r, self.eps)
+        flip = (s != 0) & (self.last_sign != 0) & (s != self.last_sign)
+        self.sign_changes += flip
+        np.copyto(self.last_sign, s, where=s != 0)
+        if self.observed is not None:
+            self.observed_rates.append(r[self.observed].copy())
+        self.steps += 1
+
+    @property
+    def monotone(self) -> np.ndarray:
+        """(e,) bool."""
+        return (self.max_rate <= self.eps) | (self.min_rate >= -self.eps)
+
+
+@dataclass(frozen=True)
+class CriterionResult:
+    """The criterion over one trajectory.
+
+    Attributes:
+        steps: N (rates at k = 0..N-1).
+        edges: number of edges judged.
+        non_monotone_edges: edges whose rate takes both signs.
+        max_sign_changes: the most sign changes of any edge.
+        monotone: (e,) bool per edge.
+        sign_changes: (e,) int64 per edge.
+        observed_rates: (N, q) float64 rates of the observed edges (q may be 0).
+    """
+
+    steps: int
+    edges: int
+    non_monotone_edges: int
+    max_sign_changes: int
+    monotone: np.ndarray
+    sign_changes: np.ndarray
+    observed_rates: np.ndarray
+
+    @property
+    def monotone_edge_ratio(self) -> float:
+        return 1.0 - self.non_monotone_edges / self.edges if self.edges else 1.0
+
+    def summary(self) -> dict[str, float | int]:
+        return {
+            "monotone_edge_ratio": self.monotone_edge_ratio,
+            "edges": self.edges,
+            "non_monotone_edges": self.non_monotone_edges,
+            "max_sign_changes": self.max_sign_changes,
+        }
+
+
+def evaluate_trajectory(
+    frame: Callable[[float], np.ndarray],
+    edges: np.ndarray,
+    steps: int = 100,
+    eps: float = 1e-6,
+    observed: np.ndarray | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> CriterionResult:
+    """Run the criterion on the trajectory ``frame(t) -> (n, 3)`` at t = k / steps.
+
+    Args:
+        frame: positions of the mesh at time t.
+        edges: (e, 2) int64 edges to judge.
+        steps: N >= 1.
+        eps: tolerance on the rates.
+        observed: (q, 2) int64 vertex pairs whose rates are kept in full.
+        progress: called as ``progress(k, steps + 1)`` after each frame.
+    """
+    if steps < 1:
+        raise ValueError(f"steps must be >= 1, got {steps}")
+    edges = np.asarray(edges, dtype=np.int64)
+    obs = None if observed is None else np.asarray(observed, dtype=np.int64).reshape(-1, 2)
+    all_edges = edges if obs is None or len(obs) == 0 else np.vstack([edges, obs])
+    n = len(edges)
+    acc = RateAccumulator(len(all_edges), eps, observed=None)
+    obs_rates: list[np.ndarray] = []
+    prev_obs = None
+    for k in range(steps + 1):
+        lengths = edge_lengths(frame(k / steps), all_edges)
+        acc.add_lengths(lengths)
+        if prev_obs is not None:
+            obs_rates.append(_rate(prev_obs, lengths[n:]))
+        prev_obs = lengths[n:]
+        if progress is not None:
+            progress(k + 1, steps + 1)
+    mono = acc.monotone[:n]
+    changes = acc.sign_changes[:n]
+    return CriterionResult(
+        steps=steps,
+        edges=n,
+        non_monotone_edges=int(np.count_nonzero(~mono)),
+        max_sign_changes=int(changes.max()) if n else 0,
+        monotone=mono,
+        sign_changes=changes,
+        observed_rates=np.array(obs_rates).reshape(steps, -1),
+    )

@@ -1,0 +1,620 @@
+"""Fitting the composite deformation W' to landmark pairs (METHOD.md §3 step 2, §4.4).
+
+For each of the 6 orders of {affine, twist, bend}:
+
+1. every deformation is initialised in turn on what the previous ones left:
+   the affine by least squares (full and rigid variants), the twist and the
+   bend from several starting axes (the principal axes of the landmarks), each
+   judged after the best affine alignment when an affine stage still follows;
+2. all parameters are refined jointly with ``scipy.optimize.least_squares`` to
+   minimise the landmark residual at t = 1, plus a small penalty on the size
+   of each deformation (so that among exact fits the simplest one wins). The
+   affine centre is recomputed from the landmarks as they enter the affine
+   stage at every evaluation (never frozen).
+
+The order with the lowest RMS residual is kept; orders within a tie tolerance
+of it are decided by the least total deformation (``Composite.magnitude``), so
+that a pure bend is recovered as a bend, not as a rotation plus another bend.
+
+All work is done in normalised coordinates (landmarks centred on the source
+centroid and divided by their RMS radius) and converted back at the end.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import polar
+from scipy.optimize import least_squares
+
+from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
+from embryo_viewer.core.rotations import frame_with_axes, matrix_to_rotvec
+from embryo_viewer.errors import FitError
+
+__all__ = [
+    "KINDS",
+    "ORDERS",
+    "FitCancelled",
+    "FitResult",
+    "OrderFit",
+    "fit_landmarks",
+    "order_name",
+    "validate_landmarks",
+]
+
+KINDS = ("affine", "twist", "bend")
+ORDERS: tuple[tuple[str, ...], ...] = tuple(itertools.permutations(KINDS))
+_NPARAM = {"affine": 12, "twist": 7, "bend": 7}
+
+#: weight of the deformation-size penalty relative to the (normalised) residual
+PENALTY = 1e-2
+#: iteration limits: starts of one stage, joint refinement, polish
+NFEV = {"start": 20, "joint": 100, "polish": 30}
+#: orders whose RMS is within max(TIE_REL * best, TIE_ABS * scale) of the best tie
+TIE_REL = 0.05
+TIE_ABS = 1e-6
+
+ProgressFn = Callable[[int, int, str], None]
+
+
+class FitCancelled(Exception):
+    """Raised when the caller's ``should_stop`` returned True."""
+
+
+def order_name(order: Sequence[str]) -> str:
+    """``("affine", "twist", "bend") -> "affine-twist-bend"``."""
+    return "-".join(order)
+
+
+@dataclass(frozen=True, eq=False)
+class OrderFit:
+    """The fit of one order.
+
+    Attributes:
+        order: e.g. ``("bend", "affine", "twist")``.
+        deformation: the fitted W' or None when the order is invalid.
+        rms: RMS landmark residual at t = 1, model units.
+        magnitude: total deformation size plus the landmarks' mean path length,
+            both dimensionless (relative to the landmarks' RMS radius).
+        valid: False when the fit is unusable (e.g. affine det <= 0).
+        message: why it is invalid ('' when valid).
+        active: the stages that are not the identity, in order.
+    """
+
+    order: tuple[str, ...]
+    deformation: Composite | None
+    rms: float
+    magnitude: float
+    valid: bool
+    message: str = ""
+    active: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not self.active:
+            object.__setattr__(self, "active", tuple(self.order))
+
+    @property
+    def name(self) -> str:
+        return order_name(self.order)
+
+
+@dataclass(frozen=True, eq=False)
+class FitResult:
+    """All orders and the chosen one.
+
+    Attributes:
+        best: the chosen order's fit.
+        fits: the fits of every order tried, in :data:`ORDERS` order.
+        scale: RMS radius of the source landmarks (model units).
+        landmark_residuals: (k,) float64 distances |W'(1) p_i - p'_i| for the best fit.
+    """
+
+    best: OrderFit
+    fits: tuple[OrderFit, ...]
+    scale: float
+    landmark_residuals: np.ndarray
+
+    @property
+    def order(self) -> tuple[str, ...]:
+        return self.best.order
+
+    @property
+    def deformation(self) -> Composite:
+        assert self.best.deformation is not None
+        return self.best.deformation
+
+    @property
+    def residual_rms(self) -> float:
+        return self.best.rms
+
+    @property
+    def residuals(self) -> dict[str, float]:
+        """RMS residual of every order by name (``inf`` for an invalid order)."""
+        return {f.name: (f.rms if f.valid else float("inf")) for f in self.fits}
+
+
+# --------------------------------------------------------------------------- validation
+
+
+def validate_landmarks(
+    source: np.ndarray, target: np.ndarray, names: Sequence[str] | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Check landmark pairs and return them as (k, 3) float64 arrays.
+
+    Raises:
+        FitError: wrong shapes, non-finite values, fewer than 4 pairs,
+            duplicate landmarks, or all landmarks in one plane.
+    """
+    src = np.asarray(source, dtype=np.float64)
+    dst = np.asarray(target, dtype=np.float64)
+    if src.ndim != 2 or src.shape[1] != 3 or dst.shape != src.shape:
+        raise FitError(
+            f"landmarks must be two (k, 3) arrays of the same shape, got {src.shape} and "
+            f"{dst.shape}"
+        )
+    k = src.shape[0]
+    labels = list(names) if names is not None else [f"#{i + 1}" for i in range(k)]
+    if k < 4:
+        raise FitError(f"need at least 4 landmark pairs to fit a deformation, got {k}")
+    for side, pts in (("source", src), ("target", dst)):
+        bad = np.flatnonzero(~np.isfinite(pts).all(axis=1))
+        if bad.size:
+            raise FitError(f"landmark {labels[bad[0]]!r} has a non-finite {side} position")
+        extent = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
+        diff = pts[:, None, :] - pts[None, :, :]
+        dist = np.sqrt(np.einsum("ijk,ijk->ij", diff, diff))
+        dist[np.tril_indices(k)] = np.inf
+        i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
+        if dist[i, j] <= 1e-9 * max(extent, 1e-300):
+            raise FitError(
+                f"landmarks {labels[i]!r} and {labels[j]!r} coincide on the {side}; "
+                "remove one or move it"
+            )
+        sv = np.linalg.svd(pts - pts.mean(axis=0), compute_uv=False)
+        if sv[2] <= 1e-6 * sv[0]:
+            raise FitError(
+                f"the {k} {side} landmarks lie in one plane (or on one line); at least 4 "
+                "must not be coplanar to fit a 3D deformation"
+            )
+    return src, dst
+
+
+# --------------------------------------------------------------------------- forward model
+#
+# The forward model is batched over parameter sets: ``p`` is (B, n_params) and
+# points are (B, k, 3), so that a finite-difference Jacobian is one call.
+
+
+def _rodrigues_batch(r: np.ndarray) -> np.ndarray:
+    """(B, 3) rotation vectors -> (B, 3, 3) matrices (exact identity at zero)."""
+    theta = np.sqrt(np.einsum("bi,bi->b", r, r))
+    safe = np.where(theta > 0.0, theta, 1.0)
+    kx_, ky_, kz_ = (r / safe[:, None]).T
+    s, c = np.sin(theta), np.cos(theta)
+    v = 1.0 - c
+    return np.stack(
+        [
+            c + v * kx_ * kx_, v * kx_ * ky_ - s * kz_, v * kx_ * kz_ + s * ky_,
+            v * kx_ * ky_ + s * kz_, c + v * ky_ * ky_, v * ky_ * kz_ - s * kx_,
+            v * kx_ * kz_ - s * ky_, v * ky_ * kz_ + s * kx_, c + v * kz_ * kz_,
+        ],
+        axis=1,
+    ).reshape(-1, 3, 3)
+
+
+# affine parameters: translation d (3), rotation vector q (3), stretch S - I as
+# (s00, s11, s22, s01, s02, s12) (6); L = rot(q) S
+_SYM = np.array([[0, 3, 4], [3, 1, 5], [4, 5, 2]])
+_PEN_W = np.array([1.0, 1.0, 1.0, 1.0, 1.0, 1.0, np.sqrt(2), np.sqrt(2), np.sqrt(2)])
+
+
+def _affine_linear(p: np.ndarray) -> np.ndarray:
+    """p (B, 12) -> L (B, 3, 3) = rot(q) (I + sym(s))."""
+    stretch = np.eye(3)[None] + p[:, 6:12][:, _SYM]
+    return _rodrigues_batch(p[:, 3:6]) @ stretch
+
+
+def _affine_apply(p: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """p (B, 12), x (B, k, 3) -> (B, k, 3), centres (B, 3)."""
+    centre = x.mean(axis=1)
+    lin = _affine_linear(p)
+    xc = x - centre[:, None, :]
+    out = xc @ lin.transpose(0, 2, 1) + (centre + p[:, :3])[:, None, :]
+    return out, centre
+
+
+def _local(p: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    m = _rodrigues_batch(p[:, 3:6])
+    return (x - p[:, None, :3]) @ m, m
+
+
+def _world(loc: np.ndarray, m: np.ndarray, p: np.ndarray) -> np.ndarray:
+    return loc @ m.transpose(0, 2, 1) + p[:, None, :3]
+
+
+def _twist_apply(p: np.ndarray, x: np.ndarray) -> np.ndarray:
+    loc, m = _local(p, x)
+    ang = loc[..., 1] * p[:, 6:7]
+    c, s = np.cos(ang), np.sin(ang)
+    out = np.stack(
+        [loc[..., 0] * c + loc[..., 2] * s, loc[..., 1], loc[..., 2] * c - loc[..., 0] * s], axis=-1
+    )
+    return _world(out, m, p)
+
+
+def _bend_apply(p: np.ndarray, x: np.ndarray) -> np.ndarray:
+    loc, m = _local(p, x)
+    k = p[:, 6:7]
+    y = loc[..., 1]
+    phi = k * y
+    half = np.sinc(phi / (2.0 * np.pi))
+    out = np.stack(
+        [
+            loc[..., 0] * np.cos(phi) + 0.5 * k * y * y * half * half,
+            y * np.sinc(phi / np.pi) - loc[..., 0] * np.sin(phi),
+            loc[..., 2],
+        ],
+        axis=-1,
+    )
+    return _world(out, m, p)
+
+
+def _stage_apply(kind: str, p: np.ndarray, x: np.ndarray) -> np.ndarray:
+    if kind == "affine":
+        return _affine_apply(p, x)[0]
+    if kind == "twist":
+        return _twist_apply(p, x)
+    return _bend_apply(p, x)
+
+
+def _penalty_groups(order: Sequence[str]) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Groups of penalised parameters as (indices, weights).
+
+    Affine: the rotation vector, and the stretch S - I (weights so that the
+    group norm is the Frobenius norm); twist: theta; bend: k. The translation
+    is motion, not deformation, and the rigid frames are free.
+    """
+    groups, i = [], 0
+    for kind in order:
+        if kind == "affine":
+            groups.append((np.arange(i + 3, i + 6), np.ones(3)))
+            groups.append((np.arange(i + 6, i + 12), _PEN_W[3:]))
+        else:
+            groups.append((np.array([i + 6]), np.ones(1)))
+        i += _NPARAM[kind]
+    return groups
+
+
+#: smoothing of the group-L1 penalty near zero (normalised units)
+_DELTA = 1e-4
+
+
+def _split(order: Sequence[str], params: np.ndarray) -> list[np.ndarray]:
+    """Split (B, n) or (n,) parameters into per-stage blocks."""
+    out, i = [], 0
+    for kind in order:
+        out.append(params[..., i : i + _NPARAM[kind]])
+        i += _NPARAM[kind]
+    return out
+
+
+def _forward(order: Sequence[str], params: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """params (B, n), x (k, 3) -> (B, k, 3) points after all stages at t = 1."""
+    cur = np.broadcast_to(x, (len(params), *x.shape))
+    for kind, p in zip(order, _split(order, params), strict=True):
+        cur = _stage_apply(kind, p, cur)
+    return cur
+
+
+class _Problem:
+    """Landmark residual plus penalty for one order, with a batched Jacobian."""
+
+    def __init__(
+        self, order: Sequence[str], x: np.ndarray, y: np.ndarray, penalty: float,
+        align: bool = False,
+    ) -> None:
+        self.order = tuple(order)
+        self.x, self.y = x, y
+        self.penalty = penalty
+        self.align = align
+        self.groups = _penalty_groups(self.order)
+        self.n = sum(_NPARAM[k] for k in self.order)
+
+    def _landmark_residual(self, params: np.ndarray) -> np.ndarray:
+        z = _forward(self.order, params, self.x)  # (B, k, 3)
+        if self.align:  # residual after the best affine map (for staged inits)
+            a = np.concatenate([z, np.ones((*z.shape[:2], 1))], axis=2)
+            sol = np.linalg.lstsq(a[0], self.y, rcond=None)[0] if len(a) == 1 else None
+            if sol is not None:
+                return (a[0] @ sol - self.y).reshape(1, -1)
+            out = np.empty((len(a), z.shape[1] * 3))
+            pinv = np.linalg.pinv(a)
+            fit = a @ (pinv @ self.y)
+            out[:] = (fit - self.y).reshape(len(a), -1)
+            return out
+        return (z - self.y).reshape(len(params), -1)
+
+    def fun(self, p: np.ndarray) -> np.ndarray:
+        r = self._landmark_residual(p[None])[0]
+        return np.concatenate([r, self._penalty_residual(p)])
+
+    def _penalty_residual(self, p: np.ndarray) -> np.ndarray:
+        """One residual per group; their squares sum to about 2 penalty^2 sum |g|.
+
+        A (smoothed) group-L1 penalty: among exact fits it prefers the one with
+        fewer and smaller deformations, not a spread of small ones.
+        """
+        out = np.empty(len(self.groups))
+        for j, (idx, w) in enumerate(self.groups):
+            norm = np.sqrt(np.sum((w * p[idx]) ** 2) + _DELTA**2)
+            out[j] = self.penalty * np.sqrt(2.0 * (norm - _DELTA))
+        return out
+
+    def _penalty_jac(self, p: np.ndarray) -> np.ndarray:
+        jp = np.zeros((len(self.groups), self.n))
+        for j, (idx, w) in enumerate(self.groups):
+            g = w * p[idx]
+            norm = np.sqrt(np.sum(g * g) + _DELTA**2)
+            f = 2.0 * (norm - _DELTA)
+            if f <= 0.0:
+                continue
+            jp[j, idx] = self.penalty * w * g / (np.sqrt(f) * norm)
+        return jp
+
+    def jac(self, p: np.ndarray) -> np.ndarray:
+        h = 1e-7 * np.maximum(1.0, np.abs(p))
+        batch = np.repeat(p[None], self.n + 1, axis=0)
+        batch[1:][np.diag_indices(self.n)] += h
+        r = self._landmark_residual(batch)
+        jl = ((r[1:] - r[0]) / h[:, None]).T
+        return np.vstack([jl, self._penalty_jac(p)])
+
+    def solve(self, p0: np.ndarray, max_nfev: int = 100, tol: float = 1e-10) -> np.ndarray:
+        sol = least_squares(
+            self.fun, p0, jac=self.jac, method="trf", max_nfev=max_nfev,
+            xtol=tol, ftol=tol, gtol=tol,
+        )
+        return sol.x
+
+
+def _best_affine(x: np.ndarray, y: np.ndarray, rigid: bool) -> np.ndarray:
+    """Affine stage parameters mapping x (k, 3) to y (k, 3) by least squares.
+
+    ``rigid`` fits a rotation only (Kabsch); a full fit with det <= 0 falls
+    back to it (the joint refinement and the final check judge the result).
+    """
+    cx, cy = x.mean(axis=0), y.mean(axis=0)
+    xc, yc = x - cx, y - cy
+    lin = None
+    if not rigid:
+        sol, *_ = np.linalg.lstsq(xc, yc, rcond=None)
+        if np.linalg.det(sol) > 0:
+            lin = sol.T
+    if lin is None:
+        u, _, vt = np.linalg.svd(xc.T @ yc)
+        d = np.sign(np.linalg.det(u @ vt)) or 1.0
+        lin = (u @ np.diag([1.0, 1.0, d]) @ vt).T
+    q, stretch = polar(lin, side="right")
+    sm = stretch - np.eye(3)
+    sym = [sm[0, 0], sm[1, 1], sm[2, 2], sm[0, 1], sm[0, 2], sm[1, 2]]
+    return np.concatenate([cy - cx, matrix_to_rotvec(q), sym])
+
+
+def _init_nonlinear(kind: str, x: np.ndarray, y: np.ndarray, align: bool) -> np.ndarray:
+    """Best starting parameters for a twist or bend stage from several axes."""
+    centre = x.mean(axis=0)
+    _, _, axes = np.linalg.svd(x - centre)  # principal directions, rows
+    frames = []
+    for i in range(3):
+        if kind == "twist":
+            frames.append(frame_with_axes(axes[i]))
+        else:
+            frames.extend(frame_with_axes(axes[i], axes[j]) for j in range(3) if j != i)
+    prob = _Problem((kind,), x, y, PENALTY, align=align)
+    best, best_cost = None, np.inf
+    for rv in frames:
+        p = prob.solve(np.concatenate([centre, rv, [0.0]]), max_nfev=NFEV["start"], tol=1e-8)
+        cost = float(np.sum(prob.fun(p) ** 2))
+        if cost < best_cost:
+            best, best_cost = p, cost
+    assert best is not None
+    return best
+
+
+def _staged_init(
+    order: Sequence[str], x: np.ndarray, y: np.ndarray, rigid_affine: bool
+) -> np.ndarray:
+    """Parameters for each stage, each fitted on what the previous ones left."""
+    params: list[np.ndarray] = []
+    cur = x
+    for pos, kind in enumerate(order):
+        if kind == "affine":
+            p = _best_affine(cur, y, rigid=rigid_affine)
+        else:
+            p = _init_nonlinear(kind, cur, y, align="affine" in order[pos + 1 :])
+        params.append(p)
+        cur = _stage_apply(kind, p[None], cur[None])[0]
+    return np.concatenate(params)
+
+
+def _to_world(
+    order: Sequence[str], params: np.ndarray, x: np.ndarray, mean: np.ndarray, scale: float
+) -> Composite:
+    """Build world-unit deformations from normalised parameters (may raise FitError)."""
+    steps = []
+    cur = x[None]
+    for kind, p in zip(order, _split(order, params[None]), strict=True):
+        if kind == "affine":
+            nxt, centre = _affine_apply(p, cur)
+            stretch = np.eye(3) + p[0, 6:12][_SYM]
+            if np.linalg.eigvalsh(stretch)[0] <= 0.0:
+                raise FitError(
+                    f"the fitted affine part has det = {np.linalg.det(stretch):.3g} <= 0 (a "
+                    "reflection or a flat map); check that the target landmarks are not "
+                    "mirrored or coplanar"
+                )
+            steps.append(
+                PolarAffine(mean + scale * centre[0], scale * p[0, :3], p[0, 3:6], stretch)
+            )
+        elif kind == "twist":
+            nxt = _twist_apply(p, cur)
+            steps.append(Twist(Frame(mean + scale * p[0, :3], p[0, 3:6]), p[0, 6] / scale))
+        else:
+            nxt = _bend_apply(p, cur)
+            steps.append(Bend(Frame(mean + scale * p[0, :3], p[0, 3:6]), p[0, 6] / scale))
+        cur = nxt
+    return Composite(tuple(steps))
+
+
+def _fit_model(
+    model: tuple[str, ...], x: np.ndarray, y: np.ndarray, mean: np.ndarray, scale: float,
+    src: np.ndarray, dst: np.ndarray,
+) -> OrderFit:
+    """Fit one sequence of 1 to 3 stages (normalised x -> y); report in world units."""
+    prob = _Problem(model, x, y, PENALTY)
+    best_p, best_cost = None, np.inf
+    # the rigid variant of the affine start leaves more to the twist and the bend;
+    # it only makes a difference when the affine stage comes first
+    variants = (False, True) if model[0] == "affine" and len(model) > 1 else (False,)
+    for rigid in variants:
+        p = prob.solve(_staged_init(model, x, y, rigid_affine=rigid), max_nfev=NFEV["joint"])
+        cost = float(np.sum(prob.fun(p) ** 2))
+        if cost < best_cost:
+            best_p, best_cost = p, cost
+    assert best_p is not None
+    # polish: a much weaker penalty removes its bias on the residual
+    best_p = _Problem(model, x, y, PENALTY * 1e-3).solve(best_p, max_nfev=NFEV["polish"])
+    try:
+        comp = _to_world(model, best_p, x, mean, scale)
+    except FitError as exc:
+        return OrderFit(model, None, float("inf"), float("inf"), False, str(exc))
+    res = comp.apply(src, 1.0) - dst
+    rms = float(np.sqrt(np.mean(np.sum(res * res, axis=1))))
+    return OrderFit(model, comp, rms, comp.magnitude(scale) + _motion(comp, src, scale), True)
+
+
+def _motion(comp: Composite, points: np.ndarray, scale: float, steps: int = 16) -> float:
+    """Mean path length of ``points`` (k, 3) under ``comp`` for t in [0, 1], over ``scale``.
+
+    Exact fits of the same end can travel very different paths (a bend about
+    a far-away frame swept back by the affine); this term prefers the short one.
+    """
+    path = np.stack([comp.apply(points, k / steps) for k in range(steps + 1)])
+    return float(np.mean(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=2), axis=0)) / scale)
+
+
+def _identity(kind: str) -> PolarAffine | Twist | Bend:
+    if kind == "affine":
+        return PolarAffine.identity()
+    frame = Frame(np.zeros(3), np.zeros(3))
+    return Twist(frame, 0.0) if kind == "twist" else Bend(frame, 0.0)
+
+
+def _embed(fit: OrderFit, order: tuple[str, ...]) -> OrderFit:
+    """A fit of a sub-sequence of ``order`` as a fit of ``order`` (identity elsewhere)."""
+    if fit.deformation is None:
+        return OrderFit(order, None, fit.rms, fit.magnitude, False, fit.message, fit.active)
+    by_kind = {step.kind: step for step in fit.deformation.steps}
+    steps = tuple(by_kind.get(kind) or _identity(kind) for kind in order)
+    return OrderFit(order, Composite(steps), fit.rms, fit.magnitude, True, "", fit.order)
+
+
+def _is_subsequence(model: tuple[str, ...], order: tuple[str, ...]) -> bool:
+    it = iter(order)
+    return all(kind in it for kind in model)
+
+
+def _choose(fits: Sequence[OrderFit], scale: float) -> OrderFit | None:
+    """Lowest RMS; within the tie tolerance, fewest active stages, then least deformation."""
+    valid = [f for f in fits if f.valid]
+    if not valid:
+        return None
+    best_rms = min(f.rms for f in valid)
+    tol = max(TIE_REL * best_rms, TIE_ABS * scale)
+    tied = [f for f in valid if f.rms <= best_rms + tol]
+    return min(tied, key=lambda f: (len(f.active), f.magnitude, f.rms))
+
+
+def _check_orientation(x: np.ndarray, y: np.ndarray) -> None:
+    """The least-squares affine map of the landmarks must keep orientation.
+
+    Raises:
+        FitError: its det <= 0: the target landmarks are a mirror image of the
+            source ones (or swapped between sides), which no growth explains.
+    """
+    sol, *_ = np.linalg.lstsq(x - x.mean(axis=0), y - y.mean(axis=0), rcond=None)
+    det = float(np.linalg.det(sol))
+    if det <= 0.0:
+        raise FitError(
+            f"the fitted affine part has det = {det:.3g} <= 0: the target landmarks are a "
+            "mirror image of the source ones; check for left/right landmarks swapped between "
+            "source and target"
+        )
+
+
+#: every sequence of distinct stages, shortest first: the sub-models of the 6 orders
+MODELS: tuple[tuple[str, ...], ...] = tuple(
+    m for n in (1, 2, 3) for m in itertools.permutations(KINDS, n)
+)
+
+
+def fit_landmarks(
+    source: np.ndarray,
+    target: np.ndarray,
+    names: Sequence[str] | None = None,
+    progress: ProgressFn | None = None,
+    should_stop: Callable[[], bool] | None = None,
+) -> FitResult:
+    """Fit W' to landmark pairs in every order and keep the best.
+
+    Each of the 6 orders is fitted in full; a fit in which some stages are the
+    identity (one of the 9 shorter sequences, fitted on their own) counts as a
+    fit of every order that contains it, and wins within the tie tolerance
+    because it is simpler. Reported per order: the best of these.
+
+    Args:
+        source: (k, 3) float64 landmark positions on the source, k >= 4.
+        target: (k, 3) float64 corresponding positions on the target.
+        names: k landmark names for error messages.
+        progress: called as ``progress(done, total, message)`` after each model.
+        should_stop: polled between models; True raises :class:`FitCancelled`.
+
+    Raises:
+        FitError: bad landmarks (see :func:`validate_landmarks`) or no order
+            with a valid affine part (det <= 0 everywhere).
+    """
+    src, dst = validate_landmarks(source, target, names)
+    mean = src.mean(axis=0)
+    scale = float(np.sqrt(np.mean(np.sum((src - mean) ** 2, axis=1))))
+    x = (src - mean) / scale
+    y = (dst - mean) / scale
+    _check_orientation(x, y)
+    model_fits: dict[tuple[str, ...], OrderFit] = {}
+    exact = TIE_ABS * scale
+    for i, model in enumerate(MODELS):
+        if should_stop is not None and should_stop():
+            raise FitCancelled()
+        # a longer model can at best tie with an exact shorter one inside it, and
+        # ties go to the shorter one: skip it
+        if not any(
+            len(m) < len(model) and f.valid and f.rms <= exact and _is_subsequence(m, model)
+            for m, f in model_fits.items()
+        ):
+            model_fits[model] = _fit_model(model, x, y, mean, scale, src, dst)
+        if progress is not None:
+            progress(i + 1, len(MODELS), order_name(model))
+    fits = []
+    for order in ORDERS:
+        candidates = [_embed(f, order) for m, f in model_fits.items() if _is_subsequence(m, order)]
+        chosen = _choose(candidates, scale)
+        assert chosen is not None or order in model_fits
+        fits.append(chosen if chosen is not None else _embed(model_fits[order], order))
+    best = _choose(fits, scale)
+    if best is None:
+        raise FitError(fits[0].message)
+    assert best.deformation is not None
+    res = best.deformation.apply(src, 1.0) - dst
+    return FitResult(best, tuple(fits), scale, np.sqrt(np.sum(res * res, axis=1)))

@@ -1,0 +1,190 @@
+"""Triangle meshes as arrays: validation, edges, topology.
+
+A :class:`Mesh` holds ``V`` (n, 3) float64 vertex positions (model units) and
+``F`` (m, 3) int64 vertex indices per triangle. Derived quantities (the unique
+undirected edge list, face areas, the quality report) are computed once and
+cached; the arrays are read-only so the cache stays valid.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from embryo_viewer.errors import MeshError
+
+__all__ = ["Mesh", "MeshReport", "unique_edges"]
+
+
+def unique_edges(faces: np.ndarray) -> np.ndarray:
+    """Unique undirected edges of triangles ``faces`` (m, 3) -> (e, 2) int64, i < j, sorted."""
+    f = np.asarray(faces, dtype=np.int64)
+    e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
+    e.sort(axis=1)
+    return np.unique(e, axis=0)
+
+
+@dataclass(frozen=True)
+class MeshReport:
+    """Quality of a mesh: counts of problems that do not stop the program.
+
+    Attributes:
+        vertices, faces, edges: sizes.
+        degenerate_faces: faces with (near) zero area or repeated vertices.
+        non_manifold_edges: edges shared by more than two faces.
+        boundary_edges: edges of exactly one face.
+        boundary_loops: number of closed boundary loops.
+        components: connected components (by faces).
+        euler: V - E + F.
+    """
+
+    vertices: int
+    faces: int
+    edges: int
+    degenerate_faces: int
+    non_manifold_edges: int
+    boundary_edges: int
+    boundary_loops: int
+    components: int
+    euler: int
+
+    def warnings(self, name: str = "mesh") -> list[str]:
+        """Readable warnings, one per problem found (empty when clean)."""
+        out = []
+        if self.degenerate_faces:
+            out.append(f"{name}: {self.degenerate_faces} degenerate (zero-area) faces")
+        if self.non_manifold_edges:
+            out.append(f"{name}: {self.non_manifold_edges} non-manifold edges (shared by > 2 faces)")
+        return out
+
+
+@dataclass(frozen=True, eq=False)
+class Mesh:
+    """A triangle mesh.
+
+    Attributes:
+        V: (n, 3) float64 vertex positions.
+        F: (m, 3) int64 triangles, indices into V.
+        name: where it came from (a file name), used in messages.
+
+    Raises:
+        MeshError: wrong shapes, no vertices or faces, NaN/inf coordinates, or
+            a face index out of range (the message names the face).
+    """
+
+    V: np.ndarray
+    F: np.ndarray
+    name: str = "mesh"
+
+    def __post_init__(self) -> None:
+        v = np.array(self.V, dtype=np.float64, copy=True)
+        f = np.array(self.F, copy=True)
+        if v.ndim != 2 or v.shape[1] != 3:
+            raise MeshError(f"{self.name}: vertices must be an (n, 3) array, got {v.shape}")
+        if f.size == 0 or v.shape[0] == 0:
+            raise MeshError(
+                f"{self.name}: empty mesh ({v.shape[0]} vertices, {f.size // 3} faces)"
+            )
+        if f.ndim != 2 or f.shape[1] != 3:
+            raise MeshError(f"{self.name}: faces must be an (m, 3) array, got {f.shape}")
+        if not np.issubdtype(f.dtype, np.integer):
+            if not np.all(np.equal(np.mod(f, 1), 0)):
+                raise MeshError(f"{self.name}: face indices must be integers")
+        f = f.astype(np.int64)
+        bad = np.flatnonzero(~np.isfinite(v).all(axis=1))
+        if bad.size:
+            raise MeshError(
+                f"{self.name}: vertex {bad[0]} has a non-finite coordinate "
+                f"({bad.size} such vertices)"
+            )
+        out = np.flatnonzero(((f < 0) | (f >= v.shape[0])).any(axis=1))
+        if out.size:
+            raise MeshError(
+                f"{self.name}: face {out[0]} refers to vertex {int(f[out[0]].max())}, but "
+                f"the mesh has {v.shape[0]} vertices ({out.size} faces out of range)"
+            )
+        v.setflags(write=False)
+        f.setflags(write=False)
+        object.__setattr__(self, "V", v)
+        object.__setattr__(self, "F", f)
+
+    @property
+    def n_vertices(self) -> int:
+        return int(self.V.shape[0])
+
+    @property
+    def n_faces(self) -> int:
+        return int(self.F.shape[0])
+
+    @cached_property
+    def edges(self) -> np.ndarray:
+        """(e, 2) int64 unique undirected edges, i < j."""
+        e = unique_edges(self.F)
+        e.setflags(write=False)
+        return e
+
+    @cached_property
+    def face_areas(self) -> np.ndarray:
+        """(m,) float64 triangle areas."""
+        a, b, c = (self.V[self.F[:, i]] for i in range(3))
+        return 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+
+    @cached_property
+    def bbox_diagonal(self) -> float:
+        """Length of the bounding-box diagonal (model units)."""
+        return float(np.linalg.norm(self.V.max(axis=0) - self.V.min(axis=0)))
+
+    def same_connectivity(self, other: Mesh) -> bool:
+        """True when ``other`` has the same vertex count and the same faces."""
+        return self.n_vertices == other.n_vertices and np.array_equal(self.F, other.F)
+
+    @cached_property
+    def report(self) -> MeshReport:
+        """Counts of degenerate faces, non-manifold and boundary edges, topology."""
+        f = self.F
+        e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
+        e.sort(axis=1)
+        uniq, inverse, counts = np.unique(e, axis=0, return_inverse=True, return_counts=True)
+        repeated = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
+        tiny = self.face_areas <= 1e-14 * max(self.bbox_diagonal, 1e-300) ** 2
+        boundary = uniq[counts == 1]
+        return MeshReport(
+            vertices=self.n_vertices,
+            faces=self.n_faces,
+            edges=len(uniq),
+            degenerate_faces=int(np.count_nonzero(repeated | tiny)),
+            non_manifold_edges=int(np.count_nonzero(counts > 2)),
+            boundary_edges=len(boundary),
+            boundary_loops=_count_loops(boundary),
+            components=_count_components(f, self.n_vertices),
+            euler=int(len(np.unique(f)) - len(uniq) + len(f)),
+        )
+
+
+def _count_components(faces: np.ndarray, n: int) -> int:
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    rows = np.concatenate([faces[:, 0], faces[:, 1], faces[:, 2]])
+    cols = np.concatenate([faces[:, 1], faces[:, 2], faces[:, 0]])
+    graph = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
+    used = np.unique(faces)
+    _, labels = connected_components(graph, directed=False)
+    return len(np.unique(labels[used]))
+
+
+def _count_loops(boundary: np.ndarray) -> int:
+    """Connected components of the boundary-edge graph (each a loop on a manifold)."""
+    if len(boundary) == 0:
+        return 0
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    verts, local = np.unique(boundary, return_inverse=True)
+    local = local.reshape(-1, 2)
+    graph = coo_matrix(
+        (np.ones(len(local)), (local[:, 0], local[:, 1])), shape=(len(verts), len(verts))
+    )
+    return int(connected_components(graph, directed=False)[0])

@@ -1,0 +1,23 @@
+"""Errors the user can act on.
+
+Every error raised for bad input derives from :class:`InputError`; its message
+says what is wrong and where (file, line, face, landmark, partition). The
+command line prints it on one line and exits with status 2; the app shows it
+in a dialog.
+"""
+
+
+class InputError(Exception):
+    """Bad input: a file, a parameter or a set of landmarks the program cannot use."""
+
+
+class MeshError(InputError):
+    """A mesh file or mesh array that cannot be used."""
+
+
+class ProjectError(InputError):
+    """A project file that cannot be used."""
+
+
+class FitError(InputError):
+    """Landmarks from which no valid deformation can be fitted."""

@@ -1,0 +1,113 @@
+"""Reading and writing meshes: PLY, OBJ, STL, OFF, VTK, VTP.
+
+``read_mesh`` returns a validated :class:`~embryo_viewer.core.mesh.Mesh`
+(polygons fan-triangulated). PLY, OBJ, STL and OFF are read with meshio (pure
+Python, so a malformed file gives an error rather than a crash); VTK and VTP
+with pyvista. ``write_ply`` writes binary little-endian PLY with float64
+coordinates, atomically.
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.errors import MeshError
+from embryo_viewer.io.atomic import atomic_write_bytes
+
+__all__ = ["MESH_SUFFIXES", "read_mesh", "write_ply"]
+
+MESH_SUFFIXES = (".ply", ".obj", ".stl", ".off", ".vtk", ".vtp")
+
+
+def _fan(cells: np.ndarray) -> np.ndarray:
+    """(m, k) polygons -> (m * (k - 2), 3) triangles by fans from the first vertex."""
+    k = cells.shape[1]
+    if k == 3:
+        return cells
+    tris = [np.column_stack([cells[:, 0], cells[:, i], cells[:, i + 1]]) for i in range(1, k - 1)]
+    return np.stack(tris, axis=1).reshape(-1, 3)
+
+
+def _read_meshio(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    import meshio
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = meshio.read(str(path))
+    faces = []
+    for block in m.cells:
+        data = np.asarray(block.data)
+        if block.type in ("triangle", "quad") or block.type.startswith("polygon"):
+            faces.append(_fan(data.astype(np.int64)))
+    if not faces:
+        return np.asarray(m.points, dtype=np.float64), np.zeros((0, 3), dtype=np.int64)
+    return np.asarray(m.points, dtype=np.float64), np.concatenate(faces)
+
+
+def _read_pyvista(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    import pyvista as pv
+
+    data = pv.read(str(path))
+    surf = data.extract_surface(algorithm=None) if not isinstance(data, pv.PolyData) else data
+    surf = surf.triangulate()
+    if surf.n_cells == 0 or surf.n_points == 0:
+        return np.asarray(surf.points, dtype=np.float64), np.zeros((0, 3), dtype=np.int64)
+    faces = np.asarray(surf.faces).reshape(-1, 4)
+    faces = faces[faces[:, 0] == 3][:, 1:]
+    return np.asarray(surf.points, dtype=np.float64), faces.astype(np.int64)
+
+
+def read_mesh(path: str | os.PathLike[str]) -> Mesh:
+    """Read a triangle mesh from ``path``.
+
+    Raises:
+        MeshError: missing or unreadable file, unknown format, no faces,
+            non-finite coordinates or face indices out of range.
+    """
+    p = Path(path)
+    if not p.exists():
+        raise MeshError(f"{p}: no such file")
+    if p.is_dir():
+        raise MeshError(f"{p}: is a directory, not a mesh file")
+    suffix = p.suffix.lower()
+    if suffix not in MESH_SUFFIXES:
+        raise MeshError(
+            f"{p}: unknown mesh format {suffix or '(no suffix)'!r}; use one of "
+            + ", ".join(MESH_SUFFIXES)
+        )
+    try:
+        if suffix in (".vtk", ".vtp"):
+            V, F = _read_pyvista(p)
+        else:
+            V, F = _read_meshio(p)
+    except MeshError:
+        raise
+    except Exception as exc:  # any parser failure is a bad file for the user
+        detail = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise MeshError(f"{p}: cannot read the mesh ({detail})") from exc
+    return Mesh(V, F, name=str(p))
+
+
+def ply_bytes(V: np.ndarray, F: np.ndarray) -> bytes:
+    """Binary little-endian PLY: float64 x, y, z and uchar-counted int32 faces."""
+    V = np.ascontiguousarray(V, dtype="<f8")
+    F = np.asarray(F, dtype=np.int64)
+    header = (
+        "ply\nformat binary_little_endian 1.0\ncomment written by embryo-viewer\n"
+        f"element vertex {len(V)}\nproperty double x\nproperty double y\nproperty double z\n"
+        f"element face {len(F)}\nproperty list uchar int vertex_indices\nend_header\n"
+    ).encode("ascii")
+    faces = np.empty(len(F), dtype=[("n", "u1"), ("i", "<i4", (3,))])
+    faces["n"] = 3
+    faces["i"] = F
+    return header + V.tobytes() + faces.tobytes()
+
+
+def write_ply(path: str | os.PathLike[str], V: np.ndarray, F: np.ndarray) -> None:
+    """Write V (n, 3) and F (m, 3) as binary PLY at ``path`` atomically."""
+    atomic_write_bytes(path, ply_bytes(V, F))

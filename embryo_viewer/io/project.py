@@ -1,0 +1,278 @@
+"""Project files (``*.evp.json``): two meshes, landmark pairs, observed edges.
+
+Format (version 1, documented in ``docs/project-format.md``)::
+
+    {
+      "format": "embryo-viewer-project",
+      "version": 1,
+      "source": {"mesh": "source.ply"},
+      "target": {"mesh": "target.ply"},
+      "landmarks": [{"name": "elbow_1", "source": [x, y, z], "target": [x, y, z]}],
+      "observed_edges": [[12, 13], [40, 41]]
+    }
+
+Mesh paths are relative to the project file. Landmarks are snapped to the
+nearest point of their surface; one farther than 5% of the bounding-box
+diagonal is an error naming it. Keys the program does not know are kept on
+save. Saving is atomic.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from embryo_viewer.core.closest import closest_points
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.errors import InputError, ProjectError
+from embryo_viewer.io.atomic import atomic_write_text
+from embryo_viewer.io.meshes import read_mesh
+
+__all__ = [
+    "FORMAT",
+    "SNAP_TOLERANCE",
+    "VERSION",
+    "Landmark",
+    "Project",
+    "load_project",
+    "save_project",
+    "snap_landmarks",
+]
+
+FORMAT = "embryo-viewer-project"
+VERSION = 1
+#: a landmark farther than this fraction of the bounding-box diagonal from its surface is an error
+SNAP_TOLERANCE = 0.05
+
+
+@dataclass
+class Landmark:
+    """A named landmark pair; positions (3,) float64 in model units."""
+
+    name: str
+    source: np.ndarray
+    target: np.ndarray
+
+
+@dataclass
+class Project:
+    """A loaded project.
+
+    Attributes:
+        path: the project file (None for a project not yet saved).
+        source_path, target_path: the mesh files.
+        source, target: the meshes.
+        landmarks: landmark pairs, snapped to their surfaces.
+        observed_edges: (q, 2) int64 source vertex pairs for Fig. 4.
+        extra: keys of the file that this version does not use (kept on save).
+    """
+
+    path: Path | None
+    source_path: Path
+    target_path: Path
+    source: Mesh
+    target: Mesh
+    landmarks: list[Landmark] = field(default_factory=list)
+    observed_edges: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), dtype=np.int64))
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def landmark_names(self) -> list[str]:
+        return [lm.name for lm in self.landmarks]
+
+    def landmark_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """Source and target landmark positions, each (k, 3) float64."""
+        if not self.landmarks:
+            return np.zeros((0, 3)), np.zeros((0, 3))
+        src = np.array([lm.source for lm in self.landmarks], dtype=np.float64)
+        dst = np.array([lm.target for lm in self.landmarks], dtype=np.float64)
+        return src, dst
+
+
+def _where(path: Path, key: str) -> str:
+    return f"{path}: {key}"
+
+
+def _vector(value: Any, path: Path, key: str) -> np.ndarray:
+    ok = isinstance(value, list) and len(value) == 3
+    ok = ok and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+    if not ok:
+        raise ProjectError(f"{_where(path, key)} must be a list of 3 numbers, got {value!r}")
+    arr = np.array(value, dtype=np.float64)
+    if not np.isfinite(arr).all():
+        raise ProjectError(f"{_where(path, key)} has a non-finite coordinate")
+    return arr
+
+
+def snap_landmarks(
+    mesh: Mesh, points: np.ndarray, names: list[str], side: str, where: str
+) -> np.ndarray:
+    """Snap ``points`` (k, 3) to the nearest surface points of ``mesh``.
+
+    Raises:
+        ProjectError: a landmark farther than :data:`SNAP_TOLERANCE` of the
+            bounding-box diagonal from the surface.
+    """
+    if len(points) == 0:
+        return np.zeros((0, 3))
+    snapped, _, dist = closest_points(mesh.V, mesh.F, points)
+    limit = SNAP_TOLERANCE * mesh.bbox_diagonal
+    far = np.flatnonzero(dist > limit)
+    if far.size:
+        i = int(far[0])
+        raise ProjectError(
+            f"{where}: landmark {names[i]!r} is {dist[i]:.4g} from the {side} surface, more "
+            f"than {SNAP_TOLERANCE:.0%} of its bounding-box diagonal ({limit:.4g}); is it on "
+            "the right mesh?"
+        )
+    return snapped
+
+
+def _read_json(path: Path) -> dict[str, Any]:
+    if not path.exists():
+        raise ProjectError(f"{path}: no such project file")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ProjectError(f"{path}: cannot read the project file ({exc})") from exc
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ProjectError(
+            f"{path}: line {exc.lineno} column {exc.colno}: malformed JSON ({exc.msg})"
+        ) from exc
+    if not isinstance(data, dict):
+        raise ProjectError(f"{path}: a project file must hold a JSON object")
+    return data
+
+
+def _mesh_entry(data: dict[str, Any], side: str, path: Path) -> Path:
+    entry = data.get(side)
+    if not isinstance(entry, dict) or not isinstance(entry.get("mesh"), str):
+        raise ProjectError(f"{path}: '{side}' must be an object with a 'mesh' file name")
+    mesh_path = Path(entry["mesh"])
+    return mesh_path if mesh_path.is_absolute() else (path.parent / mesh_path)
+
+
+def load_project(path: str | os.PathLike[str]) -> Project:
+    """Read, validate and load a project file and its meshes.
+
+    Raises:
+        ProjectError: wrong format, newer version, malformed file or entries.
+        MeshError: a mesh that cannot be read.
+    """
+    p = Path(path)
+    data = _read_json(p)
+    fmt = data.get("format")
+    if fmt != FORMAT:
+        raise ProjectError(f"{p}: 'format' is {fmt!r}, expected {FORMAT!r}")
+    version = data.get("version")
+    if not isinstance(version, int) or isinstance(version, bool) or version < 1:
+        raise ProjectError(f"{p}: 'version' must be a positive integer, got {version!r}")
+    if version > VERSION:
+        raise ProjectError(
+            f"{p}: project version {version} is newer than this program supports "
+            f"(version {VERSION}); update embryo-viewer"
+        )
+    src_path = _mesh_entry(data, "source", p)
+    dst_path = _mesh_entry(data, "target", p)
+    source = read_mesh(src_path)
+    target = read_mesh(dst_path)
+
+    raw = data.get("landmarks", [])
+    if not isinstance(raw, list):
+        raise ProjectError(f"{p}: 'landmarks' must be a list")
+    names, src_pts, dst_pts = [], [], []
+    for i, item in enumerate(raw):
+        key = f"landmarks[{i}]"
+        if not isinstance(item, dict):
+            raise ProjectError(f"{_where(p, key)} must be an object")
+        name = item.get("name", f"landmark_{i + 1}")
+        if not isinstance(name, str) or not name:
+            raise ProjectError(f"{_where(p, key)}: 'name' must be a non-empty string")
+        if name in names:
+            raise ProjectError(f"{_where(p, key)}: landmark name {name!r} is used twice")
+        for side in ("source", "target"):
+            if side not in item:
+                raise ProjectError(f"{_where(p, key)} ({name!r}) has no '{side}' position")
+        names.append(name)
+        src_pts.append(_vector(item["source"], p, f"{key}.source ({name!r})"))
+        dst_pts.append(_vector(item["target"], p, f"{key}.target ({name!r})"))
+    src_arr = np.array(src_pts).reshape(-1, 3)
+    dst_arr = np.array(dst_pts).reshape(-1, 3)
+    src_arr = snap_landmarks(source, src_arr, names, "source", str(p))
+    dst_arr = snap_landmarks(target, dst_arr, names, "target", str(p))
+    landmarks = [Landmark(n, s, t) for n, s, t in zip(names, src_arr, dst_arr, strict=True)]
+
+    edges = parse_observed_edges(data.get("observed_edges", []), source, str(p))
+    known = {"format", "version", "source", "target", "landmarks", "observed_edges"}
+    extra = {k: v for k, v in data.items() if k not in known}
+    # keep unknown keys inside the known objects too
+    for side in ("source", "target"):
+        rest = {k: v for k, v in data[side].items() if k != "mesh"}
+        if rest:
+            extra.setdefault("_side_extra", {})[side] = rest
+    return Project(p, src_path, dst_path, source, target, landmarks, edges, extra)
+
+
+def parse_observed_edges(raw: Any, source: Mesh, where: str) -> np.ndarray:
+    """Validate observed edges: a list of [i, j] source vertex index pairs -> (q, 2) int64."""
+    if not isinstance(raw, list):
+        raise ProjectError(f"{where}: 'observed_edges' must be a list of [i, j] pairs")
+    out = []
+    for k, pair in enumerate(raw):
+        ok = isinstance(pair, list) and len(pair) == 2
+        ok = ok and all(isinstance(v, int) and not isinstance(v, bool) for v in pair)
+        if not ok:
+            raise ProjectError(f"{where}: observed_edges[{k}] must be [i, j] integers, got {pair!r}")
+        i, j = pair
+        for v in (i, j):
+            if not 0 <= v < source.n_vertices:
+                raise ProjectError(
+                    f"{where}: observed_edges[{k}] = {pair}: vertex {v} is out of range (the "
+                    f"source has {source.n_vertices} vertices)"
+                )
+        if i == j:
+            raise ProjectError(f"{where}: observed_edges[{k}] = {pair} joins a vertex to itself")
+        out.append((i, j))
+    return np.array(out, dtype=np.int64).reshape(-1, 2)
+
+
+def _relative(target: Path, base: Path) -> str:
+    try:
+        return os.path.relpath(target.resolve(), base.resolve())
+    except ValueError:  # another drive on Windows
+        return str(target.resolve())
+
+
+def project_dict(project: Project, path: Path) -> dict[str, Any]:
+    """The JSON object for ``project`` saved at ``path`` (mesh paths relative to it)."""
+    extra = dict(project.extra)
+    side_extra = extra.pop("_side_extra", {})
+    data: dict[str, Any] = {"format": FORMAT, "version": VERSION}
+    for side, mesh_path in (("source", project.source_path), ("target", project.target_path)):
+        data[side] = {"mesh": _relative(mesh_path, path.parent), **side_extra.get(side, {})}
+    data["landmarks"] = [
+        {"name": lm.name, "source": [float(v) for v in lm.source], "target": [float(v) for v in lm.target]}
+        for lm in project.landmarks
+    ]
+    data["observed_edges"] = [[int(i), int(j)] for i, j in project.observed_edges]
+    for k, v in extra.items():
+        data.setdefault(k, v)
+    return data
+
+
+def save_project(project: Project, path: str | os.PathLike[str] | None = None) -> Path:
+    """Save ``project`` (to ``path`` or its own path) atomically; returns the path."""
+    if path is None and project.path is None:
+        raise InputError("the project has no file name yet; give one to save it")
+    p = Path(path) if path is not None else project.path
+    assert p is not None
+    atomic_write_text(p, json.dumps(project_dict(project, p), indent=2) + "\n")
+    project.path = p
+    return p

@@ -1,0 +1,1 @@
+"""Synthetic models bundled with embryo-viewer (synthetic, not medical data)."""

@@ -1,0 +1,148 @@
+"""Fitting W' from landmarks: recovery of known deformations on the whole path, errors."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
+from embryo_viewer.core.fit import ORDERS, FitCancelled, fit_landmarks, order_name
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.morph import Morph
+from embryo_viewer.core.rotations import rotvec_to_matrix
+from embryo_viewer.errors import FitError
+from tests.conftest import limb_cloud, limb_landmarks
+
+P = limb_landmarks()
+CLOUD = limb_cloud()
+PATH_T = (0.25, 0.5, 0.75)
+
+
+def _path_error(fitted: Composite, true: object) -> float:
+    return max(
+        float(np.abs(fitted.apply(CLOUD, t) - true.apply(CLOUD, t)).max())  # type: ignore[attr-defined]
+        for t in PATH_T
+    )
+
+
+@pytest.mark.parametrize(
+    ("name", "true", "active"),
+    [
+        ("rotation", PolarAffine(P.mean(0), [0.5, 0.2, 0.0], [0.3, 0.8, 0.2], np.eye(3)), ("affine",)),
+        ("twist", Twist(Frame([0.1, 0.0, 0.05], [0.0, 0.0, 0.0]), 0.4), ("twist",)),
+        ("bend", Bend(Frame([0.0, 0.5, 0.0], [0.0, 0.0, 0.2]), 0.35), ("bend",)),
+    ],
+)
+def test_recovers_pure_deformations_on_the_whole_path(name: str, true: object, active: tuple) -> None:
+    fit = fit_landmarks(P, true.apply(P, 1.0))  # type: ignore[attr-defined]
+    assert fit.residual_rms < 1e-7
+    # recovered as itself, not as a mixture of the others
+    assert fit.best.active == active, name
+    assert _path_error(fit.deformation, true) < 1e-6
+
+
+def test_recovers_a_composition_on_the_whole_path() -> None:
+    true = Composite(
+        (
+            PolarAffine(P.mean(0), [0.2, 0.3, 0.0], [0.3, 0.0, 0.0], np.diag([1.2, 1.0, 0.9])),
+            Twist(Frame([0.0, 1.0, 0.0], [0.0, 0.0, 0.0]), 0.3),
+        )
+    )
+    fit = fit_landmarks(P, true.apply(P, 1.0))
+    assert fit.residual_rms < 1e-7
+    assert fit.best.active == ("affine", "twist")
+    # the linear path would be far off: the recovered path follows the true one
+    assert _path_error(fit.deformation, true) < 1e-3
+
+
+def test_reports_all_six_orders() -> None:
+    true = Bend(Frame([0.0, 0.5, 0.0], [0.0, 0.0, 0.2]), 0.35)
+    seen = []
+    fit = fit_landmarks(P, true.apply(P, 1.0), progress=lambda d, n, m: seen.append((d, n)))
+    assert set(fit.residuals) == {order_name(o) for o in ORDERS}
+    assert len(fit.fits) == 6
+    assert all(np.isfinite(v) for v in fit.residuals.values())
+    assert fit.residual_rms == min(fit.residuals.values()) or fit.residual_rms < 1e-7
+    assert seen and seen[-1][0] == seen[-1][1]
+
+
+def test_noisy_landmarks_choose_the_lowest_residual_order() -> None:
+    rng = np.random.default_rng(5)
+    true = Composite(
+        (
+            PolarAffine(P.mean(0), [0.1, 0.2, 0.0], [0.0, 0.2, 0.1], np.diag([1.1, 1.2, 1.0])),
+            Bend(Frame([0.0, 0.6, 0.0], [0.0, 0.0, 0.0]), 0.3),
+        )
+    )
+    Q = true.apply(P, 1.0) + rng.normal(0, 0.01, P.shape)
+    fit = fit_landmarks(P, Q)
+    assert fit.residual_rms <= min(fit.residuals.values()) * 1.05 + 1e-12
+    assert fit.residual_rms < 0.02
+    assert fit.landmark_residuals.shape == (len(P),)
+
+
+def test_cancel() -> None:
+    with pytest.raises(FitCancelled):
+        fit_landmarks(P, P + 1.0, should_stop=lambda: True)
+
+
+def test_error_fewer_than_four_landmarks() -> None:
+    with pytest.raises(FitError, match="at least 4 landmark pairs.*got 3"):
+        fit_landmarks(P[:3], P[:3])
+
+
+def test_error_coplanar_landmarks() -> None:
+    flat = P.copy()
+    flat[:, 2] = 0.0
+    with pytest.raises(FitError, match="lie in one plane"):
+        fit_landmarks(flat, flat + 1.0)
+
+
+def test_error_duplicate_landmarks_are_named() -> None:
+    dup = P.copy()
+    dup[5] = dup[2]
+    names = [f"lm{i}" for i in range(len(P))]
+    with pytest.raises(FitError, match="'lm2' and 'lm5' coincide on the source"):
+        fit_landmarks(dup, dup + 1.0, names)
+
+
+def test_error_mirrored_target_has_det_le_0() -> None:
+    mirrored = P * [-1.0, 1.0, 1.0]
+    with pytest.raises(FitError, match="det"):
+        fit_landmarks(P, mirrored)
+
+
+def _box_mesh() -> Mesh:
+    g = np.linspace(-1, 1, 4)
+    xx, yy = np.meshgrid(g, 2 * g)
+    V = np.column_stack([xx.ravel(), yy.ravel(), 0.3 * np.sin(xx.ravel() * yy.ravel())])
+    n = len(g)
+    F = []
+    for i in range(n - 1):
+        for j in range(n - 1):
+            a, b, c, d = i * n + j, i * n + j + 1, (i + 1) * n + j, (i + 1) * n + j + 1
+            F += [[a, b, d], [a, d, c]]
+    return Mesh(V, np.array(F))
+
+
+MESH = _box_mesh()
+
+
+@settings(max_examples=8, deadline=None)
+@given(
+    rotvec=st.lists(st.floats(-2.5, 2.5), min_size=3, max_size=3),
+    shift=st.lists(st.floats(-5, 5), min_size=3, max_size=3),
+)
+def test_rigid_motions_keep_every_edge_length(rotvec: list, shift: list) -> None:
+    R = rotvec_to_matrix(np.array(rotvec))
+    target = MESH.V @ R.T + np.array(shift)
+    fit = fit_landmarks(MESH.V, target)
+    morph = Morph("proposed", np.array(MESH.V), target, fit.deformation, fit)
+    e = MESH.edges
+    l0 = np.linalg.norm(MESH.V[e[:, 0]] - MESH.V[e[:, 1]], axis=1)
+    for t in (0.1, 0.3, 0.5, 0.7, 0.9, 1.0):
+        P_t = morph.evaluate(t)
+        lt = np.linalg.norm(P_t[e[:, 0]] - P_t[e[:, 1]], axis=1)
+        np.testing.assert_allclose(lt, l0, rtol=1e-6)
