@@ -33,8 +33,10 @@ def bundled_demo() -> Path:
         p = base / "demo" / "limb" / "limb.evp.json"
         if p.exists():
             return p
-    raise InputError("the bundled demo (resources/demo/limb) is missing; run "
-                     f"'{PROG} demo-limb --out resources/demo/limb' from the source tree")
+    raise InputError(
+        "the bundled demo (resources/demo/limb) is missing; run "
+        f"'{PROG} demo-limb --out resources/demo/limb' from the source tree"
+    )
 
 
 @contextmanager
@@ -70,7 +72,12 @@ def _morphs(project: Any, methods: Sequence[str]) -> dict[str, Any]:
     src, dst = project.landmark_arrays()
     with _bar(15, "fitting W'") as bar:
         return build_morphs(
-            project.source, project.target, src, dst, project.landmark_names, methods,
+            project.source,
+            project.target,
+            src,
+            dst,
+            project.landmark_names,
+            methods,
             progress=_fit_progress(bar),
         )
 
@@ -170,8 +177,13 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result))
         return 0
-    keys = ["monotone_edge_ratio", "edges", "non_monotone_edges", "max_sign_changes",
-            "landmark_residual_rms"]
+    keys = [
+        "monotone_edge_ratio",
+        "edges",
+        "non_monotone_edges",
+        "max_sign_changes",
+        "landmark_residual_rms",
+    ]
     print(f"{'':24s}{'linear':>14s}{'proposed':>14s}")
     for key in keys:
         cells = []
@@ -180,8 +192,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             cells.append(f"{v:14.6f}" if isinstance(v, float) else f"{v:14d}")
         print(f"{key:24s}{''.join(cells)}")
     prop = result["proposed"]
-    print(f"\nproposed: order {prop['order']} (W' = {' then '.join(prop['order'].split('-'))}), "
-          f"landmark fit RMS {prop['fit_residual_rms']:.6g}")
+    print(
+        f"\nproposed: order {prop['order']} (W' = {' then '.join(prop['order'].split('-'))}), "
+        f"landmark fit RMS {prop['fit_residual_rms']:.6g}"
+    )
     print("fit RMS of every order:")
     for name, v in sorted(prop["residuals"].items(), key=lambda kv: kv[1]):
         mark = "  <- chosen" if name == prop["order"] else ""
@@ -240,11 +254,21 @@ def cmd_fig4(args: argparse.Namespace) -> int:
         w = csv.writer(buf, lineterminator="\n")
         w.writerow(["step", "t"] + [f"{m}_{lab}" for m in ("linear", "proposed") for lab in labels])
         for k in range(args.steps):
-            w.writerow([k, k / args.steps]
-                       + [repr(float(rates[m][k, j])) for m in ("linear", "proposed")
-                          for j in range(len(labels))])
-        buf.write("# edges: " + "; ".join(f"{lab}={i}-{j}" for lab, (i, j) in
-                                         zip(labels, pairs.tolist(), strict=True)) + "\n")
+            w.writerow(
+                [k, k / args.steps]
+                + [
+                    repr(float(rates[m][k, j]))
+                    for m in ("linear", "proposed")
+                    for j in range(len(labels))
+                ]
+            )
+        buf.write(
+            "# edges: "
+            + "; ".join(
+                f"{lab}={i}-{j}" for lab, (i, j) in zip(labels, pairs.tolist(), strict=True)
+            )
+            + "\n"
+        )
         atomic_write_text(args.csv, buf.getvalue())
         print(f"wrote {args.csv}")
     return 0
@@ -264,8 +288,10 @@ def cmd_default(args: argparse.Namespace) -> int:
 
     demo = bundled_demo()
     out = Path(args.out)
-    print(f"embryo-viewer {__version__}: the desktop app is not available in this version;\n"
-          f"evaluating the bundled demo {demo} (synthetic model, not medical data)\n")
+    print(
+        f"embryo-viewer {__version__}: the desktop app is not available in this version;\n"
+        f"evaluating the bundled demo {demo} (synthetic model, not medical data)\n"
+    )
     eval_args = argparse.Namespace(project=str(demo), steps=100, eps=1e-6, json=False)
     cmd_evaluate(eval_args)
     project = _load(str(demo))
@@ -290,52 +316,77 @@ def build_parser() -> argparse.ArgumentParser:
         parents=[common],
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    parser.add_argument("--out", default="embryo-viewer-out",
-                        help="(no command) where the demo tour writes its figures")
+    parser.add_argument(
+        "--out",
+        default="embryo-viewer-out",
+        help="(no command) where the demo tour writes its figures",
+    )
     parser.set_defaults(func=cmd_default)
     sub = parser.add_subparsers(title="commands", metavar="COMMAND")
 
-    p = sub.add_parser("morph", parents=[common], help="write the intermediate meshes as PLY",
-                       description="Write DIR/frame_0000.ply ... DIR/frame_{N:04d}.ply for "
-                       "t = k/N (binary PLY, the source's faces) and DIR/frames.json.")
+    p = sub.add_parser(
+        "morph",
+        parents=[common],
+        help="write the intermediate meshes as PLY",
+        description="Write DIR/frame_0000.ply ... DIR/frame_{N:04d}.ply for "
+        "t = k/N (binary PLY, the source's faces) and DIR/frames.json.",
+    )
     p.add_argument("project", help="project file (*.evp.json)")
     p.add_argument("--method", choices=["proposed", "linear"], default="proposed")
     p.add_argument("--steps", type=int, default=10, help="N: frames at t = k/N (default 10)")
     p.add_argument("--out", required=True, help="output directory")
     p.set_defaults(func=cmd_morph)
 
-    p = sub.add_parser("evaluate", parents=[common],
-                       help="monotone-edge criterion for linear and proposed",
-                       description="Rates of every edge at N steps, the monotone edge ratio, "
-                       "sign changes and the landmark residuals, for both methods.")
+    p = sub.add_parser(
+        "evaluate",
+        parents=[common],
+        help="monotone-edge criterion for linear and proposed",
+        description="Rates of every edge at N steps, the monotone edge ratio, "
+        "sign changes and the landmark residuals, for both methods.",
+    )
     p.add_argument("project", help="project file (*.evp.json)")
     p.add_argument("--steps", type=int, default=100, help="N (default 100)")
     p.add_argument("--eps", type=float, default=1e-6, help="rate tolerance (default 1e-6)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=cmd_evaluate)
 
-    p = sub.add_parser("fig3", parents=[common], help="the paper's Fig. 3 (rotated rectangle)",
-                       description="Two equal rectangles, the target rotated: intermediates "
-                       "by linear interpolation and the proposed method, and the rate plot.")
+    p = sub.add_parser(
+        "fig3",
+        parents=[common],
+        help="the paper's Fig. 3 (rotated rectangle)",
+        description="Two equal rectangles, the target rotated: intermediates "
+        "by linear interpolation and the proposed method, and the rate plot.",
+    )
     p.add_argument("-o", "--output", default="fig3.png", help="PNG file (default fig3.png)")
     p.set_defaults(func=cmd_fig3)
 
-    p = sub.add_parser("fig4", parents=[common], help="the paper's Fig. 4 (rates of edges a-d)",
-                       description="(a) the source with the observed edges, (b) their change "
-                       "rates under linear interpolation, (c) under the proposed method.")
+    p = sub.add_parser(
+        "fig4",
+        parents=[common],
+        help="the paper's Fig. 4 (rates of edges a-d)",
+        description="(a) the source with the observed edges, (b) their change "
+        "rates under linear interpolation, (c) under the proposed method.",
+    )
     p.add_argument("project", help="project file (*.evp.json)")
     p.add_argument("-o", "--output", default="fig4.png", help="PNG file (default fig4.png)")
     p.add_argument("--csv", help="also write the rates as CSV")
-    p.add_argument("--edges", nargs="+", metavar="I-J",
-                   help="observed edges as source vertex pairs (default: the project's, "
-                   "else the 4 most non-monotone under linear)")
+    p.add_argument(
+        "--edges",
+        nargs="+",
+        metavar="I-J",
+        help="observed edges as source vertex pairs (default: the project's, "
+        "else the 4 most non-monotone under linear)",
+    )
     p.add_argument("--steps", type=int, default=100, help="N (default 100)")
     p.set_defaults(func=cmd_fig4)
 
-    p = sub.add_parser("demo-limb", parents=[common],
-                       help="write the synthetic same-connectivity limb project",
-                       description="Write source.ply, target.ply and limb.evp.json (synthetic "
-                       "model, not medical data).")
+    p = sub.add_parser(
+        "demo-limb",
+        parents=[common],
+        help="write the synthetic same-connectivity limb project",
+        description="Write source.ply, target.ply and limb.evp.json (synthetic "
+        "model, not medical data).",
+    )
     p.add_argument("--out", required=True, help="output directory")
     p.set_defaults(func=cmd_demo_limb)
     return parser
@@ -358,8 +409,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.debug:
             traceback.print_exc()
         else:
-            print(f"{PROG}: internal error: {type(exc).__name__}: {exc} (run with --debug "
-                  "for the traceback)", file=sys.stderr)
+            print(
+                f"{PROG}: internal error: {type(exc).__name__}: {exc} (run with --debug "
+                "for the traceback)",
+                file=sys.stderr,
+            )
         return 1
 
 

@@ -92,7 +92,9 @@ def render_mesh(
     return basis
 
 
-def choose_observed_edges(linear: Morph, mesh: Mesh, count: int = 4, steps: int = 100) -> np.ndarray:
+def choose_observed_edges(
+    linear: Morph, mesh: Mesh, count: int = 4, steps: int = 100
+) -> np.ndarray:
     """Pick ``count`` edges that are most non-monotone under linear interpolation.
 
     Among the edges whose rate changes sign, those with the largest swing
@@ -184,8 +186,14 @@ def fig4_figure(
         big = mid + 6.0 * (seg - mid)
         axes[0].plot(big[:, 0], big[:, 1], color=colour, lw=3, solid_capstyle="round", zorder=5)
         axes[0].annotate(
-            labels[j], big[1, :2], xytext=(6, 6), textcoords="offset points", color=colour,
-            fontsize=13, fontweight="bold", zorder=6,
+            labels[j],
+            big[1, :2],
+            xytext=(6, 6),
+            textcoords="offset points",
+            color=colour,
+            fontsize=13,
+            fontweight="bold",
+            zorder=6,
         )
     axes[0].set_title("(a) source and observed edges")
     fit = morphs["proposed"].fit
@@ -209,8 +217,20 @@ def fig3_case(angle_deg: float = 90.0) -> tuple[Mesh, Mesh, dict[str, Morph]]:
     V = np.array([[a, b, c] for c in z for b in y for a in x])
     # the 12 triangles of a box, outward oriented
     F = np.array(
-        [[0, 2, 3], [0, 3, 1], [4, 5, 7], [4, 7, 6], [0, 1, 5], [0, 5, 4],
-         [2, 6, 7], [2, 7, 3], [0, 4, 6], [0, 6, 2], [1, 3, 7], [1, 7, 5]]
+        [
+            [0, 2, 3],
+            [0, 3, 1],
+            [4, 5, 7],
+            [4, 7, 6],
+            [0, 1, 5],
+            [0, 5, 4],
+            [2, 6, 7],
+            [2, 7, 3],
+            [0, 4, 6],
+            [0, 6, 2],
+            [1, 3, 7],
+            [1, 7, 5],
+        ]
     )
     a = np.radians(angle_deg)
     rot = np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0.0, 0.0, 1.0]])
@@ -239,8 +259,13 @@ def fig3_figure(steps: int = 100) -> Figure:
         for t in (0.25, 0.5, 0.75):
             loop = morphs[method].evaluate(t)[top + [top[0]], :2]
             ax.fill(loop[:, 0], loop[:, 1], color=colour, alpha=0.10 if t != 0.5 else 0.25)
-            ax.plot(loop[:, 0], loop[:, 1], color=colour, lw=2.0 if t == 0.5 else 0.9,
-                    label="t = 0.5" if t == 0.5 else ("t = 0.25, 0.75" if t == 0.25 else None))
+            ax.plot(
+                loop[:, 0],
+                loop[:, 1],
+                color=colour,
+                lw=2.0 if t == 0.5 else 0.9,
+                label="t = 0.5" if t == 0.5 else ("t = 0.25, 0.75" if t == 0.25 else None),
+            )
         ax.set_aspect("equal")
         ax.set_xlim(-1.4, 4.9)
         ax.set_ylim(-1.9, 1.6)

@@ -25,9 +25,7 @@ def tetrahedron() -> tuple[np.ndarray, np.ndarray]:
 def limb_landmarks(n: int = 18, seed: int = 0) -> np.ndarray:
     """Points spread like landmarks along a limb: (n, 3), mostly along +y."""
     rng = np.random.default_rng(seed)
-    return np.column_stack(
-        [rng.normal(0, 0.3, n), np.linspace(0, 4, n), rng.normal(0, 0.3, n)]
-    )
+    return np.column_stack([rng.normal(0, 0.3, n), np.linspace(0, 4, n), rng.normal(0, 0.3, n)])
 
 
 def limb_cloud(n: int = 400, seed: int = 1) -> np.ndarray:

@@ -197,9 +197,15 @@ def _rodrigues_batch(r: np.ndarray) -> np.ndarray:
     v = 1.0 - c
     return np.stack(
         [
-            c + v * kx_ * kx_, v * kx_ * ky_ - s * kz_, v * kx_ * kz_ + s * ky_,
-            v * kx_ * ky_ + s * kz_, c + v * ky_ * ky_, v * ky_ * kz_ - s * kx_,
-            v * kx_ * kz_ - s * ky_, v * ky_ * kz_ + s * kx_, c + v * kz_ * kz_,
+            c + v * kx_ * kx_,
+            v * kx_ * ky_ - s * kz_,
+            v * kx_ * kz_ + s * ky_,
+            v * kx_ * ky_ + s * kz_,
+            c + v * ky_ * ky_,
+            v * ky_ * kz_ - s * kx_,
+            v * kx_ * kz_ - s * ky_,
+            v * ky_ * kz_ + s * kx_,
+            c + v * kz_ * kz_,
         ],
         axis=1,
     ).reshape(-1, 3, 3)
@@ -313,7 +319,11 @@ class _Problem:
     """Landmark residual plus penalty for one order, with a batched Jacobian."""
 
     def __init__(
-        self, order: Sequence[str], x: np.ndarray, y: np.ndarray, penalty: float,
+        self,
+        order: Sequence[str],
+        x: np.ndarray,
+        y: np.ndarray,
+        penalty: float,
         align: bool = False,
     ) -> None:
         self.order = tuple(order)
@@ -374,8 +384,14 @@ class _Problem:
 
     def solve(self, p0: np.ndarray, max_nfev: int = 100, tol: float = 1e-10) -> np.ndarray:
         sol = least_squares(
-            self.fun, p0, jac=self.jac, method="trf", max_nfev=max_nfev,
-            xtol=tol, ftol=tol, gtol=tol,
+            self.fun,
+            p0,
+            jac=self.jac,
+            method="trf",
+            max_nfev=max_nfev,
+            xtol=tol,
+            ftol=tol,
+            gtol=tol,
         )
         return sol.x
 
@@ -470,8 +486,13 @@ def _to_world(
 
 
 def _fit_model(
-    model: tuple[str, ...], x: np.ndarray, y: np.ndarray, mean: np.ndarray, scale: float,
-    src: np.ndarray, dst: np.ndarray,
+    model: tuple[str, ...],
+    x: np.ndarray,
+    y: np.ndarray,
+    mean: np.ndarray,
+    scale: float,
+    src: np.ndarray,
+    dst: np.ndarray,
 ) -> OrderFit:
     """Fit one sequence of 1 to 3 stages (normalised x -> y); report in world units."""
     prob = _Problem(model, x, y, PENALTY)

@@ -56,7 +56,9 @@ class MeshReport:
         if self.degenerate_faces:
             out.append(f"{name}: {self.degenerate_faces} degenerate (zero-area) faces")
         if self.non_manifold_edges:
-            out.append(f"{name}: {self.non_manifold_edges} non-manifold edges (shared by > 2 faces)")
+            out.append(
+                f"{name}: {self.non_manifold_edges} non-manifold edges (shared by > 2 faces)"
+            )
         return out
 
 
@@ -84,9 +86,7 @@ class Mesh:
         if v.ndim != 2 or v.shape[1] != 3:
             raise MeshError(f"{self.name}: vertices must be an (n, 3) array, got {v.shape}")
         if f.size == 0 or v.shape[0] == 0:
-            raise MeshError(
-                f"{self.name}: empty mesh ({v.shape[0]} vertices, {f.size // 3} faces)"
-            )
+            raise MeshError(f"{self.name}: empty mesh ({v.shape[0]} vertices, {f.size // 3} faces)")
         if f.ndim != 2 or f.shape[1] != 3:
             raise MeshError(f"{self.name}: faces must be an (m, 3) array, got {f.shape}")
         if not np.issubdtype(f.dtype, np.integer):

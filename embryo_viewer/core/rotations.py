@@ -25,7 +25,7 @@ def rotvec_to_matrix(rotvec: np.ndarray) -> np.ndarray:
 
 
 def matrix_to_rotvec(matrix: np.ndarray) -> np.ndarray:
-    """Log map of a rotation: (3, 3) float64 with det +1 -> rotation vector (3,), angle in [0, pi]."""
+    """Log map of a rotation (3, 3) float64, det +1 -> rotation vector (3,), angle in [0, pi]."""
     return Rotation.from_matrix(np.asarray(matrix, dtype=np.float64)).as_rotvec()
 
 

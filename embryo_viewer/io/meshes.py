@@ -87,6 +87,10 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
             V, F = _read_meshio(p)
     except MeshError:
         raise
+    except SystemExit as exc:  # meshio exits on some unreadable files
+        raise MeshError(
+            f"{p}: cannot read the mesh (not a valid {suffix[1:].upper()} file)"
+        ) from exc
     except Exception as exc:  # any parser failure is a bad file for the user
         detail = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise MeshError(f"{p}: cannot read the mesh ({detail})") from exc

@@ -229,7 +229,9 @@ def parse_observed_edges(raw: Any, source: Mesh, where: str) -> np.ndarray:
         ok = isinstance(pair, list) and len(pair) == 2
         ok = ok and all(isinstance(v, int) and not isinstance(v, bool) for v in pair)
         if not ok:
-            raise ProjectError(f"{where}: observed_edges[{k}] must be [i, j] integers, got {pair!r}")
+            raise ProjectError(
+                f"{where}: observed_edges[{k}] must be [i, j] integers, got {pair!r}"
+            )
         i, j = pair
         for v in (i, j):
             if not 0 <= v < source.n_vertices:
@@ -258,7 +260,11 @@ def project_dict(project: Project, path: Path) -> dict[str, Any]:
     for side, mesh_path in (("source", project.source_path), ("target", project.target_path)):
         data[side] = {"mesh": _relative(mesh_path, path.parent), **side_extra.get(side, {})}
     data["landmarks"] = [
-        {"name": lm.name, "source": [float(v) for v in lm.source], "target": [float(v) for v in lm.target]}
+        {
+            "name": lm.name,
+            "source": [float(v) for v in lm.source],
+            "target": [float(v) for v in lm.target],
+        }
         for lm in project.landmarks
     ]
     data["observed_edges"] = [[int(i), int(j)] for i, j in project.observed_edges]

@@ -121,7 +121,9 @@ def write_limb_demo(out_dir: str | Path) -> Path:
     project = {
         "format": "embryo-viewer-project",
         "version": 1,
-        "description": "Synthetic limb pair with one connectivity (synthetic model, not medical data)",
+        "description": (
+            "Synthetic limb pair with one connectivity (synthetic model, not medical data)"
+        ),
         "source": {"mesh": "source.ply"},
         "target": {"mesh": "target.ply"},
         "landmarks": [

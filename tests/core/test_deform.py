@@ -27,7 +27,9 @@ def test_affine_hand_computed() -> None:
     s = 1.5 / np.sqrt(2)
     np.testing.assert_allclose(out, [[s + 0.5, s, 0.0]], atol=1e-15)
     # t = 1: rotation by 90 deg of (2, 0, 0) plus (1, 0, 0)
-    np.testing.assert_allclose(aff.apply(np.array([[1.0, 0, 0]]), 1.0), [[1.0, 2.0, 0.0]], atol=1e-15)
+    np.testing.assert_allclose(
+        aff.apply(np.array([[1.0, 0, 0]]), 1.0), [[1.0, 2.0, 0.0]], atol=1e-15
+    )
 
 
 def test_affine_about_its_centre() -> None:
@@ -68,8 +70,9 @@ def test_twist_in_a_frame_is_conjugated() -> None:
 def test_bend_hand_computed() -> None:
     # r = 1, t = 1: (0, pi/2, 0) goes a quarter round the axis through (1, 0, 0)
     bend = Bend(IDENTITY_FRAME, 1.0)
-    np.testing.assert_allclose(bend.apply(np.array([[0.0, np.pi / 2, 0.0]]), 1.0), [[1.0, 1.0, 0.0]],
-                               atol=1e-15)
+    np.testing.assert_allclose(
+        bend.apply(np.array([[0.0, np.pi / 2, 0.0]]), 1.0), [[1.0, 1.0, 0.0]], atol=1e-15
+    )
 
 
 def test_bend_matches_the_papers_formula() -> None:
@@ -78,7 +81,9 @@ def test_bend_matches_the_papers_formula() -> None:
     for t in (0.1, 0.5, 1.0):
         x, y, z = POINTS.T
         rt = r / t
-        paper = np.column_stack([rt + (x - rt) * np.cos(y * t / r), -(x - rt) * np.sin(y * t / r), z])
+        paper = np.column_stack(
+            [rt + (x - rt) * np.cos(y * t / r), -(x - rt) * np.sin(y * t / r), z]
+        )
         np.testing.assert_allclose(bend.apply(POINTS, t), paper, atol=1e-12)
 
 

@@ -30,12 +30,18 @@ def _path_error(fitted: Composite, true: object) -> float:
 @pytest.mark.parametrize(
     ("name", "true", "active"),
     [
-        ("rotation", PolarAffine(P.mean(0), [0.5, 0.2, 0.0], [0.3, 0.8, 0.2], np.eye(3)), ("affine",)),
+        (
+            "rotation",
+            PolarAffine(P.mean(0), [0.5, 0.2, 0.0], [0.3, 0.8, 0.2], np.eye(3)),
+            ("affine",),
+        ),
         ("twist", Twist(Frame([0.1, 0.0, 0.05], [0.0, 0.0, 0.0]), 0.4), ("twist",)),
         ("bend", Bend(Frame([0.0, 0.5, 0.0], [0.0, 0.0, 0.2]), 0.35), ("bend",)),
     ],
 )
-def test_recovers_pure_deformations_on_the_whole_path(name: str, true: object, active: tuple) -> None:
+def test_recovers_pure_deformations_on_the_whole_path(
+    name: str, true: object, active: tuple
+) -> None:
     fit = fit_landmarks(P, true.apply(P, 1.0))  # type: ignore[attr-defined]
     assert fit.residual_rms < 1e-7
     # recovered as itself, not as a mixture of the others

@@ -1,0 +1,242 @@
+"""The embryo-viewer command line, as a user runs it."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from embryo_viewer.cli import main
+from embryo_viewer.io.meshes import read_mesh, write_ply
+from embryo_viewer.io.project import load_project
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def test_morph_writes_frames(
+    tmp_path: Path, demo_project_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    out = tmp_path / "frames"
+    assert (
+        main(
+            [
+                "morph",
+                str(demo_project_path),
+                "--method",
+                "proposed",
+                "--steps",
+                "4",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
+    files = sorted(p.name for p in out.glob("frame_*.ply"))
+    assert files == [f"frame_{k:04d}.ply" for k in range(5)]
+    info = json.loads((out / "frames.json").read_text())
+    assert info["method"] == "proposed"
+    assert info["t"] == [0.0, 0.25, 0.5, 0.75, 1.0]
+    assert len(info["order"]) == 3 and info["residual_rms"] >= 0
+    project = load_project(demo_project_path)
+    first, last = read_mesh(out / "frame_0000.ply"), read_mesh(out / "frame_0004.ply")
+    assert np.array_equal(first.V, project.source.V)
+    assert np.array_equal(last.V, project.target.V)
+    assert np.array_equal(first.F, project.source.F)
+    # the middle frame is the core's W(0.5), not a linear blend
+    from embryo_viewer.core.morph import build_morphs
+
+    src, dst = project.landmark_arrays()
+    morph = build_morphs(project.source, project.target, src, dst, methods=["proposed"])["proposed"]
+    np.testing.assert_allclose(read_mesh(out / "frame_0002.ply").V, morph.evaluate(0.5), atol=1e-9)
+    assert not np.allclose(
+        morph.evaluate(0.5), 0.5 * (project.source.V + project.target.V), atol=1e-3
+    )
+
+
+def test_morph_linear(tmp_path: Path, demo_project_path: Path) -> None:
+    out = tmp_path / "lin"
+    assert (
+        main(
+            [
+                "morph",
+                str(demo_project_path),
+                "--method",
+                "linear",
+                "--steps",
+                "2",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
+    info = json.loads((out / "frames.json").read_text())
+    assert info["method"] == "linear" and "order" not in info
+    project = load_project(demo_project_path)
+    mid = read_mesh(out / "frame_0001.ply").V
+    np.testing.assert_allclose(mid, 0.5 * (project.source.V + project.target.V), atol=1e-12)
+
+
+def test_evaluate_json_and_table(demo_project_path: Path, capsys: pytest.CaptureFixture) -> None:
+    assert main(["evaluate", str(demo_project_path), "--steps", "50", "--json"]) == 0
+    out = capsys.readouterr().out
+    data = json.loads(out)  # exactly one JSON object
+    assert set(data) == {"linear", "proposed"}
+    for method in data.values():
+        for key in (
+            "monotone_edge_ratio",
+            "edges",
+            "non_monotone_edges",
+            "max_sign_changes",
+            "landmark_residual_rms",
+        ):
+            assert key in method
+    assert len(data["proposed"]["residuals"]) == 6
+    assert data["proposed"]["order"] in data["proposed"]["residuals"]
+    # the demo is the paper's situation: the proposed path is far more monotone
+    assert data["proposed"]["monotone_edge_ratio"] > data["linear"]["monotone_edge_ratio"] + 0.1
+    assert data["linear"]["edges"] == load_project(demo_project_path).source.edges.shape[0]
+
+
+def test_evaluate_table(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    from embryo_viewer.figures import fig3_case
+
+    source, target, _ = fig3_case()
+    write_ply(tmp_path / "a.ply", source.V, source.F)
+    write_ply(tmp_path / "b.ply", target.V, target.F)
+    project = {
+        "format": "embryo-viewer-project",
+        "version": 1,
+        "source": {"mesh": "a.ply"},
+        "target": {"mesh": "b.ply"},
+        "landmarks": [
+            {"name": f"c{i}", "source": source.V[i].tolist(), "target": target.V[i].tolist()}
+            for i in range(8)
+        ],
+    }
+    (tmp_path / "p.evp.json").write_text(json.dumps(project))
+    assert main(["evaluate", str(tmp_path / "p.evp.json"), "--steps", "20"]) == 0
+    out = capsys.readouterr().out
+    assert "monotone_edge_ratio" in out and "chosen" in out
+    line = next(ln for ln in out.splitlines() if ln.startswith("monotone_edge_ratio"))
+    linear, proposed = (float(v) for v in line.split()[1:])
+    assert proposed == 1.0 and linear < 1.0
+
+
+def test_fig3_and_fig4_write_pngs(tmp_path: Path, demo_project_path: Path) -> None:
+    assert main(["fig3", "-o", str(tmp_path / "f3.png")]) == 0
+    assert (tmp_path / "f3.png").read_bytes()[:8] == PNG
+    csv = tmp_path / "rates.csv"
+    assert (
+        main(
+            [
+                "fig4",
+                str(demo_project_path),
+                "-o",
+                str(tmp_path / "f4.png"),
+                "--csv",
+                str(csv),
+                "--edges",
+                "100-140",
+                "1000-1040",
+            ]
+        )
+        == 0
+    )
+    assert (tmp_path / "f4.png").read_bytes()[:8] == PNG
+    lines = csv.read_text().splitlines()
+    assert lines[0] == "step,t,linear_a,linear_b,proposed_a,proposed_b"
+    assert len([ln for ln in lines if not ln.startswith("#")]) == 101
+    assert "a=100-140" in lines[-1]
+
+
+def test_fig4_chooses_edges_when_none_given(tmp_path: Path, demo_project_path: Path) -> None:
+    for f in demo_project_path.parent.iterdir():
+        shutil.copy(f, tmp_path / f.name)
+    path = tmp_path / "limb.evp.json"
+    data = json.loads(path.read_text())
+    data.pop("observed_edges")
+    path.write_text(json.dumps(data))
+    csv = tmp_path / "r.csv"
+    assert (
+        main(["fig4", str(path), "-o", str(tmp_path / "f.png"), "--csv", str(csv), "--steps", "40"])
+        == 0
+    )
+    header = csv.read_text().splitlines()[0].split(",")
+    assert header[2:6] == ["linear_a", "linear_b", "linear_c", "linear_d"]
+    rows = np.array(
+        [
+            [float(v) for v in ln.split(",")]
+            for ln in csv.read_text().splitlines()[1:]
+            if not ln.startswith("#")
+        ]
+    )
+    linear = rows[:, 2:6]
+    # the chosen edges are non-monotone under linear interpolation
+    assert ((linear.max(axis=0) > 1e-6) & (linear.min(axis=0) < -1e-6)).all()
+
+
+@pytest.mark.parametrize(
+    ("argv", "match"),
+    [
+        (["evaluate", "/nonexistent/p.evp.json"], "no such project file"),
+        (["morph", "/nonexistent/p.evp.json", "--out", "x"], "no such project file"),
+        (["fig4", "RES", "--edges", "1-x"], "is not of the form I-J"),
+        (["fig4", "RES", "--edges", "1-99999999"], "out of range"),
+        (["evaluate", "RES", "--steps", "0"], "--steps must be at least 1"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(
+    argv: list, match: str, demo_project_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    argv = [str(demo_project_path) if a == "RES" else a for a in argv]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert match in err and "Traceback" not in err
+
+
+def test_debug_shows_traceback(capsys: pytest.CaptureFixture) -> None:
+    assert main(["evaluate", "/nonexistent/p.evp.json", "--debug"]) == 2
+    assert "Traceback" in capsys.readouterr().err
+
+
+def test_target_with_own_connectivity_is_refused(
+    tmp_path: Path, demo_project_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    for f in demo_project_path.parent.iterdir():
+        shutil.copy(f, tmp_path / f.name)
+    t = read_mesh(tmp_path / "target.ply")
+    write_ply(tmp_path / "target.ply", t.V, t.F[:-1])  # one face fewer
+    assert main(["evaluate", str(tmp_path / "limb.evp.json")]) == 2
+    assert "does not share the source's connectivity" in capsys.readouterr().err
+
+
+def test_console_script_and_module(tmp_path: Path) -> None:
+    exe = Path(sys.executable).parent / "embryo-viewer"
+    for cmd in ([str(exe)], [sys.executable, "-m", "embryo_viewer"]):
+        for sub in ([], ["morph"], ["evaluate"], ["fig3"], ["fig4"]):
+            res = subprocess.run(
+                [*cmd, *sub, "--help"], capture_output=True, text=True, check=False
+            )
+            assert res.returncode == 0, res.stderr
+            assert "usage:" in res.stdout
+    res = subprocess.run(
+        [str(exe), "evaluate", str(tmp_path / "none.json")],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert res.returncode == 2 and res.stderr.startswith("embryo-viewer: error:")
+
+
+def test_bundled_demo_regenerates_identically(tmp_path: Path, demo_project_path: Path) -> None:
+    assert main(["demo-limb", "--out", str(tmp_path)]) == 0
+    for f in demo_project_path.parent.iterdir():
+        assert (tmp_path / f.name).read_bytes() == f.read_bytes(), f.name

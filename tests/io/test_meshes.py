@@ -1,0 +1,86 @@
+"""Reading every promised mesh format, writing PLY, and the errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import meshio
+import numpy as np
+import pytest
+import pyvista as pv
+
+from embryo_viewer.errors import MeshError
+from embryo_viewer.io.meshes import read_mesh, write_ply
+from tests.conftest import tetrahedron
+
+V, F = tetrahedron()
+
+
+def test_ply_round_trip_is_exact(tmp_path: Path) -> None:
+    Vr = V + np.pi * 1e-7  # float64 digits survive
+    write_ply(tmp_path / "t.ply", Vr, F)
+    m = read_mesh(tmp_path / "t.ply")
+    assert np.array_equal(m.V, Vr)
+    assert np.array_equal(m.F, F)
+    # other readers agree
+    other = pv.read(str(tmp_path / "t.ply"))
+    np.testing.assert_allclose(np.asarray(other.points), Vr, atol=1e-6)
+
+
+@pytest.mark.parametrize("suffix", [".obj", ".stl", ".off", ".vtk"])
+def test_meshio_formats(tmp_path: Path, suffix: str) -> None:
+    path = tmp_path / f"t{suffix}"
+    meshio.write(str(path), meshio.Mesh(V, [("triangle", F)]))
+    m = read_mesh(path)
+    assert m.n_faces == 4
+    assert m.report.euler == 2
+    np.testing.assert_allclose(np.sort(m.V, axis=0), np.sort(V, axis=0), atol=1e-6)
+
+
+def test_vtp_and_polygons_are_triangulated(tmp_path: Path) -> None:
+    cube = pv.Cube()  # 6 quads
+    cube.save(str(tmp_path / "c.vtp"))
+    m = read_mesh(tmp_path / "c.vtp")
+    assert m.n_faces == 12
+    path = tmp_path / "quad.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")
+    m = read_mesh(path)
+    assert m.n_faces == 2
+
+
+def test_missing_file(tmp_path: Path) -> None:
+    with pytest.raises(MeshError, match="no such file"):
+        read_mesh(tmp_path / "nope.ply")
+
+
+def test_unknown_suffix(tmp_path: Path) -> None:
+    (tmp_path / "a.xyz").write_text("1 2 3\n")
+    with pytest.raises(MeshError, match="unknown mesh format '.xyz'"):
+        read_mesh(tmp_path / "a.xyz")
+
+
+def test_garbage_file(tmp_path: Path) -> None:
+    (tmp_path / "g.ply").write_bytes(b"this is not a ply file\x00\x01")
+    with pytest.raises(MeshError, match="g.ply: cannot read"):
+        read_mesh(tmp_path / "g.ply")
+
+
+def test_face_index_out_of_range_names_the_face(tmp_path: Path) -> None:
+    path = tmp_path / "bad.off"
+    path.write_text("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 9\n")
+    with pytest.raises(MeshError, match=r"bad.off: face 1 refers to vertex 9"):
+        read_mesh(path)
+
+
+def test_nan_coordinates(tmp_path: Path) -> None:
+    path = tmp_path / "nan.obj"
+    path.write_text("v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n")
+    with pytest.raises(MeshError, match="vertex 1 has a non-finite"):
+        read_mesh(path)
+
+
+def test_empty_mesh(tmp_path: Path) -> None:
+    path = tmp_path / "empty.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\n")
+    with pytest.raises(MeshError, match="empty mesh"):
+        read_mesh(path)

@@ -1,0 +1,127 @@
+"""Project files: loading, snapping, errors, unknown keys, atomic saving."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from embryo_viewer.errors import ProjectError
+from embryo_viewer.io import atomic
+from embryo_viewer.io.project import load_project, save_project
+
+
+@pytest.fixture
+def project_dir(tmp_path: Path, demo_project_path: Path) -> Path:
+    for f in demo_project_path.parent.iterdir():
+        shutil.copy(f, tmp_path / f.name)
+    return tmp_path
+
+
+def _edit(path: Path, change) -> None:  # type: ignore[no-untyped-def]
+    data = json.loads(path.read_text())
+    change(data)
+    path.write_text(json.dumps(data))
+
+
+def test_load_demo(demo_project_path: Path) -> None:
+    p = load_project(demo_project_path)
+    assert p.source.same_connectivity(p.target)
+    assert len(p.landmarks) == 18
+    assert p.observed_edges.shape == (4, 2)
+    src, dst = p.landmark_arrays()
+    assert src.shape == dst.shape == (18, 3)
+
+
+def test_landmarks_are_snapped(project_dir: Path) -> None:
+    path = project_dir / "limb.evp.json"
+    original = load_project(path).landmarks[0].source
+    _edit(
+        path,
+        lambda d: d["landmarks"][0].__setitem__(
+            "source", (np.array(d["landmarks"][0]["source"]) * 1.02).tolist()
+        ),
+    )
+    snapped = load_project(path).landmarks[0].source
+    assert np.linalg.norm(snapped - original) < 0.02
+
+
+def test_far_landmark_is_an_error_naming_it(project_dir: Path) -> None:
+    path = project_dir / "limb.evp.json"
+    _edit(path, lambda d: d["landmarks"][3].__setitem__("target", [50.0, 0.0, 0.0]))
+    name = json.loads(path.read_text())["landmarks"][3]["name"]
+    with pytest.raises(ProjectError, match=f"landmark '{name}' is .* from the target surface"):
+        load_project(path)
+
+
+@pytest.mark.parametrize(
+    ("change", "match"),
+    [
+        (lambda d: d.__setitem__("version", 99), "version 99 is newer"),
+        (lambda d: d.__setitem__("format", "something-else"), "'format' is 'something-else'"),
+        (lambda d: d.__setitem__("landmarks", {}), "'landmarks' must be a list"),
+        (
+            lambda d: d["landmarks"][1].__setitem__("source", [1, 2]),
+            r"landmarks\[1\].source .* 3 numbers",
+        ),
+        (lambda d: d["landmarks"][1].pop("target"), r"landmarks\[1\] .* has no 'target'"),
+        (
+            lambda d: d.__setitem__("observed_edges", [[0, 99999]]),
+            r"observed_edges\[0\].*out of range",
+        ),
+        (lambda d: d.__setitem__("source", {"mesh": "missing.ply"}), "missing.ply: no such file"),
+        (lambda d: d["landmarks"][2].__setitem__("name", d["landmarks"][0]["name"]), "used twice"),
+    ],
+)
+def test_bad_project_files(project_dir: Path, change, match: str) -> None:  # type: ignore[no-untyped-def]
+    path = project_dir / "limb.evp.json"
+    _edit(path, change)
+    with pytest.raises(ProjectError if "missing" not in match else Exception, match=match):
+        load_project(path)
+
+
+def test_malformed_json_says_where(project_dir: Path) -> None:
+    path = project_dir / "limb.evp.json"
+    path.write_text('{\n  "format": "embryo-viewer-project",\n  "version": 1,,\n}')
+    with pytest.raises(ProjectError, match="line 3 column"):
+        load_project(path)
+
+
+def test_unknown_keys_are_kept_and_paths_stay_relative(project_dir: Path, tmp_path: Path) -> None:
+    path = project_dir / "limb.evp.json"
+    _edit(
+        path,
+        lambda d: (
+            d.__setitem__("my_notes", {"a": [1, 2]}),
+            d["source"].__setitem__("colour", "red"),
+        ),
+    )
+    p = load_project(path)
+    out = project_dir / "sub" / "again.evp.json"
+    save_project(p, out)
+    data = json.loads(out.read_text())
+    assert data["my_notes"] == {"a": [1, 2]}
+    assert data["source"]["colour"] == "red"
+    assert data["source"]["mesh"] == "../source.ply"
+    again = load_project(out)
+    np.testing.assert_allclose(again.landmark_arrays()[0], p.landmark_arrays()[0], atol=1e-12)
+    np.testing.assert_array_equal(again.observed_edges, p.observed_edges)
+
+
+def test_save_is_atomic(project_dir: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    path = project_dir / "limb.evp.json"
+    p = load_project(path)
+    before = path.read_bytes()
+
+    def boom(src: str, dst: str) -> None:
+        raise OSError("disk full")
+
+    monkeypatch.setattr(atomic.os, "replace", boom)
+    with pytest.raises(OSError):
+        save_project(p, path)
+    assert path.read_bytes() == before  # the old file is intact
+    assert not [f for f in os.listdir(project_dir) if f.endswith(".tmp")]  # no leftovers
