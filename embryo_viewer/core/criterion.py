@@ -33,8 +33,27 @@ __all__ = [
 
 def edge_lengths(points: np.ndarray, edges: np.ndarray) -> np.ndarray:
     """Lengths of ``edges`` (e, 2) int64 of ``points`` (n, 3) -> (e,) float64."""
-    d = points[edges[:, 0]] - points[edges[:, 1]]
-    return np.sqrt(np.einsum("ij,ij->i", d, d))
+    return _EdgeLengths(edges)(points)
+
+
+class _EdgeLengths:
+    """Edge lengths of many frames of one mesh (gathers per coordinate: contiguous)."""
+
+    def __init__(self, edges: np.ndarray) -> None:
+        e = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+        self.i = np.ascontiguousarray(e[:, 0])
+        self.j = np.ascontiguousarray(e[:, 1])
+        self._tmp = np.empty(len(e))
+
+    def __call__(self, points: np.ndarray) -> np.ndarray:
+        cols = np.ascontiguousarray(np.asarray(points, dtype=np.float64).T)
+        out = np.zeros(len(self.i))
+        tmp = self._tmp
+        for c in cols:
+            np.subtract(c.take(self.i), c.take(self.j), out=tmp)
+            tmp *= tmp
+            out += tmp
+        return np.sqrt(out, out=out)
 
 
 def _rate(prev: np.ndarray, cur: np.ndarray) -> np.ndarray:
@@ -50,7 +69,8 @@ def edge_rates(lengths: np.ndarray) -> np.ndarray:
 
 
 def _signs(rates: np.ndarray, eps: float) -> np.ndarray:
-    return np.where(rates > eps, 1, np.where(rates < -eps, -1, 0)).astype(np.int8)
+    """-1, 0 or 1 (int8) per rate, 0 within the tolerance."""
+    return (rates > eps).view(np.int8) - (rates < -eps).view(np.int8)
 
 
 def monotone_mask(rates: np.ndarray, eps: float = 1e-6) -> np.ndarray:
@@ -95,8 +115,8 @@ class RateAccumulator:
         np.maximum(self.max_rate, r, out=self.max_rate)
         np.minimum(self.min_rate, r, out=self.min_rate)
         s = _signs(r, self.eps)
-        flip = (s != 0) & (self.last_sign != 0) & (s != self.last_sign)
-        self.sign_changes += flip
+        # opposite non-zero signs are the only pairs whose product is negative
+        self.sign_changes += (s * self.last_sign) < 0
         np.copyto(self.last_sign, s, where=s != 0)
         if self.observed is not None:
             self.observed_rates.append(r[self.observed].copy())
@@ -168,10 +188,11 @@ def evaluate_trajectory(
     all_edges = edges if obs is None or len(obs) == 0 else np.vstack([edges, obs])
     n = len(edges)
     acc = RateAccumulator(len(all_edges), eps, observed=None)
+    measure = _EdgeLengths(all_edges)
     obs_rates: list[np.ndarray] = []
     prev_obs = None
     for k in range(steps + 1):
-        lengths = edge_lengths(frame(k / steps), all_edges)
+        lengths = measure(frame(k / steps))
         acc.add_lengths(lengths)
         if prev_obs is not None:
             obs_rates.append(_rate(prev_obs, lengths[n:]))

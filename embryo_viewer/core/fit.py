@@ -52,7 +52,7 @@ _NPARAM = {"affine": 12, "twist": 7, "bend": 7}
 #: weight of the deformation-size penalty relative to the (normalised) residual
 PENALTY = 1e-2
 #: iteration limits: starts of one stage, joint refinement, polish
-NFEV = {"start": 20, "joint": 100, "polish": 30}
+NFEV = {"start": 8, "start_best": 30, "joint": 100, "polish": 30}
 #: orders whose RMS is within max(TIE_REL * best, TIE_ABS * scale) of the best tie
 TIE_REL = 0.05
 TIE_ABS = 1e-6
@@ -192,23 +192,21 @@ def _rodrigues_batch(r: np.ndarray) -> np.ndarray:
     """(B, 3) rotation vectors -> (B, 3, 3) matrices (exact identity at zero)."""
     theta = np.sqrt(np.einsum("bi,bi->b", r, r))
     safe = np.where(theta > 0.0, theta, 1.0)
-    kx_, ky_, kz_ = (r / safe[:, None]).T
+    k = r / safe[:, None]
     s, c = np.sin(theta), np.cos(theta)
-    v = 1.0 - c
-    return np.stack(
-        [
-            c + v * kx_ * kx_,
-            v * kx_ * ky_ - s * kz_,
-            v * kx_ * kz_ + s * ky_,
-            v * kx_ * ky_ + s * kz_,
-            c + v * ky_ * ky_,
-            v * ky_ * kz_ - s * kx_,
-            v * kx_ * kz_ - s * ky_,
-            v * ky_ * kz_ + s * kx_,
-            c + v * kz_ * kz_,
-        ],
-        axis=1,
-    ).reshape(-1, 3, 3)
+    # R = c I + s [k]x + (1 - c) k k^T
+    out = (1.0 - c)[:, None, None] * (k[:, :, None] * k[:, None, :])
+    sk = s[:, None] * k
+    out[:, 0, 0] += c
+    out[:, 1, 1] += c
+    out[:, 2, 2] += c
+    out[:, 0, 1] -= sk[:, 2]
+    out[:, 1, 0] += sk[:, 2]
+    out[:, 0, 2] += sk[:, 1]
+    out[:, 2, 0] -= sk[:, 1]
+    out[:, 1, 2] -= sk[:, 0]
+    out[:, 2, 1] += sk[:, 0]
+    return out
 
 
 # affine parameters: translation d (3), rotation vector q (3), stretch S - I as
@@ -295,7 +293,7 @@ def _penalty_groups(order: Sequence[str]) -> list[tuple[np.ndarray, np.ndarray]]
 
 
 #: smoothing of the group-L1 penalty near zero (normalised units)
-_DELTA = 1e-4
+_DELTA = 1e-3
 
 
 def _split(order: Sequence[str], params: np.ndarray) -> list[np.ndarray]:
@@ -431,26 +429,42 @@ def _init_nonlinear(kind: str, x: np.ndarray, y: np.ndarray, align: bool) -> np.
             frames.extend(frame_with_axes(axes[i], axes[j]) for j in range(3) if j != i)
     prob = _Problem((kind,), x, y, PENALTY, align=align)
     best, best_cost = None, np.inf
+    # a few iterations from every start, then the best start is followed further
     for rv in frames:
         p = prob.solve(np.concatenate([centre, rv, [0.0]]), max_nfev=NFEV["start"], tol=1e-8)
         cost = float(np.sum(prob.fun(p) ** 2))
         if cost < best_cost:
             best, best_cost = p, cost
     assert best is not None
-    return best
+    return prob.solve(best, max_nfev=NFEV["start_best"], tol=1e-8)
 
 
 def _staged_init(
-    order: Sequence[str], x: np.ndarray, y: np.ndarray, rigid_affine: bool
+    order: Sequence[str],
+    x: np.ndarray,
+    y: np.ndarray,
+    rigid_affine: bool,
+    cache: dict[tuple, np.ndarray] | None = None,
 ) -> np.ndarray:
-    """Parameters for each stage, each fitted on what the previous ones left."""
+    """Parameters for each stage, each fitted on what the previous ones left.
+
+    ``cache`` shares the start of a stage between models with the same
+    stages before it (the same input) and the same need for alignment.
+    """
     params: list[np.ndarray] = []
     cur = x
     for pos, kind in enumerate(order):
         if kind == "affine":
             p = _best_affine(cur, y, rigid=rigid_affine)
         else:
-            p = _init_nonlinear(kind, cur, y, align="affine" in order[pos + 1 :])
+            align = "affine" in order[pos + 1 :]
+            key = (tuple(order[: pos + 1]), align, rigid_affine and "affine" in order[:pos])
+            if cache is not None and key in cache:
+                p = cache[key]
+            else:
+                p = _init_nonlinear(kind, cur, y, align=align)
+                if cache is not None:
+                    cache[key] = p
         params.append(p)
         cur = _stage_apply(kind, p[None], cur[None])[0]
     return np.concatenate(params)
@@ -493,6 +507,7 @@ def _fit_model(
     scale: float,
     src: np.ndarray,
     dst: np.ndarray,
+    cache: dict[tuple, np.ndarray] | None = None,
 ) -> OrderFit:
     """Fit one sequence of 1 to 3 stages (normalised x -> y); report in world units."""
     prob = _Problem(model, x, y, PENALTY)
@@ -501,7 +516,8 @@ def _fit_model(
     # it only makes a difference when the affine stage comes first
     variants = (False, True) if model[0] == "affine" and len(model) > 1 else (False,)
     for rigid in variants:
-        p = prob.solve(_staged_init(model, x, y, rigid_affine=rigid), max_nfev=NFEV["joint"])
+        p0 = _staged_init(model, x, y, rigid_affine=rigid, cache=cache)
+        p = prob.solve(p0, max_nfev=NFEV["joint"])
         cost = float(np.sum(prob.fun(p) ** 2))
         if cost < best_cost:
             best_p, best_cost = p, cost
@@ -614,6 +630,7 @@ def fit_landmarks(
     y = (dst - mean) / scale
     _check_orientation(x, y)
     model_fits: dict[tuple[str, ...], OrderFit] = {}
+    cache: dict[tuple, np.ndarray] = {}
     exact = TIE_ABS * scale
     for i, model in enumerate(MODELS):
         if should_stop is not None and should_stop():
@@ -624,7 +641,7 @@ def fit_landmarks(
             len(m) < len(model) and f.valid and f.rms <= exact and _is_subsequence(m, model)
             for m, f in model_fits.items()
         ):
-            model_fits[model] = _fit_model(model, x, y, mean, scale, src, dst)
+            model_fits[model] = _fit_model(model, x, y, mean, scale, src, dst, cache)
         if progress is not None:
             progress(i + 1, len(MODELS), order_name(model))
     fits = []

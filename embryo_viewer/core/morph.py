@@ -6,8 +6,9 @@ For a vertex ``v`` of the source with target position ``h_v = H(W'(1) v)``::
     linear:    W(t) v = (1 - t) v + t h_v
 
 so ``W(0) = V`` and ``W(1) = H`` for both. All solving happens when the morph
-is built; :meth:`Morph.evaluate` only applies W'(t), cheap enough to follow a
-slider.
+is built; :meth:`Morph.evaluate` only applies W'(t) (through a
+:class:`~embryo_viewer.core.warp_eval.WarpEvaluator`), cheap enough to follow
+a slider. A Morph keeps work buffers: use one Morph from one thread at a time.
 
 Here the target shares the source's connectivity, so ``h_v = V'_v``; a target
 with its own connectivity needs the harmonic-map correspondence (not yet
@@ -25,6 +26,7 @@ from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, fit_landmarks
 from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.warp_eval import WarpEvaluator
 from embryo_viewer.errors import InputError
 
 __all__ = ["METHODS", "Morph", "build_morphs", "correspondence"]
@@ -78,6 +80,8 @@ class Morph:
             residual = self.H - self.V
         residual.setflags(write=False)
         object.__setattr__(self, "_residual", residual)
+        evaluator = WarpEvaluator(self.warp, self.V) if self.warp is not None else None
+        object.__setattr__(self, "_evaluator", evaluator)
 
     @property
     def residual(self) -> np.ndarray:
@@ -95,8 +99,7 @@ class Morph:
             res = self.residual * t
             res += self.V
             return res
-        assert self.warp is not None
-        res = self.warp.apply(self.V, t)
+        res = self._evaluator(t)  # type: ignore[attr-defined]
         res += t * self.residual
         return res
 

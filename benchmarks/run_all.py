@@ -1,0 +1,131 @@
+"""Benchmarks of the core, run by hand: ``make benchmarks`` (or ``python benchmarks/run_all.py``).
+
+Prints a Markdown section with the machine and the date; paste it into
+``docs/benchmarks.md``. Runs on one core (BLAS threads pinned to 1).
+"""
+
+from __future__ import annotations
+
+import os
+
+for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(var, "1")
+
+import datetime  # noqa: E402
+import platform  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from embryo_viewer.core.criterion import evaluate_trajectory  # noqa: E402
+from embryo_viewer.core.fit import fit_landmarks  # noqa: E402
+from embryo_viewer.core.morph import Morph  # noqa: E402
+from embryo_viewer.models.limb_demo import true_warp  # noqa: E402
+
+
+def best_of(fn, repeat: int = 5) -> float:  # type: ignore[no-untyped-def]
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def limb_points(n: int, seed: int = 0) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return np.column_stack([rng.normal(0, 0.3, n), rng.uniform(0, 4, n), rng.normal(0, 0.3, n)])
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return (
+        f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+        f"numpy {np.__version__}, one thread"
+    )
+
+
+def bench_frames() -> list[str]:
+    rows = [
+        "| vertices | linear ms/frame | proposed ms/frame | ratio | proposed frames/s |",
+        "|---:|---:|---:|---:|---:|",
+    ]
+    warp = true_warp()
+    for n in (10_000, 100_000, 1_000_000):
+        V = limb_points(n)
+        H = warp.apply(V, 1.0) + 0.01
+        lin = Morph("linear", V, H)
+        prop = Morph("proposed", V, H, warp)
+        repeat = 20 if n < 1_000_000 else 5
+        tl = best_of(lambda: lin.evaluate(0.37), repeat)  # noqa: B023
+        tp = best_of(lambda: prop.evaluate(0.37), repeat)  # noqa: B023
+        rows.append(f"| {n:,} | {tl * 1e3:.2f} | {tp * 1e3:.2f} | {tp / tl:.1f} | {1 / tp:.0f} |")
+    return rows
+
+
+def bench_fit() -> list[str]:
+    P = limb_points(18, seed=4)
+    Q = true_warp().apply(P, 1.0) + np.random.default_rng(1).normal(0, 0.01, P.shape)
+    t = best_of(lambda: fit_landmarks(P, Q), 3)
+    return [f"- fitting 18 landmark pairs in all 6 orders (noisy, no exact fit): **{t:.2f} s**"]
+
+
+def tube_mesh(rings: int, segments: int) -> tuple[np.ndarray, np.ndarray]:
+    """A tube of rings x segments vertices along y: (n, 3) float64, (m, 3) int64."""
+    ang = np.linspace(0, 2 * np.pi, segments, endpoint=False)
+    y = np.linspace(0, 4, rings)
+    V = np.column_stack(
+        [
+            np.tile(0.3 * np.cos(ang), rings),
+            np.repeat(y, segments),
+            np.tile(0.3 * np.sin(ang), rings),
+        ]
+    )
+    i = np.arange(rings - 1)[:, None] * segments
+    j = np.arange(segments)[None, :]
+    a, b = i + j, i + (j + 1) % segments
+    c, d = a + segments, b + segments
+    F = np.concatenate(
+        [np.stack([a, c, d], -1).reshape(-1, 3), np.stack([a, d, b], -1).reshape(-1, 3)]
+    )
+    return V, F
+
+
+def bench_criterion() -> list[str]:
+    from embryo_viewer.core.mesh import unique_edges
+
+    V, F = tube_mesh(1000, 100)  # 100k vertices, 300k edges
+    edges = unique_edges(F)
+    warp = true_warp()
+    morph = Morph("proposed", V, warp.apply(V, 1.0), warp)
+    frames = [morph.evaluate(k / 100) for k in range(101)]
+    t = best_of(lambda: evaluate_trajectory(lambda s: frames[round(s * 100)], edges, 100), 3)
+    t_all = best_of(lambda: evaluate_trajectory(morph.evaluate, edges, 100), 2)
+    return [
+        f"- criterion over 101 steps for {len(edges):,} edges of a {len(V):,}-vertex tube, "
+        f"frames precomputed: **{t:.2f} s**",
+        f"- the same including the evaluation of the 101 frames of W(t): **{t_all:.2f} s**",
+    ]
+
+
+def main() -> None:
+    print(f"## {datetime.date.today().isoformat()}: {machine()}\n")
+    print("### Per-frame evaluation of W(t) (limb warp: affine, twist, bend)\n")
+    print("\n".join(bench_frames()))
+    print("\n### Fitting and criterion\n")
+    print("\n".join(bench_fit() + bench_criterion()))
+
+
+if __name__ == "__main__":
+    main()
