@@ -282,6 +282,82 @@ def cmd_demo_limb(args: argparse.Namespace) -> int:
     return 0
 
 
+def bundled_series() -> Path:
+    """The bundled Carnegie-stage series (resources/embryo)."""
+    here = Path(__file__).resolve().parent
+    for base in (here.parent / "resources", here / "resources"):
+        if (base / "embryo" / "models.json").exists():
+            return base / "embryo"
+    raise InputError(
+        f"the bundled series (resources/embryo) is missing; run '{PROG} demo --out "
+        "resources/embryo' from the source tree"
+    )
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from embryo_viewer.models.series import write_series
+
+    if not 2_000 <= args.faces <= 500_000:
+        raise InputError(f"--faces must be between 2000 and 500000, got {args.faces}")
+    with _bar(13, "generating models") as bar:
+        index = write_series(args.out, faces=args.faces, progress=_fit_progress(bar))
+    print(f"wrote the stage 13-23 series to {index.parent} (synthetic models, not medical data)")
+    return 0
+
+
+def cmd_fig2(args: argparse.Namespace) -> int:
+    from embryo_viewer.figures import fig2_figure, load_series_distances, save_figure
+
+    folder = Path(args.dir) if args.dir else bundled_series()
+    distances = load_series_distances(folder)
+    save_figure(fig2_figure(distances), args.output)
+    print(f"wrote {args.output}")
+    if args.csv:
+        from embryo_viewer.core.geodesic import FIG2_MEASURES
+        from embryo_viewer.io.atomic import atomic_write_text
+
+        names = list(FIG2_MEASURES)
+        lines = ["stage," + ",".join(n.replace(" ", "_") for n in names)]
+        for stage, row in sorted(distances.items()):
+            lines.append(f"{stage}," + ",".join(repr(row[n]) if n in row else "" for n in names))
+        atomic_write_text(args.csv, "\n".join(lines) + "\n")
+        print(f"wrote {args.csv}")
+    return 0
+
+
+def cmd_strip(args: argparse.Namespace) -> int:
+    import json
+
+    from embryo_viewer.io.meshes import read_mesh
+    from embryo_viewer.render import render_strip
+
+    folder = Path(args.dir) if args.dir else bundled_series()
+    index_path = folder / "models.json"
+    if not index_path.exists():
+        raise InputError(f"{folder}: no models.json here; write a series with '{PROG} demo'")
+    index = json.loads(index_path.read_text())
+    group = index["limbs"] if args.limbs else index["stages"]
+    meshes, labels, points = [], [], []
+    for stage, entry in sorted(group.items(), key=lambda kv: int(kv[0])):
+        meshes.append(read_mesh(folder / entry["mesh"]))
+        meta = entry["metadata"]
+        labels.append(f"stage {stage}\n{meta['age_days']:g} d, {meta['crown_rump_length_mm']:g} mm")
+        lms = json.loads((folder / entry["landmarks"]).read_text())["landmarks"]
+        points.append({d["name"]: np.array(d["position"]) for d in lms} if args.landmarks else {})
+    view = (0.2, 0.3, 1.0) if args.limbs else (1.0, 0.15, 0.1)
+    render_strip(
+        meshes,
+        labels,
+        args.output,
+        view=view,
+        points=points,
+        footer="synthetic models - not medical data",
+        columns=args.columns,
+    )
+    print(f"wrote {args.output}")
+    return 0
+
+
 def cmd_default(args: argparse.Namespace) -> int:
     """No command: the main job. Until the desktop app lands, a tour of the bundled demo."""
     from embryo_viewer.figures import fig3_figure, fig4_figure, save_figure
@@ -379,6 +455,49 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--steps", type=int, default=100, help="N (default 100)")
     p.set_defaults(func=cmd_fig4)
+
+    p = sub.add_parser(
+        "demo",
+        parents=[common],
+        help="write the bundled Carnegie stage 13-23 series",
+        description="Generate the synthetic stage 13-23 series: meshes (PLY), "
+        "landmarks (JSON and 3D Slicer .mrk.json), partitions, the stage 18/23 "
+        "upper-limb models, one project per consecutive stage pair, "
+        "limb_18_23.evp.json and the chain file chain_13_23.evc.json. "
+        "Synthetic models, not medical data.",
+    )
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument(
+        "--faces", type=int, default=30_000, help="triangles per whole-embryo mesh (default 30000)"
+    )
+    p.set_defaults(func=cmd_demo)
+
+    p = sub.add_parser(
+        "fig2",
+        parents=[common],
+        help="the paper's Fig. 2 (geodesic distances)",
+        description="Geodesic distances along the surface between feature "
+        "points over stages 13-23: hand, arm, forearm and upper arm (from 18), "
+        "tail (up to 19).",
+    )
+    p.add_argument("dir", nargs="?", help="a series written by 'demo' (default: the bundled one)")
+    p.add_argument("-o", "--output", default="fig2.png", help="PNG file (default fig2.png)")
+    p.add_argument("--csv", help="also write the distances as CSV")
+    p.set_defaults(func=cmd_fig2)
+
+    p = sub.add_parser(
+        "strip",
+        parents=[common],
+        help="render the series side by side (PNG)",
+        description="Off-screen render of every stage (or the two limb models) "
+        "side by side, with age and crown-rump length.",
+    )
+    p.add_argument("dir", nargs="?", help="a series written by 'demo' (default: the bundled one)")
+    p.add_argument("-o", "--output", default="strip.png", help="PNG file (default strip.png)")
+    p.add_argument("--limbs", action="store_true", help="the stage 18 and 23 upper limbs")
+    p.add_argument("--landmarks", action="store_true", help="show the landmarks")
+    p.add_argument("--columns", type=int, default=6, help="models per row (default 6)")
+    p.set_defaults(func=cmd_strip)
 
     p = sub.add_parser(
         "demo-limb",

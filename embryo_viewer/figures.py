@@ -285,3 +285,58 @@ def fig3_figure(steps: int = 100) -> Figure:
     bx.grid(True, lw=0.3, alpha=0.6)
     bx.legend()
     return fig
+
+
+def load_series_distances(series_dir: str | os.PathLike[str]) -> dict[int, dict[str, float]]:
+    """Fig. 2 distances of every stage of a written series (``models.json``)."""
+    import json
+    from pathlib import Path
+
+    from embryo_viewer.core.geodesic import feature_distances
+    from embryo_viewer.errors import InputError
+    from embryo_viewer.io.meshes import read_mesh
+
+    root = Path(series_dir)
+    index_path = root / "models.json"
+    if not index_path.exists():
+        raise InputError(f"{root}: no models.json here; write a series with 'embryo-viewer demo'")
+    index = json.loads(index_path.read_text())
+    out: dict[int, dict[str, float]] = {}
+    for stage, entry in sorted(index["stages"].items(), key=lambda kv: int(kv[0])):
+        mesh = read_mesh(root / entry["mesh"])
+        lms = json.loads((root / entry["landmarks"]).read_text())["landmarks"]
+        out[int(stage)] = feature_distances(mesh, {d["name"]: np.array(d["position"]) for d in lms})
+    return out
+
+
+FIG2_STYLE = {
+    "hand": ("#E69F00", "o"),
+    "arm": ("#0072B2", "s"),
+    "forearm": ("#009E73", "^"),
+    "upper arm": ("#CC79A7", "v"),
+    "tail": ("#D55E00", "D"),
+}
+
+
+def fig2_figure(distances: dict[int, dict[str, float]]) -> Figure:
+    """The paper's Fig. 2: geodesic feature-point distances over the stages."""
+    fig = Figure(figsize=(8, 4.6), layout="constrained")
+    ax = fig.subplots()
+    for name, (colour, marker) in FIG2_STYLE.items():
+        stages = [s for s in sorted(distances) if name in distances[s]]
+        if stages:
+            ax.plot(
+                stages,
+                [distances[s][name] for s in stages],
+                color=colour,
+                marker=marker,
+                lw=1.8,
+                label=name,
+            )
+    ax.set_xlabel("Carnegie stage")
+    ax.set_ylabel("geodesic distance (normalised: limb roots 1 apart)")
+    ax.set_xticks(sorted(distances))
+    ax.set_title("Fig. 2: geodesic distances between feature points (synthetic models)")
+    ax.grid(True, lw=0.3, alpha=0.6)
+    ax.legend(loc="upper left", fontsize=9)
+    return fig

@@ -1,0 +1,89 @@
+"""Partitions: per-face integer labels, sub-meshes and their topology.
+
+A partition used by the method must be a topological disk: one connected
+piece, one boundary loop, Euler characteristic 1.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+
+from embryo_viewer.core.mesh import Mesh
+
+__all__ = ["PartitionTopology", "face_adjacency", "partition_topology", "submesh"]
+
+
+def submesh(mesh: Mesh, faces: np.ndarray, name: str | None = None) -> tuple[Mesh, np.ndarray]:
+    """The faces selected by ``faces`` (bool mask (m,) or indices) as a new mesh.
+
+    Returns the mesh and the (k,) int64 original index of each of its vertices.
+    """
+    F = mesh.F[faces]
+    used, inverse = np.unique(F, return_inverse=True)
+    return Mesh(mesh.V[used], inverse.reshape(-1, 3), name=name or mesh.name), used
+
+
+def face_adjacency(F: np.ndarray) -> coo_matrix:
+    """(m, m) sparse adjacency of faces that share an edge."""
+    m = len(F)
+    e = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    e.sort(axis=1)
+    face = np.tile(np.arange(m), 3)
+    order = np.lexsort((e[:, 1], e[:, 0]))
+    e, face = e[order], face[order]
+    same = np.all(e[1:] == e[:-1], axis=1)
+    a, b = face[:-1][same], face[1:][same]
+    return coo_matrix((np.ones(len(a)), (a, b)), shape=(m, m))
+
+
+@dataclass(frozen=True)
+class PartitionTopology:
+    """Topology of the faces of one label.
+
+    Attributes:
+        faces: number of faces.
+        components: connected pieces (by shared edges).
+        boundary_loops: closed boundary curves.
+        euler: V - E + F of the piece.
+    """
+
+    faces: int
+    components: int
+    boundary_loops: int
+    euler: int
+
+    @property
+    def is_disk(self) -> bool:
+        return self.components == 1 and self.boundary_loops == 1 and self.euler == 1
+
+    def describe(self) -> str:
+        if self.is_disk:
+            return "a disk"
+        parts = []
+        if self.components != 1:
+            parts.append(f"{self.components} separate pieces")
+        if self.boundary_loops != 1:
+            parts.append(f"{self.boundary_loops} boundary loops")
+        if self.euler != 1:
+            parts.append(f"Euler characteristic {self.euler}")
+        return ", ".join(parts)
+
+
+def partition_topology(mesh: Mesh, labels: np.ndarray) -> dict[int, PartitionTopology]:
+    """Topology of every label in ``labels`` (m,) int."""
+    out = {}
+    adj = face_adjacency(mesh.F).tocsr()
+    for lab in np.unique(labels):
+        mask = labels == lab
+        sub, _ = submesh(mesh, mask)
+        rep = sub.report
+        idx = np.flatnonzero(mask)
+        n_comp = connected_components(adj[idx][:, idx], directed=False)[0]
+        out[int(lab)] = PartitionTopology(
+            int(mask.sum()), int(n_comp), rep.boundary_loops, rep.euler
+        )
+    return out

@@ -1,0 +1,312 @@
+"""The synthetic embryo series, Carnegie stages 13-23: meshes, landmarks, partitions.
+
+Synthetic models, not medical data. Each stage is generated on its own from
+the implicit anatomy of :mod:`anatomy` (so meshes have their own
+connectivity, as real models would), normalised so that the roots of the upper
+and lower limbs are 1 unit apart (as in the paper), with the real crown-rump
+length and age kept as metadata.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from embryo_viewer.core.closest import closest_points
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.partitions import face_adjacency, submesh
+from embryo_viewer.models.anatomy import AGE_DAYS, CRL_MM, STAGES, Skeleton, build_skeleton
+from embryo_viewer.models.mesher import clip_plane, decimate_open, polygonise
+from embryo_viewer.models.sdf import label_points
+
+__all__ = [
+    "DEFAULT_FACES",
+    "LIMB_STAGES",
+    "PARTITION_NAMES",
+    "StageModel",
+    "generate_limb",
+    "generate_stage",
+]
+
+DEFAULT_FACES = 30_000
+LIMB_STAGES = (18, 23)
+#: partition ids, the same at every stage (the tail is absent from stage 20 on)
+PARTITION_NAMES = {
+    0: "head",
+    1: "trunk (dorsal)",
+    2: "trunk (ventral)",
+    3: "left upper limb",
+    4: "right upper limb",
+    5: "left lower limb",
+    6: "right lower limb",
+    7: "tail",
+}
+_PART_OF_LABEL = {
+    "head": 0,
+    "upper_limb_l": 3,
+    "upper_limb_r": 4,
+    "lower_limb_l": 5,
+    "lower_limb_r": 6,
+    "tail": 7,
+}
+#: voxel size of the implicit surface (raw units): resolves the fingers of stage 23
+SPACING = 0.015
+LIMB_SPACING = 0.007
+LIMB_FACES = 20_000
+
+
+@dataclass
+class StageModel:
+    """One generated model.
+
+    Attributes:
+        stage: Carnegie stage.
+        mesh: the normalised surface (1 unit between the upper and lower limb roots).
+        landmarks: name -> (3,) point on the surface.
+        partitions: (m,) int64 partition id per face (see PARTITION_NAMES).
+        metadata: stage, age in days, crown-rump length in mm, scale, ...
+        observed_edges: suggested Fig. 4 edges (limb models only), vertex pairs.
+    """
+
+    stage: int
+    mesh: Mesh
+    landmarks: dict[str, np.ndarray]
+    partitions: np.ndarray
+    metadata: dict[str, object]
+    observed_edges: list[list[int]] = field(default_factory=list)
+
+
+def _normalisation(sk: Skeleton) -> tuple[np.ndarray, float]:
+    """Centre (3,) and scale: the limb roots 1 unit apart, centred between them."""
+    roots = [
+        sk.limbs[k].root for k in ("upper_limb_l", "lower_limb_l", "upper_limb_r", "lower_limb_r")
+    ]
+    dist = 0.5 * (np.linalg.norm(roots[0] - roots[1]) + np.linalg.norm(roots[2] - roots[3]))
+    return np.mean(roots, axis=0), 1.0 / float(dist)
+
+
+def _raw_landmarks(sk: Skeleton) -> dict[str, np.ndarray]:
+    """Named points near the surface (raw units), before snapping."""
+    out: dict[str, np.ndarray] = {}
+    for tag in ("l", "r"):
+        limb = sk.limbs[f"upper_limb_{tag}"]
+        off = limb.dorsal * limb.radius
+        out[f"{tag}_shoulder"] = limb.shoulder + off
+        if limb.elbow is not None:
+            out[f"{tag}_elbow"] = limb.elbow + off
+        out[f"{tag}_wrist"] = limb.wrist + limb.dorsal * (0.7 * limb.radius)
+        mid = limb.tips[len(limb.tips) // 2]
+        out[f"{tag}_fingertip"] = mid  # the hand tip before the digits form
+    if sk.tail_root is not None and sk.tail_tip is not None:
+        out["tail_root"] = sk.tail_root
+        out["tail_tip"] = sk.tail_tip
+    return out
+
+
+def limb_landmarks_18(sk: Skeleton, tag: str = "r") -> dict[str, np.ndarray]:
+    """The paper's 18-landmark upper-limb set (stages >= 18), raw units.
+
+    Four around the shoulder, four around the elbow, four around the wrist
+    (dorsal, ventral, and the two sides), the five fingertips (or digital-ray
+    tips) and the back of the hand.
+    """
+    limb = sk.limbs[f"upper_limb_{tag}"]
+    if limb.elbow is None or len(limb.tips) != 5:
+        raise ValueError("the 18-landmark set needs an elbow and five digits (stage >= 18)")
+    out: dict[str, np.ndarray] = {}
+    for joint, centre, axis in (
+        ("shoulder", limb.shoulder, limb.directions["upper"]),
+        ("elbow", limb.elbow, 0.5 * (limb.directions["upper"] + limb.directions["fore"])),
+        ("wrist", limb.wrist, limb.directions["fore"]),
+    ):
+        axis = axis / np.linalg.norm(axis)
+        dorsal = limb.dorsal - (limb.dorsal @ axis) * axis
+        dorsal /= np.linalg.norm(dorsal)
+        side = np.cross(axis, dorsal)
+        for name, vec in (
+            ("dorsal", dorsal),
+            ("ventral", -dorsal),
+            ("radial", side),
+            ("ulnar", -side),
+        ):
+            out[f"{joint}_{name}"] = centre + vec * (1.5 * limb.radius)
+    for i, tip in enumerate(limb.tips):
+        out[f"fingertip_{i + 1}"] = tip
+    out["hand_dorsal"] = limb.palm + limb.dorsal * limb.radius
+    return out
+
+
+def _snap(mesh: Mesh, points: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    if not points:
+        return {}
+    names = list(points)
+    snapped, _, _ = closest_points(mesh.V, mesh.F, np.array([points[n] for n in names]))
+    return {n: snapped[i] for i, n in enumerate(names)}
+
+
+def _partitions(mesh_raw: Mesh, sk: Skeleton) -> np.ndarray:
+    """Per-face partition ids from the nearest anatomical part; trunk split dorsal / ventral."""
+    cen = mesh_raw.V[mesh_raw.F].mean(axis=1)
+    labels = _anatomical_labels(sk, cen)
+    parts = np.full(len(cen), -1, dtype=np.int64)
+    for name, pid in _PART_OF_LABEL.items():
+        parts[labels == name] = pid
+    trunk = labels == "trunk"
+    # dorsal / ventral: outside or inside the C of the trunk's centreline arc
+    p = cen[trunk]
+    radial = _radial(sk, p)
+    # near a limb, move the split so that it runs through the middle of the limb's root
+    # (each limb's hole then straddles the split and both halves stay disks)
+    for limb in sk.limbs.values():
+        hole = limb.root + limb.directions["upper"] * limb.cut
+        sigma = 2.5 * limb.radius
+        w = np.exp(-np.sum((p - hole) ** 2, axis=1) / sigma**2)
+        radial -= w * _radial(sk, hole[None])[0]
+    parts[np.flatnonzero(trunk)] = np.where(radial < 0.0, 2, 1)
+    return _clean_islands(mesh_raw, parts)
+
+
+def _radial(sk: Skeleton, points: np.ndarray) -> np.ndarray:
+    """Signed distance from the trunk's centreline circle in the sagittal view (< 0: ventral)."""
+    rel = points - sk.arc_centre
+    return np.linalg.norm(rel[:, 1:], axis=1) - sk.arc_radius
+
+
+def _anatomical_labels(sk: Skeleton, points: np.ndarray) -> np.ndarray:
+    """Nearest anatomical part of each point; limbs and tail cut by a plane at their root."""
+    labels = label_points(sk.primitives, points)
+    for name, limb in sk.limbs.items():
+        start = limb.root + limb.directions["upper"] * limb.cut
+        behind = (points - start) @ limb.directions["upper"] < 0.0
+        labels[(labels == name) & behind] = "trunk"
+    if sk.tail_base is not None and sk.tail_dir is not None:
+        behind = (points - sk.tail_base) @ sk.tail_dir < 0.0
+        labels[(labels == "tail") & behind] = "trunk"
+    return labels
+
+
+def _grow(mesh: Mesh, faces: np.ndarray, rings: int) -> np.ndarray:
+    """The face mask grown by ``rings`` rings of edge-adjacent faces."""
+    adj = face_adjacency(mesh.F).tocsr()
+    adj = adj + adj.T
+    mask = faces.copy()
+    for _ in range(rings):
+        mask = mask | (adj @ mask.astype(np.float64) > 0)
+    return mask
+
+
+def _clean_islands(mesh: Mesh, parts: np.ndarray, rounds: int = 10) -> np.ndarray:
+    """Give every piece of a partition but its largest to the neighbours around it."""
+    from scipy.sparse.csgraph import connected_components
+
+    adj = face_adjacency(mesh.F).tocsr()
+    adj = adj + adj.T
+    parts = parts.copy()
+    for _ in range(rounds):
+        changed = False
+        for pid in np.unique(parts):
+            idx = np.flatnonzero(parts == pid)
+            n, lab = connected_components(adj[idx][:, idx], directed=False)
+            if n <= 1:
+                continue
+            keep = np.bincount(lab).argmax()
+            for comp in range(n):
+                if comp == keep:
+                    continue
+                faces = idx[lab == comp]
+                nb = adj[faces].indices
+                nb_parts = parts[nb]
+                nb_parts = nb_parts[nb_parts != pid]
+                if len(nb_parts):
+                    parts[faces] = np.bincount(nb_parts).argmax()
+                    changed = True
+        if not changed:
+            break
+    return parts
+
+
+def generate_stage(stage: int, faces: int = DEFAULT_FACES) -> StageModel:
+    """Generate the whole-embryo model of ``stage`` (13-23) with ``faces`` triangles."""
+    if stage not in STAGES:
+        raise ValueError(f"stage must be one of {STAGES[0]}-{STAGES[-1]}, got {stage}")
+    sk = build_skeleton(float(stage))
+    raw = polygonise(sk.primitives, SPACING, faces, name=f"stage {stage}")
+    parts = _partitions(raw, sk)
+    centre, scale = _normalisation(sk)
+    mesh = Mesh((raw.V - centre) * scale, raw.F, name=f"stage {stage}")
+    landmarks = _snap(mesh, {k: (v - centre) * scale for k, v in _raw_landmarks(sk).items()})
+    meta = _metadata(stage, scale, centre)
+    return StageModel(stage, mesh, landmarks, parts, meta)
+
+
+def _metadata(stage: int, scale: float, centre: np.ndarray) -> dict[str, object]:
+    return {
+        "carnegie_stage": stage,
+        "age_days": AGE_DAYS[stage],
+        "crown_rump_length_mm": CRL_MM[stage],
+        "units": "normalised: 1 = distance between the roots of the upper and lower limbs",
+        "scale_from_generator_units": scale,
+        "centre_in_generator_units": [float(c) for c in centre],
+        "synthetic": "synthetic model, not medical data",
+    }
+
+
+def generate_limb(stage: int, faces: int = LIMB_FACES) -> StageModel:
+    """The right upper limb of ``stage`` (18 or 23) cut at the shoulder.
+
+    An open surface with one boundary loop, the 18 landmarks, and four
+    suggested observed edges: a across the elbow, b along the forearm, c at
+    the wrist, d on the upper arm.
+    """
+    if stage not in LIMB_STAGES:
+        raise ValueError(f"the limb model exists for stages {LIMB_STAGES}, got {stage}")
+    sk = build_skeleton(float(stage))
+    # mesh the limb's neighbourhood finely, cut the limb partition out, then decimate it
+    limb_prims = [p for p in sk.primitives if p.label == "upper_limb_r"]
+    lo = np.min([p.bounds()[0] for p in limb_prims], axis=0) - 0.25
+    hi = np.max([p.bounds()[1] for p in limb_prims], axis=0) + 0.25
+    local = polygonise(sk.primitives, LIMB_SPACING, 10**9, name=f"stage {stage}", box=(lo, hi))
+    labels = label_points(sk.primitives, local.V[local.F].mean(axis=1))
+    limb = sk.limbs["upper_limb_r"]
+    region, _ = submesh(local, _grow(local, labels == "upper_limb_r", 3))
+    cut = clip_plane(
+        region,
+        limb.root + limb.directions["upper"] * limb.cut,
+        limb.directions["upper"],
+        name=f"stage {stage} right upper limb",
+    )
+    cut = decimate_open(cut, faces)
+    centre, scale = _normalisation(sk)
+    mesh = Mesh((cut.V - centre) * scale, cut.F, name=cut.name)
+    lms = _snap(mesh, {k: (v - centre) * scale for k, v in limb_landmarks_18(sk).items()})
+    edges = _observed_edges(mesh, sk, centre, scale)
+    meta = _metadata(stage, scale, centre) | {"part": "right upper limb, cut at the shoulder"}
+    return StageModel(stage, mesh, lms, np.zeros(mesh.n_faces, dtype=np.int64), meta, edges)
+
+
+def _observed_edges(mesh: Mesh, sk: Skeleton, centre: np.ndarray, scale: float) -> list[list[int]]:
+    """Edges along the limb where the paper marks them: a elbow, b forearm, c wrist, d upper arm."""
+    limb = sk.limbs["upper_limb_r"]
+    assert limb.elbow is not None
+    places = [
+        (limb.elbow, 0.5 * (limb.directions["upper"] + limb.directions["fore"])),
+        (0.5 * (limb.elbow + limb.wrist), limb.directions["fore"]),
+        (limb.wrist, limb.directions["fore"]),
+        (0.5 * (limb.shoulder + limb.elbow), limb.directions["upper"]),
+    ]
+    E = mesh.edges
+    mid = 0.5 * (mesh.V[E[:, 0]] + mesh.V[E[:, 1]])
+    vec = mesh.V[E[:, 1]] - mesh.V[E[:, 0]]
+    vec /= np.linalg.norm(vec, axis=1)[:, None]
+    out = []
+    for point, axis in places:
+        target = (point + limb.dorsal * limb.radius - centre) * scale
+        axis = axis / np.linalg.norm(axis)
+        d = np.linalg.norm(mid - target, axis=1)
+        along = np.abs(vec @ axis)
+        score = d - 0.02 * along  # near the place, and along the limb
+        cand = np.argsort(score)[:20]
+        best = cand[np.argmax(along[cand])]
+        out.append([int(E[best, 0]), int(E[best, 1])])
+    return out

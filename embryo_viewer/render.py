@@ -1,0 +1,81 @@
+"""Off-screen rendering of meshes to PNG with pyvista (for docs and figures).
+
+Imported lazily by the commands that need it: the core and the rest of the
+command line never load VTK's rendering.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+
+import numpy as np
+
+from embryo_viewer.core.mesh import Mesh
+
+__all__ = ["SKIN_RGB", "render_strip"]
+
+SKIN_RGB = (0.93, 0.80, 0.72)
+
+
+def _polydata(mesh: Mesh):  # type: ignore[no-untyped-def]
+    import pyvista as pv
+
+    return pv.PolyData(
+        np.asarray(mesh.V), np.column_stack([np.full(mesh.n_faces, 3), mesh.F]).ravel()
+    )
+
+
+def render_strip(
+    meshes: Sequence[Mesh],
+    labels: Sequence[str],
+    path: str | os.PathLike[str],
+    tile: tuple[int, int] = (300, 340),
+    view: tuple[float, float, float] = (1.0, 0.15, 0.1),
+    points: Sequence[dict[str, np.ndarray]] | None = None,
+    footer: str = "",
+    columns: int | None = None,
+) -> None:
+    """Render ``meshes`` side by side, each titled, from the same direction, to a PNG.
+
+    Deterministic: fixed window size, camera direction, lighting and one
+    sample per pixel.
+    """
+    import pyvista as pv
+
+    n = len(meshes)
+    cols = min(columns or n, n)
+    rows = -(-n // cols)
+    pl = pv.Plotter(
+        off_screen=True,
+        window_size=(tile[0] * cols, tile[1] * rows),
+        shape=(rows, cols),
+        border=False,
+        lighting="light kit",
+    )
+    pl.ren_win.SetMultiSamples(0)  # deterministic pixels, fast on software OpenGL
+    pl.set_background("white")
+    for i, (mesh, label) in enumerate(zip(meshes, labels, strict=True)):
+        pl.subplot(i // cols, i % cols)
+        pl.add_mesh(_polydata(mesh), color=SKIN_RGB, smooth_shading=True, specular=0.15)
+        if points is not None and points[i]:
+            pts = np.array(list(points[i].values()))
+            pl.add_points(pts, color="#0072B2", point_size=9, render_points_as_spheres=True)
+        pl.add_text(label, position="upper_edge", font_size=11, color="black")
+        pl.view_vector(view, viewup=(0.0, 1.0, 0.0))
+        pl.reset_camera()
+        pl.camera.zoom(1.15)
+    if footer:
+        pl.subplot(rows - 1, cols - 1)
+        pl.add_text(footer, position="lower_left", font_size=8, color="dimgray")
+    from embryo_viewer.io.atomic import atomic_write_bytes
+
+    img = pl.screenshot(return_img=True)
+    pl.close()
+    import io
+
+    from matplotlib.image import imsave
+
+    buf = io.BytesIO()
+    imsave(buf, img, format="png")
+    atomic_write_bytes(path, buf.getvalue())
