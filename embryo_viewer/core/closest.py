@@ -13,6 +13,13 @@ __all__ = ["closest_points"]
 
 def _closest_on_triangles(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     """Closest point to ``p`` (3,) on each triangle (a, b, c each (m, 3)) -> (m, 3)."""
+    return _closest_on_triangles_batch(p, a, b, c)
+
+
+def _closest_on_triangles_batch(
+    p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray
+) -> np.ndarray:
+    """Closest point of ``p`` ((3,) or (m, 3), row by row) on triangles a, b, c (m, 3) -> (m, 3)."""
     ab, ac, ap = b - a, c - a, p - a
     d1 = np.einsum("ij,ij->i", ab, ap)
     d2 = np.einsum("ij,ij->i", ac, ap)

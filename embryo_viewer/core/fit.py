@@ -53,6 +53,11 @@ _NPARAM = {"affine": 12, "twist": 7, "bend": 7}
 PENALTY = 1e-2
 #: iteration limits: starts of one stage, joint refinement, polish
 NFEV = {"start": 8, "start_best": 30, "joint": 100, "polish": 30}
+#: bound on |theta| r and |k| r (r: the landmarks' RMS radius): about 46 degrees of twist or
+#: bend per landmark radius. Beyond it a basic deformation no longer describes growth between
+#: stages; unbounded fits were seen to trade a strong twist against a strong bend for a small
+#: gain in residual, with a wild path.
+MAX_RATE = 0.8
 #: orders whose RMS is within max(TIE_REL * best, TIE_ABS * scale) of the best tie
 TIE_REL = 0.05
 TIE_ABS = 1e-6
@@ -380,11 +385,23 @@ class _Problem:
         jl = ((r[1:] - r[0]) / h[:, None]).T
         return np.vstack([jl, self._penalty_jac(p)])
 
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Twist rate and curvature within +-MAX_RATE (normalised units); the rest free."""
+        lo, hi = np.full(self.n, -np.inf), np.full(self.n, np.inf)
+        i = 0
+        for kind in self.order:
+            if kind != "affine":
+                lo[i + 6], hi[i + 6] = -MAX_RATE, MAX_RATE
+            i += _NPARAM[kind]
+        return lo, hi
+
     def solve(self, p0: np.ndarray, max_nfev: int = 100, tol: float = 1e-10) -> np.ndarray:
+        lo, hi = self.bounds()
         sol = least_squares(
             self.fun,
-            p0,
+            np.clip(p0, lo + 1e-12, hi - 1e-12),
             jac=self.jac,
+            bounds=(lo, hi),
             method="trf",
             max_nfev=max_nfev,
             xtol=tol,

@@ -265,7 +265,8 @@ def _limb(
         tips,
         palm,
         dorsal,
-        {"upper": d, "fore": d2, "hand": hand_dir, "width": w_dir, "flex": b},
+        {"upper": d, "fore": d2, "hand": hand_dir, "width": w_dir, "flex": b,
+                     "hinge": _unit(np.cross(d, b)), "flex_angle": np.array([flex if s >= 18 else 0.0])},
         r0,
         cut,
     )

@@ -115,21 +115,23 @@ def limb_landmarks_18(sk: Skeleton, tag: str = "r") -> dict[str, np.ndarray]:
     if limb.elbow is None or len(limb.tips) != 5:
         raise ValueError("the 18-landmark set needs an elbow and five digits (stage >= 18)")
     out: dict[str, np.ndarray] = {}
-    for joint, centre, axis in (
-        ("shoulder", limb.shoulder, limb.directions["upper"]),
-        ("elbow", limb.elbow, 0.5 * (limb.directions["upper"] + limb.directions["fore"])),
-        ("wrist", limb.wrist, limb.directions["fore"]),
+    from embryo_viewer.core.rotations import rotvec_to_matrix
+
+    hinge = limb.directions["hinge"]
+    flex = float(limb.directions["flex_angle"][0])
+    for joint, centre, axis, turn in (
+        ("shoulder", limb.shoulder, limb.directions["upper"], 0.0),
+        ("elbow", limb.elbow, 0.5 * (limb.directions["upper"] + limb.directions["fore"]), 0.5),
+        ("wrist", limb.wrist, limb.directions["fore"], 1.0),
     ):
+        # the ring's frame is the shoulder's, carried round the elbow's hinge: no false twist
+        rot = rotvec_to_matrix(hinge * (turn * flex))
         axis = axis / np.linalg.norm(axis)
-        dorsal = limb.dorsal - (limb.dorsal @ axis) * axis
+        dorsal = rot @ limb.dorsal
+        dorsal = dorsal - (dorsal @ axis) * axis
         dorsal /= np.linalg.norm(dorsal)
         side = np.cross(axis, dorsal)
-        for name, vec in (
-            ("dorsal", dorsal),
-            ("ventral", -dorsal),
-            ("radial", side),
-            ("ulnar", -side),
-        ):
+        for name, vec in (("dorsal", dorsal), ("ventral", -dorsal), ("radial", side), ("ulnar", -side)):
             out[f"{joint}_{name}"] = centre + vec * (1.5 * limb.radius)
     for i, tip in enumerate(limb.tips):
         out[f"fingertip_{i + 1}"] = tip

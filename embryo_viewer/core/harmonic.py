@@ -1,0 +1,176 @@
+"""Harmonic maps of disk-like meshes onto the unit disk (after Kanai, Suzuki & Kimura 2000).
+
+- :func:`cotangent_laplacian`: the (n, n) sparse cotangent Laplacian.
+- :func:`boundary_loop`: the ordered boundary of a disk, oriented with the faces.
+- :func:`circle_by_arc_length`: boundary vertices onto the unit circle.
+- :class:`DiskMap`: factorises the interior system once and solves both
+  coordinates; falls back to positive (uniform) weights when the cotangent
+  embedding folds (obtuse triangles can make cotangent weights negative).
+
+Sparse throughout: no dense matrix is ever formed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import splu
+
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.errors import InputError
+
+__all__ = [
+    "DiskMap",
+    "boundary_loop",
+    "circle_by_arc_length",
+    "cotangent_laplacian",
+    "signed_areas_2d",
+]
+
+
+def cotangent_laplacian(V: np.ndarray, F: np.ndarray) -> sp.csr_matrix:
+    """(n, n) symmetric cotangent Laplacian, ``L_ij = (cot a_ij + cot b_ij) / 2``, rows sum to 0.
+
+    Same sign convention as libigl's ``cotmatrix``: off-diagonal entries are
+    the weights, the diagonal is minus their sum (negative semi-definite).
+    """
+    n = len(V)
+    rows, cols, vals = [], [], []
+    for k in range(3):
+        i, j, o = F[:, (k + 1) % 3], F[:, (k + 2) % 3], F[:, k]
+        u, v = V[i] - V[o], V[j] - V[o]
+        cross = np.linalg.norm(np.cross(u, v), axis=1)
+        cot = np.einsum("ij,ij->i", u, v) / np.maximum(cross, 1e-300)
+        rows += [i, j]
+        cols += [j, i]
+        vals += [0.5 * cot, 0.5 * cot]
+    W = sp.coo_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)
+    )
+    W = W.tocsr()
+    return (W - sp.diags(np.asarray(W.sum(axis=1)).ravel())).tocsr()
+
+
+def uniform_laplacian(F: np.ndarray, n: int) -> sp.csr_matrix:
+    """(n, n) graph Laplacian with unit weights (always gives a fold-free Tutte embedding)."""
+    e = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    e.sort(axis=1)
+    e = np.unique(e, axis=0)
+    W = sp.coo_matrix(
+        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n)
+    ).tocsr()
+    return (W - sp.diags(np.asarray(W.sum(axis=1)).ravel())).tocsr()
+
+
+def boundary_loop(F: np.ndarray) -> np.ndarray:
+    """The boundary of a disk as an ordered vertex loop (b,) int64, in the faces' orientation.
+
+    Raises:
+        InputError: no boundary, or more than one boundary loop.
+    """
+    half = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    key = half[:, 0].astype(np.int64) * (int(F.max()) + 1) + half[:, 1]
+    twin = half[:, 1].astype(np.int64) * (int(F.max()) + 1) + half[:, 0]
+    border = half[~np.isin(key, twin)]
+    if len(border) == 0:
+        raise InputError("the surface has no boundary: a closed surface is not a disk")
+    nxt = dict(zip(border[:, 0].tolist(), border[:, 1].tolist(), strict=False))
+    start = int(border[:, 0].min())
+    loop = [start]
+    cur = nxt[start]
+    while cur != start:
+        loop.append(cur)
+        if len(loop) > len(border):
+            raise InputError("the boundary is not a simple loop (non-manifold boundary vertex)")
+        cur = nxt[cur]
+    if len(loop) != len(border):
+        raise InputError(
+            f"the surface has more than one boundary loop ({len(border)} boundary "
+            f"edges, {len(loop)} in the first loop)"
+        )
+    return np.asarray(loop, dtype=np.int64)
+
+
+def circle_by_arc_length(V: np.ndarray, loop: np.ndarray, start_angle: float = 0.0) -> np.ndarray:
+    """(b, 2) positions on the unit circle, spaced by the boundary's arc length.
+
+    ``loop[0]`` goes to angle ``start_angle``; angles increase along the loop.
+    """
+    seg = np.linalg.norm(V[np.roll(loop, -1)] - V[loop], axis=1)
+    s = np.concatenate([[0.0], np.cumsum(seg)[:-1]]) / seg.sum()
+    ang = start_angle + 2.0 * np.pi * s
+    return np.column_stack([np.cos(ang), np.sin(ang)])
+
+
+def signed_areas_2d(U: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """(m,) signed areas of triangles ``F`` in the plane positions ``U`` (n, 2)."""
+    a, b, c = U[F[:, 0]], U[F[:, 1]], U[F[:, 2]]
+    return 0.5 * (
+        (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+    )
+
+
+class DiskMap:
+    """Harmonic map of a disk-like mesh to the unit disk.
+
+    Build once (finds the boundary, factorises the interior block of the
+    Laplacian); :meth:`solve` maps any boundary positions on the circle to the
+    whole disk, both coordinates in one solve.
+
+    Attributes:
+        mesh: the disk (one boundary loop).
+        loop: (b,) boundary vertices in order.
+        weights: "cotangent", or "uniform" after a fallback.
+    """
+
+    def __init__(
+        self, mesh: Mesh, weights: str = "cotangent", extra_fixed: np.ndarray | None = None
+    ) -> None:
+        self.mesh = mesh
+        self.loop = boundary_loop(mesh.F)
+        n = mesh.n_vertices
+        self.extra = (np.zeros(0, dtype=np.int64) if extra_fixed is None
+                      else np.setdiff1d(np.asarray(extra_fixed, dtype=np.int64), self.loop))
+        self.fixed = np.concatenate([self.loop, self.extra])
+        interior = np.ones(n, dtype=bool)
+        interior[self.fixed] = False
+        self.interior = np.flatnonzero(interior)
+        self.weights = weights
+        L = (
+            cotangent_laplacian(mesh.V, mesh.F)
+            if weights == "cotangent"
+            else uniform_laplacian(mesh.F, n)
+        )
+        L = L.tocsc()
+        self._lib = L[self.interior][:, self.fixed]
+        self._solve = (
+            splu(L[self.interior][:, self.interior].tocsc()) if len(self.interior) else None
+        )
+
+    def solve(self, boundary_uv: np.ndarray, extra_uv: np.ndarray | None = None) -> np.ndarray:
+        """Disk positions (n, 2) float64 with the boundary at ``boundary_uv`` (b, 2) and the
+        extra fixed vertices (in the order of ``self.extra``) at ``extra_uv``."""
+        U = np.zeros((self.mesh.n_vertices, 2))
+        U[self.loop] = boundary_uv
+        fixed_uv = boundary_uv
+        if len(self.extra):
+            assert extra_uv is not None
+            U[self.extra] = extra_uv
+            fixed_uv = np.vstack([boundary_uv, extra_uv])
+        if self._solve is not None:
+            U[self.interior] = self._solve.solve(-(self._lib @ fixed_uv))
+        return U
+
+    def map(self, start_angle: float = 0.0) -> np.ndarray:
+        """The harmonic map with the boundary on the circle by arc length, (n, 2)."""
+        return self.solve(circle_by_arc_length(self.mesh.V, self.loop, start_angle))
+
+    @classmethod
+    def fold_free(cls, mesh: Mesh, start_angle: float = 0.0) -> tuple[DiskMap, np.ndarray]:
+        """Cotangent map, or the uniform (Tutte) map when the cotangent one folds a triangle."""
+        dm = cls(mesh)
+        U = dm.map(start_angle)
+        if (signed_areas_2d(U, mesh.F) <= 0).any():
+            dm = cls(mesh, weights="uniform")
+            U = dm.map(start_angle)
+        return dm, U

@@ -1,0 +1,240 @@
+"""The whole method for meshes with their own connectivity (METHOD.md §3, steps 1-4).
+
+1. Partitions: per-face labels with matching ids on source and target, each a disk.
+2. W'_p is fitted per partition from the landmarks that snap into it (a
+   partition with fewer than 4 usable landmarks uses the fit over all
+   landmarks, and says so).
+3. H_p: harmonic-map correspondence of the W'_p-deformed source partition onto
+   the target partition (:mod:`correspond`).
+4. Junctions: a vertex shared by several partitions gets the average of the
+   positions they give it, at every t; the mesh keeps the source's connectivity.
+
+``W(t) v = W'_p(t) v + t (H_p(v) - W'_p(1) v)``; the linear baseline is
+``(1 - t) v + t H(v)`` with the same (averaged) H.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from embryo_viewer.core.closest import closest_points
+from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
+from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
+from embryo_viewer.core.deform import Composite
+from embryo_viewer.core.fit import FitResult, fit_landmarks
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.partitions import partition_topology, submesh
+from embryo_viewer.core.warp_eval import WarpEvaluator
+from embryo_viewer.errors import FitError, InputError
+
+__all__ = ["PartitionSpec", "PartitionedMorph", "build_partitioned_morphs", "check_partitions"]
+
+
+@dataclass(frozen=True)
+class PartitionSpec:
+    """Per-face labels of source (m_s,) and target (m_t,) and the names of the ids."""
+
+    source: np.ndarray
+    target: np.ndarray
+    names: dict[int, str] = field(default_factory=dict)
+
+    def name(self, pid: int) -> str:
+        return self.names.get(pid, str(pid))
+
+
+def check_partitions(source: Mesh, target: Mesh, spec: PartitionSpec, where: str = "") -> None:
+    """Raise a clear InputError unless the partitions are usable.
+
+    Checks: one label per face on each side, the same ids on both sides, and
+    every partition a topological disk on both sides.
+    """
+    pre = f"{where}: " if where else ""
+    for side, mesh, labels in (("source", source, spec.source), ("target", target, spec.target)):
+        if labels.shape != (mesh.n_faces,):
+            raise InputError(f"{pre}the {side} partitions have {labels.size} labels but the "
+                             f"{side} mesh has {mesh.n_faces} faces")
+    ids_s, ids_t = set(np.unique(spec.source).tolist()), set(np.unique(spec.target).tolist())
+    for pid in sorted(ids_s ^ ids_t):
+        side = "source" if pid in ids_s else "target"
+        raise InputError(f"{pre}partition {spec.name(pid)!r} is on the {side} only; every "
+                         "partition needs a counterpart on the other side")
+    for side, mesh, labels in (("source", source, spec.source), ("target", target, spec.target)):
+        for pid, topo in partition_topology(mesh, labels).items():
+            if not topo.is_disk:
+                raise InputError(f"{pre}partition {spec.name(pid)!r} on {side} is not a disk: it "
+                                 f"has {topo.describe()}")
+
+
+def auto_split(mesh: Mesh, seed: np.ndarray) -> np.ndarray:
+    """Cut a closed surface into two disks: the half of the area nearest ``seed`` (3,)
+    along the surface (edge-graph distance), and the rest. Labels (m,) in {0, 1}."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    e = mesh.edges
+    w = np.linalg.norm(mesh.V[e[:, 0]] - mesh.V[e[:, 1]], axis=1)
+    n = mesh.n_vertices
+    g = coo_matrix((np.r_[w, w], (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n))
+    start = int(np.argmin(np.sum((mesh.V - seed) ** 2, axis=1)))
+    dist = dijkstra(g.tocsr(), indices=start)
+    fd = dist[mesh.F].mean(axis=1)
+    order = np.argsort(fd)
+    half = np.searchsorted(np.cumsum(mesh.face_areas[order]), 0.5 * mesh.face_areas.sum())
+    labels = np.ones(mesh.n_faces, dtype=np.int64)
+    labels[order[: half + 1]] = 0
+    return labels
+
+
+@dataclass
+class _Piece:
+    pid: int
+    verts: np.ndarray  # source vertex indices of this partition
+    H: np.ndarray  # (k, 3) target positions
+    warp: Composite | None
+    fit: FitResult | None
+    fit_scope: str
+    correspondence: Correspondence | None
+    evaluator: WarpEvaluator | None = None
+    residual: np.ndarray | None = None
+
+
+class PartitionedMorph:
+    """W(t) assembled from per-partition pieces, averaged at junctions.
+
+    Attributes:
+        method: "linear" or "proposed".
+        V: (n, 3) source positions; H: (n, 3) averaged target positions.
+        fit: the fit of the largest partition (for reports); ``fits`` holds all.
+    """
+
+    def __init__(self, method: str, V: np.ndarray, pieces: list[_Piece], spec: PartitionSpec):
+        self.method = method
+        self.V = np.asarray(V, dtype=np.float64)
+        self.pieces = pieces
+        self.spec = spec
+        n = len(self.V)
+        self.counts = np.zeros(n)
+        Hsum = np.zeros((n, 3))
+        for p in pieces:
+            self.counts[p.verts] += 1
+            Hsum[p.verts] += p.H
+        self.H = Hsum / self.counts[:, None]
+        for p in pieces:
+            if method == "proposed" and p.warp is not None:
+                Vp = self.V[p.verts]
+                p.evaluator = WarpEvaluator(p.warp, Vp)
+                p.residual = p.H - p.warp.apply(Vp, 1.0)
+        largest = max(pieces, key=lambda p: len(p.verts))
+        self.fit = largest.fit if method == "proposed" else None
+        self.warp = largest.warp if method == "proposed" else None
+
+    @property
+    def fits(self) -> dict[str, FitResult | None]:
+        return {self.spec.name(p.pid): p.fit for p in self.pieces}
+
+    def evaluate(self, t: float) -> np.ndarray:
+        """(n, 3) float64 positions at time t (exactly V at 0, H at 1)."""
+        t = float(t)
+        if t == 0.0:
+            return np.array(self.V)
+        if t == 1.0:
+            return np.array(self.H)
+        if self.method == "linear":
+            return (1.0 - t) * self.V + t * self.H
+        acc = np.zeros_like(self.V)
+        for p in self.pieces:
+            assert p.evaluator is not None and p.residual is not None
+            pos = p.evaluator(t)
+            pos += t * p.residual
+            acc[p.verts] += pos
+        acc /= self.counts[:, None]
+        return acc
+
+    def evaluate_criterion(
+        self, edges: np.ndarray, steps: int = 100, eps: float = 1e-6,
+        observed: np.ndarray | None = None, progress: Callable[[int, int], None] | None = None,
+    ) -> CriterionResult:
+        return evaluate_trajectory(self.evaluate, edges, steps, eps, observed, progress)
+
+
+def _landmark_partitions(mesh: Mesh, labels: np.ndarray, points: np.ndarray) -> np.ndarray:
+    if len(points) == 0:
+        return np.zeros(0, dtype=np.int64)
+    _, face, _ = closest_points(mesh.V, mesh.F, points)
+    return labels[face]
+
+
+def build_partitioned_morphs(
+    source: Mesh,
+    target: Mesh,
+    landmarks_source: np.ndarray,
+    landmarks_target: np.ndarray,
+    names: Sequence[str] | None = None,
+    spec: PartitionSpec | None = None,
+    methods: Sequence[str] = ("linear", "proposed"),
+    progress: Callable[[int, int, str], None] | None = None,
+) -> dict[str, PartitionedMorph]:
+    """The morphs of ``source`` onto ``target`` (each with its own connectivity).
+
+    Raises:
+        InputError: bad partitions, landmarks in different partitions on the
+            two sides, a closed surface that cannot be cut automatically, or
+            landmarks that cannot be fitted.
+    """
+    src_lm = np.asarray(landmarks_source, dtype=np.float64).reshape(-1, 3)
+    dst_lm = np.asarray(landmarks_target, dtype=np.float64).reshape(-1, 3)
+    labels = list(names) if names is not None else [f"#{i + 1}" for i in range(len(src_lm))]
+    if spec is None:
+        one_s = np.zeros(source.n_faces, dtype=np.int64)
+        one_t = np.zeros(target.n_faces, dtype=np.int64)
+        if source.report.boundary_loops == 0 or target.report.boundary_loops == 0:
+            if len(src_lm) == 0:
+                raise InputError("a closed surface needs partitions (or at least one landmark to "
+                                 "cut it automatically)")
+            one_s, one_t = auto_split(source, src_lm[0]), auto_split(target, dst_lm[0])
+            spec = PartitionSpec(one_s, one_t, {0: "near first landmark", 1: "far half"})
+        else:
+            spec = PartitionSpec(one_s, one_t, {0: "whole surface"})
+    check_partitions(source, target, spec)
+    ps = _landmark_partitions(source, spec.source, src_lm)
+    pt = _landmark_partitions(target, spec.target, dst_lm)
+    for i in np.flatnonzero(ps != pt):
+        raise InputError(f"landmark {labels[i]!r} is in partition {spec.name(int(ps[i]))!r} on the "
+                         f"source but in {spec.name(int(pt[i]))!r} on the target")
+    ids = sorted(np.unique(spec.source).tolist())
+    total = len(ids) + 1
+    global_fit = None
+    if "proposed" in methods:
+        global_fit = fit_landmarks(src_lm, dst_lm, labels)
+        if progress is not None:
+            progress(1, total, "fit over all landmarks")
+    pieces = []
+    for k, pid in enumerate(ids):
+        sub_s, verts = submesh(source, spec.source == pid)
+        sub_t, _ = submesh(target, spec.target == pid)
+        inside = np.flatnonzero(ps == pid)
+        fit, scope = None, "none"
+        if "proposed" in methods:
+            fit, scope = global_fit, f"all landmarks (partition has {len(inside)})"
+            if len(inside) >= 4:
+                try:
+                    fit = fit_landmarks(src_lm[inside], dst_lm[inside], [labels[i] for i in inside])
+                    scope = f"{len(inside)} landmarks of the partition"
+                except FitError:
+                    pass  # coplanar or degenerate inside the partition: the global fit is used
+        warp = fit.deformation if fit is not None else None
+        moved = Mesh(warp.apply(sub_s.V, 1.0), sub_s.F) if warp is not None else sub_s
+        lm_moved = warp.apply(src_lm[inside], 1.0) if warp is not None else src_lm[inside]
+        corr = harmonic_correspondence(moved, sub_t, lm_moved, dst_lm[inside])
+        pieces.append(_Piece(pid, verts, corr.H, warp, fit, scope, corr))
+        if progress is not None:
+            progress(k + 2, total, f"partition {spec.name(pid)}")
+    out: dict[str, PartitionedMorph] = {}
+    for method in methods:
+        if method not in ("linear", "proposed"):
+            raise InputError(f"unknown method {method!r}")
+        out[method] = PartitionedMorph(method, source.V, pieces, spec)
+    return out
