@@ -11,6 +11,7 @@ import argparse
 import csv
 import io
 import json
+import os
 import sys
 import traceback
 from collections.abc import Callable, Sequence
@@ -79,6 +80,7 @@ def _morphs(project: Any, methods: Sequence[str]) -> dict[str, Any]:
             project.landmark_names,
             methods,
             progress=_fit_progress(bar),
+            partitions=project.partitions,
         )
 
 
@@ -148,6 +150,42 @@ def cmd_morph(args: argparse.Namespace) -> int:
     return 0
 
 
+def quality_report(source: Any, target: Any, morph: Any, steps: int) -> dict[str, Any]:
+    """Where W(1) lies, how it covers the target, and the triangles on the way.
+
+    Distances are fractions of the target's bounding-box diagonal.
+    """
+    from embryo_viewer.core.locate import closest_points_fast
+
+    end = morph.evaluate(1.0)
+    diag = target.bbox_diagonal
+    _, d_on = closest_points_fast(target.V, target.F, end)
+    _, d_cover = closest_points_fast(end, source.F, target.V)
+    F = source.F
+    a0, b0, c0 = (source.V[F[:, i]] for i in range(3))
+    n0 = np.cross(b0 - a0, c0 - a0)
+    flipped, qmin = 0, 1.0
+    for k in range(steps + 1):
+        P = morph.evaluate(k / steps)
+        a, b, c = (P[F[:, i]] for i in range(3))
+        n = np.cross(b - a, c - a)
+        flipped = max(flipped, int(np.count_nonzero(np.einsum("ij,ij->i", n, n0) <= 0)))
+        area2 = np.linalg.norm(n, axis=1)
+        lsum = (
+            np.sum((b - a) ** 2, axis=1)
+            + np.sum((c - b) ** 2, axis=1)
+            + np.sum((a - c) ** 2, axis=1)
+        )
+        q = 2.0 * np.sqrt(3.0) * area2 / np.maximum(lsum, 1e-300)
+        qmin = min(qmin, float(q.min()))
+    return {
+        "max_distance_to_target": float(d_on.max() / diag),
+        "hausdorff_target_to_result": float(d_cover.max() / diag),
+        "flipped_faces": flipped,
+        "min_triangle_quality": qmin,
+    }
+
+
 def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str, Any]]:
     """The numbers of ``embryo-viewer evaluate`` for both methods."""
     morphs = _morphs(project, ["linear", "proposed"])
@@ -159,6 +197,19 @@ def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str
             )
         row: dict[str, Any] = dict(crit.summary())
         row["landmark_residual_rms"] = _landmark_residual_rms(project, morph)
+        row.update(quality_report(project.source, project.target, morph, steps))
+        pieces = getattr(morph, "pieces", None)
+        if pieces is not None:
+            row["partitions"] = {
+                morph.spec.name(p.pid): {
+                    "vertices": len(p.verts),
+                    "fit": p.fit_scope,
+                    "order": "-".join(p.fit.order) if p.fit is not None else None,
+                    "fit_residual_rms": p.fit.residual_rms if p.fit is not None else None,
+                    "folded_in_disk": p.correspondence.folds if p.correspondence else 0,
+                }
+                for p in pieces
+            }
         if morph.fit is not None:
             row["order"] = "-".join(morph.fit.order)
             row["fit_residual_rms"] = morph.fit.residual_rms
@@ -183,14 +234,18 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         "non_monotone_edges",
         "max_sign_changes",
         "landmark_residual_rms",
+        "max_distance_to_target",
+        "hausdorff_target_to_result",
+        "flipped_faces",
+        "min_triangle_quality",
     ]
-    print(f"{'':24s}{'linear':>14s}{'proposed':>14s}")
+    print(f"{'':28s}{'linear':>14s}{'proposed':>14s}")
     for key in keys:
         cells = []
         for method in ("linear", "proposed"):
             v = result[method][key]
             cells.append(f"{v:14.6f}" if isinstance(v, float) else f"{v:14d}")
-        print(f"{key:24s}{''.join(cells)}")
+        print(f"{key:28s}{''.join(cells)}")
     prop = result["proposed"]
     print(
         f"\nproposed: order {prop['order']} (W' = {' then '.join(prop['order'].split('-'))}), "
@@ -358,6 +413,38 @@ def cmd_strip(args: argparse.Namespace) -> int:
     return 0
 
 
+def _render_frames(args: argparse.Namespace, times: Sequence[float], methods: Sequence[str]) -> int:
+    from embryo_viewer.core.mesh import Mesh
+    from embryo_viewer.render import render_strip
+
+    project = _load(args.project)
+    morphs = _morphs(project, list(methods))
+    meshes, labels = [], []
+    for method in methods:
+        for t in times:
+            meshes.append(Mesh(morphs[method].evaluate(t), project.source.F))
+            labels.append(f"{method}, t = {t:g}")
+    view = (0.2, 0.3, 1.0) if project.source.report.boundary_loops else (1.0, 0.15, 0.1)
+    render_strip(
+        meshes,
+        labels,
+        args.output,
+        view=view,
+        columns=len(times),
+        footer="synthetic models - not medical data",
+    )
+    print(f"wrote {args.output}")
+    return 0
+
+
+def cmd_fig5(args: argparse.Namespace) -> int:
+    return _render_frames(args, (0.0, 0.4, 0.6, 1.0), ("linear", "proposed"))
+
+
+def cmd_fig6(args: argparse.Namespace) -> int:
+    return _render_frames(args, (0.0, 0.4, 1.0), ("proposed",))
+
+
 def cmd_default(args: argparse.Namespace) -> int:
     """No command: the main job. Until the desktop app lands, a tour of the bundled demo."""
     from embryo_viewer.figures import fig3_figure, fig4_figure, save_figure
@@ -500,6 +587,27 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_strip)
 
     p = sub.add_parser(
+        "fig5",
+        parents=[common],
+        help="the paper's Fig. 5 (linear vs proposed)",
+        description="Off-screen render of the morph at t = 0, 0.4, 0.6, 1: "
+        "linear interpolation (top row) and the proposed method (bottom row).",
+    )
+    p.add_argument("project", help="project file (*.evp.json)")
+    p.add_argument("-o", "--output", default="fig5.png", help="PNG file (default fig5.png)")
+    p.set_defaults(func=cmd_fig5)
+
+    p = sub.add_parser(
+        "fig6",
+        parents=[common],
+        help="the paper's Fig. 6 (t = 0, 0.4, 1)",
+        description="Off-screen render of the proposed morph at t = 0, 0.4 and 1.",
+    )
+    p.add_argument("project", help="project file (*.evp.json)")
+    p.add_argument("-o", "--output", default="fig6.png", help="PNG file (default fig6.png)")
+    p.set_defaults(func=cmd_fig6)
+
+    p = sub.add_parser(
         "demo-limb",
         parents=[common],
         help="write the synthetic same-connectivity limb project",
@@ -524,6 +632,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader of our output went away (e.g. `| head`)
+        try:
+            sys.stdout = open(os.devnull, "w")  # noqa: SIM115
+        except OSError:
+            pass
+        return 0
     except Exception as exc:  # a bug: say so in one line unless --debug
         if args.debug:
             traceback.print_exc()

@@ -140,8 +140,15 @@ def _radial_warp(
     if keep.sum() == 0:
         return U
     rs, rt = rs[keep], rt[keep]
-    da = np.angle(np.exp(1j * (np.arctan2(dst_uv[keep, 1], dst_uv[keep, 0])
-                               - np.arctan2(src_uv[keep, 1], src_uv[keep, 0]))))
+    da = np.angle(
+        np.exp(
+            1j
+            * (
+                np.arctan2(dst_uv[keep, 1], dst_uv[keep, 0])
+                - np.arctan2(src_uv[keep, 1], src_uv[keep, 0])
+            )
+        )
+    )
     order = np.argsort(rs)
     rs, rt, da = rs[order], rt[order], da[order]
     # merge landmarks at (almost) the same radius, then force the radii to increase
@@ -171,7 +178,11 @@ def _radial_warp(
 
 
 def _align_landmarks(
-    source: Mesh, smap: DiskMap, Us: np.ndarray, points: np.ndarray, src_uv: np.ndarray,
+    source: Mesh,
+    smap: DiskMap,
+    Us: np.ndarray,
+    points: np.ndarray,
+    src_uv: np.ndarray,
     dst_uv: np.ndarray,
 ) -> tuple[np.ndarray, float]:
     """Re-solve the source map with each landmark's nearest vertex held at its target image.
@@ -230,8 +241,13 @@ def _vertex_normals(mesh: Mesh) -> np.ndarray:
 
 
 def _guided_map(
-    source: Mesh, smap: DiskMap, Us: np.ndarray, target: Mesh, Ut: np.ndarray,
-    anchor_verts: np.ndarray, anchor_uv: np.ndarray,
+    source: Mesh,
+    smap: DiskMap,
+    Us: np.ndarray,
+    target: Mesh,
+    Ut: np.ndarray,
+    anchor_verts: np.ndarray,
+    anchor_uv: np.ndarray,
 ) -> tuple[np.ndarray, float]:
     """Source disk positions that follow the target's disk where the surfaces are close.
 
@@ -254,13 +270,16 @@ def _guided_map(
     s = np.einsum("ij,ijk->ik", bary, Ut[target.F[face]])
     # trust a closest point only where the surfaces face the same way (a point near a
     # thin part can be closest to its far side)
-    w = (np.einsum("ij,ij->i", _vertex_normals(source), _face_normals(target)[face]) > 0.5)
+    w = np.einsum("ij,ij->i", _vertex_normals(source), _face_normals(target)[face]) > 0.5
     w = w.astype(np.float64)
     if len(anchor_verts):
         s[anchor_verts] = anchor_uv
         w[anchor_verts] = 50.0
-    L = (cotangent_laplacian(source.V, source.F) if smap.weights == "cotangent"
-         else uniform_laplacian(source.F, source.n_vertices)).tocsr()
+    L = (
+        cotangent_laplacian(source.V, source.F)
+        if smap.weights == "cotangent"
+        else uniform_laplacian(source.F, source.n_vertices)
+    ).tocsr()
     inner = np.setdiff1d(np.arange(source.n_vertices), smap.loop)
     Lii = L[inner][:, inner]
     Lib = L[inner][:, smap.loop]
@@ -309,8 +328,9 @@ def harmonic_correspondence(
     if has_lm:
         assert source_landmarks is not None and target_landmarks is not None
         dst_uv = _uv_of_points(target, Ut, target_landmarks)
-        verts = np.array([int(np.argmin(np.sum((source.V - p) ** 2, axis=1)))
-                          for p in source_landmarks])
+        verts = np.array(
+            [int(np.argmin(np.sum((source.V - p) ** 2, axis=1))) for p in source_landmarks]
+        )
         inner = ~np.isin(verts, smap.loop)
         verts, anchor = verts[inner], dst_uv[inner]
     else:

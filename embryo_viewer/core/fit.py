@@ -59,7 +59,7 @@ NFEV = {"start": 8, "start_best": 30, "joint": 100, "polish": 30}
 #: gain in residual, with a wild path.
 MAX_RATE = 0.8
 #: orders whose RMS is within max(TIE_REL * best, TIE_ABS * scale) of the best tie
-TIE_REL = 0.05
+TIE_REL = 0.5
 TIE_ABS = 1e-6
 
 ProgressFn = Callable[[int, int, str], None]
@@ -318,6 +318,28 @@ def _forward(order: Sequence[str], params: np.ndarray, x: np.ndarray) -> np.ndar
     return cur
 
 
+#: a bend must keep its axis outside the landmarks: k x_local <= FOLD_LIMIT for every
+#: landmark entering it (beyond 1 the surface would fold through the axis)
+FOLD_LIMIT = 0.6
+FOLD_WEIGHT = 10.0
+
+
+def _forward_with_folds(
+    order: Sequence[str], params: np.ndarray, x: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Like :func:`_forward`, plus (B, k * n_bends) residuals that grow when a bend's axis
+    comes closer to the landmarks than 1 / (FOLD_LIMIT k)."""
+    cur = np.broadcast_to(x, (len(params), *x.shape))
+    folds = []
+    for kind, p in zip(order, _split(order, params), strict=True):
+        if kind == "bend":
+            loc, _ = _local(p, cur)
+            folds.append(FOLD_WEIGHT * np.maximum(p[:, 6:7] * loc[..., 0] - FOLD_LIMIT, 0.0))
+        cur = _stage_apply(kind, p, cur)
+    empty = np.zeros((len(params), 0))
+    return cur, np.concatenate(folds, axis=1) if folds else empty
+
+
 class _Problem:
     """Landmark residual plus penalty for one order, with a batched Jacobian."""
 
@@ -337,18 +359,18 @@ class _Problem:
         self.n = sum(_NPARAM[k] for k in self.order)
 
     def _landmark_residual(self, params: np.ndarray) -> np.ndarray:
-        z = _forward(self.order, params, self.x)  # (B, k, 3)
+        z, folds = _forward_with_folds(self.order, params, self.x)  # (B, k, 3), (B, f)
         if self.align:  # residual after the best affine map (for staged inits)
             a = np.concatenate([z, np.ones((*z.shape[:2], 1))], axis=2)
             sol = np.linalg.lstsq(a[0], self.y, rcond=None)[0] if len(a) == 1 else None
             if sol is not None:
-                return (a[0] @ sol - self.y).reshape(1, -1)
+                return np.concatenate([(a[0] @ sol - self.y).reshape(1, -1), folds], axis=1)
             out = np.empty((len(a), z.shape[1] * 3))
             pinv = np.linalg.pinv(a)
             fit = a @ (pinv @ self.y)
             out[:] = (fit - self.y).reshape(len(a), -1)
-            return out
-        return (z - self.y).reshape(len(params), -1)
+            return np.concatenate([out, folds], axis=1)
+        return np.concatenate([(z - self.y).reshape(len(params), -1), folds], axis=1)
 
     def fun(self, p: np.ndarray) -> np.ndarray:
         r = self._landmark_residual(p[None])[0]
@@ -396,19 +418,21 @@ class _Problem:
         return lo, hi
 
     def solve(self, p0: np.ndarray, max_nfev: int = 100, tol: float = 1e-10) -> np.ndarray:
+        """Unbounded least squares; again within the rate bounds if the solution leaves them."""
         lo, hi = self.bounds()
-        sol = least_squares(
-            self.fun,
-            np.clip(p0, lo + 1e-12, hi - 1e-12),
-            jac=self.jac,
-            bounds=(lo, hi),
-            method="trf",
-            max_nfev=max_nfev,
-            xtol=tol,
-            ftol=tol,
-            gtol=tol,
-        )
-        return sol.x
+        kw = {
+            "jac": self.jac,
+            "method": "trf",
+            "max_nfev": max_nfev,
+            "xtol": tol,
+            "ftol": tol,
+            "gtol": tol,
+        }
+        x = least_squares(self.fun, p0, **kw).x
+        if np.all((x >= lo) & (x <= hi)):
+            return x
+        start = np.clip(x, lo + 1e-9, hi - 1e-9)
+        return least_squares(self.fun, start, bounds=(lo, hi), **kw).x
 
 
 def _best_affine(x: np.ndarray, y: np.ndarray, rigid: bool) -> np.ndarray:

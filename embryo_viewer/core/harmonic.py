@@ -129,8 +129,11 @@ class DiskMap:
         self.mesh = mesh
         self.loop = boundary_loop(mesh.F)
         n = mesh.n_vertices
-        self.extra = (np.zeros(0, dtype=np.int64) if extra_fixed is None
-                      else np.setdiff1d(np.asarray(extra_fixed, dtype=np.int64), self.loop))
+        self.extra = (
+            np.zeros(0, dtype=np.int64)
+            if extra_fixed is None
+            else np.setdiff1d(np.asarray(extra_fixed, dtype=np.int64), self.loop)
+        )
         self.fixed = np.concatenate([self.loop, self.extra])
         interior = np.ones(n, dtype=bool)
         interior[self.fixed] = False

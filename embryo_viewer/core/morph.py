@@ -10,9 +10,9 @@ is built; :meth:`Morph.evaluate` only applies W'(t) (through a
 :class:`~embryo_viewer.core.warp_eval.WarpEvaluator`), cheap enough to follow
 a slider. A Morph keeps work buffers: use one Morph from one thread at a time.
 
-Here the target shares the source's connectivity, so ``h_v = V'_v``; a target
-with its own connectivity needs the harmonic-map correspondence (not yet
-available) and is refused with a clear error.
+When the target shares the source's connectivity, ``h_v = V'_v``; a target
+with its own connectivity (or any project with partitions) goes through
+:mod:`embryo_viewer.core.partitioned` (harmonic maps per partition).
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, fit_landmarks
 from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.partitioned import PartitionedMorph, PartitionSpec, build_partitioned_morphs
 from embryo_viewer.core.warp_eval import WarpEvaluator
 from embryo_viewer.errors import InputError
 
@@ -123,21 +124,39 @@ def build_morphs(
     names: Sequence[str] | None = None,
     methods: Sequence[str] = METHODS,
     progress: Callable[[int, int, str], None] | None = None,
-) -> dict[str, Morph]:
+    partitions: PartitionSpec | None = None,
+) -> dict[str, Morph | PartitionedMorph]:
     """Build the requested morphs of ``source`` onto ``target``.
 
+    A target with the source's connectivity and no partitions: ``H = V'``
+    and one W'. Otherwise the whole method: per-partition W', harmonic-map
+    correspondence, averaging at the junctions (:mod:`partitioned`).
+
     Raises:
-        InputError: a target with its own connectivity, or landmarks that
-            cannot be fitted (FitError).
+        InputError: bad partitions, or landmarks that cannot be fitted (FitError).
     """
+    for method in methods:
+        if method not in METHODS:
+            raise InputError(f"unknown method {method!r}; choose from {', '.join(METHODS)}")
+    if partitions is not None or not source.same_connectivity(target):
+        return dict(
+            build_partitioned_morphs(
+                source,
+                target,
+                landmarks_source,
+                landmarks_target,
+                names,
+                partitions,
+                methods,
+                progress,
+            )
+        )
     h = correspondence(source, target)
-    out: dict[str, Morph] = {}
+    out: dict[str, Morph | PartitionedMorph] = {}
     for method in methods:
         if method == "linear":
             out[method] = Morph("linear", np.array(source.V), h)
-        elif method == "proposed":
+        else:
             fit = fit_landmarks(landmarks_source, landmarks_target, names, progress=progress)
             out[method] = Morph("proposed", np.array(source.V), h, fit.deformation, fit)
-        else:
-            raise InputError(f"unknown method {method!r}; choose from {', '.join(METHODS)}")
     return out

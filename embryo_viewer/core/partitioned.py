@@ -54,18 +54,24 @@ def check_partitions(source: Mesh, target: Mesh, spec: PartitionSpec, where: str
     pre = f"{where}: " if where else ""
     for side, mesh, labels in (("source", source, spec.source), ("target", target, spec.target)):
         if labels.shape != (mesh.n_faces,):
-            raise InputError(f"{pre}the {side} partitions have {labels.size} labels but the "
-                             f"{side} mesh has {mesh.n_faces} faces")
+            raise InputError(
+                f"{pre}the {side} partitions have {labels.size} labels but the "
+                f"{side} mesh has {mesh.n_faces} faces"
+            )
     ids_s, ids_t = set(np.unique(spec.source).tolist()), set(np.unique(spec.target).tolist())
     for pid in sorted(ids_s ^ ids_t):
         side = "source" if pid in ids_s else "target"
-        raise InputError(f"{pre}partition {spec.name(pid)!r} is on the {side} only; every "
-                         "partition needs a counterpart on the other side")
+        raise InputError(
+            f"{pre}partition {spec.name(pid)!r} is on the {side} only; every "
+            "partition needs a counterpart on the other side"
+        )
     for side, mesh, labels in (("source", source, spec.source), ("target", target, spec.target)):
         for pid, topo in partition_topology(mesh, labels).items():
             if not topo.is_disk:
-                raise InputError(f"{pre}partition {spec.name(pid)!r} on {side} is not a disk: it "
-                                 f"has {topo.describe()}")
+                raise InputError(
+                    f"{pre}partition {spec.name(pid)!r} on {side} is not a disk: it "
+                    f"has {topo.describe()}"
+                )
 
 
 def auto_split(mesh: Mesh, seed: np.ndarray) -> np.ndarray:
@@ -154,8 +160,12 @@ class PartitionedMorph:
         return acc
 
     def evaluate_criterion(
-        self, edges: np.ndarray, steps: int = 100, eps: float = 1e-6,
-        observed: np.ndarray | None = None, progress: Callable[[int, int], None] | None = None,
+        self,
+        edges: np.ndarray,
+        steps: int = 100,
+        eps: float = 1e-6,
+        observed: np.ndarray | None = None,
+        progress: Callable[[int, int], None] | None = None,
     ) -> CriterionResult:
         return evaluate_trajectory(self.evaluate, edges, steps, eps, observed, progress)
 
@@ -192,8 +202,10 @@ def build_partitioned_morphs(
         one_t = np.zeros(target.n_faces, dtype=np.int64)
         if source.report.boundary_loops == 0 or target.report.boundary_loops == 0:
             if len(src_lm) == 0:
-                raise InputError("a closed surface needs partitions (or at least one landmark to "
-                                 "cut it automatically)")
+                raise InputError(
+                    "a closed surface needs partitions (or at least one landmark to "
+                    "cut it automatically)"
+                )
             one_s, one_t = auto_split(source, src_lm[0]), auto_split(target, dst_lm[0])
             spec = PartitionSpec(one_s, one_t, {0: "near first landmark", 1: "far half"})
         else:
@@ -202,36 +214,43 @@ def build_partitioned_morphs(
     ps = _landmark_partitions(source, spec.source, src_lm)
     pt = _landmark_partitions(target, spec.target, dst_lm)
     for i in np.flatnonzero(ps != pt):
-        raise InputError(f"landmark {labels[i]!r} is in partition {spec.name(int(ps[i]))!r} on the "
-                         f"source but in {spec.name(int(pt[i]))!r} on the target")
+        raise InputError(
+            f"landmark {labels[i]!r} is in partition {spec.name(int(ps[i]))!r} on the "
+            f"source but in {spec.name(int(pt[i]))!r} on the target"
+        )
     ids = sorted(np.unique(spec.source).tolist())
-    total = len(ids) + 1
-    global_fit = None
-    if "proposed" in methods:
-        global_fit = fit_landmarks(src_lm, dst_lm, labels)
-        if progress is not None:
-            progress(1, total, "fit over all landmarks")
+    total = len(ids)
+    global_fit: list[FitResult] = []
+
+    def fit_all() -> FitResult:  # the fit over all landmarks, made once when needed
+        if not global_fit:
+            global_fit.append(fit_landmarks(src_lm, dst_lm, labels))
+        return global_fit[0]
+
     pieces = []
     for k, pid in enumerate(ids):
         sub_s, verts = submesh(source, spec.source == pid)
         sub_t, _ = submesh(target, spec.target == pid)
         inside = np.flatnonzero(ps == pid)
-        fit, scope = None, "none"
-        if "proposed" in methods:
-            fit, scope = global_fit, f"all landmarks (partition has {len(inside)})"
-            if len(inside) >= 4:
-                try:
-                    fit = fit_landmarks(src_lm[inside], dst_lm[inside], [labels[i] for i in inside])
-                    scope = f"{len(inside)} landmarks of the partition"
-                except FitError:
-                    pass  # coplanar or degenerate inside the partition: the global fit is used
-        warp = fit.deformation if fit is not None else None
-        moved = Mesh(warp.apply(sub_s.V, 1.0), sub_s.F) if warp is not None else sub_s
-        lm_moved = warp.apply(src_lm[inside], 1.0) if warp is not None else src_lm[inside]
+        # W' is fitted for both methods: the linear baseline uses the same correspondence
+        # H(W'(1) v) as the proposed one (as in the paper)
+        if len(inside) == len(src_lm):
+            fit, scope = fit_all(), f"all {len(inside)} landmarks (all in this partition)"
+        elif len(inside) >= 4:
+            try:
+                fit = fit_landmarks(src_lm[inside], dst_lm[inside], [labels[i] for i in inside])
+                scope = f"{len(inside)} landmarks of the partition"
+            except FitError:  # coplanar or degenerate inside the partition
+                fit, scope = fit_all(), "all landmarks (those of the partition are degenerate)"
+        else:
+            fit, scope = fit_all(), f"all landmarks (the partition has {len(inside)})"
+        warp = fit.deformation
+        moved = Mesh(warp.apply(sub_s.V, 1.0), sub_s.F)
+        lm_moved = warp.apply(src_lm[inside], 1.0)
         corr = harmonic_correspondence(moved, sub_t, lm_moved, dst_lm[inside])
         pieces.append(_Piece(pid, verts, corr.H, warp, fit, scope, corr))
         if progress is not None:
-            progress(k + 2, total, f"partition {spec.name(pid)}")
+            progress(k + 1, total, f"partition {spec.name(pid)}")
     out: dict[str, PartitionedMorph] = {}
     for method in methods:
         if method not in ("linear", "proposed"):

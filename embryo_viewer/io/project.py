@@ -29,6 +29,7 @@ import numpy as np
 
 from embryo_viewer.core.closest import closest_points
 from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.partitioned import PartitionSpec, check_partitions
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.atomic import atomic_write_text
 from embryo_viewer.io.meshes import read_mesh
@@ -80,6 +81,7 @@ class Project:
     landmarks: list[Landmark] = field(default_factory=list)
     observed_edges: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), dtype=np.int64))
     extra: dict[str, Any] = field(default_factory=dict)
+    partitions: PartitionSpec | None = None
 
     @property
     def landmark_names(self) -> list[str]:
@@ -210,6 +212,9 @@ def load_project(path: str | os.PathLike[str]) -> Project:
     landmarks = [Landmark(n, s, t) for n, s, t in zip(names, src_arr, dst_arr, strict=True)]
 
     edges = parse_observed_edges(data.get("observed_edges", []), source, str(p))
+    spec = None
+    if "partitions" in data:
+        spec = parse_partitions(data["partitions"], p, source, target)
     known = {"format", "version", "source", "target", "landmarks", "observed_edges"}
     extra = {k: v for k, v in data.items() if k not in known}
     # keep unknown keys inside the known objects too
@@ -217,7 +222,53 @@ def load_project(path: str | os.PathLike[str]) -> Project:
         rest = {k: v for k, v in data[side].items() if k != "mesh"}
         if rest:
             extra.setdefault("_side_extra", {})[side] = rest
-    return Project(p, src_path, dst_path, source, target, landmarks, edges, extra)
+    return Project(p, src_path, dst_path, source, target, landmarks, edges, extra, spec)
+
+
+def _labels(value: Any, path: Path, side: str) -> np.ndarray:
+    """One side of 'partitions': an inline list, a .npy file or a text file of integers."""
+    where = f"{path}: partitions.{side}"
+    if isinstance(value, list):
+        if not all(isinstance(v, int) and not isinstance(v, bool) for v in value):
+            raise ProjectError(f"{where} must be a list of integers (one per face)")
+        return np.array(value, dtype=np.int64)
+    if not isinstance(value, str):
+        raise ProjectError(f"{where} must be a list of integers or a file name")
+    f = Path(value) if Path(value).is_absolute() else path.parent / value
+    if not f.exists():
+        raise ProjectError(f"{where}: no such file {f}")
+    try:
+        if f.suffix == ".npy":
+            arr = np.load(f, allow_pickle=False)
+        else:
+            arr = np.loadtxt(f, dtype=np.float64, ndmin=1)
+    except (ValueError, OSError) as exc:
+        raise ProjectError(f"{where}: cannot read {f} ({exc})") from exc
+    arr = np.asarray(arr).ravel()
+    if arr.size and not np.all(np.equal(np.mod(arr, 1), 0)):
+        raise ProjectError(f"{where}: {f} must hold integers (one partition id per face)")
+    return arr.astype(np.int64)
+
+
+def parse_partitions(raw: Any, path: Path, source: Mesh, target: Mesh) -> PartitionSpec:
+    """Validate the "partitions" entry -> PartitionSpec (ProjectError says what and where)."""
+    if not isinstance(raw, dict) or "source" not in raw or "target" not in raw:
+        raise ProjectError(f"{path}: 'partitions' must be an object with 'source' and 'target'")
+    names_raw = raw.get("names", {})
+    if not isinstance(names_raw, dict):
+        raise ProjectError(f"{path}: partitions.names must map ids to names")
+    try:
+        names = {int(k): str(v) for k, v in names_raw.items()}
+    except ValueError as exc:
+        raise ProjectError(f"{path}: partitions.names keys must be integer ids ({exc})") from exc
+    spec = PartitionSpec(
+        _labels(raw["source"], path, "source"), _labels(raw["target"], path, "target"), names
+    )
+    try:
+        check_partitions(source, target, spec, where=str(path))
+    except InputError as exc:
+        raise ProjectError(str(exc)) from exc
+    return spec
 
 
 def parse_observed_edges(raw: Any, source: Mesh, where: str) -> np.ndarray:
@@ -268,6 +319,13 @@ def project_dict(project: Project, path: Path) -> dict[str, Any]:
         for lm in project.landmarks
     ]
     data["observed_edges"] = [[int(i), int(j)] for i, j in project.observed_edges]
+    if project.partitions is not None and "partitions" not in extra:
+        spec = project.partitions
+        data["partitions"] = {
+            "source": spec.source.tolist(),
+            "target": spec.target.tolist(),
+            "names": {str(k): v for k, v in spec.names.items()},
+        }
     for k, v in extra.items():
         data.setdefault(k, v)
     return data

@@ -265,8 +265,15 @@ def _limb(
         tips,
         palm,
         dorsal,
-        {"upper": d, "fore": d2, "hand": hand_dir, "width": w_dir, "flex": b,
-                     "hinge": _unit(np.cross(d, b)), "flex_angle": np.array([flex if s >= 18 else 0.0])},
+        {
+            "upper": d,
+            "fore": d2,
+            "hand": hand_dir,
+            "width": w_dir,
+            "flex": b,
+            "hinge": _unit(np.cross(d, b)),
+            "flex_angle": np.array([flex if s >= 18 else 0.0]),
+        },
         r0,
         cut,
     )

@@ -131,7 +131,12 @@ def limb_landmarks_18(sk: Skeleton, tag: str = "r") -> dict[str, np.ndarray]:
         dorsal = dorsal - (dorsal @ axis) * axis
         dorsal /= np.linalg.norm(dorsal)
         side = np.cross(axis, dorsal)
-        for name, vec in (("dorsal", dorsal), ("ventral", -dorsal), ("radial", side), ("ulnar", -side)):
+        for name, vec in (
+            ("dorsal", dorsal),
+            ("ventral", -dorsal),
+            ("radial", side),
+            ("ulnar", -side),
+        ):
             out[f"{joint}_{name}"] = centre + vec * (1.5 * limb.radius)
     for i, tip in enumerate(limb.tips):
         out[f"fingertip_{i + 1}"] = tip

@@ -207,15 +207,34 @@ def test_debug_shows_traceback(capsys: pytest.CaptureFixture) -> None:
     assert "Traceback" in capsys.readouterr().err
 
 
-def test_target_with_own_connectivity_is_refused(
-    tmp_path: Path, demo_project_path: Path, capsys: pytest.CaptureFixture
+def test_target_with_own_connectivity_morphs_end_to_end(
+    tmp_path: Path, capsys: pytest.CaptureFixture
 ) -> None:
-    for f in demo_project_path.parent.iterdir():
-        shutil.copy(f, tmp_path / f.name)
-    t = read_mesh(tmp_path / "target.ply")
-    write_ply(tmp_path / "target.ply", t.V, t.F[:-1])  # one face fewer
-    assert main(["evaluate", str(tmp_path / "limb.evp.json")]) == 2
-    assert "does not share the source's connectivity" in capsys.readouterr().err
+    series = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+    project = series / "limb_18_23.evp.json"
+    out = tmp_path / "frames"
+    assert main(["morph", str(project), "--steps", "2", "--out", str(out)]) == 0
+    src, dst = read_mesh(series / "limb18.ply"), read_mesh(series / "limb23.ply")
+    last = read_mesh(out / "frame_0002.ply")
+    assert np.array_equal(last.F, src.F)  # the source's connectivity all along
+    from embryo_viewer.core.locate import closest_points_fast
+
+    _, d = closest_points_fast(dst.V, dst.F, last.V)
+    assert d.max() <= 1e-6 * dst.bbox_diagonal  # W(1) lies on the target
+    capsys.readouterr()
+    assert main(["evaluate", str(project), "--steps", "10", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    for method in ("linear", "proposed"):
+        row = data[method]
+        for key in (
+            "max_distance_to_target",
+            "hausdorff_target_to_result",
+            "flipped_faces",
+            "min_triangle_quality",
+            "partitions",
+        ):
+            assert key in row
+        assert row["max_distance_to_target"] <= 1e-6
 
 
 def test_console_script_and_module(tmp_path: Path) -> None:

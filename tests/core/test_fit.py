@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
-from embryo_viewer.core.fit import ORDERS, FitCancelled, fit_landmarks, order_name
+from embryo_viewer.core.fit import ORDERS, TIE_REL, FitCancelled, fit_landmarks, order_name
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.morph import Morph
 from embryo_viewer.core.rotations import rotvec_to_matrix
@@ -84,7 +84,13 @@ def test_noisy_landmarks_choose_the_lowest_residual_order() -> None:
     )
     Q = true.apply(P, 1.0) + rng.normal(0, 0.01, P.shape)
     fit = fit_landmarks(P, Q)
-    assert fit.residual_rms <= min(fit.residuals.values()) * 1.05 + 1e-12
+    best = min(fit.residuals.values())
+    # within the tie band of the best order, and the simplest fit in it
+    assert fit.residual_rms <= best * (1 + TIE_REL) + 1e-12
+    tied = [f for f in fit.fits if f.rms <= best * (1 + TIE_REL) + 1e-12]
+    assert all(
+        (len(fit.best.active), fit.best.magnitude) <= (len(f.active), f.magnitude) for f in tied
+    )
     assert fit.residual_rms < 0.02
     assert fit.landmark_residuals.shape == (len(P),)
 

@@ -125,3 +125,68 @@ def test_save_is_atomic(project_dir: Path, monkeypatch: pytest.MonkeyPatch) -> N
         save_project(p, path)
     assert path.read_bytes() == before  # the old file is intact
     assert not [f for f in os.listdir(project_dir) if f.endswith(".tmp")]  # no leftovers
+
+
+SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+
+
+@pytest.fixture
+def pair_dir(tmp_path: Path) -> Path:
+    for name in (
+        "stage19.ply",
+        "stage20.ply",
+        "stage19_20.evp.json",
+        "stage20.partitions.txt",
+        "stage19_20.source-partitions.txt",
+    ):
+        shutil.copy(SERIES / name, tmp_path / name)
+    return tmp_path
+
+
+def test_pair_project_partitions_load(pair_dir: Path) -> None:
+    p = load_project(pair_dir / "stage19_20.evp.json")
+    assert p.partitions is not None
+    assert p.partitions.source.shape == (p.source.n_faces,)
+    assert p.partitions.name(0) == "head"
+
+
+def test_partitions_from_npy_and_inline(pair_dir: Path) -> None:
+    path = pair_dir / "stage19_20.evp.json"
+    labels = np.loadtxt(pair_dir / "stage20.partitions.txt", dtype=np.int64)
+    np.save(pair_dir / "t.npy", labels)
+    _edit(path, lambda d: d["partitions"].__setitem__("target", "t.npy"))
+    assert load_project(path).partitions is not None
+    src = np.loadtxt(pair_dir / "stage19_20.source-partitions.txt", dtype=np.int64)
+    _edit(path, lambda d: d["partitions"].__setitem__("source", src.tolist()))
+    assert load_project(path).partitions.source.tolist() == src.tolist()
+
+
+@pytest.mark.parametrize(
+    ("change", "match"),
+    [
+        (lambda lab: lab[:-1], "target partitions have .* labels but the target mesh has"),
+        (
+            lambda lab: np.where(np.arange(len(lab)) < 5, 9, lab),
+            "partition '9' is on the target only",
+        ),
+        (lambda lab: np.where(lab == 0, 6, lab), "partition 'head' is on the source only"),
+    ],
+)
+def test_bad_partitions_are_named(pair_dir: Path, change, match: str) -> None:  # type: ignore[no-untyped-def]
+    f = pair_dir / "stage20.partitions.txt"
+    lab = np.loadtxt(f, dtype=np.int64)
+    f.write_text("\n".join(map(str, change(lab))) + "\n")
+    with pytest.raises(ProjectError, match=match):
+        load_project(pair_dir / "stage19_20.evp.json")
+
+
+def test_partition_not_a_disk_is_named(pair_dir: Path) -> None:
+    f = pair_dir / "stage20.partitions.txt"
+    lab = np.loadtxt(f, dtype=np.int64)
+    # give the right upper limb's faces to the dorsal trunk, except a ring of them: the
+    # trunk then surrounds an island and has 2 boundary loops, or the limb is cut in two
+    lab[lab == 4] = 1
+    lab[np.flatnonzero(lab == 1)[:3]] = 4
+    f.write_text("\n".join(map(str, lab)) + "\n")
+    with pytest.raises(ProjectError, match="partition '.*' on target is not a disk"):
+        load_project(pair_dir / "stage19_20.evp.json")

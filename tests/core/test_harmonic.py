@@ -1,0 +1,115 @@
+"""Harmonic disk maps, point location and the harmonic-map correspondence."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial import Delaunay
+
+from embryo_viewer.core.correspond import harmonic_correspondence
+from embryo_viewer.core.harmonic import (
+    DiskMap,
+    boundary_loop,
+    circle_by_arc_length,
+    cotangent_laplacian,
+    signed_areas_2d,
+)
+from embryo_viewer.core.locate import TriangleLocator, closest_points_fast
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.errors import InputError
+from embryo_viewer.io.meshes import read_mesh
+
+SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+
+
+def disk_patch(n_boundary: int, interior: np.ndarray) -> Mesh:
+    """A planar unit-disk patch: boundary vertices evenly on the circle, given interior points."""
+    ang = np.linspace(0, 2 * np.pi, n_boundary, endpoint=False)
+    ring = np.column_stack([np.cos(ang), np.sin(ang)])
+    pts = np.vstack([ring, interior])
+    tri = Delaunay(pts).simplices
+    a, b, c = pts[tri[:, 0]], pts[tri[:, 1]], pts[tri[:, 2]]
+    flip = ((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0]) < 0
+    tri[flip] = tri[flip][:, ::-1]
+    return Mesh(np.column_stack([pts, np.zeros(len(pts))]), tri)
+
+
+def random_interior(n: int, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    r = 0.92 * np.sqrt(rng.uniform(0, 1, n))
+    a = rng.uniform(0, 2 * np.pi, n)
+    return np.column_stack([r * np.cos(a), r * np.sin(a)])
+
+
+def test_laplacian_rows_sum_to_zero_and_symmetric() -> None:
+    m = disk_patch(40, random_interior(200, 1))
+    L = cotangent_laplacian(m.V, m.F)
+    np.testing.assert_allclose(np.asarray(L.sum(axis=1)).ravel(), 0.0, atol=1e-12)
+    assert abs(L - L.T).max() < 1e-12
+    # linear functions are harmonic on a planar mesh (interior rows)
+    loop = boundary_loop(m.F)
+    inner = np.setdiff1d(np.arange(m.n_vertices), loop)
+    np.testing.assert_allclose((L @ m.V[:, 0])[inner], 0.0, atol=1e-10)
+
+
+@pytest.mark.parametrize("which", ["patch", "limb23"])
+def test_disk_map_agrees_with_libigl(which: str) -> None:
+    igl = pytest.importorskip("igl")
+    m = (
+        disk_patch(50, random_interior(400, 2))
+        if which == "patch"
+        else read_mesh(SERIES / "limb23.ply")
+    )
+    dm = DiskMap(m)
+    bnd = dm.loop
+    bc = igl.map_vertices_to_circle(m.V, bnd)
+    ours_bc = circle_by_arc_length(m.V, bnd)
+    np.testing.assert_allclose(ours_bc, bc, atol=1e-12)
+    expected = igl.harmonic(m.V, m.F, bnd, bc, 1)
+    np.testing.assert_allclose(dm.solve(bc), expected, atol=1e-8)
+
+
+def test_boundary_loop_errors() -> None:
+    closed = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    with pytest.raises(InputError, match="no boundary"):
+        boundary_loop(closed)
+    two = np.array([[0, 1, 2], [4, 5, 6]])
+    with pytest.raises(InputError, match="more than one boundary loop"):
+        boundary_loop(two)
+
+
+def test_locator_finds_containing_triangles() -> None:
+    m = disk_patch(30, random_interior(150, 3))
+    U = m.V[:, :2]
+    P = random_interior(2000, 4) * 1.02
+    face, bary = TriangleLocator(U, m.F).locate(P)
+    back = np.einsum("ij,ijk->ik", bary, U[m.F[face]])
+    inside = np.linalg.norm(P, axis=1) < np.cos(np.pi / 30) - 1e-9  # inside the polygon
+    np.testing.assert_allclose(back[inside], P[inside], atol=1e-12)
+    assert bary.min() >= -1e-9
+
+
+def test_closest_points_fast_is_exact() -> None:
+    m = read_mesh(SERIES / "limb23.ply")
+    rng = np.random.default_rng(0)
+    f = rng.integers(0, m.n_faces, 300)
+    P = np.einsum("ij,ijk->ik", rng.dirichlet([1, 1, 1], 300), m.V[m.F[f]])
+    _, d = closest_points_fast(m.V, m.F, P)
+    assert d.max() < 1e-12
+    from embryo_viewer.core.closest import closest_points
+
+    Q = P[:30] + rng.normal(0, 0.02, (30, 3))
+    _, d_fast = closest_points_fast(m.V, m.F, Q)
+    _, _, d_exact = closest_points(m.V, m.F, Q)
+    np.testing.assert_allclose(d_fast, d_exact, atol=1e-12)
+
+
+def test_h_is_the_identity_between_two_tessellations_of_one_patch() -> None:
+    a = disk_patch(64, random_interior(300, 5))
+    b = disk_patch(64, random_interior(500, 6))
+    corr = harmonic_correspondence(a, b)
+    np.testing.assert_allclose(corr.H, a.V, atol=1e-9)
+    assert corr.folds == 0
+    assert not (signed_areas_2d(corr.source_uv, a.F) <= 0).any()

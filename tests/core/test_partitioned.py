@@ -1,0 +1,122 @@
+"""Partitions: checks with clear errors, the automatic cut, junction averaging."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.partitioned import (
+    PartitionSpec,
+    auto_split,
+    build_partitioned_morphs,
+    check_partitions,
+)
+from embryo_viewer.core.partitions import partition_topology
+from embryo_viewer.errors import InputError
+
+
+def tube(rings: int = 12, seg: int = 16, closed: bool = False) -> Mesh:
+    """A tube along y (open at both ends), or a closed capsule-like tube."""
+    ang = np.linspace(0, 2 * np.pi, seg, endpoint=False)
+    y = np.linspace(0, 3, rings)
+    r = 0.4 + 0.1 * np.sin(y)
+    V = np.column_stack(
+        [
+            np.tile(np.cos(ang), rings) * np.repeat(r, seg),
+            np.repeat(y, seg),
+            np.tile(np.sin(ang), rings) * np.repeat(r, seg),
+        ]
+    )
+    i = np.arange(rings - 1)[:, None] * seg
+    j = np.arange(seg)[None, :]
+    a, b = i + j, i + (j + 1) % seg
+    c, d = a + seg, b + seg
+    F = np.concatenate(
+        [np.stack([a, d, c], -1).reshape(-1, 3), np.stack([a, b, d], -1).reshape(-1, 3)]
+    )
+    if closed:
+        n = len(V)
+        V = np.vstack([V, [0, -0.3, 0], [0, 3.3, 0]])
+        ring0, ringN = np.arange(seg), (rings - 1) * seg + np.arange(seg)
+        cap0 = np.column_stack([np.full(seg, n), np.roll(ring0, -1), ring0])
+        capN = np.column_stack([np.full(seg, n + 1), ringN, np.roll(ringN, -1)])
+        F = np.vstack([F, cap0, capN])
+    return Mesh(V, F)
+
+
+def test_label_count_must_match_faces() -> None:
+    m = tube()
+    spec = PartitionSpec(
+        np.zeros(m.n_faces - 1, dtype=np.int64), np.zeros(m.n_faces, dtype=np.int64)
+    )
+    with pytest.raises(
+        InputError,
+        match=f"source partitions have {m.n_faces - 1} labels but the "
+        f"source mesh has {m.n_faces} faces",
+    ):
+        check_partitions(m, m, spec)
+
+
+def test_label_on_one_side_only() -> None:
+    m = tube()
+    src = np.zeros(m.n_faces, dtype=np.int64)
+    dst = src.copy()
+    dst[:10] = 3
+    with pytest.raises(InputError, match="partition 'hand' is on the target only"):
+        check_partitions(m, m, PartitionSpec(src, dst, {3: "hand"}))
+
+
+def test_partition_that_is_not_a_disk_is_named() -> None:
+    m = tube()  # open at both ends: 2 boundary loops
+    lab = np.zeros(m.n_faces, dtype=np.int64)
+    with pytest.raises(
+        InputError, match="partition 'trunk' on source is not a disk: it has 2 boundary loops"
+    ):
+        check_partitions(m, m, PartitionSpec(lab, lab, {0: "trunk"}))
+
+
+def test_auto_split_of_a_closed_surface_gives_two_disks() -> None:
+    m = tube(closed=True)
+    assert m.report.euler == 2
+    labels = auto_split(m, m.V[0])
+    topo = partition_topology(m, labels)
+    assert set(topo) == {0, 1} and all(t.is_disk for t in topo.values())
+
+
+def _landmarks(m: Mesh) -> np.ndarray:
+    idx = [0, 5, 40, 77, 120, 150, 181, 100]
+    return m.V[idx]
+
+
+def test_closed_mesh_morphs_with_junction_averaging() -> None:
+    src = tube(closed=True)
+    rot = np.array([[np.cos(0.4), 0, np.sin(0.4)], [0, 1, 0], [-np.sin(0.4), 0, np.cos(0.4)]])
+    dst = Mesh(src.V @ rot.T * 1.1, src.F)  # same shape, other place: one more route
+    morphs = build_partitioned_morphs(src, dst, _landmarks(src), _landmarks(dst))
+    prop = morphs["proposed"]
+    assert len(prop.pieces) == 2
+    # a vertex on the cut belongs to both partitions and gets the average at every t
+    shared = np.flatnonzero(prop.counts == 2)
+    assert len(shared) > 0
+    t = 0.37
+    P = prop.evaluate(t)
+    for v in shared[:5]:
+        positions = []
+        for p in prop.pieces:
+            k = np.flatnonzero(p.verts == v)
+            if len(k):
+                pos = p.evaluator(t)[k[0]] + t * p.residual[k[0]]
+                positions.append(pos)
+        np.testing.assert_allclose(P[v], np.mean(positions, axis=0), atol=1e-12)
+    np.testing.assert_array_equal(prop.evaluate(0.0), src.V)
+    np.testing.assert_allclose(prop.evaluate(1.0), prop.H)
+
+
+def test_landmark_in_different_partitions_is_an_error() -> None:
+    m = tube(closed=True)
+    lab = auto_split(m, m.V[0])
+    other = 1 - lab
+    lms = _landmarks(m)
+    with pytest.raises(InputError, match="landmark '#1' is in partition"):
+        build_partitioned_morphs(m, m, lms, lms, spec=PartitionSpec(lab, other))
