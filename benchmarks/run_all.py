@@ -119,12 +119,77 @@ def bench_criterion() -> list[str]:
     ]
 
 
+def dome_mesh(n_side: int) -> tuple[np.ndarray, np.ndarray]:
+    """A curved square patch (a disk) of n_side^2 vertices."""
+    g = np.linspace(-1, 1, n_side)
+    xx, yy = np.meshgrid(g, g)
+    V = np.column_stack(
+        [xx.ravel(), yy.ravel(), 0.3 * np.cos(xx.ravel() * 1.5) * np.cos(yy.ravel())]
+    )
+    i = np.arange(n_side - 1)[:, None] * n_side
+    j = np.arange(n_side - 1)[None, :]
+    a, b = i + j, i + j + 1
+    c, d = a + n_side, b + n_side
+    F = np.concatenate(
+        [np.stack([a, b, d], -1).reshape(-1, 3), np.stack([a, d, c], -1).reshape(-1, 3)]
+    )
+    return V, F
+
+
+def bench_harmonic() -> list[str]:
+    from embryo_viewer.core.harmonic import DiskMap
+    from embryo_viewer.core.mesh import Mesh
+
+    V, F = dome_mesh(224)  # 50,176 vertices
+    mesh = Mesh(V, F)
+    ours = best_of(lambda: DiskMap(mesh).map(), 3)
+    rows = [
+        f"- harmonic disk map of one {len(V):,}-vertex partition (build + both coordinates): "
+        f"**{ours:.2f} s**"
+    ]
+    try:
+        import igl
+
+        dm = DiskMap(mesh)
+        bnd = dm.loop
+        bc = igl.map_vertices_to_circle(V, bnd)
+        t_igl = best_of(lambda: igl.harmonic(V, F.astype(np.int64), bnd, bc, 1), 3)
+        rows.append(
+            f"- libigl's `harmonic` on the same mesh and boundary: **{t_igl:.2f} s** "
+            f"(ratio ours / libigl = {ours / t_igl:.2f})"
+        )
+    except ImportError:
+        rows.append("- libigl not installed: no comparison")
+    return rows
+
+
+def bench_whole_embryo() -> list[str]:
+    from embryo_viewer.core.morph import build_morphs
+    from embryo_viewer.io.project import load_project
+
+    path = Path(__file__).resolve().parent.parent / "resources" / "embryo" / "stage18_19.evp.json"
+    p = load_project(path)
+    src, dst = p.landmark_arrays()
+    t = best_of(
+        lambda: build_morphs(
+            p.source, p.target, src, dst, p.landmark_names, partitions=p.partitions
+        ),
+        1,
+    )
+    return [
+        f"- whole-embryo morph, stage 18 -> 19 ({p.source.n_faces:,} / {p.target.n_faces:,} "
+        f"faces, 8 partitions: fits, harmonic maps, junctions): **{t:.1f} s**"
+    ]
+
+
 def main() -> None:
     print(f"## {datetime.date.today().isoformat()}: {machine()}\n")
     print("### Per-frame evaluation of W(t) (limb warp: affine, twist, bend)\n")
     print("\n".join(bench_frames()))
     print("\n### Fitting and criterion\n")
     print("\n".join(bench_fit() + bench_criterion()))
+    print("\n### Harmonic maps and the whole method\n")
+    print("\n".join(bench_harmonic() + bench_whole_embryo()))
 
 
 if __name__ == "__main__":

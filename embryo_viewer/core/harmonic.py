@@ -68,21 +68,26 @@ def boundary_loop(F: np.ndarray) -> np.ndarray:
     Raises:
         InputError: no boundary, or more than one boundary loop.
     """
-    half = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    key = half[:, 0].astype(np.int64) * (int(F.max()) + 1) + half[:, 1]
-    twin = half[:, 1].astype(np.int64) * (int(F.max()) + 1) + half[:, 0]
-    border = half[~np.isin(key, twin)]
+    half = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]).astype(np.int64)
+    base = int(F.max()) + 1
+    key = half[:, 0] * base + half[:, 1]
+    twin = np.sort(half[:, 1] * base + half[:, 0])
+    pos = np.searchsorted(twin, key).clip(0, len(twin) - 1)
+    border = half[twin[pos] != key]  # half-edges whose opposite is missing
     if len(border) == 0:
         raise InputError("the surface has no boundary: a closed surface is not a disk")
-    nxt = dict(zip(border[:, 0].tolist(), border[:, 1].tolist(), strict=False))
+    nxt = np.full(base, -1, dtype=np.int64)
+    if len(np.unique(border[:, 0])) != len(border):
+        raise InputError("the boundary is not a simple loop (non-manifold boundary vertex)")
+    nxt[border[:, 0]] = border[:, 1]
     start = int(border[:, 0].min())
     loop = [start]
-    cur = nxt[start]
+    cur = int(nxt[start])
     while cur != start:
-        loop.append(cur)
-        if len(loop) > len(border):
+        if cur < 0 or len(loop) > len(border):
             raise InputError("the boundary is not a simple loop (non-manifold boundary vertex)")
-        cur = nxt[cur]
+        loop.append(cur)
+        cur = int(nxt[cur])
     if len(loop) != len(border):
         raise InputError(
             f"the surface has more than one boundary loop ({len(border)} boundary "
