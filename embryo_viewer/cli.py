@@ -445,8 +445,87 @@ def cmd_fig6(args: argparse.Namespace) -> int:
     return _render_frames(args, (0.0, 0.4, 1.0), ("proposed",))
 
 
+def default_project() -> Path:
+    """The project the app opens by default: the bundled stage 18 -> 23 upper limb."""
+    return bundled_series() / "limb_18_23.evp.json"
+
+
+def _start_app(project: Path) -> int:
+    if sys.platform.startswith("linux") and not (
+        os.environ.get("DISPLAY")
+        or os.environ.get("WAYLAND_DISPLAY")
+        or os.environ.get("QT_QPA_PLATFORM")
+    ):
+        raise InputError(
+            "no display to open the app on (DISPLAY is not set); run it in a desktop "
+            f"session or under xvfb-run, or try '{PROG} tour'"
+        )
+    try:
+        from embryo_viewer.app.run import run
+    except ImportError as exc:
+        raise InputError(
+            f"the desktop app needs PySide6 and pyvistaqt ({exc}); install them "
+            "with 'make run' or pip"
+        ) from exc
+    return run(project)
+
+
+def cmd_app(args: argparse.Namespace) -> int:
+    """No command: the main job, the app on the bundled demo."""
+    return _start_app(default_project())
+
+
+def cmd_open(args: argparse.Namespace) -> int:
+    path = Path(args.project)
+    if not path.exists():
+        raise InputError(f"{path}: no such project file")
+    return _start_app(path)
+
+
+def cmd_screenshot(args: argparse.Namespace) -> int:
+    from embryo_viewer.core.mesh import Mesh
+    from embryo_viewer.render import render_strip
+
+    if not 0.0 <= args.t <= 1.0:
+        raise InputError(f"--t must be within [0, 1], got {args.t}")
+    try:
+        w, h = (int(v) for v in args.size.lower().split("x"))
+    except ValueError as exc:
+        raise InputError(f"--size must be WxH (e.g. 1200x500), got {args.size!r}") from exc
+    project = _load(args.project)
+    morphs = _morphs(project, ["linear", "proposed"])
+    if args.compare:
+        meshes = [
+            Mesh(morphs[m].evaluate(args.t), project.source.F) for m in ("linear", "proposed")
+        ]
+        labels = [f"linear, t = {args.t:g}", f"proposed, t = {args.t:g}"]
+    else:
+        every = {
+            "source": (Mesh(project.source.V, project.source.F), "Source"),
+            "intermediate": (
+                Mesh(morphs["proposed"].evaluate(args.t), project.source.F),
+                f"Intermediate W(t), t = {args.t:g}",
+            ),
+            "target": (Mesh(project.target.V, project.target.F), "Target"),
+        }
+        chosen = list(every) if args.pane == "all" else [args.pane]
+        meshes = [every[k][0] for k in chosen]
+        labels = [every[k][1] for k in chosen]
+    view = (0.2, 0.3, 1.0) if project.source.report.boundary_loops else (1.0, 0.15, 0.1)
+    render_strip(
+        meshes,
+        labels,
+        args.output,
+        tile=(w // len(meshes), h),
+        view=view,
+        footer="synthetic models - not medical data",
+    )
+    print(f"wrote {args.output}")
+    return 0
+
+
 def cmd_default(args: argparse.Namespace) -> int:
-    """No command: the main job. Until the desktop app lands, a tour of the bundled demo."""
+    """A command-line tour of the bundled demo: the evaluate table and Fig. 3 and 4."""
     from embryo_viewer.figures import fig3_figure, fig4_figure, save_figure
 
     demo = bundled_demo()
@@ -479,13 +558,44 @@ def build_parser() -> argparse.ArgumentParser:
         parents=[common],
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    parser.add_argument(
-        "--out",
-        default="embryo-viewer-out",
-        help="(no command) where the demo tour writes its figures",
+    parser.set_defaults(func=cmd_app)
+    sub = parser.add_subparsers(
+        title="commands (none: open the app on the bundled demo)", metavar="COMMAND"
     )
-    parser.set_defaults(func=cmd_default)
-    sub = parser.add_subparsers(title="commands", metavar="COMMAND")
+
+    p = sub.add_parser(
+        "open",
+        parents=[common],
+        help="open a project in the app",
+        description="Open PROJECT in the desktop app.",
+    )
+    p.add_argument("project", help="project file (*.evp.json)")
+    p.set_defaults(func=cmd_open)
+
+    p = sub.add_parser(
+        "tour",
+        parents=[common],
+        help="a command-line tour of the bundled demo",
+        description="Print the evaluate table of the bundled limb demo and write "
+        "fig3.png and fig4.png.",
+    )
+    p.add_argument("--out", default="embryo-viewer-out", help="where the figures go")
+    p.set_defaults(func=cmd_default)
+
+    p = sub.add_parser(
+        "screenshot",
+        parents=[common],
+        help="render the panes off-screen (PNG)",
+        description="Render the source, W(t) and target (or one of them, or "
+        "linear vs proposed) off-screen with a fixed camera, size and lighting.",
+    )
+    p.add_argument("project", help="project file (*.evp.json)")
+    p.add_argument("--t", type=float, default=0.5, help="time in [0, 1] (default 0.5)")
+    p.add_argument("-o", "--output", default="shot.png", help="PNG file (default shot.png)")
+    p.add_argument("--size", default="1200x450", help="WxH in pixels (default 1200x450)")
+    p.add_argument("--pane", choices=["all", "source", "intermediate", "target"], default="all")
+    p.add_argument("--compare", action="store_true", help="linear and proposed side by side")
+    p.set_defaults(func=cmd_screenshot)
 
     p = sub.add_parser(
         "morph",

@@ -1,0 +1,346 @@
+"""The main window: Source | Intermediate W(t) | Target, the t-slider, the Fig. 4 dock."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+from PySide6.QtCore import Qt, QTimer
+from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtWidgets import (
+    QComboBox,
+    QDoubleSpinBox,
+    QFileDialog,
+    QHBoxLayout,
+    QLabel,
+    QMainWindow,
+    QMessageBox,
+    QProgressBar,
+    QPushButton,
+    QSlider,
+    QSplitter,
+    QVBoxLayout,
+    QWidget,
+)
+
+from embryo_viewer.app.fig4_dock import Fig4Dock
+from embryo_viewer.app.panes import MeshPane
+from embryo_viewer.app.state import AppState
+from embryo_viewer.app.worker import FitWorker
+from embryo_viewer.errors import InputError
+from embryo_viewer.io.project import load_project, save_project
+
+__all__ = ["MainWindow"]
+
+SLIDER_STEPS = 1000
+SYNTHETIC_NOTE = "synthetic models — not medical data"
+
+
+class MainWindow(QMainWindow):
+    """The embryo-viewer window. ``state`` is the model; the widgets observe it."""
+
+    def __init__(self, project_path: str | os.PathLike[str] | None = None) -> None:
+        super().__init__()
+        self.setWindowTitle("embryo-viewer")
+        self.resize(1500, 900)
+        self.state = AppState()
+        self.worker: FitWorker | None = None
+        self._build_panes()
+        self._build_timeline()
+        self._build_docks_and_status()
+        self._build_menus()
+        self._connect_state()
+        self._play = QTimer(self)
+        self._play.setInterval(33)
+        self._play.timeout.connect(self._tick)
+        if project_path is not None:
+            self.open_project(project_path)
+
+    # ------------------------------------------------------------------ layout
+    def _build_panes(self) -> None:
+        self.panes = {
+            "source": MeshPane("Source"),
+            "intermediate": MeshPane("Intermediate W(t)"),
+            "target": MeshPane("Target"),
+        }
+        split = QSplitter(Qt.Orientation.Horizontal)
+        for pane in self.panes.values():
+            split.addWidget(pane)
+        self._central = QWidget()
+        layout = QVBoxLayout(self._central)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addWidget(split, 1)
+        self.setCentralWidget(self._central)
+        self._linked = True
+        self._link_cameras()
+
+    def _build_timeline(self) -> None:
+        bar = QWidget()
+        row = QHBoxLayout(bar)
+        row.setContentsMargins(0, 0, 0, 0)
+        self.play_button = QPushButton("Play")
+        self.play_button.setCheckable(True)
+        self.play_button.toggled.connect(self._toggle_play)
+        self.slider = QSlider(Qt.Orientation.Horizontal)
+        self.slider.setRange(0, SLIDER_STEPS)
+        self.slider.setSingleStep(5)
+        self.slider.setPageStep(100)
+        self.slider.valueChanged.connect(lambda v: self.state.set_t(v / SLIDER_STEPS))
+        self.t_box = QDoubleSpinBox()
+        self.t_box.setRange(0.0, 1.0)
+        self.t_box.setDecimals(3)
+        self.t_box.setSingleStep(0.01)
+        self.t_box.setPrefix("t = ")
+        self.t_box.valueChanged.connect(self.state.set_t)
+        self.method_box = QComboBox()
+        self.method_box.addItems(["proposed", "linear"])
+        self.method_box.currentTextChanged.connect(self.state.set_method)
+        self.speed_box = QComboBox()
+        self.speed_box.addItems(["0.25x", "0.5x", "1x", "2x"])
+        self.speed_box.setCurrentText("1x")
+        self.stage_label = QLabel("")
+        for w in (
+            self.play_button,
+            self.slider,
+            self.t_box,
+            QLabel("method"),
+            self.method_box,
+            QLabel("speed"),
+            self.speed_box,
+            self.stage_label,
+        ):
+            row.addWidget(w, 1 if w is self.slider else 0)
+        self._central.layout().addWidget(bar)
+
+    def _build_docks_and_status(self) -> None:
+        self.fig4 = Fig4Dock(self)
+        self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.fig4)
+        self.progress = QProgressBar()
+        self.progress.setMaximumWidth(260)
+        self.progress.hide()
+        self.cancel_button = QPushButton("Cancel")
+        self.cancel_button.hide()
+        self.cancel_button.clicked.connect(self.cancel_fit)
+        sb = self.statusBar()
+        sb.addPermanentWidget(self.progress)
+        sb.addPermanentWidget(self.cancel_button)
+        sb.addPermanentWidget(QLabel(SYNTHETIC_NOTE))
+
+    def _build_menus(self) -> None:
+        file_menu = self.menuBar().addMenu("&File")
+        for text, key, slot in (
+            ("&Open project…", QKeySequence.StandardKey.Open, self._open_dialog),
+            ("Save project &as…", QKeySequence.StandardKey.SaveAs, self._save_as_dialog),
+            ("Export &screenshot…", None, self._screenshot_dialog),
+            ("&Quit", QKeySequence.StandardKey.Quit, self.close),
+        ):
+            act = QAction(text, self)
+            if key is not None:
+                act.setShortcut(key)
+            act.triggered.connect(slot)
+            file_menu.addAction(act)
+        view = self.menuBar().addMenu("&View")
+        reset = QAction("&Reset view", self)
+        reset.setShortcut("R")
+        reset.triggered.connect(self.reset_view)
+        view.addAction(reset)
+        self.link_action = QAction("&Link cameras", self, checkable=True, checked=True)
+        self.link_action.toggled.connect(self._set_linked)
+        view.addAction(self.link_action)
+        fit_menu = self.menuBar().addMenu("F&it")
+        refit = QAction("&Fit again", self)
+        refit.triggered.connect(self.start_fit)
+        fit_menu.addAction(refit)
+
+    def _connect_state(self) -> None:
+        s = self.state
+        s.t_changed.connect(self._on_t)
+        s.method_changed.connect(lambda _m: self._refresh_intermediate())
+        s.morphs_changed.connect(self._on_morphs)
+        s.project_changed.connect(self._on_project)
+
+    # ------------------------------------------------------------------ cameras
+    def _link_cameras(self) -> None:
+        cam = self.panes["source"].plotter.camera
+        for name in ("intermediate", "target"):
+            self.panes[name].plotter.camera = cam
+        for pane in self.panes.values():
+            pane.plotter.iren.add_observer("InteractionEvent", self._render_all)
+
+    def _set_linked(self, on: bool) -> None:
+        self._linked = on
+        if on:
+            self._link_cameras()
+            self.reset_view()
+        else:
+            for name in ("intermediate", "target"):
+                self.panes[name].plotter.camera = self.panes["source"].plotter.camera.copy()
+
+    def _render_all(self, *_args: object) -> None:
+        if self._linked:
+            for pane in self.panes.values():
+                pane.plotter.render()
+
+    def reset_view(self) -> None:
+        """Look at all three meshes across their thinnest direction, the longest one upright."""
+        src = self.panes["source"]
+        pts = [p.mesh.points for p in self.panes.values() if p.mesh is not None]
+        if not pts:
+            return
+        allp = np.vstack(pts)
+        centred = allp - allp.mean(axis=0)
+        _, _, vt = np.linalg.svd(centred[:: max(len(centred) // 20000, 1)], full_matrices=False)
+        up = vt[0] if vt[0] @ [0.0, 1.0, 0.0] >= 0 else -vt[0]
+        view = vt[2] if vt[2] @ [1.0, 0.0, 0.0] >= 0 else -vt[2]
+        src.plotter.view_vector(tuple(view), viewup=tuple(up))
+        lo, hi = allp.min(axis=0), allp.max(axis=0)
+        src.plotter.reset_camera(bounds=[lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]])
+        self._render_all()
+
+    # ------------------------------------------------------------------ project
+    def open_project(self, path: str | os.PathLike[str]) -> bool:
+        try:
+            project = load_project(path)
+        except InputError as exc:
+            QMessageBox.critical(self, "Cannot open the project", str(exc))
+            return False
+        self.state.set_project(project)
+        self.start_fit()
+        return True
+
+    def _on_project(self) -> None:
+        p = self.state.project
+        assert p is not None
+        self.setWindowTitle(f"embryo-viewer — {p.path.name if p.path else 'new project'}")
+        self.panes["source"].set_mesh(p.source.V, p.source.F, reset_camera=False)
+        self.panes["intermediate"].set_mesh(p.source.V, p.source.F, reset_camera=False)
+        self.panes["target"].set_mesh(p.target.V, p.target.F, reset_camera=False)
+        s0, s1 = (
+            p.extra.get("_side_extra", {}).get("source", {}),
+            p.extra.get("_side_extra", {}).get("target", {}),
+        )
+        if "stage" in s0 and "stage" in s1:
+            self.stage_label.setText(f"Carnegie stage {s0['stage']} → {s1['stage']}")
+        else:
+            self.stage_label.setText("")
+        self.reset_view()
+
+    def start_fit(self) -> None:
+        if self.state.project is None or (self.worker is not None and self.worker.isRunning()):
+            return
+        self.worker = FitWorker(self.state.project)
+        self.worker.progress.connect(self._on_progress)
+        self.worker.finished_ok.connect(self.state.set_morphs)
+        self.worker.failed.connect(self._on_fit_failed)
+        self.worker.cancelled.connect(self._on_fit_cancelled)
+        self.worker.finished.connect(self._fit_done)
+        self.progress.setRange(0, 0)
+        self.progress.show()
+        self.cancel_button.show()
+        self.statusBar().showMessage("Fitting W' in all 6 orders and building the morph…")
+        self.worker.start()
+
+    def cancel_fit(self) -> None:
+        if self.worker is not None:
+            self.worker.cancel()
+
+    def _on_progress(self, done: int, total: int, what: str) -> None:
+        self.progress.setRange(0, total)
+        self.progress.setValue(done)
+        self.statusBar().showMessage(f"Fitting: {what} ({done}/{total})")
+
+    def _on_fit_failed(self, message: str) -> None:
+        QMessageBox.warning(self, "The fit failed", message)
+        self.statusBar().showMessage("The fit failed: " + message)
+
+    def _on_fit_cancelled(self) -> None:
+        self.statusBar().showMessage("Fit cancelled")
+
+    def _fit_done(self) -> None:
+        self.progress.hide()
+        self.cancel_button.hide()
+
+    def _on_morphs(self) -> None:
+        morphs = self.state.morphs
+        if not morphs:
+            return
+        fit = getattr(morphs["proposed"], "fit", None)
+        if fit is not None:
+            self.statusBar().showMessage(
+                f"Fitted: order {' → '.join(fit.order)}, landmark RMS {fit.residual_rms:.4g}", 10000
+            )
+        pairs = self.state.observed_edges
+        if len(pairs) == 0:
+            from embryo_viewer.figures import choose_observed_edges
+
+            assert self.state.project is not None
+            pairs = choose_observed_edges(morphs["linear"], self.state.project.source, 4, 50)
+            self.state.observed_edges = pairs
+        self.fig4.set_data(morphs, pairs)
+        self.fig4.set_cursor(self.state.t)
+        self.panes["source"].show_edges(pairs)
+        self._refresh_intermediate()
+
+    # ------------------------------------------------------------------ timeline
+    def _on_t(self, t: float) -> None:
+        self.slider.blockSignals(True)
+        self.slider.setValue(round(t * SLIDER_STEPS))
+        self.slider.blockSignals(False)
+        self.t_box.blockSignals(True)
+        self.t_box.setValue(t)
+        self.t_box.blockSignals(False)
+        self._refresh_intermediate()
+        self.fig4.set_cursor(t)
+
+    def _refresh_intermediate(self) -> None:
+        P = self.state.positions()
+        if P is not None:
+            self.panes["intermediate"].update_points(P)
+            self.panes["intermediate"].title.setText(
+                f"Intermediate W(t), {self.state.method}, t = {self.state.t:.3f}"
+            )
+
+    def _toggle_play(self, on: bool) -> None:
+        self.play_button.setText("Pause" if on else "Play")
+        if on:
+            self._play.start()
+        else:
+            self._play.stop()
+
+    def _tick(self) -> None:
+        speed = float(self.speed_box.currentText().rstrip("x"))
+        t = self.state.t + speed * 0.033 / 4.0  # one pass in 4 s at 1x
+        self.state.set_t(t if t <= 1.0 else 0.0)  # loop
+
+    # ------------------------------------------------------------------ files
+    def _open_dialog(self) -> None:
+        path, _ = QFileDialog.getOpenFileName(
+            self, "Open project", "", "Projects (*.evp.json *.json)"
+        )
+        if path:
+            self.open_project(path)
+
+    def _save_as_dialog(self) -> None:
+        if self.state.project is None:
+            return
+        path, _ = QFileDialog.getSaveFileName(self, "Save project as", "", "Projects (*.evp.json)")
+        if path:
+            try:
+                save_project(self.state.project, path)
+            except (InputError, OSError) as exc:
+                QMessageBox.critical(self, "Cannot save", str(exc))
+
+    def _screenshot_dialog(self) -> None:
+        path, _ = QFileDialog.getSaveFileName(self, "Export screenshot", "", "PNG (*.png)")
+        if path:
+            self.grab().save(str(Path(path)))
+
+    def closeEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+        self._play.stop()
+        if self.worker is not None and self.worker.isRunning():
+            self.worker.cancel()
+            self.worker.wait(30000)
+        for pane in self.panes.values():
+            pane.close()
+        super().closeEvent(event)

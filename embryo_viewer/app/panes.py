@@ -1,0 +1,109 @@
+"""One VTK pane per mesh: source, intermediate W(t), target.
+
+The intermediate pane's actor is created once; moving the slider writes the
+new positions into its points in place and recomputes the vertex normals
+(vectorised), then renders. No geometry is computed here beyond normals.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
+from pyvistaqt import QtInteractor
+
+__all__ = ["MeshPane", "vertex_normals"]
+
+SKIN = (0.93, 0.80, 0.72)
+EDGE_COLOURS = ("#E69F00", "#56B4E9", "#009E73", "#CC79A7", "#D55E00", "#0072B2", "#F0E442")
+
+
+def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """Area-weighted unit vertex normals (n, 3) of (V (n, 3), F (m, 3))."""
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    fn = np.cross(b - a, c - a)
+    n = len(V)
+    vn = np.empty_like(V)
+    for d in range(3):
+        w = fn[:, d]
+        vn[:, d] = (
+            np.bincount(F[:, 0], weights=w, minlength=n)
+            + np.bincount(F[:, 1], weights=w, minlength=n)
+            + np.bincount(F[:, 2], weights=w, minlength=n)
+        )
+    norm = np.linalg.norm(vn, axis=1, keepdims=True)
+    return vn / np.where(norm > 0, norm, 1.0)
+
+
+class MeshPane(QWidget):
+    """A titled VTK view of one mesh."""
+
+    def __init__(self, title: str, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(2, 2, 2, 2)
+        layout.setSpacing(2)
+        self.title = QLabel(title)
+        self.title.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        self.title.setStyleSheet("font-weight: bold; padding: 2px;")
+        layout.addWidget(self.title)
+        self.plotter = QtInteractor(self, multi_samples=1, auto_update=False)
+        self.plotter.set_background("white")
+        layout.addWidget(self.plotter.interactor, 1)
+        self.mesh: pv.PolyData | None = None
+        self._F: np.ndarray | None = None
+        self._edge_actors: list = []
+
+    def set_mesh(self, V: np.ndarray, F: np.ndarray, reset_camera: bool = True) -> None:
+        """Show a new mesh (replaces the previous one)."""
+        for name in ["mesh", *self._edge_actors]:
+            self.plotter.remove_actor(name, render=False)
+        self._F = np.asarray(F, dtype=np.int64)
+        self.mesh = pv.PolyData(
+            np.array(V, dtype=np.float64), np.column_stack([np.full(len(F), 3), F]).ravel()
+        )
+        self.mesh.point_data["Normals"] = vertex_normals(self.mesh.points, self._F)
+        self.plotter.add_mesh(
+            self.mesh, color=SKIN, smooth_shading=True, specular=0.15, name="mesh"
+        )
+        self._edge_actors = []
+        if reset_camera:
+            self.plotter.view_vector((1.0, 0.15, 0.1), viewup=(0.0, 1.0, 0.0))
+            self.plotter.reset_camera()
+        self.plotter.render()
+
+    def update_points(self, P: np.ndarray) -> None:
+        """Move the shown mesh to positions ``P`` (n, 3) in place."""
+        if self.mesh is None or self._F is None:
+            return
+        self.mesh.points[:] = P
+        self.mesh.point_data["Normals"][:] = vertex_normals(self.mesh.points, self._F)
+        self.mesh.Modified()
+        self.plotter.render()
+
+    def points(self) -> np.ndarray | None:
+        return None if self.mesh is None else np.array(self.mesh.points)
+
+    def show_edges(self, pairs: np.ndarray, P: np.ndarray | None = None) -> None:
+        """Highlight vertex pairs (q, 2) as thick coloured lines (observed edges a, b, ...)."""
+        for name in self._edge_actors:
+            self.plotter.remove_actor(name)
+        self._edge_actors = []
+        if self.mesh is None:
+            return
+        pts = self.mesh.points if P is None else P
+        for j, (i, k) in enumerate(pairs):
+            name = f"edge{j}"
+            seg = pts[[i, k]]
+            mid = seg.mean(axis=0)
+            line = pv.Line(mid + 4.0 * (seg[0] - mid), mid + 4.0 * (seg[1] - mid))
+            self.plotter.add_mesh(
+                line, color=EDGE_COLOURS[j % len(EDGE_COLOURS)], line_width=5, name=name
+            )
+            self._edge_actors.append(name)
+        self.plotter.render()
+
+    def close(self) -> bool:  # QtInteractor must be closed explicitly (VTK teardown)
+        self.plotter.close()
+        return super().close()

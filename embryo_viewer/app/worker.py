@@ -1,0 +1,73 @@
+"""Building the morphs off the GUI thread, with progress and cancel."""
+
+from __future__ import annotations
+
+import traceback
+from typing import Any
+
+from PySide6.QtCore import QThread, Signal
+
+from embryo_viewer.core.fit import FitCancelled
+from embryo_viewer.errors import InputError
+from embryo_viewer.io.project import Project
+
+__all__ = ["FitWorker"]
+
+
+class FitWorker(QThread):
+    """Fits W' (all orders, every partition) and builds both morphs.
+
+    Signals:
+        progress(int, int, str): done, total, what.
+        finished_ok(dict): the morphs {"linear": ..., "proposed": ...}.
+        failed(str): a one-line message for the user.
+        cancelled(): the user cancelled.
+    """
+
+    progress = Signal(int, int, str)
+    finished_ok = Signal(dict)
+    failed = Signal(str)
+    cancelled = Signal()
+
+    def __init__(self, project: Project) -> None:
+        super().__init__()
+        self.project = project
+        self._stop = False
+
+    def cancel(self) -> None:
+        self._stop = True
+
+    def _progress(self, done: int, total: int, what: str) -> None:
+        if self._stop:
+            raise FitCancelled()
+        self.progress.emit(done, total, what)
+
+    def run(self) -> None:
+        from embryo_viewer.core.morph import build_morphs
+
+        p = self.project
+        src, dst = p.landmark_arrays()
+        try:
+            morphs: dict[str, Any] = build_morphs(
+                p.source,
+                p.target,
+                src,
+                dst,
+                p.landmark_names,
+                progress=self._progress,
+                partitions=p.partitions,
+            )
+        except FitCancelled:
+            self.cancelled.emit()
+            return
+        except InputError as exc:
+            self.failed.emit(str(exc))
+            return
+        except Exception as exc:  # a bug: tell the user, keep the app alive
+            traceback.print_exc()
+            self.failed.emit(f"internal error: {type(exc).__name__}: {exc}")
+            return
+        if self._stop:
+            self.cancelled.emit()
+            return
+        self.finished_ok.emit(morphs)

@@ -1,0 +1,96 @@
+"""The app driven through its real widgets."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from embryo_viewer.cli import main
+
+DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb" / "limb.evp.json"
+
+
+@pytest.fixture
+def window(qtbot):  # type: ignore[no-untyped-def]
+    from embryo_viewer.app.main_window import MainWindow
+
+    w = MainWindow(DEMO)
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitUntil(lambda: bool(w.state.morphs), timeout=60_000)
+    yield w
+    w.close()
+
+
+def test_slider_drives_the_intermediate_pane(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    window.slider.setValue(350)
+    assert window.state.t == pytest.approx(0.35)
+    expected = window.state.morphs["proposed"].evaluate(0.35)
+    np.testing.assert_allclose(window.panes["intermediate"].points(), expected, atol=1e-12)
+    assert window.t_box.value() == pytest.approx(0.35)
+    # the typed value moves the slider
+    window.t_box.setValue(0.8)
+    assert window.slider.value() == 800
+    np.testing.assert_allclose(
+        window.panes["intermediate"].points(),
+        window.state.morphs["proposed"].evaluate(0.8),
+        atol=1e-12,
+    )
+
+
+def test_method_switch_shows_linear(window) -> None:  # type: ignore[no-untyped-def]
+    window.slider.setValue(500)
+    window.method_box.setCurrentText("linear")
+    lin = window.state.morphs["linear"].evaluate(0.5)
+    np.testing.assert_allclose(window.panes["intermediate"].points(), lin, atol=1e-12)
+    assert "linear" in window.panes["intermediate"].title.text()
+
+
+def test_fig4_dock_has_the_rates_and_a_cursor(window) -> None:  # type: ignore[no-untyped-def]
+    assert set(window.fig4.rates) == {"linear", "proposed"}
+    assert window.fig4.rates["linear"].shape == (100, 4)
+    window.slider.setValue(250)
+    assert window.fig4._cursors[0].get_xdata()[0] == pytest.approx(25.0)
+
+
+def test_play_advances_and_loops(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    window.state.set_t(0.98)
+    window.play_button.setChecked(True)
+    qtbot.waitUntil(lambda: window.state.t < 0.5, timeout=5_000)  # looped past 1
+    window.play_button.setChecked(False)
+
+
+def test_source_and_target_shown(window) -> None:  # type: ignore[no-untyped-def]
+    p = window.state.project
+    np.testing.assert_allclose(window.panes["source"].points(), p.source.V)
+    np.testing.assert_allclose(window.panes["target"].points(), p.target.V)
+
+
+def test_bad_project_gives_a_dialog_not_a_crash(qtbot, tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    from PySide6.QtWidgets import QMessageBox
+
+    from embryo_viewer.app.main_window import MainWindow
+
+    seen = []
+    monkeypatch.setattr(QMessageBox, "critical", lambda *a, **k: seen.append(a[2]))
+    bad = tmp_path / "bad.evp.json"
+    bad.write_text('{"format": "nope"}')
+    w = MainWindow()
+    qtbot.addWidget(w)
+    assert not w.open_project(bad)
+    assert seen and "'format' is 'nope'" in seen[0]
+    w.close()
+
+
+def test_screenshot_command_is_deterministic(tmp_path) -> None:
+    a, b = tmp_path / "a.png", tmp_path / "b.png"
+    assert main(["screenshot", str(DEMO), "--t", "0.5", "-o", str(a), "--size", "600x300"]) == 0
+    assert main(["screenshot", str(DEMO), "--t", "0.5", "-o", str(b), "--size", "600x300"]) == 0
+    assert a.read_bytes() == b.read_bytes()
+    from matplotlib.image import imread
+
+    img = imread(a)
+    assert img.shape[:2] == (300, 600)
+    assert img[..., :3].std() > 0.01  # not blank
