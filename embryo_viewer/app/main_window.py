@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
 )
 
 from embryo_viewer.app.fig4_dock import Fig4Dock
+from embryo_viewer.app.landmark_dock import LandmarkDock
 from embryo_viewer.app.panes import MeshPane
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.worker import FitWorker
@@ -116,6 +117,9 @@ class MainWindow(QMainWindow):
     def _build_docks_and_status(self) -> None:
         self.fig4 = Fig4Dock(self)
         self.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, self.fig4)
+        self.landmark_dock = LandmarkDock(self.state, self)
+        self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.landmark_dock)
+        self.landmark_dock.placing_toggled.connect(self._set_placing)
         self.progress = QProgressBar()
         self.progress.setMaximumWidth(260)
         self.progress.hide()
@@ -148,6 +152,13 @@ class MainWindow(QMainWindow):
         self.link_action = QAction("&Link cameras", self, checkable=True, checked=True)
         self.link_action.toggled.connect(self._set_linked)
         view.addAction(self.link_action)
+        edit = self.menuBar().addMenu("&Edit")
+        undo = self.state.undo_stack.createUndoAction(self, "&Undo")
+        undo.setShortcut(QKeySequence.StandardKey.Undo)
+        redo = self.state.undo_stack.createRedoAction(self, "&Redo")
+        redo.setShortcut(QKeySequence.StandardKey.Redo)
+        edit.addAction(undo)
+        edit.addAction(redo)
         fit_menu = self.menuBar().addMenu("F&it")
         refit = QAction("&Fit again", self)
         refit.triggered.connect(self.start_fit)
@@ -159,6 +170,9 @@ class MainWindow(QMainWindow):
         s.method_changed.connect(lambda _m: self._refresh_intermediate())
         s.morphs_changed.connect(self._on_morphs)
         s.project_changed.connect(self._on_project)
+        s.landmarks_changed.connect(self._show_landmarks)
+        s.pending_changed.connect(self._show_landmarks)
+        s.stale_changed.connect(self._on_stale)
 
     # ------------------------------------------------------------------ cameras
     def _link_cameras(self) -> None:
@@ -225,6 +239,7 @@ class MainWindow(QMainWindow):
         else:
             self.stage_label.setText("")
         self.reset_view()
+        self._show_landmarks()
 
     def start_fit(self) -> None:
         if self.state.project is None or (self.worker is not None and self.worker.isRunning()):
@@ -281,6 +296,31 @@ class MainWindow(QMainWindow):
         self.fig4.set_cursor(self.state.t)
         self.panes["source"].show_edges(pairs)
         self._refresh_intermediate()
+
+    # ------------------------------------------------------------------ landmarks
+    def _set_placing(self, on: bool) -> None:
+        self.panes["source"].set_picking(on, lambda p: self.state.place("source", p))
+        self.panes["target"].set_picking(on, lambda p: self.state.place("target", p))
+        self.statusBar().showMessage(
+            "Placing landmarks: click the source surface, then the target surface" if on else ""
+        )
+
+    def _show_landmarks(self) -> None:
+        p = self.state.project
+        if p is None:
+            return
+        src, dst = p.landmark_arrays()
+        names = p.landmark_names
+        if self.state.pending_source is not None:
+            src = np.vstack([src, self.state.pending_source[None]])
+            self.panes["source"].show_landmarks(src, [*names, "(new)"])
+        else:
+            self.panes["source"].show_landmarks(src, names)
+        self.panes["target"].show_landmarks(dst, names)
+
+    def _on_stale(self, stale: bool) -> None:
+        if stale:
+            self.statusBar().showMessage("Landmarks edited: the fit is stale (Fit → Fit again)")
 
     # ------------------------------------------------------------------ timeline
     def _on_t(self, t: float) -> None:

@@ -104,6 +104,48 @@ class MeshPane(QWidget):
             self._edge_actors.append(name)
         self.plotter.render()
 
+    def show_landmarks(self, points: np.ndarray, labels: list[str]) -> None:
+        """Landmarks as labelled spheres (one colour per pair, the same on both sides)."""
+        for name in ("landmarks", "landmark_labels"):
+            self.plotter.remove_actor(name, render=False)
+        if len(points):
+            pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+            colours = np.array([EDGE_COLOURS[i % len(EDGE_COLOURS)] for i in range(len(pts))])
+            cloud = pv.PolyData(pts)
+            cloud.point_data["pair"] = np.arange(len(pts)) % len(EDGE_COLOURS)
+            self.plotter.add_points(
+                cloud,
+                scalars="pair",
+                cmap=list(EDGE_COLOURS),
+                clim=(0, len(EDGE_COLOURS) - 1),
+                point_size=12,
+                render_points_as_spheres=True,
+                show_scalar_bar=False,
+                name="landmarks",
+            )
+            self.plotter.add_point_labels(
+                pts,
+                labels,
+                font_size=11,
+                point_size=1,
+                shape_opacity=0.5,
+                name="landmark_labels",
+                always_visible=True,
+            )
+            del colours
+        self.plotter.render()
+
+    def set_picking(self, on: bool, callback) -> None:  # type: ignore[no-untyped-def]
+        """Left clicks on the surface call ``callback(point (3,))`` while ``on``."""
+        self.plotter.disable_picking()
+        if on:
+            self.plotter.enable_surface_point_picking(
+                callback=lambda p: callback(np.asarray(p, dtype=np.float64)),
+                show_message=False,
+                show_point=False,
+                left_clicking=True,
+            )
+
     def close(self) -> bool:  # QtInteractor must be closed explicitly (VTK teardown)
         self.plotter.close()
         return super().close()

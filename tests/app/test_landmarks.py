@@ -1,0 +1,111 @@
+"""Landmark editing: placing by clicks, rename, delete, undo and redo, stale fit."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from embryo_viewer.core.closest import closest_points
+
+DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb" / "limb.evp.json"
+
+
+@pytest.fixture
+def window(qtbot):  # type: ignore[no-untyped-def]
+    from embryo_viewer.app.main_window import MainWindow
+
+    w = MainWindow(DEMO)
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitExposed(w)
+    qtbot.waitUntil(lambda: bool(w.state.morphs), timeout=60_000)
+    yield w
+    w.close()
+
+
+def test_place_rename_delete_undo_redo(window) -> None:  # type: ignore[no-untyped-def]
+    state = window.state
+    n = len(state.project.landmarks)
+    a, b = state.project.source.V[10], state.project.target.V[10]
+    state.place("target", b)  # no source point waiting: ignored
+    assert len(state.project.landmarks) == n
+    state.place("source", a)
+    assert state.pending_source is not None
+    state.place("target", b)
+    assert len(state.project.landmarks) == n + 1 and state.stale
+    new = state.project.landmarks[-1]
+    np.testing.assert_allclose(new.source, a)
+    assert window.landmark_dock.table.rowCount() == n + 1
+    state.rename_landmark(n, "elbow_tip")
+    assert state.project.landmarks[n].name == "elbow_tip"
+    state.rename_landmark(n, state.project.landmarks[0].name)  # duplicate name: refused
+    assert state.project.landmarks[n].name == "elbow_tip"
+    state.remove_landmark(0)
+    assert len(state.project.landmarks) == n
+    stack = state.undo_stack
+    stack.undo()  # the delete
+    assert len(state.project.landmarks) == n + 1
+    stack.undo()  # the rename
+    assert state.project.landmarks[n].name != "elbow_tip"
+    stack.undo()  # the placement
+    assert len(state.project.landmarks) == n
+    stack.redo()
+    stack.redo()
+    assert state.project.landmarks[n].name == "elbow_tip"
+
+
+def _screen_position(pane, point: np.ndarray) -> tuple[int, int]:  # type: ignore[no-untyped-def]
+    ren = pane.plotter.renderer
+    ren.SetWorldPoint(*point, 1.0)
+    ren.WorldToDisplay()
+    x, y, _ = ren.GetDisplayPoint()
+    return round(x), round(y)
+
+
+def _facing_vertex(pane, mesh) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """A vertex in the middle of the mesh that faces the camera."""
+    from embryo_viewer.app.panes import vertex_normals
+
+    cam = np.array(pane.plotter.camera.position)
+    n = vertex_normals(mesh.V, mesh.F)
+    to_cam = cam - mesh.V
+    to_cam /= np.linalg.norm(to_cam, axis=1)[:, None]
+    facing = np.einsum("ij,ij->i", n, to_cam)
+    middle = np.linalg.norm(mesh.V - mesh.V.mean(axis=0), axis=1)
+    score = facing - 0.5 * middle / middle.max()
+    return mesh.V[int(np.argmax(score))]
+
+
+def test_click_on_the_panes_places_a_landmark_on_the_surfaces(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    state = window.state
+    n = len(state.project.landmarks)
+    window.landmark_dock.place_button.setChecked(True)
+    aimed = {}
+    for side, mesh in (("source", state.project.source), ("target", state.project.target)):
+        pane = window.panes[side]
+        aimed[side] = _facing_vertex(pane, mesh)
+        x, y = _screen_position(pane, aimed[side])
+        pane.plotter.iren._mouse_left_button_click(x, y)
+        qtbot.wait(50)
+    assert len(state.project.landmarks) == n + 1
+    lm = state.project.landmarks[-1]
+    for side, mesh, point in (
+        ("source", state.project.source, lm.source),
+        ("target", state.project.target, lm.target),
+    ):
+        _, _, d = closest_points(mesh.V, mesh.F, point[None])
+        assert d[0] < 1e-6 * mesh.bbox_diagonal  # on the surface that was clicked
+        # where the click aimed (one pixel is about 1/300 of the view)
+        assert np.linalg.norm(point - aimed[side]) < 0.02 * mesh.bbox_diagonal
+    window.landmark_dock.place_button.setChecked(False)
+
+
+def test_refit_after_edit_clears_stale(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    state = window.state
+    state.remove_landmark(len(state.project.landmarks) - 1)
+    assert state.stale
+    window.start_fit()
+    qtbot.waitUntil(lambda: not state.stale, timeout=60_000)
+    assert len(state.project.landmarks) == 17
