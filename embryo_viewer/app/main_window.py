@@ -24,6 +24,12 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from embryo_viewer.app.autosave import (
+    autosave_path,
+    clear_autosave,
+    read_autosave_origin,
+    write_autosave,
+)
 from embryo_viewer.app.fig4_dock import Fig4Dock
 from embryo_viewer.app.landmark_dock import LandmarkDock
 from embryo_viewer.app.panes import MeshPane
@@ -55,7 +61,11 @@ class MainWindow(QMainWindow):
         self._play = QTimer(self)
         self._play.setInterval(33)
         self._play.timeout.connect(self._tick)
-        if project_path is not None:
+        self._autosave_timer = QTimer(self)
+        self._autosave_timer.setInterval(60_000)
+        self._autosave_timer.timeout.connect(self.autosave)
+        self._autosave_timer.start()
+        if not self._offer_recovery() and project_path is not None:
             self.open_project(project_path)
 
     # ------------------------------------------------------------------ layout
@@ -135,6 +145,7 @@ class MainWindow(QMainWindow):
         file_menu = self.menuBar().addMenu("&File")
         for text, key, slot in (
             ("&Open project…", QKeySequence.StandardKey.Open, self._open_dialog),
+            ("&Save project", QKeySequence.StandardKey.Save, self.save),
             ("Save project &as…", QKeySequence.StandardKey.SaveAs, self._save_as_dialog),
             ("Export &screenshot…", None, self._screenshot_dialog),
             ("&Quit", QKeySequence.StandardKey.Quit, self.close),
@@ -173,6 +184,7 @@ class MainWindow(QMainWindow):
         s.landmarks_changed.connect(self._show_landmarks)
         s.pending_changed.connect(self._show_landmarks)
         s.stale_changed.connect(self._on_stale)
+        s.undo_stack.indexChanged.connect(self._on_undo_index)
 
     # ------------------------------------------------------------------ cameras
     def _link_cameras(self) -> None:
@@ -371,13 +383,93 @@ class MainWindow(QMainWindow):
             except (InputError, OSError) as exc:
                 QMessageBox.critical(self, "Cannot save", str(exc))
 
+    def save(self) -> bool:
+        """Save to the project's own file (atomic); Save As when it has none."""
+        p = self.state.project
+        if p is None:
+            return False
+        if p.path is None:
+            self._save_as_dialog()
+            return self.state.undo_stack.isClean()
+        try:
+            save_project(p)
+        except (InputError, OSError) as exc:
+            QMessageBox.critical(self, "Cannot save", str(exc))
+            return False
+        self.state.undo_stack.setClean()
+        clear_autosave()
+        self.statusBar().showMessage(f"Saved {p.path}", 5000)
+        return True
+
+    def _on_undo_index(self, _index: int) -> None:
+        self.autosave()
+
+    def autosave(self) -> None:
+        if self.state.project is not None and not self.state.undo_stack.isClean():
+            try:
+                write_autosave(self.state.project)
+            except OSError as exc:
+                self.statusBar().showMessage(f"Autosave failed: {exc}", 10000)
+
+    def _offer_recovery(self) -> bool:
+        path = autosave_path()
+        if not path.exists():
+            return False
+        origin = read_autosave_origin(path) or "an unsaved project"
+        answer = QMessageBox.question(
+            self,
+            "Recover unsaved work?",
+            f"embryo-viewer did not close cleanly. Recover the unsaved changes to {origin}?",
+            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
+        )
+        if answer != QMessageBox.StandardButton.Yes:
+            clear_autosave()
+            return False
+        try:
+            project = load_project(path)
+        except InputError as exc:
+            QMessageBox.critical(self, "Cannot recover", str(exc))
+            clear_autosave()
+            return False
+        project.path = Path(origin) if origin != "an unsaved project" else None
+        project.extra.pop("autosave_of", None)
+        self.state.set_project(project)
+        self.state.landmarks_edited()
+        self.state.dirty_recovered = True
+        self.start_fit()
+        return True
+
     def _screenshot_dialog(self) -> None:
         path, _ = QFileDialog.getSaveFileName(self, "Export screenshot", "", "PNG (*.png)")
         if path:
             self.grab().save(str(Path(path)))
 
     def closeEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+        dirty = self.state.project is not None and (
+            not self.state.undo_stack.isClean() or getattr(self.state, "dirty_recovered", False)
+        )
+        if dirty:
+            answer = QMessageBox.question(
+                self,
+                "Unsaved changes",
+                "Save the changes to the project before closing?",
+                QMessageBox.StandardButton.Save
+                | QMessageBox.StandardButton.Discard
+                | QMessageBox.StandardButton.Cancel,
+            )
+            if answer == QMessageBox.StandardButton.Cancel:
+                event.ignore()
+                return
+            if answer == QMessageBox.StandardButton.Save and not self.save():
+                event.ignore()
+                return
+        clear_autosave()
         self._play.stop()
+        self._autosave_timer.stop()
+        try:
+            self.state.undo_stack.indexChanged.disconnect(self._on_undo_index)
+        except (RuntimeError, TypeError):
+            pass
         if self.worker is not None and self.worker.isRunning():
             self.worker.cancel()
             self.worker.wait(30000)

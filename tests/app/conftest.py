@@ -13,3 +13,16 @@ def _need_display() -> None:
         if os.environ.get("CI") == "true":
             pytest.fail("no virtual screen (Xvfb) in CI: the GUI tests must run")
         pytest.skip("no display (install xvfb to run the GUI tests)")
+
+
+@pytest.fixture(autouse=True)
+def _autosave_dir(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setenv("EMBRYO_VIEWER_AUTOSAVE_DIR", str(tmp_path / "autosave"))
+
+
+@pytest.fixture(autouse=True)
+def _no_modal_questions(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """Closing a window with edits asks a question; tests answer Discard unless they say else."""
+    from PySide6.QtWidgets import QMessageBox
+
+    monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Discard)

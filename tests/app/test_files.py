@@ -1,0 +1,77 @@
+"""Save, reopen, autosave and recovery, the unsaved-changes prompt."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PySide6.QtWidgets import QMessageBox
+
+from embryo_viewer.app.autosave import autosave_path
+from embryo_viewer.io.project import load_project
+
+DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb"
+
+
+@pytest.fixture
+def project(tmp_path: Path) -> Path:
+    for f in DEMO.iterdir():
+        shutil.copy(f, tmp_path / f.name)
+    return tmp_path / "limb.evp.json"
+
+
+def _window(qtbot, path):  # type: ignore[no-untyped-def]
+    from embryo_viewer.app.main_window import MainWindow
+
+    w = MainWindow(path)
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitUntil(lambda: bool(w.state.morphs) or w.worker is None, timeout=60_000)
+    return w
+
+
+def _add_pair(w) -> None:  # type: ignore[no-untyped-def]
+    p = w.state.project
+    w.state.place("source", p.source.V[33])
+    w.state.place("target", p.target.V[33])
+
+
+def test_save_and_reopen(qtbot, project: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    w = _window(qtbot, project)
+    _add_pair(w)
+    assert autosave_path().exists()  # edits are autosaved
+    assert w.save()
+    assert not autosave_path().exists()
+    w.close()
+    again = load_project(project)
+    assert len(again.landmarks) == 19
+    np.testing.assert_allclose(again.landmarks[-1].source, again.source.V[33], atol=1e-12)
+
+
+def test_recovery_after_a_crash(qtbot, project: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    w = _window(qtbot, project)
+    _add_pair(w)
+    assert autosave_path().exists()
+    # as after a crash: the autosave is still there when the app starts again
+    monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Yes)
+    w2 = _window(qtbot, project)
+    assert len(w2.state.project.landmarks) == 19
+    assert w2.state.project.path == project.resolve()
+    # closing asks about the unsaved changes; discard them
+    monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Discard)
+    w2.close()
+    assert not autosave_path().exists()
+    assert len(load_project(project).landmarks) == 18
+    w.close()
+
+
+def test_close_can_be_cancelled(qtbot, project: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    w = _window(qtbot, project)
+    _add_pair(w)
+    monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Cancel)
+    w.close()
+    assert w.isVisible()
+    monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Discard)
+    w.close()
