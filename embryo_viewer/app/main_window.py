@@ -9,6 +9,7 @@ import numpy as np
 from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import (
+    QCheckBox,
     QComboBox,
     QDoubleSpinBox,
     QFileDialog,
@@ -110,6 +111,11 @@ class MainWindow(QMainWindow):
         self.speed_box = QComboBox()
         self.speed_box.addItems(["0.25x", "0.5x", "1x", "2x"])
         self.speed_box.setCurrentText("1x")
+        self.colour_box = QComboBox()
+        self.colour_box.addItems(["plain", "change rate", "non-monotone edges"])
+        self.colour_box.currentTextChanged.connect(lambda _t: self._recolour())
+        self.compare_box = QCheckBox("compare linear | proposed")
+        self.compare_box.toggled.connect(self._set_compare)
         self.stage_label = QLabel("")
         for w in (
             self.play_button,
@@ -119,6 +125,9 @@ class MainWindow(QMainWindow):
             self.method_box,
             QLabel("speed"),
             self.speed_box,
+            QLabel("colour"),
+            self.colour_box,
+            self.compare_box,
             self.stage_label,
         ):
             row.addWidget(w, 1 if w is self.slider else 0)
@@ -178,7 +187,7 @@ class MainWindow(QMainWindow):
     def _connect_state(self) -> None:
         s = self.state
         s.t_changed.connect(self._on_t)
-        s.method_changed.connect(lambda _m: self._refresh_intermediate())
+        s.method_changed.connect(lambda _m: self._recolour())
         s.morphs_changed.connect(self._on_morphs)
         s.project_changed.connect(self._on_project)
         s.landmarks_changed.connect(self._show_landmarks)
@@ -188,41 +197,65 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ cameras
     def _link_cameras(self) -> None:
-        cam = self.panes["source"].plotter.camera
-        for name in ("intermediate", "target"):
-            self.panes[name].plotter.camera = cam
+        """Each pane keeps its own focal point (its mesh's centre); rotation, zoom and view-up
+        follow the pane being moved."""
         for pane in self.panes.values():
-            pane.plotter.iren.add_observer("InteractionEvent", self._render_all)
+            pane.plotter.iren.add_observer("InteractionEvent", self._sync_from)
+
+    def _sync_from(self, caller: object = None, _event: object = None) -> None:
+        if not self._linked:
+            return
+        src = next(
+            (p for p in self.panes.values() if p.plotter.iren.interactor is caller),
+            self.panes["source"],
+        )
+        self._copy_view(src)
+
+    def _copy_view(self, src: MeshPane) -> None:
+        cam = src.plotter.camera
+        direction = np.array(cam.position) - np.array(cam.focal_point)
+        for pane in self.panes.values():
+            if pane is src:
+                continue
+            other = pane.plotter.camera
+            focal = np.array(other.focal_point)
+            other.position = tuple(focal + direction)
+            other.up = cam.up
+            other.view_angle = cam.view_angle
+            other.parallel_scale = cam.parallel_scale
+            pane.plotter.renderer.ResetCameraClippingRange()
+            pane.plotter.render()
+        src.plotter.render()
 
     def _set_linked(self, on: bool) -> None:
         self._linked = on
         if on:
-            self._link_cameras()
             self.reset_view()
-        else:
-            for name in ("intermediate", "target"):
-                self.panes[name].plotter.camera = self.panes["source"].plotter.camera.copy()
-
-    def _render_all(self, *_args: object) -> None:
-        if self._linked:
-            for pane in self.panes.values():
-                pane.plotter.render()
 
     def reset_view(self) -> None:
-        """Look at all three meshes across their thinnest direction, the longest one upright."""
-        src = self.panes["source"]
-        pts = [p.mesh.points for p in self.panes.values() if p.mesh is not None]
-        if not pts:
+        """Every pane looks at its own mesh across the thinnest direction of all three, the
+        longest direction upright, at one common zoom."""
+        meshes = [p for p in self.panes.values() if p.mesh is not None]
+        if not meshes:
             return
-        allp = np.vstack(pts)
+        allp = np.vstack([np.asarray(p.mesh.points) for p in meshes])
         centred = allp - allp.mean(axis=0)
         _, _, vt = np.linalg.svd(centred[:: max(len(centred) // 20000, 1)], full_matrices=False)
         up = vt[0] if vt[0] @ [0.0, 1.0, 0.0] >= 0 else -vt[0]
         view = vt[2] if vt[2] @ [1.0, 0.0, 0.0] >= 0 else -vt[2]
-        src.plotter.view_vector(tuple(view), viewup=tuple(up))
-        lo, hi = allp.min(axis=0), allp.max(axis=0)
-        src.plotter.reset_camera(bounds=[lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]])
-        self._render_all()
+        radius = max(
+            float(np.linalg.norm(np.ptp(np.asarray(p.mesh.points), axis=0))) for p in meshes
+        )
+        for pane in meshes:
+            pts = np.asarray(pane.mesh.points)
+            centre = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
+            cam = pane.plotter.camera
+            cam.focal_point = tuple(centre)
+            cam.up = tuple(up)
+            cam.view_angle = 30.0
+            cam.position = tuple(centre + view * (1.9 * radius))
+            pane.plotter.renderer.ResetCameraClippingRange()
+            pane.plotter.render()
 
     # ------------------------------------------------------------------ project
     def open_project(self, path: str | os.PathLike[str]) -> bool:
@@ -346,12 +379,66 @@ class MainWindow(QMainWindow):
         self.fig4.set_cursor(t)
 
     def _refresh_intermediate(self) -> None:
-        P = self.state.positions()
-        if P is not None:
-            self.panes["intermediate"].update_points(P)
-            self.panes["intermediate"].title.setText(
-                f"Intermediate W(t), {self.state.method}, t = {self.state.t:.3f}"
+        if not self.state.morphs:
+            return
+        pane = self.panes["intermediate"]
+        compare = self.compare_box.isChecked()
+        method = "proposed" if compare else self.state.method
+        if self.colour_box.currentText() == "change rate":
+            pane.update_scalars(self._rates(method))
+        pane.update_points(self.state.positions(method))
+        if compare:
+            self.panes["source"].update_points(self.state.positions("linear"))
+            self.panes["source"].title.setText(f"Linear W(t), t = {self.state.t:.3f}")
+        pane.title.setText(f"Intermediate W(t), {method}, t = {self.state.t:.3f}")
+
+    def _rates(self, method: str) -> np.ndarray:
+        """Per-vertex change rate of the intermediate at the current t (from the core)."""
+        from embryo_viewer.core.criterion import vertex_rates
+
+        p = self.state.project
+        assert p is not None
+        t0 = min(self.state.t, 0.99)
+        morph = self.state.morphs[method]
+        return vertex_rates(morph.evaluate(t0), morph.evaluate(t0 + 0.01), p.source.edges)
+
+    def _recolour(self) -> None:
+        mode = self.colour_box.currentText()
+        pane = self.panes["intermediate"]
+        if not self.state.morphs or self.state.project is None:
+            return
+        method = "proposed" if self.compare_box.isChecked() else self.state.method
+        if mode == "plain":
+            pane.set_colouring(None)
+        elif mode == "change rate":
+            r = self._rates(method)
+            lim = float(np.percentile(np.abs(r), 99)) or 1e-6
+            pane.set_colouring(r, "RdBu_r", (-lim, lim), "change rate per 1/100 of t")
+        else:
+            from embryo_viewer.core.criterion import vertex_flags
+
+            p = self.state.project
+            crit = self.state.morphs[method].evaluate_criterion(p.source.edges, steps=50)
+            flags = vertex_flags(~crit.monotone, p.source.edges, p.source.n_vertices)
+            pane.set_colouring(
+                flags.astype(float),
+                "coolwarm",
+                (0.0, 1.0),
+                f"non-monotone edges ({crit.non_monotone_edges} of {crit.edges})",
             )
+        self._refresh_intermediate()
+
+    def _set_compare(self, on: bool) -> None:
+        p = self.state.project
+        if p is None:
+            return
+        if on:  # the source pane shows linear W(t): its landmarks would float
+            self.panes["source"].show_landmarks(np.zeros((0, 3)), [])
+        else:
+            self.panes["source"].update_points(p.source.V)
+            self.panes["source"].title.setText("Source")
+            self._show_landmarks()
+        self._recolour()
 
     def _toggle_play(self, on: bool) -> None:
         self.play_button.setText("Pause" if on else "Play")

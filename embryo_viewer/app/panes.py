@@ -73,6 +73,51 @@ class MeshPane(QWidget):
             self.plotter.reset_camera()
         self.plotter.render()
 
+    def set_colouring(
+        self,
+        values: np.ndarray | None,
+        cmap: str = "RdBu_r",
+        clim: tuple[float, float] | None = None,
+        title: str = "",
+    ) -> None:
+        """Colour the mesh by per-vertex ``values`` (n,) with a colour bar, or plain (None)."""
+        if self.mesh is None:
+            return
+        self.plotter.remove_actor("mesh", render=False)
+        self.plotter.remove_scalar_bar() if self.plotter.scalar_bars else None
+        if values is None:
+            self.plotter.add_mesh(
+                self.mesh, color=SKIN, smooth_shading=True, specular=0.15, name="mesh"
+            )
+        else:
+            self.mesh.point_data["colour"] = np.asarray(values, dtype=np.float64)
+            self.plotter.add_mesh(
+                self.mesh,
+                scalars="colour",
+                cmap=cmap,
+                clim=clim,
+                smooth_shading=True,
+                name="mesh",
+                scalar_bar_args={
+                    "title": title,
+                    "vertical": False,
+                    "position_x": 0.15,
+                    "position_y": 0.03,
+                    "width": 0.7,
+                    "height": 0.05,
+                    "fmt": "%.2g",
+                    "n_labels": 3,
+                    "title_font_size": 12,
+                    "label_font_size": 11,
+                    "color": "black",
+                },
+            )
+        self.plotter.render()
+
+    def update_scalars(self, values: np.ndarray) -> None:
+        if self.mesh is not None and "colour" in self.mesh.point_data:
+            self.mesh.point_data["colour"][:] = values
+
     def update_points(self, P: np.ndarray) -> None:
         """Move the shown mesh to positions ``P`` (n, 3) in place."""
         if self.mesh is None or self._F is None:

@@ -28,6 +28,8 @@ __all__ = [
     "evaluate_trajectory",
     "monotone_mask",
     "sign_changes",
+    "vertex_flags",
+    "vertex_rates",
 ]
 
 
@@ -210,3 +212,30 @@ def evaluate_trajectory(
         sign_changes=changes,
         observed_rates=np.array(obs_rates).reshape(steps, -1),
     )
+
+
+def vertex_rates(before: np.ndarray, after: np.ndarray, edges: np.ndarray) -> np.ndarray:
+    """Per-vertex mean change rate of the incident edges between two frames.
+
+    Args:
+        before, after: (n, 3) positions at t and t + dt.
+        edges: (e, 2) int64.
+
+    Returns:
+        (n,) float64 mean of ``(l_after - l_before) / l_before`` over each vertex's edges.
+    """
+    r = _rate(edge_lengths(before, edges), edge_lengths(after, edges))
+    n = len(before)
+    total = np.bincount(edges[:, 0], weights=r, minlength=n) + np.bincount(
+        edges[:, 1], weights=r, minlength=n
+    )
+    count = np.bincount(edges[:, 0], minlength=n) + np.bincount(edges[:, 1], minlength=n)
+    return total / np.maximum(count, 1)
+
+
+def vertex_flags(edge_mask: np.ndarray, edges: np.ndarray, n: int) -> np.ndarray:
+    """(n,) bool: the vertex touches an edge where ``edge_mask`` (e,) is True."""
+    out = np.zeros(n, dtype=bool)
+    out[edges[edge_mask, 0]] = True
+    out[edges[edge_mask, 1]] = True
+    return out

@@ -94,3 +94,36 @@ def test_screenshot_command_is_deterministic(tmp_path) -> None:
     img = imread(a)
     assert img.shape[:2] == (300, 600)
     assert img[..., :3].std() > 0.01  # not blank
+
+
+def test_colour_by_rate_and_non_monotone(window) -> None:  # type: ignore[no-untyped-def]
+    from embryo_viewer.core.criterion import vertex_rates
+
+    window.slider.setValue(300)
+    window.colour_box.setCurrentText("change rate")
+    pane = window.panes["intermediate"]
+    morph = window.state.morphs["proposed"]
+    edges = window.state.project.source.edges
+    expected = vertex_rates(morph.evaluate(0.3), morph.evaluate(0.31), edges)
+    np.testing.assert_allclose(pane.mesh.point_data["colour"], expected)
+    assert pane.plotter.scalar_bars
+    window.colour_box.setCurrentText("non-monotone edges")
+    flags = pane.mesh.point_data["colour"]
+    assert set(np.unique(flags)) <= {0.0, 1.0}
+    window.colour_box.setCurrentText("plain")
+    assert not pane.plotter.scalar_bars
+
+
+def test_compare_mode_shows_linear_and_proposed(window) -> None:  # type: ignore[no-untyped-def]
+    window.slider.setValue(600)
+    window.compare_box.setChecked(True)
+    np.testing.assert_allclose(
+        window.panes["source"].points(), window.state.morphs["linear"].evaluate(0.6), atol=1e-12
+    )
+    np.testing.assert_allclose(
+        window.panes["intermediate"].points(),
+        window.state.morphs["proposed"].evaluate(0.6),
+        atol=1e-12,
+    )
+    window.compare_box.setChecked(False)
+    np.testing.assert_allclose(window.panes["source"].points(), window.state.project.source.V)
