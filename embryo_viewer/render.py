@@ -64,7 +64,7 @@ def render_strip(
         pl.add_text(label, position="upper_edge", font_size=11, color="black")
         pl.view_vector(view, viewup=(0.0, 1.0, 0.0))
         pl.reset_camera()
-        pl.camera.zoom(1.15)
+        pl.camera.zoom(0.85)
     if footer:
         pl.subplot(rows - 1, cols - 1)
         pl.add_text(footer, position="lower_left", font_size=8, color="dimgray")
