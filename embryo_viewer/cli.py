@@ -86,7 +86,7 @@ def _morphs(project: Any, methods: Sequence[str]) -> dict[str, Any]:
 
 def _landmark_residual_rms(project: Any, morph: Any) -> float:
     """RMS distance between the source landmarks carried by W(1) and the target landmarks."""
-    from embryo_viewer.core.closest import closest_points
+    from embryo_viewer.core.closest import barycentric, closest_points
 
     src, dst = project.landmark_arrays()
     if len(src) == 0:
@@ -94,24 +94,10 @@ def _landmark_residual_rms(project: Any, morph: Any) -> float:
     V, F = project.source.V, project.source.F
     pts, face, _ = closest_points(V, F, src)
     a, b, c = (V[F[face, i]] for i in range(3))
-    bary = _barycentric(pts, a, b, c)
+    bary = barycentric(pts, a, b, c)
     end = morph.evaluate(1.0)
     carried = sum(bary[:, i : i + 1] * end[F[face, i]] for i in range(3))
     return float(np.sqrt(np.mean(np.sum((carried - dst) ** 2, axis=1))))
-
-
-def _barycentric(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
-    v0, v1, v2 = b - a, c - a, p - a
-    d00 = np.einsum("ij,ij->i", v0, v0)
-    d01 = np.einsum("ij,ij->i", v0, v1)
-    d11 = np.einsum("ij,ij->i", v1, v1)
-    d20 = np.einsum("ij,ij->i", v2, v0)
-    d21 = np.einsum("ij,ij->i", v2, v1)
-    den = d00 * d11 - d01 * d01
-    den[den == 0] = 1.0
-    v = (d11 * d20 - d01 * d21) / den
-    w = (d00 * d21 - d01 * d20) / den
-    return np.column_stack([1.0 - v - w, v, w])
 
 
 # --------------------------------------------------------------------------- commands

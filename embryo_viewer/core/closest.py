@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["closest_points"]
+__all__ = ["barycentric", "closest_points"]
 
 
 def _closest_on_triangles(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
@@ -77,3 +77,21 @@ def closest_points(
         j = int(np.argmin(d2))
         closest[i], face[i], dist[i] = q[j], j, np.sqrt(d2[j])
     return closest, face, dist
+
+
+def barycentric(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Barycentric coordinates (k, 3) of points ``p`` (k, 3) in triangles a, b, c (each (k, 3)).
+
+    Exact for points in the triangles' planes; a degenerate triangle gives its first corner.
+    """
+    v0, v1, v2 = b - a, c - a, p - a
+    d00 = np.einsum("ij,ij->i", v0, v0)
+    d01 = np.einsum("ij,ij->i", v0, v1)
+    d11 = np.einsum("ij,ij->i", v1, v1)
+    d20 = np.einsum("ij,ij->i", v2, v0)
+    d21 = np.einsum("ij,ij->i", v2, v1)
+    den = d00 * d11 - d01 * d01
+    den = np.where(den != 0, den, 1.0)
+    v = (d11 * d20 - d01 * d21) / den
+    w = (d00 * d21 - d01 * d20) / den
+    return np.column_stack([1.0 - v - w, v, w])

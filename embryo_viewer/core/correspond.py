@@ -4,11 +4,12 @@ After Kanai, Suzuki & Kimura (2000): the W'-deformed source partition and the
 target partition are each mapped to the unit disk (cotangent harmonic map,
 boundary on the circle by arc length). The two boundaries are aligned by
 starting both circles at corresponding points: the target boundary point
-nearest (in 3D, after W') to the source boundary's first vertex. The images of
-the interior landmarks are then aligned by a fold-free warp of the source
-disk (a thin-plate spline that keeps the circle fixed, applied in small steps
-and stopped short if a triangle would fold). Every source vertex is located in
-the target's disk, and its barycentric position on the target surface is H.
+nearest (in 3D, after W') to the source boundary's first vertex. The source
+disk map is then guided towards the target's (each source vertex towards the
+disk image of its closest target point, the landmarks strongly towards their
+landmarks' images) under a Dirichlet-energy smoothing raised until no
+triangle folds. Every source vertex is located in the target's disk, and its
+barycentric position on the target surface is H.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from embryo_viewer.core.closest import closest_points
+from embryo_viewer.core.closest import barycentric, closest_points
 from embryo_viewer.core.harmonic import DiskMap, circle_by_arc_length, signed_areas_2d
 from embryo_viewer.core.locate import TriangleLocator
 from embryo_viewer.core.mesh import Mesh
@@ -52,177 +53,8 @@ def _uv_of_points(mesh: Mesh, U: np.ndarray, points: np.ndarray) -> np.ndarray:
     if len(points) == 0:
         return np.zeros((0, 2))
     q, face, _ = closest_points(mesh.V, mesh.F, points)
-    a, b, c = (mesh.V[mesh.F[face, i]] for i in range(3))
-    v0, v1, v2 = b - a, c - a, q - a
-    d00 = np.einsum("ij,ij->i", v0, v0)
-    d01 = np.einsum("ij,ij->i", v0, v1)
-    d11 = np.einsum("ij,ij->i", v1, v1)
-    d20 = np.einsum("ij,ij->i", v2, v0)
-    d21 = np.einsum("ij,ij->i", v2, v1)
-    den = np.where(d00 * d11 - d01 * d01 != 0, d00 * d11 - d01 * d01, 1.0)
-    v = (d11 * d20 - d01 * d21) / den
-    w = (d00 * d21 - d01 * d20) / den
-    bary = np.column_stack([1 - v - w, v, w])
+    bary = barycentric(q, *(mesh.V[mesh.F[face, i]] for i in range(3)))
     return np.einsum("ij,ijk->ik", bary, U[mesh.F[face]])
-
-
-def _tps(centres: np.ndarray, values: np.ndarray) -> np.ndarray:
-    """Thin-plate spline coefficients for 2D ``values`` (c, 2) at ``centres`` (c, 2)."""
-    c = len(centres)
-    d = np.linalg.norm(centres[:, None] - centres[None], axis=2)
-    K = np.where(d > 0, d * d * np.log(np.where(d > 0, d, 1.0)), 0.0)
-    P = np.column_stack([np.ones(c), centres])
-    A = np.zeros((c + 3, c + 3))
-    A[:c, :c] = K + 1e-9 * np.eye(c)
-    A[:c, c:] = P
-    A[c:, :c] = P.T
-    rhs = np.zeros((c + 3, 2))
-    rhs[:c] = values
-    return np.linalg.solve(A, rhs)
-
-
-def _tps_eval(centres: np.ndarray, coef: np.ndarray, X: np.ndarray) -> np.ndarray:
-    d = np.linalg.norm(X[:, None] - centres[None], axis=2)
-    K = np.where(d > 0, d * d * np.log(np.where(d > 0, d, 1.0)), 0.0)
-    c = len(centres)
-    return K @ coef[:c] + coef[c] + X @ coef[c + 1 :]
-
-
-def _warp_disk(
-    U: np.ndarray, F: np.ndarray, loop: np.ndarray, src: np.ndarray, dst: np.ndarray, steps: int = 8
-) -> tuple[np.ndarray, float]:
-    """Move the landmark images ``src`` towards ``dst`` (p, 2) without folding any triangle.
-
-    The displacement is a thin-plate spline through the landmarks, zero at 32
-    anchors on the circle; the boundary vertices stay where they are. It is
-    applied in ``steps`` equal parts, each accepted only if no triangle folds.
-    Returns the warped positions and the fraction of the displacement applied.
-    """
-    if len(src) == 0:
-        return U, 1.0
-    ang = np.linspace(0, 2 * np.pi, 32, endpoint=False)
-    anchors = np.column_stack([np.cos(ang), np.sin(ang)])
-    centres = np.vstack([src, anchors])
-    disp = np.vstack([dst - src, np.zeros_like(anchors)])
-    coef = _tps(centres, disp)
-    full = _tps_eval(centres, coef, U)
-    full[loop] = 0.0
-    # keep every point inside the unit disk
-    cur = U.copy()
-    applied = 0.0
-    for _ in range(steps):
-        trial = cur + full / steps
-        r = np.linalg.norm(trial, axis=1)
-        trial[r > 1.0] /= r[r > 1.0][:, None]
-        if (signed_areas_2d(trial, F) <= 0).any():
-            break
-        cur = trial
-        applied += 1.0 / steps
-    return cur, applied
-
-
-def _radial_warp(
-    U: np.ndarray, F: np.ndarray, src_uv: np.ndarray, dst_uv: np.ndarray
-) -> np.ndarray:
-    """A fold-free warp of the disk ``(r, a) -> (f(r), a + g(r))`` that brings the landmark
-    images ``src_uv`` towards ``dst_uv``.
-
-    ``f`` is a monotone (PCHIP) interpolant of the landmark radii with f(0) = 0 and f(1) = 1;
-    ``g`` interpolates the landmarks' angle differences with g(1) = 0 (the boundary stays).
-    Harmonic maps of long shapes crowd their far end near the centre; this undoes most of
-    the difference in crowding between source and target, without folding.
-    """
-    from scipy.interpolate import PchipInterpolator
-
-    rs = np.linalg.norm(src_uv, axis=1)
-    rt = np.linalg.norm(dst_uv, axis=1)
-    keep = (rs < 0.97) & (rt < 0.97)
-    if keep.sum() == 0:
-        return U
-    rs, rt = rs[keep], rt[keep]
-    da = np.angle(
-        np.exp(
-            1j
-            * (
-                np.arctan2(dst_uv[keep, 1], dst_uv[keep, 0])
-                - np.arctan2(src_uv[keep, 1], src_uv[keep, 0])
-            )
-        )
-    )
-    order = np.argsort(rs)
-    rs, rt, da = rs[order], rt[order], da[order]
-    # merge landmarks at (almost) the same radius, then force the radii to increase
-    knots_s, knots_t, knots_a = [0.0], [0.0], [float(da[0])]
-    for r0, r1, a in zip(rs, rt, da, strict=True):
-        if r0 - knots_s[-1] < 1e-3:
-            continue
-        knots_s.append(float(r0))
-        knots_t.append(max(float(r1), knots_t[-1] + 1e-3))
-        knots_a.append(float(a))
-    knots_s.append(1.0)
-    knots_t.append(1.0)
-    knots_a.append(0.0)
-    ks, kt = np.array(knots_s), np.array(knots_t)
-    kt = np.minimum(kt, 1.0 - 1e-3 * (len(kt) - 1 - np.arange(len(kt))))
-    kt = np.maximum.accumulate(kt + 1e-9 * np.arange(len(kt)))
-    kt[-1] = 1.0
-    f = PchipInterpolator(ks, kt)
-    g = PchipInterpolator(ks, np.array(knots_a))
-    r = np.linalg.norm(U, axis=1)
-    a = np.arctan2(U[:, 1], U[:, 0]) + g(np.clip(r, 0, 1))
-    rn = f(np.clip(r, 0, 1))
-    out = np.column_stack([rn * np.cos(a), rn * np.sin(a)])
-    on_circle = r >= 1.0 - 1e-12
-    out[on_circle] = U[on_circle]
-    return out
-
-
-def _align_landmarks(
-    source: Mesh,
-    smap: DiskMap,
-    Us: np.ndarray,
-    points: np.ndarray,
-    src_uv: np.ndarray,
-    dst_uv: np.ndarray,
-) -> tuple[np.ndarray, float]:
-    """Re-solve the source map with each landmark's nearest vertex held at its target image.
-
-    The harmonic map with these extra constraints is solved for the full
-    displacement, then for 3/4, 1/2, 1/4 of it until no triangle folds; the
-    fraction used is returned (0: the free map is kept).
-    """
-    verts = np.array([int(np.argmin(np.sum((source.V - p) ** 2, axis=1))) for p in points])
-    keep = ~np.isin(verts, smap.loop)
-    verts, shift = verts[keep], (dst_uv - src_uv)[keep]
-    verts, first = np.unique(verts, return_index=True)
-    shift = shift[first]
-    if len(verts) == 0:
-        return Us, 0.0
-    cmap = DiskMap(source, weights=smap.weights, extra_fixed=verts)
-    order = np.searchsorted(verts, cmap.extra)
-    boundary = Us[cmap.loop]
-    for fraction in (1.0, 0.75, 0.5, 0.25):
-        target_uv = Us[cmap.extra] + fraction * shift[order]
-        r = np.linalg.norm(target_uv, axis=1)
-        target_uv[r > 0.98] *= (0.98 / r[r > 0.98])[:, None]
-        U = cmap.solve(boundary, target_uv)
-        if not (signed_areas_2d(U, source.F) <= 0).any():
-            return U, fraction
-    return Us, 0.0
-
-
-def _barycentric_3d(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
-    v0, v1, v2 = b - a, c - a, p - a
-    d00 = np.einsum("ij,ij->i", v0, v0)
-    d01 = np.einsum("ij,ij->i", v0, v1)
-    d11 = np.einsum("ij,ij->i", v1, v1)
-    d20 = np.einsum("ij,ij->i", v2, v0)
-    d21 = np.einsum("ij,ij->i", v2, v1)
-    den = d00 * d11 - d01 * d01
-    den = np.where(den != 0, den, 1.0)
-    v = (d11 * d20 - d01 * d21) / den
-    w = (d00 * d21 - d01 * d20) / den
-    return np.column_stack([1 - v - w, v, w])
 
 
 def _face_normals(mesh: Mesh) -> np.ndarray:
@@ -266,7 +98,7 @@ def _guided_map(
     from embryo_viewer.core.locate import closest_points_fast
 
     q, _, face = closest_points_fast(target.V, target.F, source.V, return_face=True)
-    bary = _barycentric_3d(q, *(target.V[target.F[face, i]] for i in range(3)))
+    bary = barycentric(q, *(target.V[target.F[face, i]] for i in range(3)))
     s = np.einsum("ij,ijk->ik", bary, Ut[target.F[face]])
     # trust a closest point only where the surfaces face the same way (a point near a
     # thin part can be closest to its far side)

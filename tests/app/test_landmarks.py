@@ -2,27 +2,9 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
-import pytest
 
 from embryo_viewer.core.closest import closest_points
-
-DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb" / "limb.evp.json"
-
-
-@pytest.fixture
-def window(qtbot):  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import MainWindow
-
-    w = MainWindow(DEMO)
-    qtbot.addWidget(w)
-    w.show()
-    qtbot.waitExposed(w)
-    qtbot.waitUntil(lambda: bool(w.state.morphs), timeout=60_000)
-    yield w
-    w.close()
 
 
 def test_place_rename_delete_undo_redo(window) -> None:  # type: ignore[no-untyped-def]

@@ -12,18 +12,6 @@ from embryo_viewer.cli import main
 DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb" / "limb.evp.json"
 
 
-@pytest.fixture
-def window(qtbot):  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import MainWindow
-
-    w = MainWindow(DEMO)
-    qtbot.addWidget(w)
-    w.show()
-    qtbot.waitUntil(lambda: bool(w.state.morphs), timeout=60_000)
-    yield w
-    w.close()
-
-
 def test_slider_drives_the_intermediate_pane(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     window.slider.setValue(350)
     assert window.state.t == pytest.approx(0.35)
