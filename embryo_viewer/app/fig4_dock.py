@@ -22,7 +22,11 @@ class Fig4Dock(QDockWidget):
         self.setWidget(self.canvas)
         self.rates: dict[str, np.ndarray] = {}
         self._cursors: list = []
+        self._background = None
         self.pairs = np.zeros((0, 2), dtype=np.int64)
+        # the cursor moves by blitting over a saved background: a full redraw per slider
+        # step would cost about 100 ms
+        self.canvas.mpl_connect("draw_event", self._save_background)
 
     def set_data(self, morphs: dict, pairs: np.ndarray, steps: int = 100) -> None:
         """Compute the rates of ``pairs`` under both morphs and redraw."""
@@ -40,11 +44,26 @@ class Fig4Dock(QDockWidget):
         axes = self.figure.subplots(1, 2, sharey=True)
         for ax, method in zip(axes, ("linear", "proposed"), strict=True):
             plot_rates(ax, self.rates[method], labels, method, ylim, cursor=0.0)
-            self._cursors.append(ax.lines[-1])
-        self.canvas.draw_idle()
+            line = ax.lines[-1]
+            line.set_animated(True)
+            self._cursors.append(line)
+        self.canvas.draw()
+
+    def _save_background(self, _event: object = None) -> None:
+        self._background = self.canvas.copy_from_bbox(self.figure.bbox)
+        self._draw_cursors()
+
+    def _draw_cursors(self) -> None:
+        for line in self._cursors:
+            line.axes.draw_artist(line)
 
     def set_cursor(self, t: float) -> None:
+        steps = next(iter(self.rates.values())).shape[0] if self.rates else 100
         for line in self._cursors:
-            steps = next(iter(self.rates.values())).shape[0] if self.rates else 100
             line.set_xdata([t * steps, t * steps])
-        self.canvas.draw_idle()
+        if self._background is None:
+            self.canvas.draw_idle()
+            return
+        self.canvas.restore_region(self._background)
+        self._draw_cursors()
+        self.canvas.blit(self.figure.bbox)

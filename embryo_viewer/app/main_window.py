@@ -62,6 +62,10 @@ class MainWindow(QMainWindow):
         self._play = QTimer(self)
         self._play.setInterval(33)
         self._play.timeout.connect(self._tick)
+        self._cursor_timer = QTimer(self)
+        self._cursor_timer.setSingleShot(True)
+        self._cursor_timer.setInterval(100)
+        self._cursor_timer.timeout.connect(lambda: self.fig4.set_cursor(self.state.t))
         self._autosave_timer = QTimer(self)
         self._autosave_timer.setInterval(60_000)
         self._autosave_timer.timeout.connect(self.autosave)
@@ -376,7 +380,10 @@ class MainWindow(QMainWindow):
         self.t_box.setValue(t)
         self.t_box.blockSignals(False)
         self._refresh_intermediate()
-        self.fig4.set_cursor(t)
+        # the plot's cursor follows at most 10 times a second: repainting the plot costs more
+        # than the 3D pane and would halve the pane's rate while the slider moves
+        if not self._cursor_timer.isActive():
+            self._cursor_timer.start()
 
     def _refresh_intermediate(self) -> None:
         if not self.state.morphs:

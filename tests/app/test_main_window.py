@@ -39,8 +39,13 @@ def test_method_switch_shows_linear(window) -> None:  # type: ignore[no-untyped-
 def test_fig4_dock_has_the_rates_and_a_cursor(window) -> None:  # type: ignore[no-untyped-def]
     assert set(window.fig4.rates) == {"linear", "proposed"}
     assert window.fig4.rates["linear"].shape == (100, 4)
+
+
+def test_fig4_cursor_follows(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     window.slider.setValue(250)
-    assert window.fig4._cursors[0].get_xdata()[0] == pytest.approx(25.0)
+    qtbot.waitUntil(
+        lambda: window.fig4._cursors[0].get_xdata()[0] == pytest.approx(25.0), timeout=2_000
+    )
 
 
 def test_play_advances_and_loops(window, qtbot) -> None:  # type: ignore[no-untyped-def]
