@@ -13,27 +13,12 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 from pyvistaqt import QtInteractor
 
-__all__ = ["MeshPane", "vertex_normals"]
+from embryo_viewer.core.mesh import vertex_normals
+from embryo_viewer.figures import EDGE_COLOURS
+
+__all__ = ["MeshPane"]
 
 SKIN = (0.93, 0.80, 0.72)
-EDGE_COLOURS = ("#E69F00", "#56B4E9", "#009E73", "#CC79A7", "#D55E00", "#0072B2", "#F0E442")
-
-
-def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """Area-weighted unit vertex normals (n, 3) of (V (n, 3), F (m, 3))."""
-    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
-    fn = np.cross(b - a, c - a)
-    n = len(V)
-    vn = np.empty_like(V)
-    for d in range(3):
-        w = fn[:, d]
-        vn[:, d] = (
-            np.bincount(F[:, 0], weights=w, minlength=n)
-            + np.bincount(F[:, 1], weights=w, minlength=n)
-            + np.bincount(F[:, 2], weights=w, minlength=n)
-        )
-    norm = np.linalg.norm(vn, axis=1, keepdims=True)
-    return vn / np.where(norm > 0, norm, 1.0)
 
 
 class MeshPane(QWidget):

@@ -21,7 +21,7 @@ import numpy as np
 from embryo_viewer.core.closest import barycentric, closest_points
 from embryo_viewer.core.harmonic import DiskMap, circle_by_arc_length, signed_areas_2d
 from embryo_viewer.core.locate import TriangleLocator
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.mesh import Mesh, vertex_normals
 
 __all__ = ["Correspondence", "harmonic_correspondence"]
 
@@ -33,7 +33,7 @@ class Correspondence:
     Attributes:
         H: (k, 3) float64 target position of each source-partition vertex.
         source_uv, target_uv: the disk maps (k, 2) and (k_t, 2).
-        warp_fraction: the smoothing weight lam of the guided map (see ``_guided_map``).
+        smoothing: the smoothing weight lam of the guided map (see ``_guided_map``).
         folds: triangles of the source disk map that are folded (0: H is one-to-one).
         landmark_error_uv: RMS distance of the landmark images in the disk after the warp.
         weights: "cotangent" or "uniform" for the source and target maps.
@@ -42,7 +42,7 @@ class Correspondence:
     H: np.ndarray
     source_uv: np.ndarray
     target_uv: np.ndarray
-    warp_fraction: float
+    smoothing: float
     landmark_error_uv: float
     folds: int
     weights: tuple[str, str]
@@ -63,15 +63,6 @@ def _face_normals(mesh: Mesh) -> np.ndarray:
     return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
 
 
-def _vertex_normals(mesh: Mesh) -> np.ndarray:
-    a, b, cc = (mesh.V[mesh.F[:, i]] for i in range(3))
-    fn = np.cross(b - a, cc - a)
-    vn = np.zeros_like(mesh.V)
-    for i in range(3):
-        np.add.at(vn, mesh.F[:, i], fn)
-    return vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-300)
-
-
 def _guided_map(
     source: Mesh,
     smap: DiskMap,
@@ -88,8 +79,8 @@ def _guided_map(
     more strongly towards their landmarks' images; the cotangent (or uniform)
     Dirichlet energy keeps the map smooth. Minimises
     ``sum w_v |u_v - s_v|^2 + lam u^T (-L) u`` with the boundary fixed; ``lam``
-    is raised until no triangle folds. Returns the positions and ``lam``
-    (inf: the plain harmonic map was kept).
+    is raised until no triangle folds. Returns the positions, ``lam`` and the
+    number of folded triangles left (the fewest found; 0 when fold-free).
     """
     import scipy.sparse as sp
     from scipy.sparse.linalg import splu
@@ -102,7 +93,7 @@ def _guided_map(
     s = np.einsum("ij,ijk->ik", bary, Ut[target.F[face]])
     # trust a closest point only where the surfaces face the same way (a point near a
     # thin part can be closest to its far side)
-    w = np.einsum("ij,ij->i", _vertex_normals(source), _face_normals(target)[face]) > 0.5
+    w = np.einsum("ij,ij->i", vertex_normals(source.V, source.F), _face_normals(target)[face]) > 0.5
     w = w.astype(np.float64)
     if len(anchor_verts):
         s[anchor_verts] = anchor_uv
@@ -155,7 +146,7 @@ def harmonic_correspondence(
     Us = smap.solve(circle_by_arc_length(source.V, smap.loop))
     # positions for t_loop's order, put back in tmap.loop's order
     Ut = tmap.solve(np.roll(circle_by_arc_length(target.V, t_loop), k, axis=0))
-    fraction, err = 1.0, 0.0
+    err = 0.0
     has_lm = source_landmarks is not None and len(source_landmarks) > 0
     if has_lm:
         assert source_landmarks is not None and target_landmarks is not None
@@ -168,10 +159,9 @@ def harmonic_correspondence(
     else:
         verts, anchor = np.zeros(0, dtype=np.int64), np.zeros((0, 2))
     Us, lam, folds = _guided_map(source, smap, Us, target, Ut, verts, anchor)
-    fraction = lam
     if has_lm:
         moved = _uv_of_points(source, Us, source_landmarks)
         err = float(np.sqrt(np.mean(np.sum((moved - dst_uv) ** 2, axis=1))))
     face, bary = TriangleLocator(Ut, target.F).locate(Us)
     H = np.einsum("ij,ijk->ik", bary, target.V[target.F[face]])
-    return Correspondence(H, Us, Ut, fraction, err, folds, (smap.weights, tmap.weights))
+    return Correspondence(H, Us, Ut, lam, err, folds, (smap.weights, tmap.weights))

@@ -310,14 +310,6 @@ def _split(order: Sequence[str], params: np.ndarray) -> list[np.ndarray]:
     return out
 
 
-def _forward(order: Sequence[str], params: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """params (B, n), x (k, 3) -> (B, k, 3) points after all stages at t = 1."""
-    cur = np.broadcast_to(x, (len(params), *x.shape))
-    for kind, p in zip(order, _split(order, params), strict=True):
-        cur = _stage_apply(kind, p, cur)
-    return cur
-
-
 #: a bend must keep its axis outside the landmarks: k x_local <= FOLD_LIMIT for every
 #: landmark entering it (beyond 1 the surface would fold through the axis)
 FOLD_LIMIT = 0.6
@@ -327,8 +319,9 @@ FOLD_WEIGHT = 10.0
 def _forward_with_folds(
     order: Sequence[str], params: np.ndarray, x: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Like :func:`_forward`, plus (B, k * n_bends) residuals that grow when a bend's axis
-    comes closer to the landmarks than 1 / (FOLD_LIMIT k)."""
+    """params (B, n), x (k, 3) -> (B, k, 3) points after all stages at t = 1, and
+    (B, k * n_bends) residuals that grow when a bend's axis comes closer to the
+    landmarks than 1 / (FOLD_LIMIT k)."""
     cur = np.broadcast_to(x, (len(params), *x.shape))
     folds = []
     for kind, p in zip(order, _split(order, params), strict=True):

@@ -15,7 +15,7 @@ import numpy as np
 
 from embryo_viewer.errors import MeshError
 
-__all__ = ["Mesh", "MeshReport", "unique_edges"]
+__all__ = ["Mesh", "MeshReport", "unique_edges", "vertex_normals"]
 
 
 def unique_edges(faces: np.ndarray) -> np.ndarray:
@@ -24,6 +24,23 @@ def unique_edges(faces: np.ndarray) -> np.ndarray:
     e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
     e.sort(axis=1)
     return np.unique(e, axis=0)
+
+
+def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """Area-weighted unit vertex normals (n, 3) of (V (n, 3), F (m, 3))."""
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    fn = np.cross(b - a, c - a)
+    n = len(V)
+    vn = np.empty_like(V)
+    for d in range(3):
+        w = fn[:, d]
+        vn[:, d] = (
+            np.bincount(F[:, 0], weights=w, minlength=n)
+            + np.bincount(F[:, 1], weights=w, minlength=n)
+            + np.bincount(F[:, 2], weights=w, minlength=n)
+        )
+    norm = np.linalg.norm(vn, axis=1, keepdims=True)
+    return vn / np.where(norm > 0, norm, 1.0)
 
 
 @dataclass(frozen=True)

@@ -48,7 +48,7 @@ def _screen_position(pane, point: np.ndarray) -> tuple[int, int]:  # type: ignor
 
 def _facing_vertex(pane, mesh) -> np.ndarray:  # type: ignore[no-untyped-def]
     """A vertex in the middle of the mesh that faces the camera."""
-    from embryo_viewer.app.panes import vertex_normals
+    from embryo_viewer.core.mesh import vertex_normals
 
     cam = np.array(pane.plotter.camera.position)
     n = vertex_normals(mesh.V, mesh.F)
