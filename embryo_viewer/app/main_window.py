@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 from PySide6.QtCore import Qt, QTimer
-from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -34,6 +34,7 @@ from embryo_viewer.app.autosave import (
 from embryo_viewer.app.fig4_dock import Fig4Dock
 from embryo_viewer.app.landmark_dock import LandmarkDock
 from embryo_viewer.app.panes import MeshPane
+from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.worker import FitWorker
 from embryo_viewer.errors import InputError
@@ -143,6 +144,11 @@ class MainWindow(QMainWindow):
         self.landmark_dock = LandmarkDock(self.state, self)
         self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.landmark_dock)
         self.landmark_dock.placing_toggled.connect(self._set_placing)
+        self.partition_dock = PartitionDock(self.state, self)
+        self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.partition_dock)
+        self.tabifyDockWidget(self.landmark_dock, self.partition_dock)
+        self.landmark_dock.raise_()
+        self.partition_dock.show_box.toggled.connect(lambda _on: self._show_partitions())
         self.progress = QProgressBar()
         self.progress.setMaximumWidth(260)
         self.progress.hide()
@@ -183,6 +189,28 @@ class MainWindow(QMainWindow):
         redo.setShortcut(QKeySequence.StandardKey.Redo)
         edit.addAction(undo)
         edit.addAction(redo)
+        tools = self.addToolBar("Tools")
+        tools.setObjectName("tools")
+        self.tool_actions: dict[str, QAction] = {}
+        group = QActionGroup(self)
+        group.setExclusive(True)
+        for tool, text, key, tip in (
+            ("navigate", "Navigate", "N", "Rotate, pan and zoom only"),
+            ("place", "Place landmarks", "L", "Click the source, then the target surface"),
+            ("move", "Move landmark", "M", "Drag a landmark along its surface"),
+            ("paint", "Brush", "B", "Paint partitions (drag on source or target)"),
+            ("erase", "Eraser", "E", "Unassign faces (drag on source or target)"),
+            ("fill", "Fill", "F", "Fill a connected region with the selected partition"),
+            ("edges", "Observed edges", "G", "Click a source edge to add or remove it in Fig. 4"),
+        ):
+            act = QAction(text, self, checkable=True)
+            act.setShortcut(key)
+            act.setToolTip(f"{tip} ({key})")
+            act.triggered.connect(lambda _c=False, tool=tool: self.state.set_tool(tool))
+            group.addAction(act)
+            tools.addAction(act)
+            self.tool_actions[tool] = act
+        self.tool_actions["navigate"].setChecked(True)
         fit_menu = self.menuBar().addMenu("F&it")
         refit = QAction("&Fit again", self)
         refit.triggered.connect(self.start_fit)
@@ -198,6 +226,10 @@ class MainWindow(QMainWindow):
         s.pending_changed.connect(self._show_landmarks)
         s.stale_changed.connect(self._on_stale)
         s.undo_stack.indexChanged.connect(self._on_undo_index)
+        s.tool_changed.connect(self._on_tool)
+        s.partitions_painted.connect(self._on_painted)
+        s.partitions_changed.connect(self._show_partitions)
+        s.observed_edges_changed.connect(self._on_observed_edges)
 
     # ------------------------------------------------------------------ cameras
     def _link_cameras(self) -> None:
@@ -289,6 +321,7 @@ class MainWindow(QMainWindow):
             self.stage_label.setText("")
         self.reset_view()
         self._show_landmarks()
+        self._show_partitions()
 
     def start_fit(self) -> None:
         if self.state.project is None or (self.worker is not None and self.worker.isRunning()):
@@ -343,16 +376,110 @@ class MainWindow(QMainWindow):
             self.state.observed_edges = pairs
         self.fig4.set_data(morphs, pairs)
         self.fig4.set_cursor(self.state.t)
-        self.panes["source"].show_edges(pairs)
         self._refresh_intermediate()
+        self._show_edges()
 
     # ------------------------------------------------------------------ landmarks
     def _set_placing(self, on: bool) -> None:
-        self.panes["source"].set_picking(on, lambda p: self.state.place("source", p))
-        self.panes["target"].set_picking(on, lambda p: self.state.place("target", p))
-        self.statusBar().showMessage(
-            "Placing landmarks: click the source surface, then the target surface" if on else ""
-        )
+        if on:
+            self.state.set_tool("place")
+        elif self.state.tool == "place":
+            self.state.set_tool("navigate")
+
+    _TOOL_HINTS = {
+        "navigate": "",
+        "place": "Placing landmarks: click the source surface, then the target surface",
+        "move": "Moving landmarks: drag a landmark along its surface",
+        "paint": "Brush: drag on the source or target to paint the selected partition",
+        "erase": "Eraser: drag on the source or target to unassign faces",
+        "fill": "Fill: click a region of the source or target",
+        "edges": "Observed edges: click near an edge of the source to add or remove it",
+    }
+
+    def _on_tool(self, tool: str) -> None:
+        self.tool_actions[tool].setChecked(True)
+        lb = self.landmark_dock.place_button
+        lb.blockSignals(True)
+        lb.setChecked(tool == "place")
+        lb.blockSignals(False)
+        on = tool != "navigate"
+        for side in ("source", "target"):
+            self.panes[side].set_mouse_handler(self._handler(side) if on else None)
+        if tool in ("paint", "erase", "fill"):
+            self.partition_dock.show_box.setChecked(True)
+            self.partition_dock.raise_()
+        self.statusBar().showMessage(self._TOOL_HINTS[tool])
+
+    def _handler(self, side: str):  # type: ignore[no-untyped-def]
+        def handle(kind: str, point: np.ndarray, face: int) -> None:
+            tool = self.state.tool
+            if tool == "place" and kind == "press":
+                self.state.place(side, point)
+            elif tool in ("paint", "erase", "fill"):
+                self.state.stroke(kind, side, point, face)
+            elif tool == "move":
+                self._drag_landmark(side, kind, point)
+            elif tool == "edges" and kind == "press" and side == "source":
+                from embryo_viewer.core.select import nearest_edge
+
+                assert self.state.project is not None
+                self.state.toggle_observed_edge(
+                    *nearest_edge(self.state.project.source, face, point)
+                )
+
+        return handle
+
+    def _drag_landmark(self, side: str, kind: str, point: np.ndarray) -> None:
+        if kind == "press":
+            k = self.state.nearest_landmark(side, point)
+            self._drag = None if k is None else (k, side, point)
+        elif self._drag is not None and self._drag[1] == side:
+            k = self._drag[0]
+            self._drag = (k, side, point)
+            if kind == "release":
+                self._drag = None
+                self.state.move_landmark(k, side, point)
+        self._show_landmarks()
+
+    _drag: tuple[int, str, np.ndarray] | None = None
+
+    # ------------------------------------------------------------------ partitions
+    def _on_painted(self, side: str) -> None:
+        spec = self.state.project.partitions if self.state.project else None
+        if spec is not None and self.partition_dock.show_box.isChecked():
+            self.panes[side].set_face_colours(partition_colours(getattr(spec, side)))
+
+    def _show_partitions(self) -> None:
+        p = self.state.project
+        on = self.partition_dock.show_box.isChecked() and p is not None
+        for side in ("source", "target"):
+            if not on:
+                self.panes[side].set_face_colours(None)
+                continue
+            assert p is not None
+            spec = p.partitions
+            labels = np.zeros(p.source.n_faces if side == "source" else p.target.n_faces)
+            if spec is not None:
+                labels = getattr(spec, side)
+            self.panes[side].set_face_colours(partition_colours(labels))
+
+    # ------------------------------------------------------------------ observed edges
+    def _on_observed_edges(self) -> None:
+        pairs = self.state.observed_edges
+        if self.state.morphs:
+            self.fig4.set_data(self.state.morphs, pairs)
+            self.fig4.set_cursor(self.state.t)
+        self._show_edges()
+
+    def _show_edges(self) -> None:
+        """The observed edges in all three panes: on the source, following W(t), and at
+        their W(1) position on the target."""
+        pairs = self.state.observed_edges
+        self.panes["source"].show_edges(pairs)
+        morph = self.state.morphs.get(self.state.method)
+        if morph is not None:
+            self.panes["intermediate"].show_edges(pairs)
+            self.panes["target"].show_edges(pairs, P=morph.evaluate(1.0))
 
     def _show_landmarks(self) -> None:
         p = self.state.project
@@ -360,6 +487,9 @@ class MainWindow(QMainWindow):
             return
         src, dst = p.landmark_arrays()
         names = p.landmark_names
+        if self._drag is not None:  # a landmark being dragged shows where it is now
+            k, side, point = self._drag
+            (src if side == "source" else dst)[k] = point
         if self.state.pending_source is not None:
             src = np.vstack([src, self.state.pending_source[None]])
             self.panes["source"].show_landmarks(src, [*names, "(new)"])
@@ -439,7 +569,8 @@ class MainWindow(QMainWindow):
         p = self.state.project
         if p is None:
             return
-        if on:  # the source pane shows linear W(t): its landmarks would float
+        if on:  # the source pane shows linear W(t): its landmarks would float, tools are off
+            self.state.set_tool("navigate")
             self.panes["source"].show_landmarks(np.zeros((0, 3)), [])
         else:
             self.panes["source"].update_points(p.source.V)

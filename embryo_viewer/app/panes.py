@@ -3,12 +3,20 @@
 The intermediate pane's actor is created once; moving the slider writes the
 new positions into its points in place and recomputes the vertex normals
 (vectorised), then renders. No geometry is computed here beyond normals.
+
+Tools (landmarks, partition brush, observed edges) get the pane's left-button
+events through :meth:`MeshPane.set_mouse_handler`: a press on the surface
+starts a stroke (``handler("press", point, face)``, then ``"move"`` and
+``"release"``); a press on the background still rotates the camera.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import pyvista as pv
+import vtk
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 from pyvistaqt import QtInteractor
@@ -16,9 +24,51 @@ from pyvistaqt import QtInteractor
 from embryo_viewer.core.mesh import vertex_normals
 from embryo_viewer.figures import EDGE_COLOURS
 
-__all__ = ["MeshPane"]
+__all__ = ["MeshPane", "MouseHandler"]
 
 SKIN = (0.93, 0.80, 0.72)
+
+#: handler(kind, point (3,), face) with kind "press", "move" or "release"
+MouseHandler = Callable[[str, np.ndarray, int], None]
+
+
+class _ToolStyle(vtk.vtkInteractorStyleTrackballCamera):
+    """Trackball camera, except that a left drag that starts on the mesh goes to a tool."""
+
+    def __init__(self, pane: MeshPane, handler: MouseHandler) -> None:
+        super().__init__()
+        self.pane, self.handler = pane, handler
+        self.stroke = False
+        self.last: tuple[np.ndarray, int] | None = None
+        self.AddObserver("LeftButtonPressEvent", self._press)
+        self.AddObserver("MouseMoveEvent", self._move)
+        self.AddObserver("LeftButtonReleaseEvent", self._release)
+
+    def _press(self, _obj: object, _event: str) -> None:
+        hit = self.pane.pick(*self.GetInteractor().GetEventPosition())
+        if hit is None:
+            self.OnLeftButtonDown()
+            return
+        self.stroke, self.last = True, hit
+        self.handler("press", *hit)
+
+    def _move(self, _obj: object, _event: str) -> None:
+        if not self.stroke:
+            self.OnMouseMove()
+            return
+        hit = self.pane.pick(*self.GetInteractor().GetEventPosition())
+        if hit is not None:
+            self.last = hit
+            self.handler("move", *hit)
+
+    def _release(self, _obj: object, _event: str) -> None:
+        if not self.stroke:
+            self.OnLeftButtonUp()
+            return
+        self.stroke = False
+        hit = self.pane.pick(*self.GetInteractor().GetEventPosition()) or self.last
+        assert hit is not None
+        self.handler("release", *hit)
 
 
 class MeshPane(QWidget):
@@ -38,21 +88,28 @@ class MeshPane(QWidget):
         layout.addWidget(self.plotter.interactor, 1)
         self.mesh: pv.PolyData | None = None
         self._F: np.ndarray | None = None
-        self._edge_actors: list = []
+        self._edge_pairs = np.zeros((0, 2), dtype=np.int64)
+        self._edge_lines: pv.PolyData | None = None
+        self._edges_follow = True
+        self._face_rgb: np.ndarray | None = None
+        self._tool_style: _ToolStyle | None = None
+        self._default_style = None
+        self._picker = vtk.vtkCellPicker()
+        self._picker.SetTolerance(0.0005)
 
     def set_mesh(self, V: np.ndarray, F: np.ndarray, reset_camera: bool = True) -> None:
         """Show a new mesh (replaces the previous one)."""
-        for name in ["mesh", *self._edge_actors]:
+        for name in ("mesh", "observed_edges"):
             self.plotter.remove_actor(name, render=False)
         self._F = np.asarray(F, dtype=np.int64)
         self.mesh = pv.PolyData(
             np.array(V, dtype=np.float64), np.column_stack([np.full(len(F), 3), F]).ravel()
         )
         self.mesh.point_data["Normals"] = vertex_normals(self.mesh.points, self._F)
-        self.plotter.add_mesh(
-            self.mesh, color=SKIN, smooth_shading=True, specular=0.15, name="mesh"
-        )
-        self._edge_actors = []
+        self._face_rgb = None
+        self._add_plain()
+        self._edge_pairs = np.zeros((0, 2), dtype=np.int64)
+        self._edge_lines = None
         if reset_camera:
             self.plotter.view_vector((1.0, 0.15, 0.1), viewup=(0.0, 1.0, 0.0))
             self.plotter.reset_camera()
@@ -71,9 +128,7 @@ class MeshPane(QWidget):
         self.plotter.remove_actor("mesh", render=False)
         self.plotter.remove_scalar_bar() if self.plotter.scalar_bars else None
         if values is None:
-            self.plotter.add_mesh(
-                self.mesh, color=SKIN, smooth_shading=True, specular=0.15, name="mesh"
-            )
+            self._add_plain()
         else:
             self.mesh.point_data["colour"] = np.asarray(values, dtype=np.float64)
             self.plotter.add_mesh(
@@ -99,6 +154,46 @@ class MeshPane(QWidget):
             )
         self.plotter.render()
 
+    def _add_plain(self) -> None:
+        """The mesh in skin colour, or in its face colours when they are set."""
+        assert self.mesh is not None
+        if self._face_rgb is None:
+            self.plotter.add_mesh(
+                self.mesh, color=SKIN, smooth_shading=True, specular=0.15, name="mesh"
+            )
+        else:
+            self.mesh.cell_data["face_rgb"] = self._face_rgb
+            self.plotter.add_mesh(
+                self.mesh,
+                scalars="face_rgb",
+                rgb=True,
+                smooth_shading=True,
+                specular=0.1,
+                name="mesh",
+                show_scalar_bar=False,
+            )
+
+    def set_face_colours(self, rgb: np.ndarray | None) -> None:
+        """Colour each face (m, 3) uint8 (partitions), or back to plain skin (None)."""
+        if self.mesh is None:
+            return
+        if rgb is not None and self._face_rgb is not None and "face_rgb" in self.mesh.cell_data:
+            self._face_rgb[:] = rgb  # a brush stroke: update in place
+            self.mesh.cell_data["face_rgb"][:] = rgb
+            self.mesh.Modified()
+            self.plotter.render()
+            return
+        self._face_rgb = None if rgb is None else np.array(rgb, dtype=np.uint8)
+        self.plotter.remove_actor("mesh", render=False)
+        if self._face_rgb is None and "face_rgb" in self.mesh.cell_data:
+            del self.mesh.cell_data["face_rgb"]
+        self._add_plain()
+        self.plotter.render()
+
+    def face_colours(self) -> np.ndarray | None:
+        """The face colours shown (m, 3) uint8, or None."""
+        return None if self._face_rgb is None else np.array(self._face_rgb)
+
     def update_scalars(self, values: np.ndarray) -> None:
         if self.mesh is not None and "colour" in self.mesh.point_data:
             self.mesh.point_data["colour"][:] = values
@@ -110,29 +205,54 @@ class MeshPane(QWidget):
         self.mesh.points[:] = P
         self.mesh.point_data["Normals"][:] = vertex_normals(self.mesh.points, self._F)
         self.mesh.Modified()
+        if self._edge_lines is not None and self._edges_follow:
+            self._edge_lines.points[:] = self._edge_points(np.asarray(P))
+            self._edge_lines.Modified()
         self.plotter.render()
 
     def points(self) -> np.ndarray | None:
         return None if self.mesh is None else np.array(self.mesh.points)
 
+    def _edge_points(self, P: np.ndarray) -> np.ndarray:
+        """(2q, 3) ends of the highlighted edges, drawn 4x their length about the midpoint."""
+        seg = P[self._edge_pairs]  # (q, 2, 3)
+        mid = seg.mean(axis=1, keepdims=True)
+        return (mid + 4.0 * (seg - mid)).reshape(-1, 3)
+
     def show_edges(self, pairs: np.ndarray, P: np.ndarray | None = None) -> None:
-        """Highlight vertex pairs (q, 2) as thick coloured lines (observed edges a, b, ...)."""
-        for name in self._edge_actors:
-            self.plotter.remove_actor(name)
-        self._edge_actors = []
-        if self.mesh is None:
+        """Highlight vertex pairs (q, 2) as thick coloured lines (observed edges a, b, ...).
+
+        ``P`` (n, 3) gives the end positions (default: the shown mesh's points, and the
+        lines then follow :meth:`update_points`)."""
+        self.plotter.remove_actor("observed_edges", render=False)
+        self._edge_lines = None
+        self._edge_pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+        if self.mesh is None or len(self._edge_pairs) == 0:
+            self.plotter.render()
             return
-        pts = self.mesh.points if P is None else P
-        for j, (i, k) in enumerate(pairs):
-            name = f"edge{j}"
-            seg = pts[[i, k]]
-            mid = seg.mean(axis=0)
-            line = pv.Line(mid + 4.0 * (seg[0] - mid), mid + 4.0 * (seg[1] - mid))
-            self.plotter.add_mesh(
-                line, color=EDGE_COLOURS[j % len(EDGE_COLOURS)], line_width=5, name=name
-            )
-            self._edge_actors.append(name)
+        self._edges_follow = P is None
+        pts = self._edge_points(np.asarray(self.mesh.points if P is None else P))
+        q = len(self._edge_pairs)
+        lines = np.column_stack([np.full(q, 2), 2 * np.arange(q), 2 * np.arange(q) + 1])
+        self._edge_lines = pv.PolyData(pts, lines=lines.ravel())
+        colours = np.array(
+            [pv.Color(EDGE_COLOURS[j % len(EDGE_COLOURS)]).int_rgb for j in range(q)],
+            dtype=np.uint8,
+        )
+        self._edge_lines.cell_data["edge_rgb"] = colours
+        self.plotter.add_mesh(
+            self._edge_lines,
+            scalars="edge_rgb",
+            rgb=True,
+            line_width=5,
+            name="observed_edges",
+            show_scalar_bar=False,
+        )
         self.plotter.render()
+
+    def edges_shown(self) -> np.ndarray:
+        """The vertex pairs (q, 2) highlighted now."""
+        return np.array(self._edge_pairs)
 
     def show_landmarks(self, points: np.ndarray, labels: list[str]) -> None:
         """Landmarks as labelled spheres (one colour per pair, the same on both sides)."""
@@ -165,16 +285,34 @@ class MeshPane(QWidget):
             del colours
         self.plotter.render()
 
-    def set_picking(self, on: bool, callback) -> None:  # type: ignore[no-untyped-def]
-        """Left clicks on the surface call ``callback(point (3,))`` while ``on``."""
-        self.plotter.disable_picking()
-        if on:
-            self.plotter.enable_surface_point_picking(
-                callback=lambda p: callback(np.asarray(p, dtype=np.float64)),
-                show_message=False,
-                show_point=False,
-                left_clicking=True,
-            )
+    def pick(self, x: int, y: int) -> tuple[np.ndarray, int] | None:
+        """The surface point (3,) and face under display position (x, y), or None."""
+        actor = self.plotter.actors.get("mesh")
+        if actor is None:
+            return None
+        self._picker.InitializePickList()
+        self._picker.AddPickList(actor)
+        self._picker.PickFromListOn()
+        if not self._picker.Pick(x, y, 0, self.plotter.renderer):
+            return None
+        face = int(self._picker.GetCellId())
+        if face < 0:
+            return None
+        return np.array(self._picker.GetPickPosition(), dtype=np.float64), face
+
+    def set_mouse_handler(self, handler: MouseHandler | None) -> None:
+        """Send left-button strokes on the surface to ``handler`` (None: camera only)."""
+        iren = self.plotter.iren
+        if self._default_style is None:
+            self._default_style = iren.style
+        if handler is None:
+            iren.style = self._default_style
+            return
+        if self._tool_style is None:
+            self._tool_style = _ToolStyle(self, handler)
+        self._tool_style.handler = handler
+        # through pyvista's setter: pyvista restores its own style after each click
+        iren.style = self._tool_style
 
     def close(self) -> bool:  # QtInteractor must be closed explicitly (VTK teardown)
         self.plotter.close()

@@ -10,7 +10,13 @@ from PySide6.QtGui import QUndoStack
 
 from embryo_viewer.io.project import Project
 
-__all__ = ["AppState"]
+__all__ = ["TOOLS", "AppState"]
+
+#: the mouse tools: camera only, landmark pairs, landmark dragging, partition
+#: brush / eraser / fill, observed-edge picking
+TOOLS = ("navigate", "place", "move", "paint", "erase", "fill", "edges")
+#: the label of faces that belong to no partition (the eraser's)
+UNASSIGNED = -1
 
 
 class AppState(QObject):
@@ -22,6 +28,11 @@ class AppState(QObject):
         t_changed(float): the time moved.
         method_changed(str): "proposed" or "linear".
         stale_changed(bool): edits after a fit make it stale.
+        landmarks_changed(): landmarks were added, moved, renamed or removed.
+        partitions_changed(): labels or partition names changed (an undo step).
+        partitions_painted(str): labels of one side changed during a stroke (live).
+        observed_edges_changed(): the Fig. 4 edges changed.
+        tool_changed(str): one of :data:`TOOLS`.
     """
 
     project_changed = Signal()
@@ -31,6 +42,10 @@ class AppState(QObject):
     stale_changed = Signal(bool)
     landmarks_changed = Signal()
     pending_changed = Signal()
+    partitions_changed = Signal()
+    partitions_painted = Signal(str)
+    observed_edges_changed = Signal()
+    tool_changed = Signal(str)
 
     def __init__(self) -> None:
         super().__init__()
@@ -42,12 +57,157 @@ class AppState(QObject):
         self.observed_edges = np.zeros((0, 2), dtype=np.int64)
         self.undo_stack = QUndoStack(self)
         self.pending_source: np.ndarray | None = None  # a placed source point awaiting its target
+        self.tool = "navigate"
+        self.current_partition = 0
+        self.brush_radius = 0.03  # fraction of the mesh's bounding-box diagonal
+        self._stroke: dict[str, Any] | None = None
+
+    def set_tool(self, tool: str) -> None:
+        if tool not in TOOLS:
+            raise ValueError(f"unknown tool {tool!r}")
+        if tool != self.tool:
+            self.tool = tool
+            if tool != "place" and self.pending_source is not None:
+                self.pending_source = None
+                self.pending_changed.emit()
+            self.tool_changed.emit(tool)
+
+    def mesh(self, side: str):  # type: ignore[no-untyped-def]
+        assert self.project is not None
+        return self.project.source if side == "source" else self.project.target
+
+    def edited(self) -> None:
+        """Called by the undo commands after any edit that invalidates the fit."""
+        self.stale = True
+        self.stale_changed.emit(True)
+
+    # ------------------------------------------------------------------ partitions
+    def ensure_partitions(self):  # type: ignore[no-untyped-def]
+        """The project's partitions, created as one partition per side when it has none."""
+        from embryo_viewer.core.partitioned import PartitionSpec
+
+        assert self.project is not None
+        if self.project.partitions is None:
+            p = self.project
+            self.project.partitions = PartitionSpec(
+                np.zeros(p.source.n_faces, dtype=np.int64),
+                np.zeros(p.target.n_faces, dtype=np.int64),
+                {0: "whole surface"},
+            )
+        return self.project.partitions
+
+    def partition_ids(self) -> list[int]:
+        """Ids in use or named, sorted (one implicit partition 0 without partitions)."""
+        if self.project is None:
+            return []
+        spec = self.project.partitions
+        if spec is None:
+            return [0]
+        used = set(np.unique(spec.source).tolist()) | set(np.unique(spec.target).tolist())
+        return sorted(k for k in used | set(spec.names) if k >= 0)
+
+    def stroke(self, kind: str, side: str, point: np.ndarray, face: int) -> None:
+        """A partition tool event on the ``side`` surface (a Qt-free tool event).
+
+        ``paint`` gives the faces under the brush the current partition, ``erase``
+        unassigns them, ``fill`` gives the current partition to the connected region
+        of the clicked face's label. Labels change live; the whole stroke (press to
+        release) becomes one undo step.
+        """
+        from embryo_viewer.app.edits import PaintFaces
+        from embryo_viewer.core.select import brush_faces, fill_faces
+
+        if self.project is None or self.tool not in ("paint", "erase", "fill"):
+            return
+        spec = self.ensure_partitions()
+        labels = spec.source if side == "source" else spec.target
+        mesh = self.mesh(side)
+        if kind == "press":
+            self._stroke = {"side": side, "before": labels.copy()}
+        if self._stroke is None or self._stroke["side"] != side:
+            return
+        if kind in ("press", "move"):
+            if self.tool == "fill":
+                faces = fill_faces(mesh, labels, face) if kind == "press" else None
+            else:
+                faces = brush_faces(mesh, face, point, self.brush_radius * mesh.bbox_diagonal)
+            if faces is not None and len(faces):
+                value = UNASSIGNED if self.tool == "erase" else self.current_partition
+                labels[faces] = value
+                if self.current_partition not in spec.names and value >= 0:
+                    spec.names[value] = f"partition {value}"
+                self.partitions_painted.emit(side)
+        if kind == "release":
+            before = self._stroke["before"]
+            self._stroke = None
+            changed = np.flatnonzero(before != labels)
+            if changed.size:
+                self.undo_stack.push(
+                    PaintFaces(self, side, changed, before[changed], labels[changed].copy())
+                )
+
+    def add_partition(self, name: str | None = None) -> int:
+        from embryo_viewer.app.edits import SetPartitionName
+
+        self.ensure_partitions()
+        pid = max([*self.partition_ids(), -1]) + 1
+        self.undo_stack.push(SetPartitionName(self, pid, name or f"partition {pid}"))
+        self.current_partition = pid
+        return pid
+
+    def rename_partition(self, pid: int, name: str) -> None:
+        from embryo_viewer.app.edits import SetPartitionName
+
+        spec = self.ensure_partitions()
+        if name and name != spec.names.get(pid):
+            self.undo_stack.push(SetPartitionName(self, pid, name))
+
+    def remove_partition(self, pid: int) -> None:
+        """Unassign the faces of partition ``pid`` on both sides and forget its name."""
+        from embryo_viewer.app.edits import RemovePartition
+
+        self.ensure_partitions()
+        self.undo_stack.push(RemovePartition(self, pid))
+
+    # ------------------------------------------------------------------ observed edges
+    def toggle_observed_edge(self, i: int, j: int) -> None:
+        """Add the source edge (i, j) to the Fig. 4 edges, or remove it when present."""
+        from embryo_viewer.app.edits import SetObservedEdges
+
+        pair = (min(i, j), max(i, j))
+        cur = [tuple(sorted(map(int, e))) for e in self.observed_edges]
+        new = [e for e in cur if e != pair] if pair in cur else [*cur, pair]
+        self.undo_stack.push(
+            SetObservedEdges(
+                self,
+                np.array(new, dtype=np.int64).reshape(-1, 2),
+                f"{'remove' if pair in cur else 'add'} observed edge {pair[0]}-{pair[1]}",
+            )
+        )
+
+    def move_landmark(self, index: int, side: str, point: np.ndarray) -> None:
+        """Move one side of landmark ``index`` to ``point`` (snapped to that surface)."""
+        from embryo_viewer.app.edits import MoveLandmark
+        from embryo_viewer.core.closest import closest_points
+
+        mesh = self.mesh(side)
+        snapped = closest_points(mesh.V, mesh.F, np.asarray(point, dtype=np.float64)[None])[0][0]
+        self.undo_stack.push(MoveLandmark(self, index, side, snapped))
+
+    def nearest_landmark(self, side: str, point: np.ndarray, within: float = 0.05) -> int | None:
+        """The landmark whose ``side`` position is nearest ``point``, if within ``within``
+        of the bounding-box diagonal."""
+        if self.project is None or not self.project.landmarks:
+            return None
+        pts = np.array([getattr(lm, side) for lm in self.project.landmarks])
+        d = np.linalg.norm(pts - np.asarray(point), axis=1)
+        k = int(np.argmin(d))
+        return k if d[k] <= within * self.mesh(side).bbox_diagonal else None
 
     # ------------------------------------------------------------------ landmarks
     def landmarks_edited(self) -> None:
         """Called by the undo commands after they change the landmarks."""
-        self.stale = True
-        self.stale_changed.emit(True)
+        self.edited()
         self.landmarks_changed.emit()
 
     def unique_name(self, stem: str = "landmark") -> str:
@@ -100,6 +260,8 @@ class AppState(QObject):
         self.morphs = {}
         self.undo_stack.clear()
         self.pending_source = None
+        self._stroke = None
+        self.current_partition = 0
         self.observed_edges = np.array(project.observed_edges, dtype=np.int64).reshape(-1, 2)
         self.project_changed.emit()
         self.morphs_changed.emit()

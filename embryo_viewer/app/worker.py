@@ -8,6 +8,7 @@ from typing import Any
 from PySide6.QtCore import QThread, Signal
 
 from embryo_viewer.core.fit import FitCancelled
+from embryo_viewer.core.partitioned import PartitionSpec
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.project import Project
 
@@ -33,6 +34,15 @@ class FitWorker(QThread):
         super().__init__()
         self.project = project
         self._stop = False
+        # a snapshot: the user may go on editing while the fit runs
+        self.landmarks = project.landmark_arrays()
+        self.names = list(project.landmark_names)
+        spec = project.partitions
+        self.partitions = (
+            None
+            if spec is None
+            else PartitionSpec(spec.source.copy(), spec.target.copy(), dict(spec.names))
+        )
 
     def cancel(self) -> None:
         self._stop = True
@@ -46,16 +56,16 @@ class FitWorker(QThread):
         from embryo_viewer.core.morph import build_morphs
 
         p = self.project
-        src, dst = p.landmark_arrays()
+        src, dst = self.landmarks
         try:
             morphs: dict[str, Any] = build_morphs(
                 p.source,
                 p.target,
                 src,
                 dst,
-                p.landmark_names,
+                self.names,
                 progress=self._progress,
-                partitions=p.partitions,
+                partitions=self.partitions,
             )
         except FitCancelled:
             self.cancelled.emit()

@@ -153,6 +153,19 @@ class Mesh:
         """Length of the bounding-box diagonal (model units)."""
         return float(np.linalg.norm(self.V.max(axis=0) - self.V.min(axis=0)))
 
+    @cached_property
+    def face_centroids(self) -> np.ndarray:
+        """(m, 3) float64 triangle centroids."""
+        return self.V[self.F].mean(axis=1)
+
+    @cached_property
+    def face_neighbours(self):  # type: ignore[no-untyped-def]
+        """(m, m) symmetric sparse CSR adjacency of faces that share an edge."""
+        from embryo_viewer.core.partitions import face_adjacency
+
+        a = face_adjacency(self.F)
+        return (a + a.T).tocsr()
+
     def same_connectivity(self, other: Mesh) -> bool:
         """True when ``other`` has the same vertex count and the same faces."""
         return self.n_vertices == other.n_vertices and np.array_equal(self.F, other.F)

@@ -26,11 +26,18 @@ from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, fit_landmarks
 from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitions import partition_topology, submesh
+from embryo_viewer.core.partitions import PartitionTopology, partition_topology, submesh
 from embryo_viewer.core.warp_eval import WarpEvaluator
 from embryo_viewer.errors import FitError, InputError
 
-__all__ = ["PartitionSpec", "PartitionedMorph", "build_partitioned_morphs", "check_partitions"]
+__all__ = [
+    "PartitionSpec",
+    "PartitionStatus",
+    "PartitionedMorph",
+    "build_partitioned_morphs",
+    "check_partitions",
+    "partition_status",
+]
 
 
 @dataclass(frozen=True)
@@ -58,6 +65,13 @@ def check_partitions(source: Mesh, target: Mesh, spec: PartitionSpec, where: str
                 f"{pre}the {side} partitions have {labels.size} labels but the "
                 f"{side} mesh has {mesh.n_faces} faces"
             )
+    for side, labels in (("source", spec.source), ("target", spec.target)):
+        bad = np.flatnonzero(labels < 0)
+        if bad.size:
+            raise InputError(
+                f"{pre}{bad.size} faces of the {side} have no partition (face {int(bad[0])} is "
+                "the first); paint them into a partition"
+            )
     ids_s, ids_t = set(np.unique(spec.source).tolist()), set(np.unique(spec.target).tolist())
     for pid in sorted(ids_s ^ ids_t):
         side = "source" if pid in ids_s else "target"
@@ -72,6 +86,42 @@ def check_partitions(source: Mesh, target: Mesh, spec: PartitionSpec, where: str
                     f"{pre}partition {spec.name(pid)!r} on {side} is not a disk: it "
                     f"has {topo.describe()}"
                 )
+
+
+@dataclass(frozen=True)
+class PartitionStatus:
+    """What one partition id looks like on both sides (None: no face on that side)."""
+
+    pid: int
+    source: PartitionTopology | None
+    target: PartitionTopology | None
+
+    @property
+    def ok(self) -> bool:
+        return all(t is not None and t.is_disk for t in (self.source, self.target))
+
+    def describe(self) -> str:
+        """ "a disk on both sides", or what is wrong, side by side."""
+        if self.ok:
+            return "a disk on both sides"
+        out = []
+        for side, topo in (("source", self.source), ("target", self.target)):
+            if topo is None:
+                out.append(f"missing on the {side}")
+            elif not topo.is_disk:
+                out.append(f"{side}: {topo.describe()}")
+        return "; ".join(out)
+
+
+def partition_status(source: Mesh, target: Mesh, spec: PartitionSpec) -> list[PartitionStatus]:
+    """Topology of every partition id (named or used) on both sides, sorted by id.
+
+    Faces labelled below 0 are unassigned and belong to no partition.
+    """
+    top_s = {k: v for k, v in partition_topology(source, spec.source).items() if k >= 0}
+    top_t = {k: v for k, v in partition_topology(target, spec.target).items() if k >= 0}
+    ids = sorted(set(top_s) | set(top_t) | {k for k in spec.names if k >= 0})
+    return [PartitionStatus(i, top_s.get(i), top_t.get(i)) for i in ids]
 
 
 def auto_split(mesh: Mesh, seed: np.ndarray) -> np.ndarray:

@@ -1,0 +1,37 @@
+"""The live partition check: topology per partition on both sides, unassigned faces."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.partitioned import PartitionSpec, check_partitions, partition_status
+from embryo_viewer.errors import InputError
+from tests.core.test_select import _grid
+
+
+def test_status_names_each_problem() -> None:
+    m = _grid(10)
+    c = m.face_centroids
+    labels = np.zeros(m.n_faces, dtype=np.int64)
+    ring = (np.abs(c[:, 0] - 0.5) < 0.3) & (np.abs(c[:, 1] - 0.5) < 0.3)
+    hole = (np.abs(c[:, 0] - 0.5) < 0.1) & (np.abs(c[:, 1] - 0.5) < 0.1)
+    labels[ring & ~hole] = 1  # an annulus: two boundary loops
+    labels[hole] = 2
+    spec = PartitionSpec(labels, np.where(labels == 2, 0, labels), {0: "outer", 3: "empty"})
+    status = {s.pid: s for s in partition_status(m, m, spec)}
+    assert status[2].source is not None and status[2].source.is_disk
+    assert status[2].target is None and "missing on the target" in status[2].describe()
+    assert "2 boundary loops" in status[1].describe() and not status[1].ok
+    assert status[3].source is None and status[3].target is None  # named, no faces yet
+    disk = PartitionSpec(np.zeros(m.n_faces, dtype=np.int64), np.zeros(m.n_faces, dtype=np.int64))
+    assert [s.describe() for s in partition_status(m, m, disk)] == ["a disk on both sides"]
+
+
+def test_unassigned_faces_are_an_error_naming_the_side() -> None:
+    m: Mesh = _grid(4)
+    labels = np.zeros(m.n_faces, dtype=np.int64)
+    labels[5] = -1
+    with pytest.raises(InputError, match="1 faces of the target have no partition.*face 5"):
+        check_partitions(m, m, PartitionSpec(np.zeros(m.n_faces, dtype=np.int64), labels))
