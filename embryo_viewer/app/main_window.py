@@ -35,10 +35,11 @@ from embryo_viewer.app.fig4_dock import Fig4Dock
 from embryo_viewer.app.landmark_dock import LandmarkDock
 from embryo_viewer.app.panes import MeshPane
 from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
+from embryo_viewer.app.recent import add_recent, read_recent
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.worker import FitWorker
 from embryo_viewer.errors import InputError
-from embryo_viewer.io.project import load_project, save_project
+from embryo_viewer.io.project import load_project, new_project, save_project
 
 __all__ = ["MainWindow"]
 
@@ -163,6 +164,7 @@ class MainWindow(QMainWindow):
     def _build_menus(self) -> None:
         file_menu = self.menuBar().addMenu("&File")
         for text, key, slot in (
+            ("&New from two meshes…", QKeySequence.StandardKey.New, self._new_dialog),
             ("&Open project…", QKeySequence.StandardKey.Open, self._open_dialog),
             ("&Save project", QKeySequence.StandardKey.Save, self.save),
             ("Save project &as…", QKeySequence.StandardKey.SaveAs, self._save_as_dialog),
@@ -174,6 +176,9 @@ class MainWindow(QMainWindow):
                 act.setShortcut(key)
             act.triggered.connect(slot)
             file_menu.addAction(act)
+            if text.startswith("&Open"):
+                self.recent_menu = file_menu.addMenu("Open &recent")
+                self.recent_menu.aboutToShow.connect(self._fill_recent)
         view = self.menuBar().addMenu("&View")
         reset = QAction("&Reset view", self)
         reset.setShortcut("R")
@@ -295,14 +300,73 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ project
     def open_project(self, path: str | os.PathLike[str]) -> bool:
+        if not self._may_discard():
+            return False
         try:
             project = load_project(path)
         except InputError as exc:
             QMessageBox.critical(self, "Cannot open the project", str(exc))
             return False
         self.state.set_project(project)
+        add_recent(path)
         self.start_fit()
         return True
+
+    def new_project(self, source: str | os.PathLike[str], target: str | os.PathLike[str]) -> bool:
+        """A new project of two mesh files; place landmarks, then fit."""
+        if not self._may_discard():
+            return False
+        try:
+            project = new_project(source, target)
+        except InputError as exc:
+            QMessageBox.critical(self, "Cannot read the mesh", str(exc))
+            return False
+        self.state.set_project(project)
+        self.state.edited()  # unsaved
+        self.state.dirty_recovered = True
+        self.statusBar().showMessage(
+            "New project: place at least 4 landmark pairs (Place landmarks), then Fit → Fit again"
+        )
+        return True
+
+    def _may_discard(self) -> bool:
+        """Ask to save unsaved edits before another project replaces this one."""
+        if not self._dirty():
+            return True
+        answer = QMessageBox.question(
+            self,
+            "Unsaved changes",
+            "Save the changes to the current project first?",
+            QMessageBox.StandardButton.Save
+            | QMessageBox.StandardButton.Discard
+            | QMessageBox.StandardButton.Cancel,
+        )
+        if answer == QMessageBox.StandardButton.Cancel:
+            return False
+        if answer == QMessageBox.StandardButton.Save:
+            return self.save()
+        return True
+
+    def _dirty(self) -> bool:
+        return self.state.project is not None and (
+            not self.state.undo_stack.isClean() or self.state.dirty_recovered
+        )
+
+    def _new_dialog(self) -> None:
+        from embryo_viewer.app.new_dialog import NewProjectDialog
+
+        dialog = NewProjectDialog(self)
+        if dialog.exec():
+            self.new_project(*dialog.paths())
+
+    def _fill_recent(self) -> None:
+        self.recent_menu.clear()
+        items = read_recent()
+        if not items:
+            self.recent_menu.addAction("(none)").setEnabled(False)
+        for path in items:
+            act = self.recent_menu.addAction(str(path))
+            act.triggered.connect(lambda _c=False, path=path: self.open_project(path))
 
     def _on_project(self) -> None:
         p = self.state.project
@@ -325,6 +389,13 @@ class MainWindow(QMainWindow):
 
     def start_fit(self) -> None:
         if self.state.project is None or (self.worker is not None and self.worker.isRunning()):
+            return
+        n = len(self.state.project.landmarks)
+        if n < 4:
+            self.statusBar().showMessage(
+                f"The fit needs at least 4 landmark pairs; the project has {n}. "
+                "Use Place landmarks: click the source, then the target."
+            )
             return
         self.worker = FitWorker(self.state.project)
         self.worker.progress.connect(self._on_progress)
@@ -603,10 +674,28 @@ class MainWindow(QMainWindow):
             return
         path, _ = QFileDialog.getSaveFileName(self, "Save project as", "", "Projects (*.evp.json)")
         if path:
-            try:
-                save_project(self.state.project, path)
-            except (InputError, OSError) as exc:
-                QMessageBox.critical(self, "Cannot save", str(exc))
+            self.save_as(path)
+
+    def save_as(self, path: str | os.PathLike[str]) -> bool:
+        """Save under a new name (atomic); the project then belongs to that file."""
+        p = self.state.project
+        if p is None:
+            return False
+        try:
+            save_project(p, path)
+        except (InputError, OSError) as exc:
+            QMessageBox.critical(self, "Cannot save", str(exc))
+            return False
+        self._saved(p.path)
+        return True
+
+    def _saved(self, path) -> None:  # type: ignore[no-untyped-def]
+        self.state.undo_stack.setClean()
+        self.state.dirty_recovered = False
+        clear_autosave()
+        add_recent(path)
+        self.setWindowTitle(f"embryo-viewer — {path.name}")
+        self.statusBar().showMessage(f"Saved {path}", 5000)
 
     def save(self) -> bool:
         """Save to the project's own file (atomic); Save As when it has none."""
@@ -621,9 +710,7 @@ class MainWindow(QMainWindow):
         except (InputError, OSError) as exc:
             QMessageBox.critical(self, "Cannot save", str(exc))
             return False
-        self.state.undo_stack.setClean()
-        clear_autosave()
-        self.statusBar().showMessage(f"Saved {p.path}", 5000)
+        self._saved(p.path)
         return True
 
     def _on_undo_index(self, _index: int) -> None:
@@ -670,10 +757,7 @@ class MainWindow(QMainWindow):
             self.grab().save(str(Path(path)))
 
     def closeEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
-        dirty = self.state.project is not None and (
-            not self.state.undo_stack.isClean() or getattr(self.state, "dirty_recovered", False)
-        )
-        if dirty:
+        if self._dirty():
             answer = QMessageBox.question(
                 self,
                 "Unsaved changes",

@@ -58,6 +58,7 @@ class AppState(QObject):
         self.undo_stack = QUndoStack(self)
         self.pending_source: np.ndarray | None = None  # a placed source point awaiting its target
         self.tool = "navigate"
+        self.dirty_recovered = False  # unsaved work the undo stack does not know (recovered, new)
         self.current_partition = 0
         self.brush_radius = 0.03  # fraction of the mesh's bounding-box diagonal
         self._stroke: dict[str, Any] | None = None
@@ -262,6 +263,7 @@ class AppState(QObject):
         self.pending_source = None
         self._stroke = None
         self.current_partition = 0
+        self.dirty_recovered = False
         self.observed_edges = np.array(project.observed_edges, dtype=np.int64).reshape(-1, 2)
         self.project_changed.emit()
         self.morphs_changed.emit()

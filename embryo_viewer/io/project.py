@@ -41,6 +41,7 @@ __all__ = [
     "Landmark",
     "Project",
     "load_project",
+    "new_project",
     "save_project",
     "snap_landmarks",
 ]
@@ -223,6 +224,18 @@ def load_project(path: str | os.PathLike[str]) -> Project:
         if rest:
             extra.setdefault("_side_extra", {})[side] = rest
     return Project(p, src_path, dst_path, source, target, landmarks, edges, extra, spec)
+
+
+def new_project(
+    source_path: str | os.PathLike[str], target_path: str | os.PathLike[str]
+) -> Project:
+    """A new, unsaved project of two mesh files (no landmarks, no partitions yet).
+
+    Raises:
+        MeshError: a mesh that cannot be read (the message names the file).
+    """
+    src, dst = Path(source_path).resolve(), Path(target_path).resolve()
+    return Project(None, src, dst, read_mesh(src), read_mesh(dst))
 
 
 def _labels(value: Any, path: Path, side: str) -> np.ndarray:

@@ -19,6 +19,7 @@ def _need_display() -> None:
 @pytest.fixture(autouse=True)
 def _autosave_dir(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.setenv("EMBRYO_VIEWER_AUTOSAVE_DIR", str(tmp_path / "autosave"))
+    monkeypatch.setenv("EMBRYO_VIEWER_CONFIG_DIR", str(tmp_path / "config"))
 
 
 @pytest.fixture(autouse=True)

@@ -75,3 +75,51 @@ def test_close_can_be_cancelled(qtbot, project: Path, monkeypatch) -> None:  # t
     assert w.isVisible()
     monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Discard)
     w.close()
+
+
+def test_new_from_two_meshes_place_fit_save_and_recent(qtbot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.recent import read_recent
+    from embryo_viewer.io.project import load_project as load
+
+    demo = load(DEMO / "limb.evp.json")
+    w = MainWindow()
+    qtbot.addWidget(w)
+    w.show()
+    assert w.new_project(demo.source_path, demo.target_path)
+    assert w.state.project.path is None and not w.state.project.landmarks
+    np.testing.assert_allclose(w.panes["source"].points(), demo.source.V)
+    np.testing.assert_allclose(w.panes["target"].points(), demo.target.V)
+    w.start_fit()  # too few landmarks: a message, no fit
+    assert w.worker is None and "at least 4 landmark pairs" in w.statusBar().currentMessage()
+    for lm in demo.landmarks[:6]:
+        w.state.place("source", lm.source)
+        w.state.place("target", lm.target)
+    assert len(w.state.project.landmarks) == 6
+    w.start_fit()
+    qtbot.waitUntil(lambda: bool(w.state.morphs) and not w.state.stale, timeout=60_000)
+    out = tmp_path / "mine.evp.json"
+    assert w.save_as(out)
+    assert read_recent()[0] == out.resolve()
+    assert w.windowTitle().endswith("mine.evp.json")
+    saved = load(out)
+    assert len(saved.landmarks) == 6
+    np.testing.assert_allclose(saved.source.V, demo.source.V)
+    w.close()
+
+
+def test_recent_list_keeps_newest_first_once(tmp_path: Path) -> None:
+    from embryo_viewer.app.recent import MAX_RECENT, add_recent, read_recent
+
+    files = []
+    for k in range(MAX_RECENT + 2):
+        f = tmp_path / f"p{k}.evp.json"
+        f.write_text("{}")
+        files.append(f)
+        add_recent(f)
+    add_recent(files[3])
+    items = read_recent()
+    assert items[0] == files[3].resolve() and len(items) == MAX_RECENT
+    assert len(set(items)) == len(items)
+    files[-1].unlink()  # a file that went away drops out of the list
+    assert files[-1].resolve() not in read_recent()

@@ -135,7 +135,6 @@ def test_drag_moves_a_landmark_along_the_surface(window, qtbot) -> None:  # type
     np.testing.assert_allclose(state.project.landmarks[k].source, old)
 
 
-
 def test_a_background_drag_still_turns_the_linked_cameras(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     window.tool_actions["paint"].trigger()
     src, dst = window.panes["source"], window.panes["target"]
