@@ -21,6 +21,7 @@ from PySide6.QtWidgets import (
     QPushButton,
     QSlider,
     QSplitter,
+    QStackedWidget,
     QVBoxLayout,
     QWidget,
 )
@@ -88,10 +89,13 @@ class MainWindow(QMainWindow):
         self._central = QWidget()
         layout = QVBoxLayout(self._central)
         layout.setContentsMargins(4, 4, 4, 4)
-        layout.addWidget(split, 1)
+        self.views = QStackedWidget()
+        self.views.addWidget(split)
+        layout.addWidget(self.views, 1)
         self.setCentralWidget(self._central)
+        self.strip_panes: list[MeshPane] = []  # built when strip mode is first shown
         self._linked = True
-        self._link_cameras()
+        self._link_cameras(list(self.panes.values()))
 
     def _build_timeline(self) -> None:
         bar = QWidget()
@@ -122,21 +126,31 @@ class MainWindow(QMainWindow):
         self.colour_box.currentTextChanged.connect(lambda _t: self._recolour())
         self.compare_box = QCheckBox("compare linear | proposed")
         self.compare_box.toggled.connect(self._set_compare)
+        self.strip_box = QCheckBox("strip t = 0, 0.4, 0.6, 1")
+        self.strip_box.setToolTip("Four panes of the morph at t = 0, 0.4, 0.6 and 1 (Fig. 5, 6)")
+        self.strip_box.toggled.connect(self.set_strip)
         self.stage_label = QLabel("")
+        # row 1: the timeline; row 2: what is shown
+        rows = QVBoxLayout()
+        rows.setContentsMargins(0, 0, 0, 0)
+        rows.setSpacing(2)
+        first, second = QHBoxLayout(), QHBoxLayout()
+        for w in (self.play_button, self.slider, self.t_box, QLabel("speed"), self.speed_box):
+            first.addWidget(w, 1 if w is self.slider else 0)
         for w in (
-            self.play_button,
-            self.slider,
-            self.t_box,
             QLabel("method"),
             self.method_box,
-            QLabel("speed"),
-            self.speed_box,
             QLabel("colour"),
             self.colour_box,
             self.compare_box,
-            self.stage_label,
+            self.strip_box,
         ):
-            row.addWidget(w, 1 if w is self.slider else 0)
+            second.addWidget(w)
+        second.addStretch(1)
+        second.addWidget(self.stage_label)
+        rows.addLayout(first)
+        rows.addLayout(second)
+        row.addLayout(rows, 1)
         self._central.layout().addWidget(bar)
 
     def _build_docks_and_status(self) -> None:
@@ -225,6 +239,7 @@ class MainWindow(QMainWindow):
         s = self.state
         s.t_changed.connect(self._on_t)
         s.method_changed.connect(lambda _m: self._recolour())
+        s.method_changed.connect(lambda _m: self._refresh_strip())
         s.morphs_changed.connect(self._on_morphs)
         s.project_changed.connect(self._on_project)
         s.landmarks_changed.connect(self._show_landmarks)
@@ -237,25 +252,26 @@ class MainWindow(QMainWindow):
         s.observed_edges_changed.connect(self._on_observed_edges)
 
     # ------------------------------------------------------------------ cameras
-    def _link_cameras(self) -> None:
+    def _link_cameras(self, panes: list[MeshPane]) -> None:
         """Each pane keeps its own focal point (its mesh's centre); rotation, zoom and view-up
         follow the pane being moved."""
-        for pane in self.panes.values():
+        for pane in panes:
             pane.plotter.iren.add_observer("InteractionEvent", self._sync_from)
+
+    def _shown_panes(self) -> list[MeshPane]:
+        return self.strip_panes if self.views.currentIndex() == 1 else list(self.panes.values())
 
     def _sync_from(self, caller: object = None, _event: object = None) -> None:
         if not self._linked:
             return
-        src = next(
-            (p for p in self.panes.values() if p.plotter.iren.interactor is caller),
-            self.panes["source"],
-        )
-        self._copy_view(src)
+        group = self._shown_panes()
+        src = next((p for p in group if p.plotter.iren.interactor is caller), group[0])
+        self._copy_view(src, group)
 
-    def _copy_view(self, src: MeshPane) -> None:
+    def _copy_view(self, src: MeshPane, group: list[MeshPane] | None = None) -> None:
         cam = src.plotter.camera
         direction = np.array(cam.position) - np.array(cam.focal_point)
-        for pane in self.panes.values():
+        for pane in group or list(self.panes.values()):
             if pane is src:
                 continue
             other = pane.plotter.camera
@@ -276,7 +292,7 @@ class MainWindow(QMainWindow):
     def reset_view(self) -> None:
         """Every pane looks at its own mesh across the thinnest direction of all three, the
         longest direction upright, at one common zoom."""
-        meshes = [p for p in self.panes.values() if p.mesh is not None]
+        meshes = [p for p in self._shown_panes() if p.mesh is not None]
         if not meshes:
             return
         allp = np.vstack([np.asarray(p.mesh.points) for p in meshes])
@@ -383,6 +399,7 @@ class MainWindow(QMainWindow):
             self.stage_label.setText(f"Carnegie stage {s0['stage']} → {s1['stage']}")
         else:
             self.stage_label.setText("")
+        self._refresh_strip(new_mesh=True)
         self.reset_view()
         self._show_landmarks()
         self._show_partitions()
@@ -449,6 +466,7 @@ class MainWindow(QMainWindow):
         self.fig4.set_cursor(self.state.t)
         self._refresh_intermediate()
         self._show_edges()
+        self._refresh_strip(new_mesh=True)
 
     # ------------------------------------------------------------------ landmarks
     def _set_placing(self, on: bool) -> None:
@@ -642,12 +660,47 @@ class MainWindow(QMainWindow):
             return
         if on:  # the source pane shows linear W(t): its landmarks would float, tools are off
             self.state.set_tool("navigate")
+            self.strip_box.setChecked(False)
             self.panes["source"].show_landmarks(np.zeros((0, 3)), [])
         else:
             self.panes["source"].update_points(p.source.V)
             self.panes["source"].title.setText("Source")
             self._show_landmarks()
         self._recolour()
+
+    STRIP_TIMES = (0.0, 0.4, 0.6, 1.0)
+
+    def set_strip(self, on: bool) -> None:
+        """Show the strip of four panes at :data:`STRIP_TIMES` (current method) or the
+        three panes."""
+        if on:
+            self.compare_box.setChecked(False)
+            self.state.set_tool("navigate")
+            if not self.strip_panes:
+                row = QSplitter(Qt.Orientation.Horizontal)
+                self.strip_panes = [MeshPane(f"t = {t:g}") for t in self.STRIP_TIMES]
+                for pane in self.strip_panes:
+                    row.addWidget(pane)
+                self.views.addWidget(row)
+                self._link_cameras(self.strip_panes)
+        self.views.setCurrentIndex(1 if on else 0)
+        if on:
+            self._refresh_strip(new_mesh=True)
+        self.reset_view()
+
+    def _refresh_strip(self, new_mesh: bool = False) -> None:
+        if self.views.currentIndex() != 1 or self.state.project is None:
+            return
+        p = self.state.project
+        morph = self.state.morphs.get(self.state.method)
+        for pane, t in zip(self.strip_panes, self.STRIP_TIMES, strict=True):
+            if new_mesh or pane.mesh is None or pane.mesh.n_points != p.source.n_vertices:
+                pane.set_mesh(p.source.V, p.source.F, reset_camera=False)
+            if morph is not None:
+                pane.update_points(morph.evaluate(t))
+                pane.title.setText(f"{self.state.method}, t = {t:g}")
+            else:
+                pane.title.setText(f"t = {t:g} (not fitted yet)")
 
     def _toggle_play(self, on: bool) -> None:
         self.play_button.setText("Pause" if on else "Play")
@@ -782,6 +835,6 @@ class MainWindow(QMainWindow):
         if self.worker is not None and self.worker.isRunning():
             self.worker.cancel()
             self.worker.wait(30000)
-        for pane in self.panes.values():
+        for pane in [*self.panes.values(), *self.strip_panes]:
             pane.close()
         super().closeEvent(event)

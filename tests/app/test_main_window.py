@@ -120,3 +120,16 @@ def test_compare_mode_shows_linear_and_proposed(window) -> None:  # type: ignore
     )
     window.compare_box.setChecked(False)
     np.testing.assert_allclose(window.panes["source"].points(), window.state.project.source.V)
+
+
+def test_strip_mode_shows_the_morph_at_four_times(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    window.strip_box.setChecked(True)
+    assert window.views.currentIndex() == 1 and len(window.strip_panes) == 4
+    for method in ("proposed", "linear"):
+        window.method_box.setCurrentText(method)
+        morph = window.state.morphs[method]
+        for pane, t in zip(window.strip_panes, (0.0, 0.4, 0.6, 1.0), strict=True):
+            np.testing.assert_allclose(pane.points(), morph.evaluate(t), atol=1e-12)
+            assert pane.title.text() == f"{method}, t = {t:g}"
+    window.compare_box.setChecked(True)  # compare and strip exclude each other
+    assert not window.strip_box.isChecked() and window.views.currentIndex() == 0
