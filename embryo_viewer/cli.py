@@ -552,10 +552,11 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "open",
         parents=[common],
-        help="open a project in the app",
-        description="Open PROJECT in the desktop app.",
+        help="open a project (or a chain of stages) in the app",
+        description="Open PROJECT (*.evp.json) or a chain of stage projects (*.evc.json, "
+        "one timeline across the stages) in the desktop app.",
     )
-    p.add_argument("project", help="project file (*.evp.json)")
+    p.add_argument("project", help="project file (*.evp.json) or chain file (*.evc.json)")
     p.set_defaults(func=cmd_open)
 
     p = sub.add_parser(

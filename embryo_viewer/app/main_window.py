@@ -32,15 +32,17 @@ from embryo_viewer.app.autosave import (
     read_autosave_origin,
     write_autosave,
 )
+from embryo_viewer.app.chain_ruler import ChainRuler
 from embryo_viewer.app.fig4_dock import Fig4Dock
 from embryo_viewer.app.landmark_dock import LandmarkDock
 from embryo_viewer.app.panes import MeshPane
 from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
 from embryo_viewer.app.recent import add_recent, read_recent
 from embryo_viewer.app.state import AppState
-from embryo_viewer.app.worker import FitWorker
+from embryo_viewer.app.worker import ChainWorker, FitWorker
 from embryo_viewer.errors import InputError
-from embryo_viewer.io.project import load_project, new_project, save_project
+from embryo_viewer.io.chain import Chain, load_chain
+from embryo_viewer.io.project import Project, load_project, new_project, save_project
 
 __all__ = ["MainWindow"]
 
@@ -73,8 +75,15 @@ class MainWindow(QMainWindow):
         self._autosave_timer.setInterval(60_000)
         self._autosave_timer.timeout.connect(self.autosave)
         self._autosave_timer.start()
+        self.chain: Chain | None = None
+        self.chain_pairs: dict[int, tuple[Project, dict]] = {}
+        self.chain_index = -1
+        self.chain_worker: ChainWorker | None = None
         if not self._offer_recovery() and project_path is not None:
-            self.open_project(project_path)
+            if str(project_path).endswith(".evc.json"):
+                self.open_chain(project_path)
+            else:
+                self.open_project(project_path)
 
     # ------------------------------------------------------------------ layout
     def _build_panes(self) -> None:
@@ -108,7 +117,9 @@ class MainWindow(QMainWindow):
         self.slider.setRange(0, SLIDER_STEPS)
         self.slider.setSingleStep(5)
         self.slider.setPageStep(100)
-        self.slider.valueChanged.connect(lambda v: self.state.set_t(v / SLIDER_STEPS))
+        self.slider.valueChanged.connect(self._on_slider)
+        self.ruler = ChainRuler(self.slider)
+        self.ruler.hide()
         self.t_box = QDoubleSpinBox()
         self.t_box.setRange(0.0, 1.0)
         self.t_box.setDecimals(3)
@@ -135,8 +146,14 @@ class MainWindow(QMainWindow):
         rows.setContentsMargins(0, 0, 0, 0)
         rows.setSpacing(2)
         first, second = QHBoxLayout(), QHBoxLayout()
-        for w in (self.play_button, self.slider, self.t_box, QLabel("speed"), self.speed_box):
-            first.addWidget(w, 1 if w is self.slider else 0)
+        column = QVBoxLayout()
+        column.setSpacing(0)
+        column.addWidget(self.slider)
+        column.addWidget(self.ruler)
+        first.addWidget(self.play_button)
+        first.addLayout(column, 1)
+        for w in (self.t_box, QLabel("speed"), self.speed_box):
+            first.addWidget(w)
         for w in (
             QLabel("method"),
             self.method_box,
@@ -289,17 +306,18 @@ class MainWindow(QMainWindow):
         if on:
             self.reset_view()
 
-    def reset_view(self) -> None:
+    def reset_view(self, view: np.ndarray | None = None, up: np.ndarray | None = None) -> None:
         """Every pane looks at its own mesh across the thinnest direction of all three, the
-        longest direction upright, at one common zoom."""
+        longest direction upright, at one common zoom (or along ``view`` with ``up``)."""
         meshes = [p for p in self._shown_panes() if p.mesh is not None]
         if not meshes:
             return
         allp = np.vstack([np.asarray(p.mesh.points) for p in meshes])
         centred = allp - allp.mean(axis=0)
         _, _, vt = np.linalg.svd(centred[:: max(len(centred) // 20000, 1)], full_matrices=False)
-        up = vt[0] if vt[0] @ [0.0, 1.0, 0.0] >= 0 else -vt[0]
-        view = vt[2] if vt[2] @ [1.0, 0.0, 0.0] >= 0 else -vt[2]
+        if view is None or up is None:
+            up = vt[0] if vt[0] @ [0.0, 1.0, 0.0] >= 0 else -vt[0]
+            view = vt[2] if vt[2] @ [1.0, 0.0, 0.0] >= 0 else -vt[2]
         radius = max(
             float(np.linalg.norm(np.ptp(np.asarray(p.mesh.points), axis=0))) for p in meshes
         )
@@ -323,10 +341,107 @@ class MainWindow(QMainWindow):
         except InputError as exc:
             QMessageBox.critical(self, "Cannot open the project", str(exc))
             return False
+        self._leave_chain()
         self.state.set_project(project)
         add_recent(path)
         self.start_fit()
         return True
+
+    # ------------------------------------------------------------------ chains
+    def open_chain(self, path: str | os.PathLike[str]) -> bool:
+        """Open a chain: one timeline across all its stages; the pairs are fitted in turn
+        in a worker thread and become scrubbable as they are ready."""
+        if not self._may_discard():
+            return False
+        try:
+            chain = load_chain(path)
+        except InputError as exc:
+            QMessageBox.critical(self, "Cannot open the chain", str(exc))
+            return False
+        self._leave_chain()
+        self.chain = chain
+        self.chain_pairs = {}
+        self.chain_index = -1
+        self.slider.blockSignals(True)
+        self.slider.setRange(0, round(chain.span * SLIDER_STEPS))
+        self.slider.setValue(0)
+        self.slider.blockSignals(False)
+        self.ruler.set_ticks([str(s.stage) for s in chain.stages])
+        self.ruler.show()
+        self.stage_label.setText(chain.label(0.0) + " — fitting the pairs…")
+        add_recent(path)
+        self.chain_worker = ChainWorker(chain)
+        self.chain_worker.progress.connect(self._on_chain_progress)
+        self.chain_worker.pair_ready.connect(self._on_pair_ready)
+        self.chain_worker.failed.connect(self._on_fit_failed)
+        self.chain_worker.finished.connect(self._fit_done)
+        self.progress.setRange(0, len(chain.projects))
+        self.progress.show()
+        self.cancel_button.show()
+        self.chain_worker.start()
+        return True
+
+    def _leave_chain(self) -> None:
+        if self.chain_worker is not None and self.chain_worker.isRunning():
+            self.chain_worker.cancel()
+            self.chain_worker.wait(60_000)
+        self.chain_worker = None
+        if self.chain is not None:
+            self.chain = None
+            self.chain_pairs = {}
+            self.ruler.hide()
+            self.slider.blockSignals(True)
+            self.slider.setRange(0, SLIDER_STEPS)
+            self.slider.blockSignals(False)
+
+    def _on_chain_progress(self, done: int, total: int, what: str) -> None:
+        self.progress.setRange(0, total)
+        self.progress.setValue(done)
+        if done < total:
+            self.statusBar().showMessage(f"Fitting the chain: {what} ({done + 1}/{total})")
+        else:
+            self.statusBar().showMessage("Every pair of the chain is fitted", 10000)
+
+    def _on_pair_ready(self, k: int, project: Project, morphs: dict) -> None:
+        self.chain_pairs[k] = (project, morphs)
+        if self.chain_index < 0 or k == self.chain_index:
+            self._show_pair(k)
+        self._on_t(self.state.t)
+
+    def _show_pair(self, k: int) -> None:
+        """Show pair ``k`` of the chain (its meshes and its fitted morphs)."""
+        project, morphs = self.chain_pairs[k]
+        first = self.chain_index < 0
+        self.chain_index = k
+        self._keep_camera = not first
+        self.state.set_project(project)
+        self.state.set_morphs(morphs)
+        self._keep_camera = False
+
+    _keep_camera = False
+
+    def chain_time(self) -> float:
+        """The chain's time T in [0, number of pairs] (the pair shown plus its t)."""
+        return max(self.chain_index, 0) + self.state.t
+
+    def set_chain_time(self, T: float) -> None:
+        """Move the chain's timeline to T (switching pairs when one is ready)."""
+        assert self.chain is not None
+        k, t = self.chain.locate(T)
+        if k != self.chain_index:
+            if k not in self.chain_pairs:
+                self.statusBar().showMessage(
+                    f"Stages {self.chain.stages[k].stage} → {self.chain.stages[k + 1].stage} "
+                    "are still being fitted",
+                    3000,
+                )
+                self._on_t(self.state.t)  # the slider goes back to where the view is
+                return
+            self._show_pair(k)
+        if t != self.state.t:
+            self.state.set_t(t)
+        else:
+            self._on_t(t)
 
     def new_project(self, source: str | os.PathLike[str], target: str | os.PathLike[str]) -> bool:
         """A new project of two mesh files; place landmarks, then fit."""
@@ -395,12 +510,20 @@ class MainWindow(QMainWindow):
             p.extra.get("_side_extra", {}).get("source", {}),
             p.extra.get("_side_extra", {}).get("target", {}),
         )
-        if "stage" in s0 and "stage" in s1:
+        if self.chain is not None:
+            self.setWindowTitle(f"embryo-viewer — {self.chain.path.name} ({p.path.name})")
+            self.stage_label.setText(self.chain.label(self.chain_time()))
+        elif "stage" in s0 and "stage" in s1:
             self.stage_label.setText(f"Carnegie stage {s0['stage']} → {s1['stage']}")
         else:
             self.stage_label.setText("")
         self._refresh_strip(new_mesh=True)
-        self.reset_view()
+        if self._keep_camera:  # the next pair of a chain: same view direction, re-framed
+            cam = self.panes["source"].plotter.camera
+            view = np.array(cam.position) - np.array(cam.focal_point)
+            self.reset_view(view=view / np.linalg.norm(view), up=np.array(cam.up))
+        else:
+            self.reset_view()
         self._show_landmarks()
         self._show_partitions()
 
@@ -429,6 +552,8 @@ class MainWindow(QMainWindow):
     def cancel_fit(self) -> None:
         if self.worker is not None:
             self.worker.cancel()
+        if self.chain_worker is not None:
+            self.chain_worker.cancel()
 
     def _on_progress(self, done: int, total: int, what: str) -> None:
         self.progress.setRange(0, total)
@@ -591,10 +716,18 @@ class MainWindow(QMainWindow):
             self.statusBar().showMessage("Landmarks edited: the fit is stale (Fit → Fit again)")
 
     # ------------------------------------------------------------------ timeline
+    def _on_slider(self, value: int) -> None:
+        if self.chain is not None:
+            self.set_chain_time(value / SLIDER_STEPS)
+        else:
+            self.state.set_t(value / SLIDER_STEPS)
+
     def _on_t(self, t: float) -> None:
         self.slider.blockSignals(True)
-        self.slider.setValue(round(t * SLIDER_STEPS))
+        self.slider.setValue(round((self.chain_time() if self.chain else t) * SLIDER_STEPS))
         self.slider.blockSignals(False)
+        if self.chain is not None:
+            self.stage_label.setText(self.chain.label(self.chain_time()))
         self.t_box.blockSignals(True)
         self.t_box.setValue(t)
         self.t_box.blockSignals(False)
@@ -711,7 +844,13 @@ class MainWindow(QMainWindow):
 
     def _tick(self) -> None:
         speed = float(self.speed_box.currentText().rstrip("x"))
-        t = self.state.t + speed * 0.033 / 4.0  # one pass in 4 s at 1x
+        step = speed * 0.033 / 4.0  # one pair in 4 s at 1x
+        if self.chain is not None:
+            T = self.chain_time() + step
+            ready = max(self.chain_pairs, default=0) + 1  # play on as far as pairs are fitted
+            self.set_chain_time(T if T <= min(self.chain.span, ready) else 0.0)  # loop
+            return
+        t = self.state.t + step
         self.state.set_t(t if t <= 1.0 else 0.0)  # loop
 
     # ------------------------------------------------------------------ files
@@ -835,6 +974,7 @@ class MainWindow(QMainWindow):
         if self.worker is not None and self.worker.isRunning():
             self.worker.cancel()
             self.worker.wait(30000)
+        self._leave_chain()
         for pane in [*self.panes.values(), *self.strip_panes]:
             pane.close()
         super().closeEvent(event)

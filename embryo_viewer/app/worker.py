@@ -10,9 +10,10 @@ from PySide6.QtCore import QThread, Signal
 from embryo_viewer.core.fit import FitCancelled
 from embryo_viewer.core.partitioned import PartitionSpec
 from embryo_viewer.errors import InputError
+from embryo_viewer.io.chain import Chain
 from embryo_viewer.io.project import Project
 
-__all__ = ["FitWorker"]
+__all__ = ["ChainWorker", "FitWorker"]
 
 
 class FitWorker(QThread):
@@ -81,3 +82,52 @@ class FitWorker(QThread):
             self.cancelled.emit()
             return
         self.finished_ok.emit(morphs)
+
+
+class ChainWorker(QThread):
+    """Loads and fits every pair of a chain in turn, off the GUI thread.
+
+    Signals:
+        progress(int, int, str): pairs done, total, what.
+        pair_ready(int, object, dict): pair index, its Project and its morphs.
+        failed(str): a one-line message (the pairs before it stay usable).
+    """
+
+    progress = Signal(int, int, str)
+    pair_ready = Signal(int, object, dict)
+    failed = Signal(str)
+
+    def __init__(self, chain: Chain) -> None:
+        super().__init__()
+        self.chain = chain
+        self._stop = False
+
+    def cancel(self) -> None:
+        self._stop = True
+
+    def run(self) -> None:
+        from embryo_viewer.core.morph import build_morphs
+        from embryo_viewer.io.project import load_project
+
+        c = self.chain
+        total = len(c.projects)
+        for k, path in enumerate(c.projects):
+            if self._stop:
+                return
+            what = f"stages {c.stages[k].stage} → {c.stages[k + 1].stage}"
+            self.progress.emit(k, total, what)
+            try:
+                p = load_project(path)
+                src, dst = p.landmark_arrays()
+                morphs = build_morphs(
+                    p.source, p.target, src, dst, p.landmark_names, partitions=p.partitions
+                )
+            except InputError as exc:
+                self.failed.emit(f"{what}: {exc}")
+                return
+            except Exception as exc:  # a bug: tell the user, keep the app alive
+                traceback.print_exc()
+                self.failed.emit(f"{what}: internal error: {type(exc).__name__}: {exc}")
+                return
+            self.pair_ready.emit(k, p, morphs)
+        self.progress.emit(total, total, "all pairs")

@@ -1,0 +1,151 @@
+"""Chain files (``*.evc.json``): consecutive stage projects strung into one timeline.
+
+Format (version 1, documented in ``docs/project-format.md``)::
+
+    {
+      "format": "embryo-viewer-chain",
+      "version": 1,
+      "stages": [{"stage": 13, "mesh": "stage13.ply", "age_days": 30.0,
+                  "crown_rump_length_mm": 5.0}, ...],
+      "projects": ["stage13_14.evp.json", ...]
+    }
+
+``projects[i]`` morphs ``stages[i]`` into ``stages[i + 1]``; paths are relative
+to the chain file. The chain's time ``T`` runs from 0 (the first stage) to
+``n - 1`` (the last of ``n`` stages): pair ``k = floor(T)`` at local time
+``t = T - k``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from embryo_viewer.errors import ProjectError
+
+__all__ = ["CHAIN_FORMAT", "Chain", "ChainStage", "load_chain"]
+
+CHAIN_FORMAT = "embryo-viewer-chain"
+CHAIN_VERSION = 1
+
+
+@dataclass(frozen=True)
+class ChainStage:
+    """One stage: Carnegie stage number, mesh file, approximate age (days) and
+    crown-rump length (mm); the last two may be unknown (None)."""
+
+    stage: int
+    mesh: Path
+    age_days: float | None
+    crl_mm: float | None
+
+
+@dataclass(frozen=True)
+class Chain:
+    """A loaded chain: its stages and the project of each consecutive pair."""
+
+    path: Path
+    stages: list[ChainStage]
+    projects: list[Path]
+    description: str = ""
+
+    @property
+    def span(self) -> float:
+        """The largest chain time T (the number of pairs)."""
+        return float(len(self.projects))
+
+    def locate(self, T: float) -> tuple[int, float]:
+        """Pair index k and local time t in [0, 1] of chain time T in [0, span]."""
+        T = min(max(float(T), 0.0), self.span)
+        k = min(int(math.floor(T)), len(self.projects) - 1)
+        return k, T - k
+
+    def label(self, T: float) -> str:
+        """What the timeline says at chain time T: the stages, age and crown-rump length
+        (interpolated linearly between the stages; approximate)."""
+        k, t = self.locate(T)
+        a, b = self.stages[k], self.stages[k + 1]
+        if t <= 1e-9:
+            where = f"Carnegie stage {a.stage}"
+        elif t >= 1 - 1e-9:
+            where = f"Carnegie stage {b.stage}"
+        else:
+            where = f"Carnegie stage {a.stage} → {b.stage} (t = {t:.2f})"
+        parts = [where]
+        if a.age_days is not None and b.age_days is not None:
+            parts.append(f"≈ {a.age_days + t * (b.age_days - a.age_days):.1f} days")
+        if a.crl_mm is not None and b.crl_mm is not None:
+            parts.append(f"CRL ≈ {a.crl_mm + t * (b.crl_mm - a.crl_mm):.1f} mm")
+        return " · ".join(parts)
+
+
+def _number(value: Any, where: str) -> float | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ProjectError(f"{where} must be a number, got {value!r}")
+    return float(value)
+
+
+def load_chain(path: str | os.PathLike[str]) -> Chain:
+    """Read and check a chain file (the projects themselves are loaded when used).
+
+    Raises:
+        ProjectError: malformed file, wrong format or version, a missing project
+            file, or a count of projects that does not match the stages.
+    """
+    p = Path(path)
+    try:
+        data = json.loads(p.read_text(encoding="utf-8"))
+    except FileNotFoundError as exc:
+        raise ProjectError(f"{p}: no such chain file") from exc
+    except json.JSONDecodeError as exc:
+        raise ProjectError(
+            f"{p}: line {exc.lineno} column {exc.colno}: malformed JSON ({exc.msg})"
+        ) from exc
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ProjectError(f"{p}: cannot read the chain file ({exc})") from exc
+    if not isinstance(data, dict) or data.get("format") != CHAIN_FORMAT:
+        raise ProjectError(f"{p}: not a chain file ('format' must be {CHAIN_FORMAT!r})")
+    version = data.get("version")
+    if not isinstance(version, int) or isinstance(version, bool) or version < 1:
+        raise ProjectError(f"{p}: 'version' must be a positive integer, got {version!r}")
+    if version > CHAIN_VERSION:
+        raise ProjectError(f"{p}: chain version {version} is newer than this program supports")
+    raw_stages, raw_projects = data.get("stages"), data.get("projects")
+    if not isinstance(raw_stages, list) or len(raw_stages) < 2:
+        raise ProjectError(f"{p}: 'stages' must be a list of at least 2 stages")
+    stages = []
+    for i, st in enumerate(raw_stages):
+        where = f"{p}: stages[{i}]"
+        if not isinstance(st, dict) or not isinstance(st.get("stage"), int):
+            raise ProjectError(f"{where} must be an object with an integer 'stage'")
+        mesh = st.get("mesh", "")
+        stages.append(
+            ChainStage(
+                st["stage"],
+                p.parent / str(mesh),
+                _number(st.get("age_days"), f"{where}.age_days"),
+                _number(st.get("crown_rump_length_mm"), f"{where}.crown_rump_length_mm"),
+            )
+        )
+    if not isinstance(raw_projects, list) or len(raw_projects) != len(stages) - 1:
+        raise ProjectError(
+            f"{p}: 'projects' must list one project per consecutive pair of stages "
+            f"({len(stages) - 1} for {len(stages)} stages)"
+        )
+    projects = []
+    for i, name in enumerate(raw_projects):
+        if not isinstance(name, str):
+            raise ProjectError(f"{p}: projects[{i}] must be a file name")
+        f = Path(name) if Path(name).is_absolute() else p.parent / name
+        if not f.exists():
+            raise ProjectError(
+                f"{p}: projects[{i}] ({stages[i].stage} → {stages[i + 1].stage}): no such file {f}"
+            )
+        projects.append(f)
+    return Chain(p, stages, projects, str(data.get("description", "")))
