@@ -137,39 +137,13 @@ def cmd_morph(args: argparse.Namespace) -> int:
 
 
 def quality_report(source: Any, target: Any, morph: Any, steps: int) -> dict[str, Any]:
-    """Where W(1) lies, how it covers the target, and the triangles on the way.
+    """Where W(1) lies, how it covers the target, and the triangles on the way
+    (:func:`embryo_viewer.core.quality.morph_quality`)."""
+    from dataclasses import asdict
 
-    Distances are fractions of the target's bounding-box diagonal.
-    """
-    from embryo_viewer.core.locate import closest_points_fast
+    from embryo_viewer.core.quality import morph_quality
 
-    end = morph.evaluate(1.0)
-    diag = target.bbox_diagonal
-    _, d_on = closest_points_fast(target.V, target.F, end)
-    _, d_cover = closest_points_fast(end, source.F, target.V)
-    F = source.F
-    a0, b0, c0 = (source.V[F[:, i]] for i in range(3))
-    n0 = np.cross(b0 - a0, c0 - a0)
-    flipped, qmin = 0, 1.0
-    for k in range(steps + 1):
-        P = morph.evaluate(k / steps)
-        a, b, c = (P[F[:, i]] for i in range(3))
-        n = np.cross(b - a, c - a)
-        flipped = max(flipped, int(np.count_nonzero(np.einsum("ij,ij->i", n, n0) <= 0)))
-        area2 = np.linalg.norm(n, axis=1)
-        lsum = (
-            np.sum((b - a) ** 2, axis=1)
-            + np.sum((c - b) ** 2, axis=1)
-            + np.sum((a - c) ** 2, axis=1)
-        )
-        q = 2.0 * np.sqrt(3.0) * area2 / np.maximum(lsum, 1e-300)
-        qmin = min(qmin, float(q.min()))
-    return {
-        "max_distance_to_target": float(d_on.max() / diag),
-        "hausdorff_target_to_result": float(d_cover.max() / diag),
-        "flipped_faces": flipped,
-        "min_triangle_quality": qmin,
-    }
+    return asdict(morph_quality(source, target, morph.evaluate, steps))
 
 
 def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str, Any]]:

@@ -20,6 +20,7 @@ import numpy as np
 
 from embryo_viewer.core.closest import barycentric, closest_points
 from embryo_viewer.core.harmonic import DiskMap, circle_by_arc_length, signed_areas_2d
+from embryo_viewer.core.junctions import BoundaryMatch
 from embryo_viewer.core.locate import TriangleLocator
 from embryo_viewer.core.mesh import Mesh, vertex_normals
 
@@ -83,7 +84,7 @@ def _guided_map(
     number of folded triangles left (the fewest found; 0 when fold-free).
     """
     import scipy.sparse as sp
-    from scipy.sparse.linalg import splu
+    from scipy.sparse.linalg import cg, splu
 
     from embryo_viewer.core.harmonic import cotangent_laplacian, uniform_laplacian
     from embryo_viewer.core.locate import closest_points_fast
@@ -104,23 +105,77 @@ def _guided_map(
         else uniform_laplacian(source.F, source.n_vertices)
     ).tocsr()
     inner = np.setdiff1d(np.arange(source.n_vertices), smap.loop)
+    if len(inner) == 0:  # every vertex on the boundary: nothing to guide
+        return Us, 0.0, int((signed_areas_2d(Us, source.F) <= 0).sum())
     Lii = L[inner][:, inner]
     Lib = L[inner][:, smap.loop]
     scale = float(np.mean(np.abs(Lii.diagonal())))
     ub = Us[smap.loop]
-    best: tuple[int, float, np.ndarray] | None = None
-    for lam in (0.002, 0.01, 0.05, 0.25, 1.0, 5.0, 25.0):
-        A = sp.diags(w[inner]) - (lam / scale) * Lii
-        rhs = w[inner, None] * s[inner] + (lam / scale) * (Lib @ ub)
+    e = source.edges
+    ring = sp.coo_matrix(
+        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
+        shape=(source.n_vertices,) * 2,
+    ).tocsr()
+
+    last: list[np.ndarray] = []
+
+    def solve(weights: np.ndarray, lam: float) -> np.ndarray:
+        """argmin sum w |u - s|^2 + lam u^T (-L) u, boundary fixed: A u = rhs, A symmetric
+        positive definite; conjugate gradients from the previous solution (the systems of
+        the sweep differ a little), sparse LU if they stall."""
+        A = (sp.diags(weights[inner]) - (lam / scale) * Lii).tocsr()
+        rhs = weights[inner, None] * s[inner] + (lam / scale) * (Lib @ ub)
         U = Us.copy()
-        U[inner] = splu(A.tocsc()).solve(rhs)
-        folds = int((signed_areas_2d(U, source.F) <= 0).sum())
-        if folds == 0:
-            return U, lam, 0
-        if best is None or folds < best[0]:
-            best = (folds, lam, U)
+        x0 = last[0] if last else Us[inner]
+        M = sp.diags(1.0 / A.diagonal())
+        out = np.empty_like(rhs)
+        for d in range(2):
+            x, info = cg(A, rhs[:, d], x0=x0[:, d], rtol=1e-10, maxiter=2000, M=M)
+            if info != 0:
+                out = splu(A.tocsc()).solve(rhs)
+                break
+            out[:, d] = x
+        U[inner] = out
+        last[:] = [out]
+        return U
+
+    best: tuple[int, float, np.ndarray] | None = None
+    for lam in (0.01, 0.05, 0.25, 1.0):
+        ww = w.copy()
+        for _ in range(12):
+            U = solve(ww, lam)
+            bad = signed_areas_2d(U, source.F) <= 0
+            folds = int(bad.sum())
+            if folds == 0:
+                return U, lam, 0
+            if best is None or folds < best[0]:
+                best = (folds, lam, U)
+            # where the pulls disagree the map folds: let go there (and two rings around)
+            near = np.zeros(source.n_vertices)
+            near[np.unique(source.F[bad])] = 1.0
+            near = ring @ (ring @ near + near) + near
+            ww[near > 0] = 0.0
     assert best is not None
+    # nothing kept the pull fold-free: the plain harmonic map (fold-free by construction)
+    if (signed_areas_2d(Us, source.F) <= 0).sum() == 0:
+        return Us, float("inf"), 0
     return best[2], best[1], best[0]
+
+
+def _matched_boundary(
+    target: Mesh, tloop: np.ndarray, match: BoundaryMatch
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Target circle (k_t, 2) by arc length, the source boundary on it (k_s, 2) and the
+    source boundary's target points (k_s, 3) from a boundary match."""
+    seg = np.linalg.norm(target.V[np.roll(tloop, -1)] - target.V[tloop], axis=1)
+    frac = seg / seg.sum()
+    theta_t = 2.0 * np.pi * np.concatenate([[0.0], np.cumsum(frac)[:-1]])
+    theta = theta_t[match.pos] + match.lam * 2.0 * np.pi * frac[match.pos]
+    a = target.V[tloop[match.pos]]
+    b = target.V[tloop[(match.pos + 1) % len(tloop)]]
+    Hb = (1.0 - match.lam)[:, None] * a + match.lam[:, None] * b
+    circle_t = np.column_stack([np.cos(theta_t), np.sin(theta_t)])
+    return circle_t, np.column_stack([np.cos(theta), np.sin(theta)]), Hb
 
 
 def harmonic_correspondence(
@@ -128,6 +183,7 @@ def harmonic_correspondence(
     target: Mesh,
     source_landmarks: np.ndarray | None = None,
     target_landmarks: np.ndarray | None = None,
+    boundary: BoundaryMatch | None = None,
 ) -> Correspondence:
     """H for every vertex of the (W'-deformed) source partition onto the target partition.
 
@@ -136,16 +192,28 @@ def harmonic_correspondence(
         target: the target partition, a disk.
         source_landmarks, target_landmarks: (p, 3) landmark pairs inside the
             partition (after W' on the source side), aligned in the disk.
+        boundary: where the source boundary goes on the target's
+            (:func:`~embryo_viewer.core.junctions.match_boundaries`); the boundary
+            vertices are then sent exactly there. Default: both loops by arc
+            length, started at the target point nearest the first source vertex.
     """
     smap, _ = DiskMap.fold_free(source)
     tmap, _ = DiskMap.fold_free(target)
-    # start the target circle at the boundary point nearest the source's first boundary vertex
-    first = source.V[smap.loop[0]]
-    k = int(np.argmin(np.linalg.norm(target.V[tmap.loop] - first, axis=1)))
-    t_loop = np.roll(tmap.loop, -k)
-    Us = smap.solve(circle_by_arc_length(source.V, smap.loop))
-    # positions for t_loop's order, put back in tmap.loop's order
-    Ut = tmap.solve(np.roll(circle_by_arc_length(target.V, t_loop), k, axis=0))
+    Hb = None
+    if boundary is not None:
+        if len(boundary.pos) != len(smap.loop):
+            raise ValueError("the boundary match does not belong to this partition")
+        circle_t, circle_s, Hb = _matched_boundary(target, tmap.loop, boundary)
+        Us = smap.solve(circle_s)
+        Ut = tmap.solve(circle_t)
+    else:
+        # start the target circle at the boundary point nearest the source's first vertex
+        first = source.V[smap.loop[0]]
+        k = int(np.argmin(np.linalg.norm(target.V[tmap.loop] - first, axis=1)))
+        t_loop = np.roll(tmap.loop, -k)
+        Us = smap.solve(circle_by_arc_length(source.V, smap.loop))
+        # positions for t_loop's order, put back in tmap.loop's order
+        Ut = tmap.solve(np.roll(circle_by_arc_length(target.V, t_loop), k, axis=0))
     err = 0.0
     has_lm = source_landmarks is not None and len(source_landmarks) > 0
     if has_lm:
@@ -164,4 +232,6 @@ def harmonic_correspondence(
         err = float(np.sqrt(np.mean(np.sum((moved - dst_uv) ** 2, axis=1))))
     face, bary = TriangleLocator(Ut, target.F).locate(Us)
     H = np.einsum("ij,ijk->ik", bary, target.V[target.F[face]])
+    if Hb is not None:
+        H[smap.loop] = Hb
     return Correspondence(H, Us, Ut, lam, err, folds, (smap.weights, tmap.weights))

@@ -1,7 +1,7 @@
 """Point location in a planar triangulation, and fast closest points on a surface.
 
-:class:`TriangleLocator` buckets the triangles of a 2D mesh on a uniform grid;
-a query tests only the triangles of its cell (vectorised over all queries).
+:class:`TriangleLocator` tests, for each query, the triangles of a 2D mesh whose
+centroids are nearest (vectorised over all queries).
 A point outside every triangle (just outside a polygonal boundary) is clamped
 to the nearest point of the nearest triangle.
 """
@@ -24,57 +24,51 @@ def _barycentric_2d(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) 
 
 
 class TriangleLocator:
-    """Locate points in the triangles ``F`` (m, 3) of plane positions ``U`` (n, 2)."""
+    """Locate points in the triangles ``F`` (m, 3) of plane positions ``U`` (n, 2).
 
-    def __init__(self, U: np.ndarray, F: np.ndarray, cells: int | None = None) -> None:
+    Candidates are the triangles with the nearest centroids (a k-d tree), which
+    adapts to triangulations whose density varies by orders of magnitude, as
+    harmonic disk maps do (a uniform grid would pile thousands of tiny
+    triangles into one cell).
+    """
+
+    def __init__(self, U: np.ndarray, F: np.ndarray) -> None:
         self.U = np.asarray(U, dtype=np.float64)
         self.F = np.asarray(F, dtype=np.int64)
-        tri = self.U[self.F]
-        self.lo = tri.min(axis=(0, 1)) - 1e-9
-        self.hi = tri.max(axis=(0, 1)) + 1e-9
-        g = cells or max(int(np.sqrt(len(F) / 2)), 1)
-        self.g = g
-        size = (self.hi - self.lo) / g
-        self.size = size
-        tmin = np.floor((tri.min(axis=1) - self.lo) / size).astype(np.int64).clip(0, g - 1)
-        tmax = np.floor((tri.max(axis=1) - self.lo) / size).astype(np.int64).clip(0, g - 1)
-        # every (cell, triangle) pair, built without a per-triangle loop
-        nx = tmax[:, 0] - tmin[:, 0] + 1
-        ny = tmax[:, 1] - tmin[:, 1] + 1
-        count = nx * ny
-        tri_id = np.repeat(np.arange(len(F)), count)
-        offset = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
-        cx = tmin[tri_id, 0] + offset % nx[tri_id]
-        cy = tmin[tri_id, 1] + offset // nx[tri_id]
-        cell = cx * g + cy
-        order = np.argsort(cell, kind="stable")
-        self._tri = tri_id[order]
-        self._start = np.searchsorted(cell[order], np.arange(g * g + 1))
-        self._centroids = cKDTree(tri.mean(axis=1))
+        self._centroids = cKDTree(self.U[self.F].mean(axis=1))
+
+    def _first_containing(self, P: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Among the k triangles with the nearest centroids: the first that contains
+        each point (-1 where none does) and its barycentric coordinates."""
+        k = min(k, len(self.F))
+        _, cand = self._centroids.query(P, k=k)
+        cand = cand.reshape(len(P), k)
+        face = np.full(len(P), -1, dtype=np.int64)
+        out = np.zeros((len(P), 3))
+        for j in range(k):
+            todo = np.flatnonzero(face < 0)
+            if len(todo) == 0:
+                break
+            f = cand[todo, j]
+            tri = self.U[self.F[f]]
+            bary = _barycentric_2d(P[todo], tri[:, 0], tri[:, 1], tri[:, 2])
+            hit = bary.min(axis=1) >= -1e-12
+            face[todo[hit]] = f[hit]
+            out[todo[hit]] = bary[hit]
+        return face, out
 
     def locate(self, P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Triangle (k,) int64 and barycentric coordinates (k, 3) of each point of ``P`` (k, 2)."""
         P = np.asarray(P, dtype=np.float64)
-        k = len(P)
-        c = np.floor((P - self.lo) / self.size).astype(np.int64).clip(0, self.g - 1)
-        cell = c[:, 0] * self.g + c[:, 1]
-        s, e = self._start[cell], self._start[cell + 1]
-        n = e - s
-        q = np.repeat(np.arange(k), n)
-        cand = self._tri[np.repeat(s, n) + (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n))]
-        tri = self.U[self.F[cand]]
-        bary = _barycentric_2d(P[q], tri[:, 0], tri[:, 1], tri[:, 2])
-        inside = bary.min(axis=1) >= -1e-12
-        face = np.full(k, -1, dtype=np.int64)
-        out_bary = np.zeros((k, 3))
-        # the first containing triangle of each point
-        hit_q, first = np.unique(q[inside], return_index=True)
-        face[hit_q] = cand[inside][first]
-        out_bary[hit_q] = bary[inside][first]
+        face, bary = self._first_containing(P, 8)
         missing = np.flatnonzero(face < 0)
+        if len(missing):  # long thin triangles: their centroids can be far from the point
+            f2, b2 = self._first_containing(P[missing], 64)
+            face[missing], bary[missing] = f2, b2
+            missing = missing[f2 < 0]
         if len(missing):
-            face[missing], out_bary[missing] = self._clamp(P[missing])
-        return face, out_bary
+            face[missing], bary[missing] = self._clamp(P[missing])
+        return face, bary
 
     def _clamp(self, P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Nearest point on the nearest of a few triangles, for points outside all of them."""

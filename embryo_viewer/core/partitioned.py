@@ -25,6 +25,7 @@ from embryo_viewer.core.correspond import Correspondence, harmonic_correspondenc
 from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, fit_landmarks
+from embryo_viewer.core.junctions import match_boundaries
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.partitions import PartitionTopology, partition_topology, submesh
 from embryo_viewer.core.warp_eval import WarpEvaluator
@@ -297,7 +298,10 @@ def build_partitioned_morphs(
         warp = fit.deformation
         moved = Mesh(warp.apply(sub_s.V, 1.0), sub_s.F)
         lm_moved = warp.apply(src_lm[inside], 1.0)
-        corr = harmonic_correspondence(moved, sub_t, lm_moved, dst_lm[inside])
+        moved_all = np.array(source.V)
+        moved_all[verts] = moved.V
+        match = match_boundaries(source, target, spec.source, spec.target, pid, moved_all)
+        corr = harmonic_correspondence(moved, sub_t, lm_moved, dst_lm[inside], match)
         pieces.append(_Piece(pid, verts, corr.H, warp, fit, scope, corr))
         if progress is not None:
             progress(k + 1, total, f"partition {spec.name(pid)}")

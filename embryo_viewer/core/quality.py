@@ -1,0 +1,84 @@
+"""How good a morph is as geometry: W(1) on the target, covering it, no inverted triangles.
+
+A triangle's orientation is tracked along the path from the source: between two
+consecutive steps a triangle *turns over* when its normal reverses
+(``n_k . n_(k+1) <= 0``, which a smooth motion cannot do in 1/100 of the time
+without passing through a degenerate triangle). A triangle is *flipped* at a step
+when it has turned over an odd number of times since the source. A large rigid
+rotation of a part (a bending limb) therefore flips nothing, unlike a comparison
+with the source's normals.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from embryo_viewer.core.locate import closest_points_fast
+from embryo_viewer.core.mesh import Mesh
+
+__all__ = ["MorphQuality", "morph_quality", "path_triangles"]
+
+
+@dataclass(frozen=True)
+class MorphQuality:
+    """Distances are fractions of the target's bounding-box diagonal.
+
+    Attributes:
+        max_distance_to_target: largest distance of a W(1) vertex from the target surface.
+        hausdorff_target_to_result: largest distance of a target vertex from W(1).
+        flipped_faces: the most triangles flipped at any step (see the module).
+        min_triangle_quality: the smallest ``4 sqrt(3) area / sum of squared edges`` on
+            the path (1 for an equilateral triangle, 0 for a degenerate one).
+    """
+
+    max_distance_to_target: float
+    hausdorff_target_to_result: float
+    flipped_faces: int
+    min_triangle_quality: float
+
+
+def _normals(P: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    a, b, c = P[F[:, 0]], P[F[:, 1]], P[F[:, 2]]
+    n = np.cross(b - a, c - a)
+    lsum = np.sum((b - a) ** 2, axis=1) + np.sum((c - b) ** 2, axis=1)
+    lsum += np.sum((a - c) ** 2, axis=1)
+    q = 2.0 * np.sqrt(3.0) * np.linalg.norm(n, axis=1) / np.maximum(lsum, 1e-300)
+    return n, q
+
+
+def path_triangles(
+    evaluate: Callable[[float], np.ndarray], F: np.ndarray, steps: int = 100
+) -> tuple[int, float, np.ndarray]:
+    """Walk t = k / steps: the most flipped triangles at a step, the smallest triangle
+    quality, and the (m,) bool triangles flipped at t = 1."""
+    P0 = evaluate(0.0)
+    ref, q0 = _normals(P0, F)
+    qmin = float(q0.min())
+    tiny = 1e-24 * float(np.ptp(P0, axis=0).max()) ** 4  # |n|^2 of a degenerate triangle
+    flipped = np.zeros(len(F), dtype=bool)
+    worst = 0
+    for k in range(1, steps + 1):
+        n, q = _normals(evaluate(k / steps), F)
+        # a triangle degenerate at this step keeps its last proper normal as reference
+        ok = np.einsum("ij,ij->i", n, n) > tiny
+        turned = ok & (np.einsum("ij,ij->i", n, ref) <= 0)
+        flipped ^= turned
+        ref[ok] = n[ok]
+        worst = max(worst, int(np.count_nonzero(flipped)))
+        qmin = min(qmin, float(q.min()))
+    return worst, qmin, flipped
+
+
+def morph_quality(
+    source: Mesh, target: Mesh, evaluate: Callable[[float], np.ndarray], steps: int = 100
+) -> MorphQuality:
+    """The quality of the path ``evaluate(t)`` (n, 3) of ``source``'s vertices onto ``target``."""
+    end = evaluate(1.0)
+    diag = target.bbox_diagonal
+    _, d_on = closest_points_fast(target.V, target.F, end)
+    _, d_cover = closest_points_fast(end, source.F, target.V)
+    worst, qmin, _ = path_triangles(evaluate, source.F, steps)
+    return MorphQuality(float(d_on.max() / diag), float(d_cover.max() / diag), worst, qmin)

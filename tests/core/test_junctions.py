@@ -1,0 +1,115 @@
+"""Matching partition boundaries: corners to corners, shared borders to one target curve,
+so the averaged junctions of W(1) lie on the target surface."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from embryo_viewer.core.closest import closest_points
+from embryo_viewer.core.junctions import OUTSIDE, match_boundaries, partition_loop
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.partitioned import PartitionSpec, build_partitioned_morphs
+from embryo_viewer.core.quality import morph_quality, path_triangles
+from tests.core.test_partitioned import tube
+
+
+def _labels(m: Mesh) -> np.ndarray:
+    """Bottom (with its cap), top (with its cap), and the middle band cut in two halves."""
+    c = m.face_centroids
+    lab = np.where(c[:, 1] < 1.2, 0, np.where(c[:, 1] > 1.8, 1, 2))
+    lab[(lab == 2) & (c[:, 0] < 0)] = 3
+    return lab
+
+
+def _pair() -> tuple[Mesh, Mesh]:
+    return tube(12, 16, closed=True), tube(17, 23, closed=True)
+
+
+def test_partition_loop_neighbours() -> None:
+    src, _ = _pair()
+    lab = _labels(src)
+    loop, nbr = partition_loop(src, lab, 2)
+    assert set(nbr.tolist()) == {0, 1, 3}
+    assert len(set(loop.tolist())) == len(loop)
+    cut = tube(12, 16)  # an open tube cut lengthwise is a disk whose border is all outside
+    lab = (cut.face_centroids[:, 0] < 0).astype(np.int64)
+    loop, nbr = partition_loop(cut, lab, 0)
+    assert set(nbr.tolist()) == {1, OUTSIDE}
+
+
+def test_corners_go_to_corners_and_borders_to_the_same_target_points() -> None:
+    src, dst = _pair()
+    ls, lt = _labels(src), _labels(dst)
+    targets: dict[int, dict[int, np.ndarray]] = {}
+    for pid in range(4):
+        match = match_boundaries(src, dst, ls, lt, pid)
+        assert match is not None and match.corners >= 2
+        s_loop, s_nbr = partition_loop(src, ls, pid)
+        t_loop, t_nbr = partition_loop(dst, lt, pid)
+        a = dst.V[t_loop[match.pos]]
+        b = dst.V[t_loop[(match.pos + 1) % len(t_loop)]]
+        pts = (1 - match.lam)[:, None] * a + match.lam[:, None] * b
+        targets[pid] = dict(zip(s_loop.tolist(), pts, strict=True))
+        # a corner of the source (the neighbour changes there) lands on a target corner
+        corners = np.flatnonzero(s_nbr != np.roll(s_nbr, 1))
+        t_corners = t_loop[np.flatnonzero(t_nbr != np.roll(t_nbr, 1))]
+        for i in corners:
+            assert np.min(np.linalg.norm(dst.V[t_corners] - pts[i], axis=1)) == 0.0
+        # every boundary point lies on the target's boundary of the same partition
+        assert np.all(np.isin(t_loop[match.pos], t_loop))
+        # and goes round in order
+        order = match.pos + match.lam
+        assert np.count_nonzero(np.diff(order) < 0) <= 1  # one wrap-around at most
+    # a vertex on the border of two partitions goes to the same point from both
+    shared = 0
+    for p in range(4):
+        for q in range(p + 1, 4):
+            for v in set(targets[p]) & set(targets[q]):
+                np.testing.assert_allclose(targets[p][v], targets[q][v], atol=1e-12)
+                shared += 1
+    assert shared > 20
+    assert OUTSIDE not in partition_loop(src, ls, 0)[1]
+
+
+def test_w1_lies_on_the_target_at_the_junctions_too() -> None:
+    src, dst = _pair()
+    idx = [0, 5, 40, 77, 120, 150, 181, 100]
+    lm_s = src.V[idx]
+    lm_t = closest_points(dst.V, dst.F, lm_s)[0]
+    spec = PartitionSpec(_labels(src), _labels(dst), {0: "bottom", 1: "top"})
+    morphs = build_partitioned_morphs(src, dst, lm_s, lm_t, spec=spec)
+    for morph in morphs.values():
+        q = morph_quality(src, dst, morph.evaluate)
+        assert q.max_distance_to_target <= 1e-9
+        assert q.flipped_faces == 0
+        assert q.hausdorff_target_to_result < 0.02
+    assert np.count_nonzero(morphs["proposed"].counts > 1) > 20  # there are junctions
+
+
+def test_flips_are_tracked_along_the_path() -> None:
+    m = tube(6, 8)
+
+    def rotate(t: float) -> np.ndarray:  # half a turn: a smooth motion flips nothing
+        a = np.pi * t
+        R = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+        return m.V @ R.T
+
+    worst, qmin, flipped = path_triangles(rotate, m.F, 100)
+    assert worst == 0 and not flipped.any() and qmin > 0.1
+
+    from tests.core.test_select import _grid
+
+    g = _grid(4)  # a flat grid in z = 0, spacing 0.25
+    centre = int(np.argmin(np.linalg.norm(g.V - [0.5, 0.5, 0], axis=1)))
+
+    def push(t: float) -> np.ndarray:  # the centre vertex slides over its neighbours
+        P = np.array(g.V)
+        P[centre, 0] += 0.4 * t
+        return P
+
+    worst, qmin, flipped = path_triangles(push, g.F, 100)
+    a, b, c = (push(1.0)[g.F[:, i]] for i in range(3))
+    upside_down = np.cross(b - a, c - a)[:, 2] < 0  # in a plane: flipped is facing down
+    assert flipped.any()
+    np.testing.assert_array_equal(flipped, upside_down)
+    assert worst >= int(upside_down.sum()) and qmin < 0.05
