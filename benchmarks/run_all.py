@@ -171,9 +171,7 @@ def bench_whole_embryo() -> list[str]:
     p = load_project(path)
     src, dst = p.landmark_arrays()
     t = best_of(
-        lambda: build_morphs(
-            p.source, p.target, src, dst, p.landmark_names, partitions=p.partitions
-        ),
+        lambda: build_morphs(p.source, p.target, src, dst, p.paired_names, partitions=p.partitions),
         1,
     )
     return [

@@ -77,7 +77,7 @@ def _morphs(project: Any, methods: Sequence[str]) -> dict[str, Any]:
             project.target,
             src,
             dst,
-            project.landmark_names,
+            project.paired_names,
             methods,
             progress=_fit_progress(bar),
             partitions=project.partitions,

@@ -9,6 +9,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QApplication
 
@@ -41,26 +42,72 @@ SHOTS = [
 ]
 
 
+def _wait(app: QApplication, done, seconds: float = 240) -> None:  # type: ignore[no-untyped-def]
+    t0 = time.time()
+    while not done() and time.time() - t0 < seconds:
+        app.processEvents()
+        time.sleep(0.05)
+
+
+def _settle(app: QApplication) -> None:
+    for _ in range(25):
+        app.processEvents()
+        time.sleep(0.02)
+
+
+def _paint(w: MainWindow) -> None:
+    """Show the partitions, select the left upper limb and paint a stroke with the brush."""
+    w.state.set_tool("paint")
+    w.state.current_partition = 3
+    w.partition_dock.refresh()
+    p = w.state.project
+    spec = p.partitions
+    faces = np.flatnonzero(spec.source == 3)
+    w.state.stroke("press", "source", p.source.face_centroids[faces[0]], int(faces[0]))
+    w.state.stroke("release", "source", p.source.face_centroids[faces[0]], int(faces[0]))
+
+
 def main() -> None:
     app = QApplication(sys.argv[:1])
     for name, project, t, method, colour, compare in SHOTS:
         w = MainWindow(ROOT / project)
         w.resize(1600, 950)
         w.show()
-        t0 = time.time()
-        while not w.state.morphs and time.time() - t0 < 120:
-            app.processEvents()
-            time.sleep(0.05)
+        _wait(app, lambda w=w: bool(w.state.morphs))
         w.method_box.setCurrentText(method)
         w.colour_box.setCurrentText(colour)
         w.compare_box.setChecked(compare)
         w.state.set_t(t)
-        for _ in range(20):
-            app.processEvents()
-            time.sleep(0.02)
+        _settle(app)
         w.grab().save(str(OUT / name))
         print("wrote", OUT / name)
         w.close()
+    # strip mode and partition painting on the whole embryo
+    w = MainWindow(ROOT / "resources/embryo/stage18_19.evp.json")
+    w.resize(1600, 950)
+    w.show()
+    _wait(app, lambda: bool(w.state.morphs))
+    w.strip_box.setChecked(True)
+    _settle(app)
+    w.grab().save(str(OUT / "app_strip.png"))
+    print("wrote", OUT / "app_strip.png")
+    w.strip_box.setChecked(False)
+    _paint(w)
+    _settle(app)
+    w.grab().save(str(OUT / "app_partitions.png"))
+    print("wrote", OUT / "app_partitions.png")
+    w.state.undo_stack.setClean()
+    w.close()
+    # the chain timeline
+    w = MainWindow(ROOT / "resources/embryo/chain_13_23.evc.json")
+    w.resize(1600, 950)
+    w.show()
+    _wait(app, lambda: len(w.chain_pairs) >= 2)
+    w.slider.setValue(1400)
+    _settle(app)
+    w.grab().save(str(OUT / "app_chain.png"))
+    print("wrote", OUT / "app_chain.png")
+    w.close()
     QTimer.singleShot(0, app.quit)
 
 

@@ -70,7 +70,7 @@ class RenameLandmark(QUndoCommand):
     def _set(self, name: str) -> None:
         lm = self.state.project.landmarks[self.index]  # type: ignore[union-attr]
         self.state.project.landmarks[self.index] = Landmark(  # type: ignore[union-attr]
-            name, np.array(lm.source), np.array(lm.target)
+            name, lm.source, lm.target
         )
         self.state.landmarks_edited()
 
@@ -84,16 +84,19 @@ class RenameLandmark(QUndoCommand):
 class MoveLandmark(QUndoCommand):
     def __init__(self, state: AppState, index: int, side: str, point: np.ndarray) -> None:
         lm = state.project.landmarks[index]  # type: ignore[union-attr]
-        super().__init__(f"move landmark {lm.name} on the {side}")
+        old = getattr(lm, side)
+        verb = "place" if old is None else "move"
+        super().__init__(f"{verb} landmark {lm.name} on the {side}")
         self.state, self.index, self.side = state, index, side
-        self.old, self.new = np.array(getattr(lm, side)), np.array(point, dtype=np.float64)
+        self.old = None if old is None else np.array(old)
+        self.new = np.array(point, dtype=np.float64)
 
-    def _set(self, point: np.ndarray) -> None:
+    def _set(self, point: np.ndarray | None) -> None:
         lm = self.state.project.landmarks[self.index]  # type: ignore[union-attr]
         src = point if self.side == "source" else lm.source
         dst = point if self.side == "target" else lm.target
         self.state.project.landmarks[self.index] = Landmark(  # type: ignore[union-attr]
-            lm.name, np.array(src), np.array(dst)
+            lm.name, None if src is None else np.array(src), None if dst is None else np.array(dst)
         )
         self.state.landmarks_edited()
 

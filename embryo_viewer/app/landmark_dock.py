@@ -1,12 +1,16 @@
-"""The landmark table: name, source and target positions, residual after the fit."""
+"""The landmark table: name, partition, source and target positions, residual after the
+fit; unpaired landmarks (one side missing) are flagged in red."""
 
 from __future__ import annotations
 
 import numpy as np
 from PySide6.QtCore import Qt, Signal
+from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import (
+    QAbstractItemView,
     QDockWidget,
     QHBoxLayout,
+    QLabel,
     QPushButton,
     QTableWidget,
     QTableWidgetItem,
@@ -48,44 +52,109 @@ class LandmarkDock(QDockWidget):
         buttons.addWidget(self.delete_button)
         buttons.addStretch(1)
         layout.addLayout(buttons)
-        self.table = QTableWidget(0, 4)
-        self.table.setHorizontalHeaderLabels(["name", "source", "target", "residual"])
+        self.table = QTableWidget(0, 6)
+        self.table.setHorizontalHeaderLabels(
+            ["name", "partition", "source", "target", "residual", ""]
+        )
+        self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         from PySide6.QtWidgets import QHeaderView
 
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
         self.table.verticalHeader().setVisible(False)
         self.setMinimumWidth(430)
         self.table.itemChanged.connect(self._renamed)
+        self.table.itemSelectionChanged.connect(self._selected_rows)
         layout.addWidget(self.table)
+        self.summary = QLabel("")
+        self.summary.setWordWrap(True)
+        layout.addWidget(self.summary)
         self.setWidget(body)
         state.landmarks_changed.connect(self.refresh)
         state.project_changed.connect(self.refresh)
 
-    def _residuals(self) -> np.ndarray | None:
+    def _partitions(self) -> list[str]:
+        """The partition of each landmark (of the face it snaps to, source side first)."""
+        from embryo_viewer.core.partitioned import landmark_partitions
+
+        p = self.state.project
+        assert p is not None
+        spec = p.partitions
+        out = ["whole surface" if spec is None else ""] * len(p.landmarks)
+        if spec is None:
+            return out
+        for side in ("target", "source"):  # the source wins where both exist
+            pts, idx = p.side_points(side)
+            mesh = p.source if side == "source" else p.target
+            labels = landmark_partitions(mesh, getattr(spec, side), pts)
+            for i, lab in zip(idx, labels, strict=True):
+                out[i] = spec.name(int(lab))
+        return out
+
+    def _residuals(self) -> dict[int, float]:
+        """|W'(1) x_source - x_target| of each paired landmark (its partition's W')."""
+        from embryo_viewer.core.partitioned import landmark_partitions
+
+        p = self.state.project
         morph = self.state.morphs.get("proposed")
-        warp = getattr(morph, "warp", None)
-        if warp is None or self.state.project is None or not self.state.project.landmarks:
-            return None
-        src, dst = self.state.project.landmark_arrays()
-        return np.linalg.norm(warp.apply(src, 1.0) - dst, axis=1)
+        if morph is None or p is None or self.state.stale:
+            return {}
+        idx = [i for i, lm in enumerate(p.landmarks) if lm.paired]
+        if not idx:
+            return {}
+        src, dst = p.landmark_arrays()
+        pieces = getattr(morph, "pieces", None)
+        if pieces is None:
+            moved = morph.warp.apply(src, 1.0) if getattr(morph, "warp", None) else None
+        else:
+            labels = landmark_partitions(p.source, morph.spec.source, src)
+            warps = {piece.pid: piece.warp for piece in pieces}
+            moved = np.array(
+                [warps[int(lab)].apply(x[None], 1.0)[0] for lab, x in zip(labels, src, strict=True)]
+            )
+        if moved is None:
+            return {}
+        res = np.linalg.norm(moved - dst, axis=1)
+        return dict(zip(idx, res.tolist(), strict=True))
 
     def refresh(self) -> None:
         p = self.state.project
         self.table.blockSignals(True)
         self.table.setRowCount(0 if p is None else len(p.landmarks))
-        res = self._residuals()
         if p is not None:
+            res = self._residuals()
+            parts = self._partitions()
+            unpaired = 0
             for i, lm in enumerate(p.landmarks):
                 self.table.setItem(i, 0, QTableWidgetItem(lm.name))
+                missing = [s for s in ("source", "target") if getattr(lm, s) is None]
+                unpaired += bool(missing)
+                status = f"unpaired: no {missing[0]}" if missing else ""
                 for j, text in (
-                    (1, _fmt(lm.source)),
-                    (2, _fmt(lm.target)),
-                    (3, "" if res is None or self.state.stale else f"{res[i]:.4f}"),
+                    (1, parts[i]),
+                    (2, "—" if lm.source is None else _fmt(lm.source)),
+                    (3, "—" if lm.target is None else _fmt(lm.target)),
+                    (4, f"{res[i]:.4f}" if i in res else ""),
+                    (5, status),
                 ):
                     item = QTableWidgetItem(text)
                     item.setFlags(item.flags() & ~Qt.ItemFlag.ItemIsEditable)
+                    if missing:
+                        item.setForeground(QBrush(QColor(190, 30, 30)))
                     self.table.setItem(i, j, item)
+            self.summary.setText(
+                f"{len(p.landmarks) - unpaired} pairs"
+                + (
+                    f"; {unpaired} unpaired (select one, then click its missing side with "
+                    "Place landmarks)"
+                    if unpaired
+                    else ""
+                )
+            )
         self.table.blockSignals(False)
+
+    def _selected_rows(self) -> None:
+        rows = sorted({i.row() for i in self.table.selectedIndexes()})
+        self.state.select_landmarks(rows)
 
     def _renamed(self, item: QTableWidgetItem) -> None:
         if item.column() == 0:

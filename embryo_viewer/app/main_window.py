@@ -261,6 +261,7 @@ class MainWindow(QMainWindow):
         s.project_changed.connect(self._on_project)
         s.landmarks_changed.connect(self._show_landmarks)
         s.pending_changed.connect(self._show_landmarks)
+        s.selection_changed.connect(self._show_landmarks)
         s.stale_changed.connect(self._on_stale)
         s.undo_stack.indexChanged.connect(self._on_undo_index)
         s.tool_changed.connect(self._on_tool)
@@ -696,20 +697,23 @@ class MainWindow(QMainWindow):
             self.panes["target"].show_edges(pairs, P=morph.evaluate(1.0))
 
     def _show_landmarks(self) -> None:
+        """Each side shows the landmarks it has, coloured by landmark (a pair shares its
+        colour), the selected ones larger."""
         p = self.state.project
         if p is None:
             return
-        src, dst = p.landmark_arrays()
-        names = p.landmark_names
-        if self._drag is not None:  # a landmark being dragged shows where it is now
-            k, side, point = self._drag
-            (src if side == "source" else dst)[k] = point
-        if self.state.pending_source is not None:
-            src = np.vstack([src, self.state.pending_source[None]])
-            self.panes["source"].show_landmarks(src, [*names, "(new)"])
-        else:
-            self.panes["source"].show_landmarks(src, names)
-        self.panes["target"].show_landmarks(dst, names)
+        for side in ("source", "target"):
+            pts, idx = p.side_points(side)
+            names = [p.landmarks[i].name for i in idx]
+            if self._drag is not None and self._drag[1] == side and self._drag[0] in idx:
+                pts[idx.index(self._drag[0])] = self._drag[2]  # where the drag is now
+            if side == "source" and self.state.pending_source is not None:
+                pts = np.vstack([pts, self.state.pending_source[None]])
+                idx = [*idx, len(p.landmarks)]
+                names = [*names, "(new)"]
+            if side == "source" and self.compare_box.isChecked():
+                pts, idx, names = np.zeros((0, 3)), [], []
+            self.panes[side].show_landmarks(pts, names, idx, self.state.selected)
 
     def _on_stale(self, stale: bool) -> None:
         if stale:

@@ -254,15 +254,23 @@ class MeshPane(QWidget):
         """The vertex pairs (q, 2) highlighted now."""
         return np.array(self._edge_pairs)
 
-    def show_landmarks(self, points: np.ndarray, labels: list[str]) -> None:
-        """Landmarks as labelled spheres (one colour per pair, the same on both sides)."""
-        for name in ("landmarks", "landmark_labels"):
+    def show_landmarks(
+        self,
+        points: np.ndarray,
+        labels: list[str],
+        ids: list[int] | None = None,
+        selected: list[int] | None = None,
+    ) -> None:
+        """Landmarks (p, 3) as labelled spheres. ``ids`` (p) numbers them (the colour of
+        landmark k is the same on both sides); the ``selected`` ids are drawn larger."""
+        for name in ("landmarks", "landmark_labels", "landmarks_selected"):
             self.plotter.remove_actor(name, render=False)
-        if len(points):
-            pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-            colours = np.array([EDGE_COLOURS[i % len(EDGE_COLOURS)] for i in range(len(pts))])
+        pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        ids = list(range(len(pts))) if ids is None else list(ids)
+        self._landmark_ids = ids
+        if len(pts):
             cloud = pv.PolyData(pts)
-            cloud.point_data["pair"] = np.arange(len(pts)) % len(EDGE_COLOURS)
+            cloud.point_data["pair"] = np.asarray(ids) % len(EDGE_COLOURS)
             self.plotter.add_points(
                 cloud,
                 scalars="pair",
@@ -282,8 +290,21 @@ class MeshPane(QWidget):
                 name="landmark_labels",
                 always_visible=True,
             )
-            del colours
+            chosen = [j for j, i in enumerate(ids) if selected and i in selected]
+            if chosen:
+                self.plotter.add_points(
+                    pts[chosen],
+                    color="black",
+                    point_size=22,
+                    render_points_as_spheres=True,
+                    opacity=0.45,
+                    name="landmarks_selected",
+                )
         self.plotter.render()
+
+    def landmarks_shown(self) -> list[int]:
+        """The ids of the landmarks shown."""
+        return list(getattr(self, "_landmark_ids", []))
 
     def pick(self, x: int, y: int) -> tuple[np.ndarray, int] | None:
         """The surface point (3,) and face under display position (x, y), or None."""

@@ -46,6 +46,7 @@ class AppState(QObject):
     partitions_painted = Signal(str)
     observed_edges_changed = Signal()
     tool_changed = Signal(str)
+    selection_changed = Signal()
 
     def __init__(self) -> None:
         super().__init__()
@@ -58,6 +59,7 @@ class AppState(QObject):
         self.undo_stack = QUndoStack(self)
         self.pending_source: np.ndarray | None = None  # a placed source point awaiting its target
         self.tool = "navigate"
+        self.selected: list[int] = []  # landmark indices selected in the table
         self.dirty_recovered = False  # unsaved work the undo stack does not know (recovered, new)
         self.current_partition = 0
         self.brush_radius = 0.03  # fraction of the mesh's bounding-box diagonal
@@ -200,15 +202,27 @@ class AppState(QObject):
         of the bounding-box diagonal."""
         if self.project is None or not self.project.landmarks:
             return None
-        pts = np.array([getattr(lm, side) for lm in self.project.landmarks])
+        pts, idx = self.project.side_points(side)
+        if not idx:
+            return None
         d = np.linalg.norm(pts - np.asarray(point), axis=1)
         k = int(np.argmin(d))
-        return k if d[k] <= within * self.mesh(side).bbox_diagonal else None
+        return idx[k] if d[k] <= within * self.mesh(side).bbox_diagonal else None
+
+    def select_landmarks(self, indices: list[int]) -> None:
+        if indices != self.selected:
+            self.selected = list(indices)
+            self.selection_changed.emit()
 
     # ------------------------------------------------------------------ landmarks
     def landmarks_edited(self) -> None:
         """Called by the undo commands after they change the landmarks."""
         self.edited()
+        if self.project is not None and any(
+            i >= len(self.project.landmarks) for i in self.selected
+        ):
+            self.selected = []
+            self.selection_changed.emit()
         self.landmarks_changed.emit()
 
     def unique_name(self, stem: str = "landmark") -> str:
@@ -221,9 +235,10 @@ class AppState(QObject):
     def place(self, side: str, point: np.ndarray) -> None:
         """A click on the ``side`` surface while placing landmarks (a Qt-free tool event).
 
-        The point is snapped to the nearest point of that surface. A source point
-        waits for its target point; the pair becomes one landmark (one undo step).
-        A target click with no source point waiting is ignored.
+        The point is snapped to the nearest point of that surface. When one unpaired
+        landmark that lacks this side is selected, the click places its missing side.
+        Otherwise a source point waits for its target point; the pair becomes one
+        landmark (one undo step). A target click with no source point waiting is ignored.
         """
         from embryo_viewer.app.edits import AddLandmark
         from embryo_viewer.core.closest import closest_points
@@ -233,6 +248,14 @@ class AppState(QObject):
             return
         mesh = self.project.source if side == "source" else self.project.target
         point = closest_points(mesh.V, mesh.F, np.asarray(point, dtype=np.float64)[None])[0][0]
+        lms = self.project.landmarks
+        if len(self.selected) == 1 and self.pending_source is None:
+            k = self.selected[0]
+            if k < len(lms) and getattr(lms[k], side) is None:  # pair an unpaired landmark
+                from embryo_viewer.app.edits import MoveLandmark
+
+                self.undo_stack.push(MoveLandmark(self, k, side, point))
+                return
         if side == "source":
             self.pending_source = np.asarray(point, dtype=np.float64)
             self.pending_changed.emit()
@@ -264,6 +287,7 @@ class AppState(QObject):
         self._stroke = None
         self.current_partition = 0
         self.dirty_recovered = False
+        self.selected = []
         self.observed_edges = np.array(project.observed_edges, dtype=np.int64).reshape(-1, 2)
         self.project_changed.emit()
         self.morphs_changed.emit()

@@ -37,7 +37,7 @@ class FitWorker(QThread):
         self._stop = False
         # a snapshot: the user may go on editing while the fit runs
         self.landmarks = project.landmark_arrays()
-        self.names = list(project.landmark_names)
+        self.names = list(project.paired_names)
         spec = project.partitions
         self.partitions = (
             None
@@ -120,7 +120,7 @@ class ChainWorker(QThread):
                 p = load_project(path)
                 src, dst = p.landmark_arrays()
                 morphs = build_morphs(
-                    p.source, p.target, src, dst, p.landmark_names, partitions=p.partitions
+                    p.source, p.target, src, dst, p.paired_names, partitions=p.partitions
                 )
             except InputError as exc:
                 self.failed.emit(f"{what}: {exc}")

@@ -58,6 +58,11 @@ NFEV = {"start": 8, "start_best": 30, "joint": 100, "polish": 30}
 #: stages; unbounded fits were seen to trade a strong twist against a strong bend for a small
 #: gain in residual, with a wild path.
 MAX_RATE = 0.8
+#: bounds on the affine stretch S - I: principal stretches between about 0.4 and 2.5 per
+#: fitted step, shears below 0.8. Landmarks that leave a direction unconstrained (all of
+#: them near a plane, say) let an unbounded least-squares fit stretch that direction by 8x
+#: and more, which moves every vertex far from it; growth between stages is never that.
+STRETCH_BOUNDS = {"diagonal": (-0.6, 1.5), "shear": (-0.8, 0.8)}
 #: orders whose RMS is within max(TIE_REL * best, TIE_ABS * scale) of the best tie
 TIE_REL = 0.5
 TIE_ABS = 1e-6
@@ -401,12 +406,16 @@ class _Problem:
         return np.vstack([jl, self._penalty_jac(p)])
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """Twist rate and curvature within +-MAX_RATE (normalised units); the rest free."""
+        """Twist rate and curvature within +-MAX_RATE (normalised units), the affine stretch
+        within :data:`STRETCH_BOUNDS`; the rest free."""
         lo, hi = np.full(self.n, -np.inf), np.full(self.n, np.inf)
         i = 0
         for kind in self.order:
             if kind != "affine":
                 lo[i + 6], hi[i + 6] = -MAX_RATE, MAX_RATE
+            else:
+                lo[i + 6 : i + 9], hi[i + 6 : i + 9] = STRETCH_BOUNDS["diagonal"]
+                lo[i + 9 : i + 12], hi[i + 9 : i + 12] = STRETCH_BOUNDS["shear"]
             i += _NPARAM[kind]
         return lo, hi
 

@@ -37,6 +37,7 @@ __all__ = [
     "PartitionedMorph",
     "build_partitioned_morphs",
     "check_partitions",
+    "landmark_partitions",
     "partition_status",
 ]
 
@@ -221,7 +222,8 @@ class PartitionedMorph:
         return evaluate_trajectory(self.evaluate, edges, steps, eps, observed, progress)
 
 
-def _landmark_partitions(mesh: Mesh, labels: np.ndarray, points: np.ndarray) -> np.ndarray:
+def landmark_partitions(mesh: Mesh, labels: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """The partition (p,) int64 of each point (p, 3): the label of the face it snaps to."""
     if len(points) == 0:
         return np.zeros(0, dtype=np.int64)
     _, face, _ = closest_points(mesh.V, mesh.F, points)
@@ -262,8 +264,8 @@ def build_partitioned_morphs(
         else:
             spec = PartitionSpec(one_s, one_t, {0: "whole surface"})
     check_partitions(source, target, spec)
-    ps = _landmark_partitions(source, spec.source, src_lm)
-    pt = _landmark_partitions(target, spec.target, dst_lm)
+    ps = landmark_partitions(source, spec.source, src_lm)
+    pt = landmark_partitions(target, spec.target, dst_lm)
     for i in np.flatnonzero(ps != pt):
         raise InputError(
             f"landmark {labels[i]!r} is in partition {spec.name(int(ps[i]))!r} on the "

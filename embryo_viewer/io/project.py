@@ -54,11 +54,17 @@ SNAP_TOLERANCE = 0.05
 
 @dataclass
 class Landmark:
-    """A named landmark pair; positions (3,) float64 in model units."""
+    """A named landmark: its positions (3,) float64 in model units on the source and on
+    the target. One side may be missing (None): the landmark is then *unpaired*, shown
+    and flagged, and left out of the fit until its other side is placed."""
 
     name: str
-    source: np.ndarray
-    target: np.ndarray
+    source: np.ndarray | None
+    target: np.ndarray | None
+
+    @property
+    def paired(self) -> bool:
+        return self.source is not None and self.target is not None
 
 
 @dataclass
@@ -86,15 +92,29 @@ class Project:
 
     @property
     def landmark_names(self) -> list[str]:
+        """The names of all landmarks, paired or not."""
         return [lm.name for lm in self.landmarks]
 
+    @property
+    def paired_names(self) -> list[str]:
+        """The names of the paired landmarks, in the order of :meth:`landmark_arrays`."""
+        return [lm.name for lm in self.landmarks if lm.paired]
+
     def landmark_arrays(self) -> tuple[np.ndarray, np.ndarray]:
-        """Source and target landmark positions, each (k, 3) float64."""
-        if not self.landmarks:
+        """Source and target positions of the paired landmarks, each (k, 3) float64."""
+        pairs = [lm for lm in self.landmarks if lm.paired]
+        if not pairs:
             return np.zeros((0, 3)), np.zeros((0, 3))
-        src = np.array([lm.source for lm in self.landmarks], dtype=np.float64)
-        dst = np.array([lm.target for lm in self.landmarks], dtype=np.float64)
+        src = np.array([lm.source for lm in pairs], dtype=np.float64)
+        dst = np.array([lm.target for lm in pairs], dtype=np.float64)
         return src, dst
+
+    def side_points(self, side: str) -> tuple[np.ndarray, list[int]]:
+        """The (p, 3) positions on ``side`` of the landmarks that have one there, and
+        their indices in :attr:`landmarks`."""
+        idx = [i for i, lm in enumerate(self.landmarks) if getattr(lm, side) is not None]
+        pts = np.array([getattr(self.landmarks[i], side) for i in idx], dtype=np.float64)
+        return pts.reshape(-1, 3), idx
 
 
 def _where(path: Path, key: str) -> str:
@@ -190,7 +210,8 @@ def load_project(path: str | os.PathLike[str]) -> Project:
     raw = data.get("landmarks", [])
     if not isinstance(raw, list):
         raise ProjectError(f"{p}: 'landmarks' must be a list")
-    names, src_pts, dst_pts = [], [], []
+    names: list[str] = []
+    points: dict[str, list[tuple[int, np.ndarray]]] = {"source": [], "target": []}
     for i, item in enumerate(raw):
         key = f"landmarks[{i}]"
         if not isinstance(item, dict):
@@ -200,17 +221,23 @@ def load_project(path: str | os.PathLike[str]) -> Project:
             raise ProjectError(f"{_where(p, key)}: 'name' must be a non-empty string")
         if name in names:
             raise ProjectError(f"{_where(p, key)}: landmark name {name!r} is used twice")
-        for side in ("source", "target"):
-            if side not in item:
-                raise ProjectError(f"{_where(p, key)} ({name!r}) has no '{side}' position")
+        if item.get("source") is None and item.get("target") is None:
+            raise ProjectError(
+                f"{_where(p, key)} ({name!r}) has neither a 'source' nor a 'target' position"
+            )
         names.append(name)
-        src_pts.append(_vector(item["source"], p, f"{key}.source ({name!r})"))
-        dst_pts.append(_vector(item["target"], p, f"{key}.target ({name!r})"))
-    src_arr = np.array(src_pts).reshape(-1, 3)
-    dst_arr = np.array(dst_pts).reshape(-1, 3)
-    src_arr = snap_landmarks(source, src_arr, names, "source", str(p))
-    dst_arr = snap_landmarks(target, dst_arr, names, "target", str(p))
-    landmarks = [Landmark(n, s, t) for n, s, t in zip(names, src_arr, dst_arr, strict=True)]
+        for side in ("source", "target"):
+            if item.get(side) is not None:  # one side missing: an unpaired landmark
+                points[side].append((i, _vector(item[side], p, f"{key}.{side} ({name!r})")))
+    placed: dict[str, list[np.ndarray | None]] = {}
+    for side, mesh in (("source", source), ("target", target)):
+        idx = [i for i, _ in points[side]]
+        arr = np.array([v for _, v in points[side]]).reshape(-1, 3)
+        snapped = snap_landmarks(mesh, arr, [names[i] for i in idx], side, str(p))
+        placed[side] = [None] * len(names)
+        for i, v in zip(idx, snapped, strict=True):
+            placed[side][i] = v
+    landmarks = [Landmark(n, placed["source"][i], placed["target"][i]) for i, n in enumerate(names)]
 
     edges = parse_observed_edges(data.get("observed_edges", []), source, str(p))
     spec = None
@@ -324,10 +351,11 @@ def project_dict(project: Project, path: Path) -> dict[str, Any]:
     for side, mesh_path in (("source", project.source_path), ("target", project.target_path)):
         data[side] = {"mesh": _relative(mesh_path, path.parent), **side_extra.get(side, {})}
     data["landmarks"] = [
-        {
-            "name": lm.name,
-            "source": [float(v) for v in lm.source],
-            "target": [float(v) for v in lm.target],
+        {"name": lm.name}
+        | {
+            side: [float(v) for v in getattr(lm, side)]
+            for side in ("source", "target")
+            if getattr(lm, side) is not None
         }
         for lm in project.landmarks
     ]

@@ -141,6 +141,8 @@ class Skeleton:
     arc_range: tuple[float, float]  # phi at neck and rump (radians)
     tail_base: np.ndarray | None = None  # where the tail partition starts
     tail_dir: np.ndarray | None = None
+    #: the head: "centre", "dir" (crown-ward), "face" (ventral), "radius" (as a 1-array)
+    head: dict[str, np.ndarray] = field(default_factory=dict)
 
     def centreline(self, phi: np.ndarray) -> np.ndarray:
         """Trunk centreline points (m, 3) at angles ``phi`` (m,)."""
@@ -394,4 +396,5 @@ def build_skeleton(stage: float) -> Skeleton:
         (arc.phi_a, arc.phi_b),
         tail_base,
         tail_dir,
+        {"centre": hc, "dir": hdir, "face": face, "radius": np.array([rh])},
     )

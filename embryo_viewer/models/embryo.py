@@ -101,6 +101,78 @@ def _raw_landmarks(sk: Skeleton) -> dict[str, np.ndarray]:
     if sk.tail_root is not None and sk.tail_tip is not None:
         out["tail_root"] = sk.tail_root
         out["tail_tip"] = sk.tail_tip
+    out.update(_body_landmarks(sk))
+    return out
+
+
+#: the partition each body landmark belongs to (see PARTITION_NAMES)
+BODY_LANDMARK_PARTS = {
+    **{k: 0 for k in ("crown", "face", "l_head", "r_head", "occiput")},
+    "l_ankle": 5,
+    "l_toetip": 5,
+    "r_ankle": 6,
+    "r_toetip": 6,
+}
+
+
+def _body_landmarks(sk: Skeleton) -> dict[str, np.ndarray]:
+    """Landmarks on the head, the trunk (dorsal and ventral midlines) and the lower limbs,
+    each well inside its partition, so that W' is fitted over the whole body and not
+    extrapolated from the upper limbs and the tail (raw units, before snapping)."""
+    out: dict[str, np.ndarray] = {}
+    h = sk.head
+    if h:
+        c, up, face, r = h["centre"], h["dir"], h["face"], float(h["radius"][0])
+        x = np.array([1.0, 0.0, 0.0])
+        out["crown"] = c + up * (1.6 * r)
+        out["face"] = c + face * (1.6 * r) + up * (0.15 * r)
+        out["l_head"] = c + x * (1.6 * r) - up * (0.2 * r)
+        out["r_head"] = c - x * (1.6 * r) - up * (0.2 * r)
+        out["occiput"] = c - face * (1.6 * r)
+    for tag in ("l", "r"):
+        limb = sk.limbs[f"lower_limb_{tag}"]
+        out[f"{tag}_ankle"] = limb.wrist + limb.dorsal * (0.7 * limb.radius)
+        out[f"{tag}_toetip"] = limb.tips[len(limb.tips) // 2]
+    return out
+
+
+#: trunk landmarks: name -> (partition, position along the trunk from neck to rump)
+TRUNK_LANDMARKS = {
+    "back_upper": (1, 0.3),
+    "back_mid": (1, 0.5),
+    "back_lower": (1, 0.7),
+    "chest": (2, 0.3),
+    "belly": (2, 0.5),
+    "pelvis": (2, 0.7),
+}
+
+
+def _trunk_landmarks(
+    mesh: Mesh, parts: np.ndarray, sk: Skeleton, centre: np.ndarray, scale: float
+) -> dict[str, np.ndarray]:
+    """Midline points of the trunk: on the dorsal partition the face centroid farthest from
+    the centre of the C at a given angle along the trunk, on the ventral one the nearest.
+    Chosen from the partitions themselves (3 face rings inside), so they stay in their
+    partition however the head and tail curl over them."""
+    adj = face_adjacency(mesh.F).tocsr()
+    adj = adj + adj.T
+    cen = mesh.V[mesh.F].mean(axis=1)
+    rel = cen - (sk.arc_centre - centre) * scale
+    phi = np.arctan2(-rel[:, 2], rel[:, 1])
+    rad = np.hypot(rel[:, 1], rel[:, 2])
+    lo, hi = sk.arc_range
+    out: dict[str, np.ndarray] = {}
+    for name, (pid, u) in TRUNK_LANDMARKS.items():
+        inside = parts == pid
+        for _ in range(3):
+            inside = inside & ~(adj @ (~inside).astype(np.float64) > 0)
+        target = lo + u * (hi - lo)
+        ok = inside & (np.abs(phi - target) < 0.06) & (np.abs(rel[:, 0]) < 0.08)
+        if not ok.any():
+            continue
+        idx = np.flatnonzero(ok)
+        pick = idx[np.argmax(rad[idx])] if pid == 1 else idx[np.argmin(rad[idx])]
+        out[name] = cen[pick]
     return out
 
 
@@ -144,12 +216,32 @@ def limb_landmarks_18(sk: Skeleton, tag: str = "r") -> dict[str, np.ndarray]:
     return out
 
 
-def _snap(mesh: Mesh, points: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+def _snap(
+    mesh: Mesh, points: dict[str, np.ndarray], parts: np.ndarray | None = None
+) -> dict[str, np.ndarray]:
+    """Snap to the nearest surface point; the landmarks of :data:`BODY_LANDMARK_PARTS` to
+    the nearest point of their own partition, at least 3 face rings inside it (in a C-shaped
+    early embryo the head lies over the belly, and the nearest point could be the wrong part)."""
     if not points:
         return {}
     names = list(points)
     snapped, _, _ = closest_points(mesh.V, mesh.F, np.array([points[n] for n in names]))
-    return {n: snapped[i] for i, n in enumerate(names)}
+    out = {n: snapped[i] for i, n in enumerate(names)}
+    if parts is None:
+        return out
+    adj = face_adjacency(mesh.F).tocsr()
+    adj = adj + adj.T
+    for n in names:
+        pid = BODY_LANDMARK_PARTS.get(n)
+        if pid is None:
+            continue
+        inside = parts == pid
+        for _ in range(3):
+            inside = inside & ~(adj @ (~inside).astype(np.float64) > 0)
+        faces = np.flatnonzero(inside if inside.any() else parts == pid)
+        q, _, _ = closest_points(mesh.V, mesh.F[faces], points[n][None])
+        out[n] = q[0]
+    return out
 
 
 def _partitions(mesh_raw: Mesh, sk: Skeleton) -> np.ndarray:
@@ -242,7 +334,9 @@ def generate_stage(stage: int, faces: int = DEFAULT_FACES) -> StageModel:
     parts = _partitions(raw, sk)
     centre, scale = _normalisation(sk)
     mesh = Mesh((raw.V - centre) * scale, raw.F, name=f"stage {stage}")
-    landmarks = _snap(mesh, {k: (v - centre) * scale for k, v in _raw_landmarks(sk).items()})
+    raw_lms = _raw_landmarks(sk)
+    landmarks = _snap(mesh, {k: (v - centre) * scale for k, v in raw_lms.items()}, parts)
+    landmarks.update(_trunk_landmarks(mesh, parts, sk, centre, scale))
     meta = _metadata(stage, scale, centre)
     return StageModel(stage, mesh, landmarks, parts, meta)
 

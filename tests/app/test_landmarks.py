@@ -91,3 +91,41 @@ def test_refit_after_edit_clears_stale(window, qtbot) -> None:  # type: ignore[n
     window.start_fit()
     qtbot.waitUntil(lambda: not state.stale, timeout=60_000)
     assert len(state.project.landmarks) == 17
+
+
+def test_unpaired_landmark_is_flagged_and_paired_by_a_click(qtbot, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    import json
+    import shutil
+
+    from embryo_viewer.app.main_window import MainWindow
+    from tests.app.conftest import DEMO
+
+    for f in DEMO.parent.iterdir():
+        shutil.copy(f, tmp_path / f.name)
+    path = tmp_path / DEMO.name
+    data = json.loads(path.read_text())
+    lost = data["landmarks"][3].pop("target")
+    path.write_text(json.dumps(data))
+    w = MainWindow(path)
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitUntil(lambda: bool(w.state.morphs), timeout=60_000)
+    dock = w.landmark_dock
+    assert dock.table.item(3, 5).text() == "unpaired: no target"
+    assert "1 unpaired" in dock.summary.text()
+    assert 3 not in w.panes["target"].landmarks_shown()
+    assert 3 in w.panes["source"].landmarks_shown()
+    assert dock.table.item(3, 4).text() == ""  # no residual without a pair
+    assert dock.table.item(2, 4).text() != ""
+    assert len(w.state.project.landmark_arrays()[0]) == 17
+    dock.table.selectRow(3)
+    assert w.state.selected == [3]
+    w.tool_actions["place"].trigger()
+    w.state.place("target", np.array(lost))
+    lm = w.state.project.landmarks[3]
+    assert lm.paired and np.linalg.norm(lm.target - np.array(lost)) < 1e-6
+    assert dock.table.item(3, 5).text() == ""
+    assert 3 in w.panes["target"].landmarks_shown()
+    w.state.undo_stack.undo()
+    assert w.state.project.landmarks[3].target is None
+    w.close()

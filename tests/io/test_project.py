@@ -68,7 +68,10 @@ def test_far_landmark_is_an_error_naming_it(project_dir: Path) -> None:
             lambda d: d["landmarks"][1].__setitem__("source", [1, 2]),
             r"landmarks\[1\].source .* 3 numbers",
         ),
-        (lambda d: d["landmarks"][1].pop("target"), r"landmarks\[1\] .* has no 'target'"),
+        (
+            lambda d: (d["landmarks"][1].pop("target"), d["landmarks"][1].pop("source")),
+            r"landmarks\[1\] .* has neither a 'source' nor a 'target'",
+        ),
         (
             lambda d: d.__setitem__("observed_edges", [[0, 99999]]),
             r"observed_edges\[0\].*out of range",
@@ -190,3 +193,24 @@ def test_partition_not_a_disk_is_named(pair_dir: Path) -> None:
     f.write_text("\n".join(map(str, lab)) + "\n")
     with pytest.raises(ProjectError, match="partition '.*' on target is not a disk"):
         load_project(pair_dir / "stage19_20.evp.json")
+
+
+def test_unpaired_landmarks_load_save_and_stay_out_of_the_fit(project_dir: Path) -> None:
+    path = project_dir / "limb.evp.json"
+    data = json.loads(path.read_text())
+    data["landmarks"][1].pop("target")
+    data["landmarks"][2].pop("source")
+    path.write_text(json.dumps(data))
+    p = load_project(path)
+    assert not p.landmarks[1].paired and p.landmarks[1].target is None
+    assert not p.landmarks[2].paired and p.landmarks[2].source is None
+    n = len(p.landmarks)
+    src, dst = p.landmark_arrays()
+    assert len(src) == len(dst) == n - 2 == len(p.paired_names)
+    assert p.landmarks[1].name not in p.paired_names
+    pts, idx = p.side_points("source")
+    assert 2 not in idx and 1 in idx and len(pts) == n - 1
+    save_project(p)
+    again = load_project(path)
+    assert again.landmarks[1].target is None and again.landmarks[2].source is None
+    np.testing.assert_allclose(again.landmarks[1].source, p.landmarks[1].source)
