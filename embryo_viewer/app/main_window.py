@@ -44,7 +44,22 @@ from embryo_viewer.errors import InputError
 from embryo_viewer.io.chain import Chain, load_chain
 from embryo_viewer.io.project import Project, load_project, new_project, save_project
 
-__all__ = ["MainWindow"]
+__all__ = ["MainWindow", "fit_summary"]
+
+
+def fit_summary(fit) -> str:  # type: ignore[no-untyped-def]
+    """The chosen order, its RMS and the RMS of all six orders, for the status bar."""
+    short = {"affine": "A", "twist": "T", "bend": "B"}
+    six = " · ".join(
+        "".join(short[k] for k in name.split("-")) + f" {rms:.3g}"
+        for name, rms in fit.residuals.items()
+        if len(name.split("-")) == 3
+    )
+    return (
+        f"Fitted: order {' → '.join(fit.order)}, landmark RMS {fit.residual_rms:.4g}"
+        f" (the six orders, A affine, T twist, B bend: {six})"
+    )
+
 
 SLIDER_STEPS = 1000
 SYNTHETIC_NOTE = "synthetic models — not medical data"
@@ -249,8 +264,15 @@ class MainWindow(QMainWindow):
         self.tool_actions["navigate"].setChecked(True)
         fit_menu = self.menuBar().addMenu("F&it")
         refit = QAction("&Fit again", self)
+        refit.setShortcut("Ctrl+F")
+        refit.setToolTip("Fit W' in all 6 orders and rebuild the morph (in the background)")
         refit.triggered.connect(self.start_fit)
         fit_menu.addAction(refit)
+        tools.addSeparator()
+        fit_button = QAction("Fit", self)
+        fit_button.setToolTip(refit.toolTip())
+        fit_button.triggered.connect(self.start_fit)
+        tools.addAction(fit_button)
 
     def _connect_state(self) -> None:
         s = self.state
@@ -578,9 +600,7 @@ class MainWindow(QMainWindow):
             return
         fit = getattr(morphs["proposed"], "fit", None)
         if fit is not None:
-            self.statusBar().showMessage(
-                f"Fitted: order {' → '.join(fit.order)}, landmark RMS {fit.residual_rms:.4g}", 10000
-            )
+            self.statusBar().showMessage(fit_summary(fit), 15000)
         pairs = self.state.observed_edges
         if len(pairs) == 0:
             from embryo_viewer.figures import choose_observed_edges
@@ -948,9 +968,32 @@ class MainWindow(QMainWindow):
         return True
 
     def _screenshot_dialog(self) -> None:
+        from PySide6.QtWidgets import QInputDialog
+
+        what, ok = QInputDialog.getItem(
+            self,
+            "Export screenshot",
+            "What to export:",
+            ["all panes", "source", "intermediate", "target", "whole window"],
+            0,
+            False,
+        )
+        if not ok:
+            return
         path, _ = QFileDialog.getSaveFileName(self, "Export screenshot", "", "PNG (*.png)")
         if path:
-            self.grab().save(str(Path(path)))
+            self.export_screenshot(path, what)
+
+    def export_screenshot(self, path: str | os.PathLike[str], what: str = "all panes") -> None:
+        """Save the panes shown ("all panes"), one pane, or the whole window as a PNG."""
+        if what == "whole window":
+            widget: QWidget = self
+        elif what == "all panes":
+            widget = self.views.currentWidget()
+        else:
+            widget = self.panes[what]
+        if not widget.grab().save(str(Path(path))):
+            QMessageBox.critical(self, "Cannot save the screenshot", f"{path}: not written")
 
     def closeEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
         if self._dirty():

@@ -133,3 +133,24 @@ def test_strip_mode_shows_the_morph_at_four_times(window, qtbot) -> None:  # typ
             assert pane.title.text() == f"{method}, t = {t:g}"
     window.compare_box.setChecked(True)  # compare and strip exclude each other
     assert not window.strip_box.isChecked() and window.views.currentIndex() == 0
+
+
+def test_fit_summary_and_export_screenshot(window, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from PySide6.QtGui import QImage
+
+    from embryo_viewer.app.main_window import fit_summary
+
+    fit = window.state.morphs["proposed"].fit
+    text = fit_summary(fit)
+    assert " → ".join(fit.order) in text
+    assert text.count("·") == 5  # six orders
+    for what in ("all panes", "source"):
+        out = tmp_path / f"{what}.png"
+        window.export_screenshot(out, what)
+        img = QImage(str(out))
+        assert not img.isNull()
+        pane = window.panes["source"]
+        if what == "source":
+            assert abs(img.width() - pane.width()) <= 2
+        else:
+            assert img.width() > 2 * pane.width()
