@@ -214,10 +214,11 @@ class MeshPane(QWidget):
         return None if self.mesh is None else np.array(self.mesh.points)
 
     def _edge_points(self, P: np.ndarray) -> np.ndarray:
-        """(2q, 3) ends of the highlighted edges, drawn 4x their length about the midpoint."""
+        """(2q, 3) ends of the highlighted edges, drawn 8x their length about the midpoint
+        (a mesh edge alone is a few pixels long)."""
         seg = P[self._edge_pairs]  # (q, 2, 3)
         mid = seg.mean(axis=1, keepdims=True)
-        return (mid + 4.0 * (seg - mid)).reshape(-1, 3)
+        return (mid + 8.0 * (seg - mid)).reshape(-1, 3)
 
     def show_edges(self, pairs: np.ndarray, P: np.ndarray | None = None) -> None:
         """Highlight vertex pairs (q, 2) as thick coloured lines (observed edges a, b, ...).
@@ -244,7 +245,7 @@ class MeshPane(QWidget):
             self._edge_lines,
             scalars="edge_rgb",
             rgb=True,
-            line_width=5,
+            line_width=7,
             name="observed_edges",
             show_scalar_bar=False,
         )
@@ -263,7 +264,7 @@ class MeshPane(QWidget):
     ) -> None:
         """Landmarks (p, 3) as labelled spheres. ``ids`` (p) numbers them (the colour of
         landmark k is the same on both sides); the ``selected`` ids are drawn larger."""
-        for name in ("landmarks", "landmark_labels", "landmarks_selected"):
+        for name in ("landmarks", "landmark_labels", "landmarks_selected", "selected_labels"):
             self.plotter.remove_actor(name, render=False)
         pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
         ids = list(range(len(pts))) if ids is None else list(ids)
@@ -291,14 +292,24 @@ class MeshPane(QWidget):
                 always_visible=True,
             )
             chosen = [j for j, i in enumerate(ids) if selected and i in selected]
-            if chosen:
+            if chosen:  # selected: a larger sphere and a yellow label
                 self.plotter.add_points(
                     pts[chosen],
-                    color="black",
-                    point_size=22,
+                    color="yellow",
+                    point_size=20,
                     render_points_as_spheres=True,
-                    opacity=0.45,
                     name="landmarks_selected",
+                )
+                self.plotter.add_point_labels(
+                    pts[chosen],
+                    [labels[j] for j in chosen],
+                    font_size=13,
+                    bold=True,
+                    point_size=1,
+                    shape_color="yellow",
+                    shape_opacity=0.9,
+                    name="selected_labels",
+                    always_visible=True,
                 )
         self.plotter.render()
 
