@@ -55,6 +55,21 @@ def _settle(app: QApplication) -> None:
         time.sleep(0.02)
 
 
+def _window(app: QApplication, project: str, ready=None) -> MainWindow:  # type: ignore[no-untyped-def]
+    """The window on ``project``, shown, once ``ready(w)`` (default: the morphs are built)."""
+    w = MainWindow(ROOT / project)
+    w.resize(1600, 950)
+    w.show()
+    _wait(app, lambda: (ready or (lambda w: bool(w.state.morphs)))(w))
+    return w
+
+
+def _shot(app: QApplication, w: MainWindow, name: str) -> None:
+    _settle(app)
+    w.grab().save(str(OUT / name))
+    print("wrote", OUT / name)
+
+
 def _paint(w: MainWindow) -> None:
     """Show the partitions, select the left upper limb and paint a stroke with the brush."""
     w.state.set_tool("paint")
@@ -70,58 +85,36 @@ def _paint(w: MainWindow) -> None:
 def main() -> None:
     app = QApplication(sys.argv[:1])
     for name, project, t, method, colour, compare in SHOTS:
-        w = MainWindow(ROOT / project)
-        w.resize(1600, 950)
-        w.show()
-        _wait(app, lambda w=w: bool(w.state.morphs))
+        w = _window(app, project)
         w.method_box.setCurrentText(method)
         w.colour_box.setCurrentText(colour)
         w.compare_box.setChecked(compare)
         w.state.set_t(t)
-        _settle(app)
-        w.grab().save(str(OUT / name))
-        print("wrote", OUT / name)
+        _shot(app, w, name)
         w.close()
     # landmarks selected, an observed edge added by a click (the tools on the limb)
-    w = MainWindow(ROOT / "resources/embryo/limb_18_23.evp.json")
-    w.resize(1600, 950)
-    w.show()
-    _wait(app, lambda: bool(w.state.morphs))
+    w = _window(app, "resources/embryo/limb_18_23.evp.json")
     w.state.set_tool("edges")
     src = w.state.project.source
     w.state.toggle_observed_edge(*(int(v) for v in src.edges[len(src.edges) // 3]))
     w.landmark_dock.table.selectRow(4)
     w.state.set_t(0.5)
-    _settle(app)
-    w.grab().save(str(OUT / "app_tools.png"))
-    print("wrote", OUT / "app_tools.png")
+    _shot(app, w, "app_tools.png")
     w.state.undo_stack.setClean()
     w.close()
     # strip mode and partition painting on the whole embryo
-    w = MainWindow(ROOT / "resources/embryo/stage18_19.evp.json")
-    w.resize(1600, 950)
-    w.show()
-    _wait(app, lambda: bool(w.state.morphs))
+    w = _window(app, "resources/embryo/stage18_19.evp.json")
     w.strip_box.setChecked(True)
-    _settle(app)
-    w.grab().save(str(OUT / "app_strip.png"))
-    print("wrote", OUT / "app_strip.png")
+    _shot(app, w, "app_strip.png")
     w.strip_box.setChecked(False)
     _paint(w)
-    _settle(app)
-    w.grab().save(str(OUT / "app_partitions.png"))
-    print("wrote", OUT / "app_partitions.png")
+    _shot(app, w, "app_partitions.png")
     w.state.undo_stack.setClean()
     w.close()
     # the chain timeline
-    w = MainWindow(ROOT / "resources/embryo/chain_13_23.evc.json")
-    w.resize(1600, 950)
-    w.show()
-    _wait(app, lambda: len(w.chain_pairs) >= 2)
+    w = _window(app, "resources/embryo/chain_13_23.evc.json", lambda w: len(w.chain_pairs) >= 2)
     w.slider.setValue(1400)
-    _settle(app)
-    w.grab().save(str(OUT / "app_chain.png"))
-    print("wrote", OUT / "app_chain.png")
+    _shot(app, w, "app_chain.png")
     w.close()
     QTimer.singleShot(0, app.quit)
 

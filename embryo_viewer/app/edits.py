@@ -7,6 +7,7 @@ itself; pushing one marks the fit stale.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -68,10 +69,8 @@ class RenameLandmark(QUndoCommand):
         self.state, self.index, self.old, self.new = state, index, lm.name, name
 
     def _set(self, name: str) -> None:
-        lm = self.state.project.landmarks[self.index]  # type: ignore[union-attr]
-        self.state.project.landmarks[self.index] = Landmark(  # type: ignore[union-attr]
-            name, lm.source, lm.target
-        )
+        lms = self.state.project.landmarks  # type: ignore[union-attr]
+        lms[self.index] = replace(lms[self.index], name=name)
         self.state.landmarks_edited()
 
     def redo(self) -> None:
@@ -92,12 +91,9 @@ class MoveLandmark(QUndoCommand):
         self.new = np.array(point, dtype=np.float64)
 
     def _set(self, point: np.ndarray | None) -> None:
-        lm = self.state.project.landmarks[self.index]  # type: ignore[union-attr]
-        src = point if self.side == "source" else lm.source
-        dst = point if self.side == "target" else lm.target
-        self.state.project.landmarks[self.index] = Landmark(  # type: ignore[union-attr]
-            lm.name, None if src is None else np.array(src), None if dst is None else np.array(dst)
-        )
+        lms = self.state.project.landmarks  # type: ignore[union-attr]
+        moved = None if point is None else np.array(point)
+        lms[self.index] = replace(lms[self.index], **{self.side: moved})
         self.state.landmarks_edited()
 
     def redo(self) -> None:

@@ -95,10 +95,7 @@ class MainWindow(QMainWindow):
         self.chain_index = -1
         self.chain_worker: ChainWorker | None = None
         if not self._offer_recovery() and project_path is not None:
-            if str(project_path).endswith(".evc.json"):
-                self.open_chain(project_path)
-            else:
-                self.open_project(project_path)
+            self.open_path(project_path)
 
     # ------------------------------------------------------------------ layout
     def _build_panes(self) -> None:
@@ -356,6 +353,12 @@ class MainWindow(QMainWindow):
             pane.plotter.render()
 
     # ------------------------------------------------------------------ project
+    def open_path(self, path: str | os.PathLike[str]) -> bool:
+        """Open a chain (``*.evc.json``) or a project (anything else)."""
+        if str(path).endswith(".evc.json"):
+            return self.open_chain(path)
+        return self.open_project(path)
+
     def open_project(self, path: str | os.PathLike[str]) -> bool:
         if not self._may_discard():
             return False
@@ -520,7 +523,7 @@ class MainWindow(QMainWindow):
             self.recent_menu.addAction("(none)").setEnabled(False)
         for path in items:
             act = self.recent_menu.addAction(str(path))
-            act.triggered.connect(lambda _c=False, path=path: self.open_project(path))
+            act.triggered.connect(lambda _c=False, path=path: self.open_path(path))
 
     def _on_project(self) -> None:
         p = self.state.project
@@ -880,10 +883,10 @@ class MainWindow(QMainWindow):
     # ------------------------------------------------------------------ files
     def _open_dialog(self) -> None:
         path, _ = QFileDialog.getOpenFileName(
-            self, "Open project", "", "Projects (*.evp.json *.json)"
+            self, "Open project", "", "Projects and chains (*.evp.json *.evc.json *.json)"
         )
         if path:
-            self.open_project(path)
+            self.open_path(path)
 
     def _save_as_dialog(self) -> None:
         if self.state.project is None:

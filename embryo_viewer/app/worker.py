@@ -16,6 +16,14 @@ from embryo_viewer.io.project import Project
 __all__ = ["ChainWorker", "FitWorker"]
 
 
+def _failure(exc: Exception) -> str:
+    """The one-line message of a failed fit; a bug also prints its traceback (stderr)."""
+    if isinstance(exc, InputError):
+        return str(exc)
+    traceback.print_exc()
+    return f"internal error: {type(exc).__name__}: {exc}"
+
+
 class FitWorker(QThread):
     """Fits W' (all orders, every partition) and builds both morphs.
 
@@ -71,12 +79,8 @@ class FitWorker(QThread):
         except FitCancelled:
             self.cancelled.emit()
             return
-        except InputError as exc:
-            self.failed.emit(str(exc))
-            return
-        except Exception as exc:  # a bug: tell the user, keep the app alive
-            traceback.print_exc()
-            self.failed.emit(f"internal error: {type(exc).__name__}: {exc}")
+        except Exception as exc:
+            self.failed.emit(_failure(exc))
             return
         if self._stop:
             self.cancelled.emit()
@@ -105,6 +109,10 @@ class ChainWorker(QThread):
     def cancel(self) -> None:
         self._stop = True
 
+    def _check_stop(self, _done: int, _total: int, _what: str) -> None:
+        if self._stop:  # cancel inside a pair's fit, not only between pairs
+            raise FitCancelled()
+
     def run(self) -> None:
         from embryo_viewer.core.morph import build_morphs
         from embryo_viewer.io.project import load_project
@@ -120,14 +128,18 @@ class ChainWorker(QThread):
                 p = load_project(path)
                 src, dst = p.landmark_arrays()
                 morphs = build_morphs(
-                    p.source, p.target, src, dst, p.paired_names, partitions=p.partitions
+                    p.source,
+                    p.target,
+                    src,
+                    dst,
+                    p.paired_names,
+                    progress=self._check_stop,
+                    partitions=p.partitions,
                 )
-            except InputError as exc:
-                self.failed.emit(f"{what}: {exc}")
+            except FitCancelled:
                 return
-            except Exception as exc:  # a bug: tell the user, keep the app alive
-                traceback.print_exc()
-                self.failed.emit(f"{what}: internal error: {type(exc).__name__}: {exc}")
+            except Exception as exc:
+                self.failed.emit(f"{what}: {_failure(exc)}")
                 return
             self.pair_ready.emit(k, p, morphs)
         self.progress.emit(total, total, "all pairs")

@@ -76,7 +76,7 @@ class PartitionTopology:
 def partition_topology(mesh: Mesh, labels: np.ndarray) -> dict[int, PartitionTopology]:
     """Topology of every label in ``labels`` (m,) int."""
     out = {}
-    adj = face_adjacency(mesh.F).tocsr()
+    adj = mesh.face_neighbours
     for lab in np.unique(labels):
         mask = labels == lab
         sub, _ = submesh(mesh, mask)

@@ -15,7 +15,7 @@ import numpy as np
 
 from embryo_viewer.core.closest import closest_points
 from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitions import face_adjacency, submesh
+from embryo_viewer.core.partitions import submesh
 from embryo_viewer.models.anatomy import AGE_DAYS, CRL_MM, STAGES, Skeleton, build_skeleton
 from embryo_viewer.models.mesher import clip_plane, decimate_open, polygonise
 from embryo_viewer.models.sdf import label_points
@@ -154,8 +154,7 @@ def _trunk_landmarks(
     the centre of the C at a given angle along the trunk, on the ventral one the nearest.
     Chosen from the partitions themselves (3 face rings inside), so they stay in their
     partition however the head and tail curl over them."""
-    adj = face_adjacency(mesh.F).tocsr()
-    adj = adj + adj.T
+    adj = mesh.face_neighbours
     cen = mesh.V[mesh.F].mean(axis=1)
     rel = cen - (sk.arc_centre - centre) * scale
     phi = np.arctan2(-rel[:, 2], rel[:, 1])
@@ -163,9 +162,7 @@ def _trunk_landmarks(
     lo, hi = sk.arc_range
     out: dict[str, np.ndarray] = {}
     for name, (pid, u) in TRUNK_LANDMARKS.items():
-        inside = parts == pid
-        for _ in range(3):
-            inside = inside & ~(adj @ (~inside).astype(np.float64) > 0)
+        inside = _interior(adj, parts == pid, 3)
         target = lo + u * (hi - lo)
         ok = inside & (np.abs(phi - target) < 0.06) & (np.abs(rel[:, 0]) < 0.08)
         if not ok.any():
@@ -216,6 +213,15 @@ def limb_landmarks_18(sk: Skeleton, tag: str = "r") -> dict[str, np.ndarray]:
     return out
 
 
+def _interior(adj, faces: np.ndarray, rings: int) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """The faces (m,) bool of ``faces`` at least ``rings`` face rings from any other face
+    (``adj``: the symmetric face adjacency)."""
+    inside = faces.copy()
+    for _ in range(rings):
+        inside = inside & ~(adj @ (~inside).astype(np.float64) > 0)
+    return inside
+
+
 def _snap(
     mesh: Mesh, points: dict[str, np.ndarray], parts: np.ndarray | None = None
 ) -> dict[str, np.ndarray]:
@@ -229,15 +235,12 @@ def _snap(
     out = {n: snapped[i] for i, n in enumerate(names)}
     if parts is None:
         return out
-    adj = face_adjacency(mesh.F).tocsr()
-    adj = adj + adj.T
+    adj = mesh.face_neighbours
     for n in names:
         pid = BODY_LANDMARK_PARTS.get(n)
         if pid is None:
             continue
-        inside = parts == pid
-        for _ in range(3):
-            inside = inside & ~(adj @ (~inside).astype(np.float64) > 0)
+        inside = _interior(adj, parts == pid, 3)
         faces = np.flatnonzero(inside if inside.any() else parts == pid)
         q, _, _ = closest_points(mesh.V, mesh.F[faces], points[n][None])
         out[n] = q[0]
@@ -287,8 +290,7 @@ def _anatomical_labels(sk: Skeleton, points: np.ndarray) -> np.ndarray:
 
 def _grow(mesh: Mesh, faces: np.ndarray, rings: int) -> np.ndarray:
     """The face mask grown by ``rings`` rings of edge-adjacent faces."""
-    adj = face_adjacency(mesh.F).tocsr()
-    adj = adj + adj.T
+    adj = mesh.face_neighbours
     mask = faces.copy()
     for _ in range(rings):
         mask = mask | (adj @ mask.astype(np.float64) > 0)
@@ -299,8 +301,7 @@ def _clean_islands(mesh: Mesh, parts: np.ndarray, rounds: int = 10) -> np.ndarra
     """Give every piece of a partition but its largest to the neighbours around it."""
     from scipy.sparse.csgraph import connected_components
 
-    adj = face_adjacency(mesh.F).tocsr()
-    adj = adj + adj.T
+    adj = mesh.face_neighbours
     parts = parts.copy()
     for _ in range(rounds):
         changed = False

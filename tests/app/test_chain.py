@@ -57,3 +57,16 @@ def test_scrub_across_stages(qtbot) -> None:  # type: ignore[no-untyped-def]
     w.slider.setValue(300)  # back to stages 13 -> 14
     assert w.chain_index == 0 and abs(w.state.t - 0.3) < 1e-9
     w.close()
+
+
+def test_open_and_recent_dispatch_chains_and_projects(window, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    from embryo_viewer.app.recent import add_recent
+
+    opened = []
+    monkeypatch.setattr(window, "open_chain", lambda p: opened.append(("chain", p)) or True)
+    monkeypatch.setattr(window, "open_project", lambda p: opened.append(("project", p)) or True)
+    add_recent(CHAIN)
+    window._fill_recent()
+    window.recent_menu.actions()[0].trigger()  # the chain from Open recent
+    window.open_path("x.evp.json")
+    assert [k for k, _ in opened] == ["chain", "project"]
