@@ -1,15 +1,27 @@
-"""The correspondence H of one partition pair by harmonic maps (METHOD.md §3 step 3).
+"""The correspondence H of one partition pair by disk maps (METHOD.md §3 step 3).
 
-After Kanai, Suzuki & Kimura (2000): the W'-deformed source partition and the
-target partition are each mapped to the unit disk (cotangent harmonic map,
-boundary on the circle by arc length). The two boundaries are aligned by
-starting both circles at corresponding points: the target boundary point
-nearest (in 3D, after W') to the source boundary's first vertex. The source
-disk map is then guided towards the target's (each source vertex towards the
-disk image of its closest target point, the landmarks strongly towards their
-landmarks' images) under a Dirichlet-energy smoothing raised until no
-triangle folds. Every source vertex is located in the target's disk, and its
-barycentric position on the target surface is H.
+After Kanai, Suzuki & Kimura (2000), with the changes that the bundled models
+showed to be needed (docs/method.md §5):
+
+1. Boundaries. Both boundary loops go onto the unit circle: by a boundary match
+   (:mod:`embryo_viewer.core.junctions`: corners to corners, shared borders by
+   arc length) or, without one, by arc length from corresponding start points.
+2. Disks. Each partition is mapped into its disk by a *spread* map
+   (:mod:`embryo_viewer.core.spread`): the cotangent harmonic map (positive part
+   of the weights) re-weighted until no region is crowded. A plain harmonic
+   map of a limb squeezes the hand into about 1e-10 of the disk, and the digits
+   could then only be reached through a few source vertices.
+3. Landmarks. The source disk is warped, fold-free, so that the landmarks'
+   images go to their pairs' images (``_landmark_warp``).
+4. Geometry. Each source vertex is pulled towards the disk image of its closest
+   target point (after W' the surfaces are close), under the spread map's own
+   smoothing, let go where the pulls fold the map (``_guided_map``).
+5. Location. Every source vertex is located in the target's disk; its
+   barycentric position on the target surface is H. Triangles that land turned
+   over (a chord cutting a corner of the target's boundary curve) are relaxed
+   in the disk (``_untangle``).
+
+Every step keeps the source disk map free of folded triangles, so H is one-to-one.
 """
 
 from __future__ import annotations
@@ -17,12 +29,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import splu
 
 from embryo_viewer.core.closest import barycentric, closest_points
-from embryo_viewer.core.harmonic import DiskMap, circle_by_arc_length, signed_areas_2d
+from embryo_viewer.core.harmonic import boundary_loop, circle_by_arc_length, signed_areas_2d
 from embryo_viewer.core.junctions import BoundaryMatch
 from embryo_viewer.core.locate import TriangleLocator
 from embryo_viewer.core.mesh import Mesh, vertex_normals
+from embryo_viewer.core.spread import spread_disk_map
 
 __all__ = ["Correspondence", "harmonic_correspondence"]
 
@@ -33,11 +48,14 @@ class Correspondence:
 
     Attributes:
         H: (k, 3) float64 target position of each source-partition vertex.
-        source_uv, target_uv: the disk maps (k, 2) and (k_t, 2).
-        smoothing: the smoothing weight lam of the guided map (see ``_guided_map``).
+        source_uv, target_uv: the final disk maps (k, 2) and (k_t, 2).
+        smoothing: the smoothing weight lam of the guided map (see ``_guided_map``;
+            inf when the pulls could not be kept and the warped spread map is used).
+        landmark_error_uv: RMS distance of the landmark images in the disk (radius 1).
         folds: triangles of the source disk map that are folded (0: H is one-to-one).
-        landmark_error_uv: RMS distance of the landmark images in the disk after the warp.
-        weights: "cotangent" or "uniform" for the source and target maps.
+        turned: source triangles that still land turned over on the target after
+            :func:`_untangle` (see :mod:`embryo_viewer.core.quality` for flips on the path).
+        spread_rounds: re-weighting rounds of the source and target spread maps.
     """
 
     H: np.ndarray
@@ -46,7 +64,8 @@ class Correspondence:
     smoothing: float
     landmark_error_uv: float
     folds: int
-    weights: tuple[str, str]
+    turned: int
+    spread_rounds: tuple[int, int]
 
 
 def _uv_of_points(mesh: Mesh, U: np.ndarray, points: np.ndarray) -> np.ndarray:
@@ -64,29 +83,83 @@ def _face_normals(mesh: Mesh) -> np.ndarray:
     return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
 
 
+def _landmark_warp(
+    F: np.ndarray,
+    loop: np.ndarray,
+    U: np.ndarray,
+    verts: np.ndarray,
+    goal: np.ndarray,
+    steps: int = 10,
+    width: float = 0.2,
+) -> np.ndarray:
+    """Move the disk positions ``U`` (n, 2) of the triangles ``F`` so that ``verts`` (p,)
+    reach ``goal`` (p, 2), never folding a triangle; the boundary ``loop`` stays put.
+
+    In ``steps`` rounds each landmark vertex is moved by its remaining displacement over
+    the rounds left. The displacement of the whole disk is a smooth field through the
+    landmarks' displacements: Gaussians of ``width`` (disk radius 1) centred on them,
+    times ``1 - |x|^2`` so that it vanishes on the circle. Each round is applied with the
+    largest step in 1, 1/2, ..., 1/64 that folds nothing, so the warp is fold-free
+    whatever the landmarks ask; a landmark that cannot get there (its pair would turn
+    the disk over) stays short.
+    """
+    verts, first = np.unique(verts, return_index=True)
+    goal = goal[first]
+    cur = U.copy()
+    left = steps
+    while left > 0 and len(verts):
+        falloff = np.clip(1.0 - np.sum(cur**2, axis=1), 0.0, None)
+        falloff[loop] = 0.0
+        p = cur[verts]
+        want = (goal - p) / left
+        phi = np.exp(-np.sum((p[:, None] - p[None]) ** 2, axis=2) / width**2)
+        bp = np.maximum(np.clip(1.0 - np.sum(p**2, axis=1), 0.0, None), 1e-3)
+        coef = np.linalg.solve(phi + 1e-9 * np.eye(len(p)), want / bp[:, None])
+        field = np.exp(-np.sum((cur[:, None] - p[None]) ** 2, axis=2) / width**2) @ coef
+        d = falloff[:, None] * field
+        d[verts] = want
+        step = 1.0
+        while True:
+            trial = cur + step * d
+            bad = signed_areas_2d(trial, F) <= 0
+            if not bad.any():
+                cur = trial
+                left -= 1
+                break
+            if step < 1.0 / 64.0:
+                # jammed: the landmark nearest the folds asks for an arrangement the
+                # other side does not have; it is let go and the round made again
+                centre = trial[F[bad]].mean(axis=1)
+                dist = np.min(np.linalg.norm(p[:, None] - centre[None], axis=2), axis=1)
+                keep = np.arange(len(verts)) != int(np.argmin(dist))
+                verts, goal = verts[keep], goal[keep]
+                break
+            step /= 2.0
+    return cur
+
+
 def _guided_map(
     source: Mesh,
-    smap: DiskMap,
+    loop: np.ndarray,
     Us: np.ndarray,
+    L: sp.csr_matrix,
     target: Mesh,
     Ut: np.ndarray,
     anchor_verts: np.ndarray,
     anchor_uv: np.ndarray,
-) -> tuple[np.ndarray, float]:
+) -> tuple[np.ndarray, float, int]:
     """Source disk positions that follow the target's disk where the surfaces are close.
 
     Every interior source vertex is pulled towards the disk image of its closest
     target point (after W' the surfaces are near each other), landmark vertices
-    more strongly towards their landmarks' images; the cotangent (or uniform)
-    Dirichlet energy keeps the map smooth. Minimises
+    more strongly towards their landmarks' images; the quadratic energy of ``L``
+    (the spread map's, whose minimiser ``Us`` is) keeps the map smooth. Minimises
     ``sum w_v |u_v - s_v|^2 + lam u^T (-L) u`` with the boundary fixed; ``lam``
     is raised until no triangle folds. Returns the positions, ``lam`` and the
     number of folded triangles left (the fewest found; 0 when fold-free).
     """
-    import scipy.sparse as sp
-    from scipy.sparse.linalg import cg, splu
+    from scipy.sparse.linalg import cg
 
-    from embryo_viewer.core.harmonic import cotangent_laplacian, uniform_laplacian
     from embryo_viewer.core.locate import closest_points_fast
 
     q, _, face = closest_points_fast(target.V, target.F, source.V, return_face=True)
@@ -99,18 +172,14 @@ def _guided_map(
     if len(anchor_verts):
         s[anchor_verts] = anchor_uv
         w[anchor_verts] = 50.0
-    L = (
-        cotangent_laplacian(source.V, source.F)
-        if smap.weights == "cotangent"
-        else uniform_laplacian(source.F, source.n_vertices)
-    ).tocsr()
-    inner = np.setdiff1d(np.arange(source.n_vertices), smap.loop)
+    L = L.tocsr()
+    inner = np.setdiff1d(np.arange(source.n_vertices), loop)
     if len(inner) == 0:  # every vertex on the boundary: nothing to guide
         return Us, 0.0, int((signed_areas_2d(Us, source.F) <= 0).sum())
     Lii = L[inner][:, inner]
-    Lib = L[inner][:, smap.loop]
+    Lib = L[inner][:, loop]
     scale = float(np.mean(np.abs(Lii.diagonal())))
-    ub = Us[smap.loop]
+    ub = Us[loop]
     e = source.edges
     ring = sp.coo_matrix(
         (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
@@ -140,26 +209,102 @@ def _guided_map(
         return U
 
     best: tuple[int, float, np.ndarray] | None = None
-    for lam in (0.01, 0.05, 0.25, 1.0):
-        ww = w.copy()
-        for _ in range(12):
-            U = solve(ww, lam)
-            bad = signed_areas_2d(U, source.F) <= 0
-            folds = int(bad.sum())
-            if folds == 0:
-                return U, lam, 0
-            if best is None or folds < best[0]:
-                best = (folds, lam, U)
-            # where the pulls disagree the map folds: let go there (and two rings around)
-            near = np.zeros(source.n_vertices)
-            near[np.unique(source.F[bad])] = 1.0
-            near = ring @ (ring @ near + near) + near
-            ww[near > 0] = 0.0
+    tries = [w]
+    if len(anchor_verts):  # then the landmarks alone, if all the pulls cannot be kept
+        wa = np.zeros_like(w)
+        wa[anchor_verts] = 50.0
+        tries.append(wa)
+    for w0 in tries:
+        for lam in (0.01, 0.05, 0.25, 1.0):
+            ww = w0.copy()
+            for _ in range(12):
+                U = solve(ww, lam)
+                bad = signed_areas_2d(U, source.F) <= 0
+                folds = int(bad.sum())
+                if folds == 0:
+                    return U, lam, 0
+                if best is None or folds < best[0]:
+                    best = (folds, lam, U)
+                # where the pulls disagree the map folds: let go there (and two rings around)
+                near = np.zeros(source.n_vertices)
+                near[np.unique(source.F[bad])] = 1.0
+                near = ring @ (ring @ near + near) + near
+                if not (ww[near > 0] > 0).any():
+                    break
+                ww[near > 0] = 0.0
     assert best is not None
-    # nothing kept the pull fold-free: the plain harmonic map (fold-free by construction)
+    # nothing kept the pulls fold-free: the unguided (warped spread) map, fold-free
     if (signed_areas_2d(Us, source.F) <= 0).sum() == 0:
         return Us, float("inf"), 0
     return best[2], best[1], best[0]
+
+
+def _untangle(
+    source: Mesh,
+    loop: np.ndarray,
+    Us: np.ndarray,
+    target: Mesh,
+    locator: TriangleLocator,
+    Hb: np.ndarray | None,
+    rounds: int = 30,
+) -> tuple[np.ndarray, np.ndarray, int]:
+    """H from the source disk ``Us`` (k, 2), with the triangles that land turned over
+    on the target relaxed in the disk until none is left (or ``rounds`` are spent).
+
+    A source triangle lands turned over when its normal on the target (its corners at
+    H) points against the target's normals under it. This happens next to the
+    boundary, where a chord of the target's boundary curve cuts a corner, and where
+    a thin triangle spans a crease. Each round moves the interior corners of those
+    triangles (and their rings) to the mean of their neighbours in the disk, a step
+    that is kept only where it folds nothing in the disk. Returns the disk positions,
+    H (k, 3) and the triangles still turned over.
+    """
+    F = source.F
+    normals = _face_normals(target)
+    fixed = np.zeros(source.n_vertices, dtype=bool)
+    fixed[loop] = True
+    e = source.edges
+    ring = sp.coo_matrix(
+        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
+        shape=(source.n_vertices,) * 2,
+    ).tocsr()
+    deg = np.asarray(ring.sum(axis=1)).ravel()
+    U = Us.copy()
+    H = np.zeros((source.n_vertices, 3))
+    bad = np.zeros(len(F), dtype=bool)
+    for _ in range(rounds + 1):
+        face, bary = locator.locate(U)
+        H = np.einsum("ij,ijk->ik", bary, target.V[target.F[face]])
+        if Hb is not None:
+            H[loop] = Hb
+        a, b, c = H[F[:, 0]], H[F[:, 1]], H[F[:, 2]]
+        under = normals[face[F]].sum(axis=1)
+        bad = np.einsum("ij,ij->i", np.cross(b - a, c - a), under) <= 0
+        if not bad.any():
+            break
+        move = np.zeros(source.n_vertices)
+        move[F[bad].ravel()] = 1.0
+        move = (ring @ move + move > 0) & ~fixed
+        if not move.any():
+            break
+        trial = U.copy()
+        trial[move] = (ring @ U)[move] / deg[move, None]
+        # a corner next to the boundary goes further in: the chord of the target's
+        # boundary curve cuts its corner
+        edge = np.zeros(source.n_vertices, dtype=bool)
+        edge[F[bad & fixed[F].any(axis=1)].ravel()] = True
+        edge &= ~fixed
+        r = np.linalg.norm(trial[edge], axis=1, keepdims=True)
+        trial[edge] *= np.maximum(1.0 - 1.5 * (1.0 - r), 0.5 * r) / np.maximum(r, 1e-300)
+        folded = signed_areas_2d(trial, F) <= 0
+        if folded.any():  # keep the old positions around the new folds
+            keep = np.zeros(source.n_vertices, dtype=bool)
+            keep[F[folded].ravel()] = True
+            trial[keep] = U[keep]
+            if (signed_areas_2d(trial, F) <= 0).any():
+                break
+        U = trial
+    return U, H, int(bad.sum())
 
 
 def _matched_boundary(
@@ -197,23 +342,22 @@ def harmonic_correspondence(
             vertices are then sent exactly there. Default: both loops by arc
             length, started at the target point nearest the first source vertex.
     """
-    smap, _ = DiskMap.fold_free(source)
-    tmap, _ = DiskMap.fold_free(target)
+    sloop, tloop = boundary_loop(source.F), boundary_loop(target.F)
     Hb = None
     if boundary is not None:
-        if len(boundary.pos) != len(smap.loop):
+        if len(boundary.pos) != len(sloop):
             raise ValueError("the boundary match does not belong to this partition")
-        circle_t, circle_s, Hb = _matched_boundary(target, tmap.loop, boundary)
-        Us = smap.solve(circle_s)
-        Ut = tmap.solve(circle_t)
+        circle_t, circle_s, Hb = _matched_boundary(target, tloop, boundary)
     else:
         # start the target circle at the boundary point nearest the source's first vertex
-        first = source.V[smap.loop[0]]
-        k = int(np.argmin(np.linalg.norm(target.V[tmap.loop] - first, axis=1)))
-        t_loop = np.roll(tmap.loop, -k)
-        Us = smap.solve(circle_by_arc_length(source.V, smap.loop))
-        # positions for t_loop's order, put back in tmap.loop's order
-        Ut = tmap.solve(np.roll(circle_by_arc_length(target.V, t_loop), k, axis=0))
+        k = int(np.argmin(np.linalg.norm(target.V[tloop] - source.V[sloop[0]], axis=1)))
+        circle_s = circle_by_arc_length(source.V, sloop)
+        # positions for the rolled loop's order, put back in tloop's order
+        circle_t = np.roll(circle_by_arc_length(target.V, np.roll(tloop, -k)), k, axis=0)
+    # both disks uncrowded (a harmonic map of a limb squeezes the hand into ~1e-10 of it)
+    sspread = spread_disk_map(source, sloop, circle_s)
+    tspread = spread_disk_map(target, tloop, circle_t)
+    Us, Ut = sspread.U, tspread.U
     err = 0.0
     has_lm = source_landmarks is not None and len(source_landmarks) > 0
     if has_lm:
@@ -222,16 +366,14 @@ def harmonic_correspondence(
         verts = np.array(
             [int(np.argmin(np.sum((source.V - p) ** 2, axis=1))) for p in source_landmarks]
         )
-        inner = ~np.isin(verts, smap.loop)
+        inner = ~np.isin(verts, sloop)
         verts, anchor = verts[inner], dst_uv[inner]
+        Us = _landmark_warp(source.F, sloop, Us, verts, anchor)
     else:
         verts, anchor = np.zeros(0, dtype=np.int64), np.zeros((0, 2))
-    Us, lam, folds = _guided_map(source, smap, Us, target, Ut, verts, anchor)
+    Us, lam, folds = _guided_map(source, sloop, Us, sspread.L, target, Ut, verts, anchor)
     if has_lm:
         moved = _uv_of_points(source, Us, source_landmarks)
         err = float(np.sqrt(np.mean(np.sum((moved - dst_uv) ** 2, axis=1))))
-    face, bary = TriangleLocator(Ut, target.F).locate(Us)
-    H = np.einsum("ij,ijk->ik", bary, target.V[target.F[face]])
-    if Hb is not None:
-        H[smap.loop] = Hb
-    return Correspondence(H, Us, Ut, lam, err, folds, (smap.weights, tmap.weights))
+    Us, H, turned = _untangle(source, sloop, Us, target, TriangleLocator(Ut, target.F), Hb)
+    return Correspondence(H, Us, Ut, lam, err, folds, turned, (sspread.rounds, tspread.rounds))

@@ -14,7 +14,13 @@ from scipy.sparse.csgraph import connected_components
 
 from embryo_viewer.core.mesh import Mesh
 
-__all__ = ["PartitionTopology", "face_adjacency", "partition_topology", "submesh"]
+__all__ = [
+    "PartitionTopology",
+    "face_adjacency",
+    "partition_topology",
+    "smooth_junctions",
+    "submesh",
+]
 
 
 def submesh(mesh: Mesh, faces: np.ndarray, name: str | None = None) -> tuple[Mesh, np.ndarray]:
@@ -87,3 +93,43 @@ def partition_topology(mesh: Mesh, labels: np.ndarray) -> dict[int, PartitionTop
             int(mask.sum()), int(n_comp), rep.boundary_loops, rep.euler
         )
     return out
+
+
+def smooth_junctions(mesh: Mesh, labels: np.ndarray, rounds: int = 20) -> tuple[np.ndarray, int]:
+    """Labels (m,) int64 with the *ears* of the junctions given across; and how many moved.
+
+    An ear is a face whose three corners lie on junctions (vertices shared by two or
+    more partitions) and two of whose edges are shared with one other partition: it
+    sticks out into that partition. At t = 1 its three corners lie on the target's
+    junction curve, so it would end flattened onto the curve or turned over. Giving
+    it to the partition across removes the corner it sticks out with and fills that
+    partition's notch; both stay disks. Faces at a corner of three partitions, and
+    faces that join two parts of their partition (one junction edge), are left
+    alone. Adjacent ears are moved in different rounds.
+    """
+    lab = np.asarray(labels, dtype=np.int64).copy()
+    F = mesh.F
+    A = mesh.face_neighbours.tocoo()
+    moved = 0
+    for _ in range(rounds):
+        pairs = np.unique(np.column_stack([F.ravel(), np.repeat(lab, 3)]), axis=0)
+        junction = np.bincount(pairs[:, 0], minlength=mesh.n_vertices) > 1
+        ear = junction[F].all(axis=1)
+        other = lab[A.row] != lab[A.col]
+        n_other = np.bincount(A.row[other], minlength=len(F))
+        # the partition across: the same on both junction edges when min == max
+        big = np.iinfo(np.int64).max
+        lo = np.full(len(F), big)
+        hi = np.full(len(F), -1)
+        np.minimum.at(lo, A.row[other], lab[A.col[other]])
+        np.maximum.at(hi, A.row[other], lab[A.col[other]])
+        cand = ear & (n_other == 2) & (lo == hi)
+        if not cand.any():
+            break
+        # not two neighbouring ears in one round (they could swap into each other)
+        rows, cols = A.row, A.col
+        clash = cand[rows] & cand[cols] & (rows > cols)
+        cand[rows[clash]] = False
+        lab[cand] = lo[cand]
+        moved += int(cand.sum())
+    return lab, moved
