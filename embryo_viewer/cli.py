@@ -167,9 +167,11 @@ def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str
                     "order": "-".join(p.fit.order) if p.fit is not None else None,
                     "fit_residual_rms": p.fit.residual_rms if p.fit is not None else None,
                     "folded_in_disk": p.correspondence.folds if p.correspondence else 0,
+                    "landing_turned_over": p.correspondence.turned if p.correspondence else 0,
                 }
                 for p in pieces
             }
+            row["junction_ears_moved"] = morph.spec.ears_moved
         if morph.fit is not None:
             row["order"] = "-".join(morph.fit.order)
             row["fit_residual_rms"] = morph.fit.residual_rms

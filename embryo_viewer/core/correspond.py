@@ -169,6 +169,17 @@ def _guided_map(
     # thin part can be closest to its far side)
     w = np.einsum("ij,ij->i", vertex_normals(source.V, source.F), _face_normals(target)[face]) > 0.5
     w = w.astype(np.float64)
+    e = source.edges
+    ring = sp.coo_matrix(
+        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
+        shape=(source.n_vertices,) * 2,
+    ).tocsr()
+    # no pull next to the boundary (two rings): a pull there goes to the target's
+    # boundary and would squash the vertex onto it; the smoothing spaces them
+    edge = np.zeros(source.n_vertices)
+    edge[loop] = 1.0
+    edge = ring @ (ring @ edge + edge) + edge
+    w[edge > 0] = 0.0
     if len(anchor_verts):
         s[anchor_verts] = anchor_uv
         w[anchor_verts] = 50.0
@@ -180,12 +191,6 @@ def _guided_map(
     Lib = L[inner][:, loop]
     scale = float(np.mean(np.abs(Lii.diagonal())))
     ub = Us[loop]
-    e = source.edges
-    ring = sp.coo_matrix(
-        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
-        shape=(source.n_vertices,) * 2,
-    ).tocsr()
-
     last: list[np.ndarray] = []
 
     def solve(weights: np.ndarray, lam: float) -> np.ndarray:
@@ -252,15 +257,16 @@ def _untangle(
     on the target relaxed in the disk until none is left (or ``rounds`` are spent).
 
     A source triangle lands turned over when its normal on the target (its corners at
-    H) points against the target's normals under it. This happens next to the
-    boundary, where a chord of the target's boundary curve cuts a corner, and where
-    a thin triangle spans a crease. Each round moves the interior corners of those
-    triangles (and their rings) to the mean of their neighbours in the disk, a step
-    that is kept only where it folds nothing in the disk. Returns the disk positions,
+    H) points against its normal on the W'(1)-deformed source, the orientation the
+    path comes from. This happens next to the boundary, where a chord of the
+    target's boundary curve cuts a corner, and where a thin triangle spans a crease.
+    Each round moves the interior corners of those triangles (and their rings) to
+    the mean of their neighbours in the disk (those next to the boundary further in),
+    a step that is kept only where it folds nothing in the disk. Returns the disk positions,
     H (k, 3) and the triangles still turned over.
     """
     F = source.F
-    normals = _face_normals(target)
+    normals = _face_normals(source)  # the W'(1)-deformed source: the path's orientation
     fixed = np.zeros(source.n_vertices, dtype=bool)
     fixed[loop] = True
     e = source.edges
@@ -278,8 +284,7 @@ def _untangle(
         if Hb is not None:
             H[loop] = Hb
         a, b, c = H[F[:, 0]], H[F[:, 1]], H[F[:, 2]]
-        under = normals[face[F]].sum(axis=1)
-        bad = np.einsum("ij,ij->i", np.cross(b - a, c - a), under) <= 0
+        bad = np.einsum("ij,ij->i", np.cross(b - a, c - a), normals) <= 0
         if not bad.any():
             break
         move = np.zeros(source.n_vertices)

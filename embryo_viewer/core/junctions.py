@@ -155,9 +155,14 @@ def match_boundaries(
         return None
     m = len(keys_s)
     shifts = [r for r in range(m) if all(keys_s[i] == keys_t[(i + r) % m] for i in range(m))]
-    if len(shifts) != 1:
+    if not shifts:
         return None
-    r = shifts[0]
+    # several shifts fit when the neighbours repeat round the loop (a strip between two
+    # open ends borders the same partition twice): the corners nearest after W' decide
+    moved = source.V if moved_source is None else moved_source
+    s_c = moved[s_loop[s_starts]]
+    t_c = target.V[t_loop[t_starts]]
+    r = min(shifts, key=lambda k: float(np.sum((s_c - np.roll(t_c, -k, axis=0)) ** 2)))
     for i in range(m):
         a, b = int(s_starts[i]), int(s_starts[(i + 1) % m])
         c, d = int(t_starts[(i + r) % m]), int(t_starts[(i + r + 1) % m])

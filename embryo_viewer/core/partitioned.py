@@ -1,6 +1,9 @@
 """The whole method for meshes with their own connectivity (METHOD.md §3, steps 1-4).
 
 1. Partitions: per-face labels with matching ids on source and target, each a disk.
+   Source faces that stick out across a junction with all three corners on it
+   (ears) are given to the partition across for the morph
+   (:func:`~embryo_viewer.core.partitions.smooth_junctions`).
 2. W'_p is fitted per partition from the landmarks that snap into it (a
    partition with fewer than 4 usable landmarks uses the fit over all
    landmarks, and says so).
@@ -27,7 +30,12 @@ from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, fit_landmarks
 from embryo_viewer.core.junctions import match_boundaries
 from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitions import PartitionTopology, partition_topology, submesh
+from embryo_viewer.core.partitions import (
+    PartitionTopology,
+    partition_topology,
+    smooth_junctions,
+    submesh,
+)
 from embryo_viewer.core.warp_eval import WarpEvaluator
 from embryo_viewer.errors import FitError, InputError
 
@@ -44,11 +52,17 @@ __all__ = [
 
 @dataclass(frozen=True)
 class PartitionSpec:
-    """Per-face labels of source (m_s,) and target (m_t,) and the names of the ids."""
+    """Per-face labels of source (m_s,) and target (m_t,) and the names of the ids.
+
+    The morph's spec (``PartitionedMorph.spec``) is the project's with the source's
+    junction ears given across (``ears_moved`` of them; see :func:`smooth_junctions`).
+    """
 
     source: np.ndarray
     target: np.ndarray
     names: dict[int, str] = field(default_factory=dict)
+    #: source faces given across a junction by :func:`smooth_junctions` for the morph
+    ears_moved: int = 0
 
     def name(self, pid: int) -> str:
         return self.names.get(pid, str(pid))
@@ -271,6 +285,11 @@ def build_partitioned_morphs(
             f"landmark {labels[i]!r} is in partition {spec.name(int(ps[i]))!r} on the "
             f"source but in {spec.name(int(pt[i]))!r} on the target"
         )
+    # ears of the source junctions would end flattened on the target's junction curves
+    # (the landmarks keep the partitions they were given above)
+    smoothed, moved = smooth_junctions(source, spec.source)
+    if moved and all(t.is_disk for t in partition_topology(source, smoothed).values()):
+        spec = PartitionSpec(smoothed, spec.target, spec.names, moved)
     ids = sorted(np.unique(spec.source).tolist())
     total = len(ids)
     global_fit: list[FitResult] = []
