@@ -30,6 +30,7 @@ from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, fit_landmarks
 from embryo_viewer.core.junctions import match_boundaries
 from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.parallel import run_jobs
 from embryo_viewer.core.partitions import (
     PartitionTopology,
     partition_topology,
@@ -236,6 +237,36 @@ class PartitionedMorph:
         return evaluate_trajectory(self.evaluate, edges, steps, eps, observed, progress)
 
 
+def _fit_job(src: np.ndarray, dst: np.ndarray, names: list[str]) -> FitResult | FitError:
+    """One landmark fit (run in a worker process): the result, or the FitError."""
+    try:
+        return fit_landmarks(src, dst, names)
+    except FitError as exc:
+        return exc
+
+
+def _correspondence_job(
+    source: Mesh,
+    target: Mesh,
+    source_labels: np.ndarray,
+    target_labels: np.ndarray,
+    pid: int,
+    warp: Composite,
+    src_lm: np.ndarray,
+    dst_lm: np.ndarray,
+) -> tuple[np.ndarray, Correspondence]:
+    """H of partition ``pid`` (run in a worker process): its source vertices and the
+    correspondence of its W'(1)-deformed source onto its target."""
+    sub_s, verts = submesh(source, source_labels == pid)
+    sub_t, _ = submesh(target, target_labels == pid)
+    moved = Mesh(warp.apply(sub_s.V, 1.0), sub_s.F)
+    moved_all = np.array(source.V)
+    moved_all[verts] = moved.V
+    match = match_boundaries(source, target, source_labels, target_labels, pid, moved_all)
+    corr = harmonic_correspondence(moved, sub_t, warp.apply(src_lm, 1.0), dst_lm, match)
+    return verts, corr
+
+
 def landmark_partitions(mesh: Mesh, labels: np.ndarray, points: np.ndarray) -> np.ndarray:
     """The partition (p,) int64 of each point (p, 3): the label of the face it snaps to."""
     if len(points) == 0:
@@ -291,41 +322,68 @@ def build_partitioned_morphs(
     if moved and all(t.is_disk for t in partition_topology(source, smoothed).values()):
         spec = PartitionSpec(smoothed, spec.target, spec.names, moved)
     ids = sorted(np.unique(spec.source).tolist())
-    total = len(ids)
-    global_fit: list[FitResult] = []
+    inside = {pid: np.flatnonzero(ps == pid) for pid in ids}
+    # W' is fitted for both methods: the linear baseline uses the same correspondence
+    # H(W'(1) v) as the proposed one (as in the paper)
+    own = [pid for pid in ids if 4 <= len(inside[pid]) < len(src_lm)]
+    need_all = any(len(inside[pid]) < 4 or len(inside[pid]) == len(src_lm) for pid in ids)
+    # the fit over all landmarks (the longest) first, then the partitions' own
+    jobs: list[tuple[object, ...]] = [(src_lm, dst_lm, labels)] if need_all else []
+    jobs += [
+        (src_lm[inside[pid]], dst_lm[inside[pid]], [labels[i] for i in inside[pid]]) for pid in own
+    ]
+    first = int(need_all)
+    total = len(jobs) + len(ids)
+    steps = [0]
 
-    def fit_all() -> FitResult:  # the fit over all landmarks, made once when needed
-        if not global_fit:
-            global_fit.append(fit_landmarks(src_lm, dst_lm, labels))
-        return global_fit[0]
-
-    pieces = []
-    for k, pid in enumerate(ids):
-        sub_s, verts = submesh(source, spec.source == pid)
-        sub_t, _ = submesh(target, spec.target == pid)
-        inside = np.flatnonzero(ps == pid)
-        # W' is fitted for both methods: the linear baseline uses the same correspondence
-        # H(W'(1) v) as the proposed one (as in the paper)
-        if len(inside) == len(src_lm):
-            fit, scope = fit_all(), f"all {len(inside)} landmarks (all in this partition)"
-        elif len(inside) >= 4:
-            try:
-                fit = fit_landmarks(src_lm[inside], dst_lm[inside], [labels[i] for i in inside])
-                scope = f"{len(inside)} landmarks of the partition"
-            except FitError:  # coplanar or degenerate inside the partition
-                fit, scope = fit_all(), "all landmarks (those of the partition are degenerate)"
-        else:
-            fit, scope = fit_all(), f"all landmarks (the partition has {len(inside)})"
-        warp = fit.deformation
-        moved = Mesh(warp.apply(sub_s.V, 1.0), sub_s.F)
-        lm_moved = warp.apply(src_lm[inside], 1.0)
-        moved_all = np.array(source.V)
-        moved_all[verts] = moved.V
-        match = match_boundaries(source, target, spec.source, spec.target, pid, moved_all)
-        corr = harmonic_correspondence(moved, sub_t, lm_moved, dst_lm[inside], match)
-        pieces.append(_Piece(pid, verts, corr.H, warp, fit, scope, corr))
+    def step(what: str) -> None:
+        steps[0] += 1
         if progress is not None:
-            progress(k + 1, total, f"partition {spec.name(pid)}")
+            progress(steps[0], total, what)
+
+    fitted = run_jobs(
+        _fit_job,
+        jobs,
+        lambda i, _: step(f"fit of {spec.name(own[i - first])}" if i >= first else "fit of all"),
+    )
+    global_fit = fitted[0] if need_all else None
+    fitted = fitted[first:]
+    chosen: dict[int, tuple[FitResult, str]] = {}
+    for pid in ids:
+        k = len(inside[pid])
+        if pid in own and isinstance(fitted[own.index(pid)], FitResult):
+            chosen[pid] = (fitted[own.index(pid)], f"{k} landmarks of the partition")
+            continue
+        if not isinstance(global_fit, FitResult):
+            global_fit = global_fit or _fit_job(src_lm, dst_lm, labels)
+            if not isinstance(global_fit, FitResult):
+                raise global_fit
+        if pid in own:  # coplanar or degenerate inside the partition
+            chosen[pid] = (global_fit, "all landmarks (those of the partition are degenerate)")
+        elif k == len(src_lm):
+            chosen[pid] = (global_fit, f"all {k} landmarks (all in this partition)")
+        else:
+            chosen[pid] = (global_fit, f"all landmarks (the partition has {k})")
+    corr_jobs = [
+        (
+            source,
+            target,
+            spec.source,
+            spec.target,
+            pid,
+            chosen[pid][0].deformation,
+            src_lm[inside[pid]],
+            dst_lm[inside[pid]],
+        )
+        for pid in ids
+    ]
+    results = run_jobs(
+        _correspondence_job, corr_jobs, lambda i, _: step(f"partition {spec.name(ids[i])}")
+    )
+    pieces = [
+        _Piece(pid, verts, corr.H, chosen[pid][0].deformation, chosen[pid][0], chosen[pid][1], corr)
+        for pid, (verts, corr) in zip(ids, results, strict=True)
+    ]
     out: dict[str, PartitionedMorph] = {}
     for method in methods:
         if method not in ("linear", "proposed"):

@@ -1,0 +1,105 @@
+"""Independent pieces of work (the per-partition fits and correspondences) on all cores.
+
+The landmark fits are many small least-squares problems: Python-bound, so
+threads do not help and worker processes do. One pool of worker processes is
+forked on first use and kept for the life of the program. Forking is only safe
+from a process with a single thread, and the other start methods re-run an
+unguarded script's ``__main__`` in every worker; so a program that runs other
+threads (the app, whose fits run in a worker thread; a notebook kernel) does
+the work in the calling process, as does a machine with one core.
+
+``EMBRYO_VIEWER_WORKERS`` sets the number of processes; 1 runs everything in
+the calling process. Default: the usable cores, at most 4. Results are the same
+either way (each job is deterministic and independent).
+"""
+
+from __future__ import annotations
+
+import atexit
+import multiprocessing
+import os
+import threading
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from typing import Any
+
+__all__ = ["run_jobs", "workers"]
+
+_pool: ProcessPoolExecutor | None = None
+_pool_size = 0
+
+
+def workers() -> int:
+    """The number of worker processes to use (1: none, work in this process)."""
+    env = os.environ.get("EMBRYO_VIEWER_WORKERS", "").strip()
+    if env:
+        try:
+            return max(1, int(env))
+        except ValueError:
+            return 1
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(4, cores))
+
+
+def _get_pool(n: int) -> ProcessPoolExecutor:
+    global _pool, _pool_size
+    if _pool is None or _pool_size != n:
+        if _pool is not None:
+            _pool.shutdown(wait=False, cancel_futures=True)
+        ctx = multiprocessing.get_context("fork")
+        _pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx)
+        _pool_size = n
+    return _pool
+
+
+@atexit.register
+def _shutdown() -> None:
+    if _pool is not None:
+        _pool.shutdown(wait=False, cancel_futures=True)
+
+
+def run_jobs(
+    fn: Callable[..., Any],
+    jobs: Sequence[tuple[Any, ...]],
+    done: Callable[[int, Any], None] | None = None,
+) -> list[Any]:
+    """``[fn(*job) for job in jobs]``, on the worker processes when there are several.
+
+    ``fn`` must be a module-level function and the jobs' arguments picklable (numpy
+    arrays and dataclasses are). An exception raised by a job is raised here (the
+    first one in job order). ``done(i, result)`` is called in this process as each
+    job finishes; an exception from it (a cancel) cancels the jobs not started.
+    """
+    n = min(workers(), len(jobs))
+    can_fork = "fork" in multiprocessing.get_all_start_methods()
+    if n <= 1 or not can_fork or (_pool is None and threading.active_count() > 1):
+        out = []
+        for i, job in enumerate(jobs):
+            out.append(fn(*job))
+            if done is not None:
+                done(i, out[-1])
+        return out
+    pool = _get_pool(workers())
+    futures: dict[Future[Any], int] = {pool.submit(fn, *job): i for i, job in enumerate(jobs)}
+    results: dict[int, Any] = {}
+    pending = set(futures)
+    try:
+        while pending:
+            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for f in sorted(finished, key=lambda f: futures[f]):
+                i = futures[f]
+                if f.exception() is None:
+                    results[i] = f.result()
+                    if done is not None:
+                        done(i, results[i])
+    except BaseException:
+        for f in pending:
+            f.cancel()
+        raise
+    for f, _i in sorted(futures.items(), key=lambda kv: kv[1]):
+        if f.exception() is not None:
+            raise f.exception()  # type: ignore[misc]
+    return [results[i] for i in range(len(jobs))]
