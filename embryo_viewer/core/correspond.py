@@ -30,10 +30,14 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import splu
 
 from embryo_viewer.core.closest import barycentric, closest_points
-from embryo_viewer.core.harmonic import boundary_loop, circle_by_arc_length, signed_areas_2d
+from embryo_viewer.core.harmonic import (
+    boundary_loop,
+    circle_by_arc_length,
+    factor_spd,
+    signed_areas_2d,
+)
 from embryo_viewer.core.junctions import BoundaryMatch
 from embryo_viewer.core.locate import TriangleLocator
 from embryo_viewer.core.mesh import Mesh, vertex_normals
@@ -206,7 +210,7 @@ def _guided_map(
         for d in range(2):
             x, info = cg(A, rhs[:, d], x0=x0[:, d], rtol=1e-10, maxiter=2000, M=M)
             if info != 0:
-                out = splu(A.tocsc()).solve(rhs)
+                out = factor_spd(A).solve(rhs)
                 break
             out[:, d] = x
         U[inner] = out

@@ -24,6 +24,7 @@ __all__ = [
     "boundary_loop",
     "circle_by_arc_length",
     "cotangent_laplacian",
+    "factor_spd",
     "signed_areas_2d",
 ]
 
@@ -35,20 +36,33 @@ def cotangent_laplacian(V: np.ndarray, F: np.ndarray) -> sp.csr_matrix:
     the weights, the diagonal is minus their sum (negative semi-definite).
     """
     n = len(V)
-    rows, cols, vals = [], [], []
+    cots = []
     for k in range(3):
         i, j, o = F[:, (k + 1) % 3], F[:, (k + 2) % 3], F[:, k]
         u, v = V[i] - V[o], V[j] - V[o]
         cross = np.linalg.norm(np.cross(u, v), axis=1)
-        cot = np.einsum("ij,ij->i", u, v) / np.maximum(cross, 1e-300)
-        rows += [i, j]
-        cols += [j, i]
-        vals += [0.5 * cot, 0.5 * cot]
-    W = sp.coo_matrix(
-        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)
+        cots.append(np.einsum("ij,ij->i", u, v) / np.maximum(cross, 1e-300))
+    i = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
+    j = np.concatenate([F[:, 2], F[:, 0], F[:, 1]])
+    w = 0.5 * np.concatenate(cots)
+    diag = -(np.bincount(i, w, n) + np.bincount(j, w, n))
+    d = np.arange(n)
+    return sp.csr_matrix(
+        (np.concatenate([w, w, diag]), (np.concatenate([i, j, d]), np.concatenate([j, i, d]))),
+        shape=(n, n),
     )
-    W = W.tocsr()
-    return (W - sp.diags(np.asarray(W.sum(axis=1)).ravel())).tocsr()
+
+
+def factor_spd(A: sp.spmatrix):  # type: ignore[no-untyped-def]
+    """Sparse LU of a symmetric positive definite matrix, in SuperLU's symmetric mode
+    with a minimum-degree ordering of A + A^T (about twice as fast as the default
+    column ordering on mesh Laplacians); ``.solve(b)`` takes (n,) or (n, k)."""
+    return splu(
+        sp.csc_matrix(A),
+        permc_spec="MMD_AT_PLUS_A",
+        diag_pivot_thresh=0.0,
+        options={"SymmetricMode": True},
+    )
 
 
 def uniform_laplacian(F: np.ndarray, n: int) -> sp.csr_matrix:
@@ -152,7 +166,7 @@ class DiskMap:
         L = L.tocsc()
         self._lib = L[self.interior][:, self.fixed]
         self._solve = (
-            splu(L[self.interior][:, self.interior].tocsc()) if len(self.interior) else None
+            factor_spd(-L[self.interior][:, self.interior]) if len(self.interior) else None
         )
 
     def solve(self, boundary_uv: np.ndarray, extra_uv: np.ndarray | None = None) -> np.ndarray:
@@ -166,7 +180,7 @@ class DiskMap:
             U[self.extra] = extra_uv
             fixed_uv = np.vstack([boundary_uv, extra_uv])
         if self._solve is not None:
-            U[self.interior] = self._solve.solve(-(self._lib @ fixed_uv))
+            U[self.interior] = self._solve.solve(self._lib @ fixed_uv)
         return U
 
     def map(self, start_angle: float = 0.0) -> np.ndarray:

@@ -22,9 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import splu
 
-from embryo_viewer.core.harmonic import signed_areas_2d
+from embryo_viewer.core.harmonic import factor_spd, signed_areas_2d
 from embryo_viewer.core.mesh import Mesh
 
 __all__ = ["SpreadMap", "spread_disk_map"]
@@ -104,7 +103,7 @@ def spread_disk_map(
         L = _laplacian(F, n, weights)
         if len(inner):
             Lc = L.tocsc()
-            U[inner] = splu(Lc[inner][:, inner].tocsc()).solve(-(Lc[inner][:, loop] @ U[loop]))
+            U[inner] = factor_spd(-Lc[inner][:, inner]).solve(Lc[inner][:, loop] @ U[loop])
         return L
 
     # round 0 is the cotangent harmonic map itself when it folds nothing (on a flat

@@ -72,7 +72,7 @@ def test_partitioned_morphs_are_the_same_on_one_or_two_processes(
         monkeypatch.setenv("EMBRYO_VIEWER_WORKERS", n)
         steps: list[tuple[int, int]] = []
         m = build_partitioned_morphs(
-            src, dst, lm_s, lm_t, spec=spec, progress=lambda d, t, w: steps.append((d, t))
+            src, dst, lm_s, lm_t, spec=spec, progress=lambda d, t, w, s=steps: s.append((d, t))
         )["proposed"]
         assert steps[-1][0] == steps[-1][1] and len(steps) == steps[-1][1]
         out.append(m.evaluate(0.5))
