@@ -45,6 +45,11 @@ from embryo_viewer.core.spread import spread_disk_map
 
 __all__ = ["Correspondence", "harmonic_correspondence"]
 
+#: a guided triangle covering more than this many times the target area the spread map
+#: gave it has its neighbourhood's pulls let go (at most STRETCH_ROUNDS times)
+STRETCH_LIMIT = 3.0
+STRETCH_ROUNDS = 6
+
 
 @dataclass(frozen=True)
 class Correspondence:
@@ -173,6 +178,14 @@ def _guided_map(
     # thin part can be closest to its far side)
     w = np.einsum("ij,ij->i", vertex_normals(source.V, source.F), _face_normals(target)[face]) > 0.5
     w = w.astype(np.float64)
+    import os
+
+    sig = float(os.environ.get("EV_SIG", "0"))
+    if sig > 0:
+        e0 = source.edges
+        h = float(np.median(np.linalg.norm(source.V[e0[:, 0]] - source.V[e0[:, 1]], axis=1)))
+        dist = np.linalg.norm(q - source.V, axis=1)
+        w *= np.exp(-((dist / (sig * h)) ** 2))
     e = source.edges
     ring = sp.coo_matrix(
         (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
@@ -217,6 +230,30 @@ def _guided_map(
         last[:] = [out]
         return U
 
+    F = source.F
+    base_area = np.maximum(signed_areas_2d(Us, F), 1e-300)
+
+    def anchor_error(U: np.ndarray) -> float:
+        if len(anchor_verts) == 0:
+            return 0.0
+        return float(np.sqrt(np.mean(np.sum((U[anchor_verts] - anchor_uv) ** 2, axis=1))))
+
+    # the pulls may not undo the landmark warp: no worse than it left the landmarks
+    start = anchor_error(Us)
+    allowed = max(1.5 * start, start + 0.01)
+
+    def release(ww: np.ndarray, tris: np.ndarray, keep_anchors: bool) -> bool:
+        """Let go of the pulls on the triangles ``tris`` and two rings around them."""
+        near = np.zeros(source.n_vertices)
+        near[np.unique(F[tris])] = 1.0
+        near = ring @ (ring @ near + near) + near
+        if keep_anchors:
+            near[anchor_verts] = 0.0
+        if not (ww[near > 0] > 0).any():
+            return False
+        ww[near > 0] = 0.0
+        return True
+
     best: tuple[int, float, np.ndarray] | None = None
     tries = [w]
     if len(anchor_verts):  # then the landmarks alone, if all the pulls cannot be kept
@@ -226,24 +263,34 @@ def _guided_map(
     for w0 in tries:
         for lam in (0.01, 0.05, 0.25, 1.0):
             ww = w0.copy()
-            for _ in range(12):
+            kept: np.ndarray | None = None  # the last fold-free map with this lam
+            stretch_rounds = STRETCH_ROUNDS
+            for _ in range(12 + STRETCH_ROUNDS):
                 U = solve(ww, lam)
-                bad = signed_areas_2d(U, source.F) <= 0
-                folds = int(bad.sum())
-                if folds == 0:
-                    return U, lam, 0
-                if best is None or folds < best[0]:
-                    best = (folds, lam, U)
-                # where the pulls disagree the map folds: let go there (and two rings around)
-                near = np.zeros(source.n_vertices)
-                near[np.unique(source.F[bad])] = 1.0
-                near = ring @ (ring @ near + near) + near
-                if not (ww[near > 0] > 0).any():
+                area = signed_areas_2d(U, F)
+                bad = area <= 0
+                if bad.any():
+                    if best is None or int(bad.sum()) < best[0]:
+                        best = (int(bad.sum()), lam, U)
+                    # where the pulls disagree the map folds: let go there
+                    if not release(ww, bad, keep_anchors=False):
+                        break
+                    continue
+                if anchor_error(U) > allowed:
                     break
-                ww[near > 0] = 0.0
-    assert best is not None
+                kept = U
+                # over-stretched: a triangle covering several times the target area the
+                # spread map gave it, while the pulls crowd its neighbours
+                over = area / base_area > STRETCH_LIMIT
+                if stretch_rounds == 0 or not over.any():
+                    return U, lam, 0
+                if not release(ww, over, keep_anchors=True):
+                    return U, lam, 0
+                stretch_rounds -= 1
+            if kept is not None:
+                return kept, lam, 0
     # nothing kept the pulls fold-free: the unguided (warped spread) map, fold-free
-    if (signed_areas_2d(Us, source.F) <= 0).sum() == 0:
+    if best is None or (signed_areas_2d(Us, F) <= 0).sum() == 0:
         return Us, float("inf"), 0
     return best[2], best[1], best[0]
 
