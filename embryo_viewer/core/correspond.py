@@ -250,10 +250,18 @@ def _guided_map(
         if keep_anchors:
             near[anchor_verts] = 0.0
         if not (ww[near > 0] > 0).any():
-            return False
+            held = anchor_verts[ww[anchor_verts] > 0] if not keep_anchors else anchor_verts[:0]
+            if len(held) == 0:
+                return False
+            # a landmark pulls the map over further away: the one nearest the folds goes
+            centre = U_last[0][F[tris]].mean(axis=1)
+            dist = np.min(np.linalg.norm(U_last[0][held][:, None] - centre[None], axis=2), axis=1)
+            ww[held[int(np.argmin(dist))]] = 0.0
+            return True
         ww[near > 0] = 0.0
         return True
 
+    U_last: list[np.ndarray] = [Us]
     best: tuple[int, float, np.ndarray] | None = None
     tries = [w]
     if len(anchor_verts):  # then the landmarks alone, if all the pulls cannot be kept
@@ -267,6 +275,7 @@ def _guided_map(
             stretch_rounds = STRETCH_ROUNDS
             for _ in range(12 + STRETCH_ROUNDS):
                 U = solve(ww, lam)
+                U_last[:] = [U]
                 area = signed_areas_2d(U, F)
                 bad = area <= 0
                 if bad.any():
