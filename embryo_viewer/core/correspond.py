@@ -162,10 +162,22 @@ def _guided_map(
     Every interior source vertex is pulled towards the disk image of its closest
     target point (after W' the surfaces are near each other), landmark vertices
     more strongly towards their landmarks' images; the quadratic energy of ``L``
-    (the spread map's, whose minimiser ``Us`` is) keeps the map smooth. Minimises
-    ``sum w_v |u_v - s_v|^2 + lam u^T (-L) u`` with the boundary fixed; ``lam``
-    is raised until no triangle folds. Returns the positions, ``lam`` and the
-    number of folded triangles left (the fewest found; 0 when fold-free).
+    (the spread map's, whose minimiser the unwarped spread map is) keeps the map
+    smooth. Minimises ``sum w_v |u_v - s_v|^2 + lam u^T (-L) u`` with the boundary
+    fixed. No pull is trusted where the surfaces face different ways, nor within
+    two rings of the boundary (it would squash vertices onto the target's boundary).
+
+    For each ``lam`` (0.01 to 1): where the map folds, the pulls on the folded
+    triangles and two rings around are let go (a landmark nearest the folds when no
+    other pull is left there) and the map solved again; once fold-free, the pulls
+    around triangles stretched more than ``STRETCH_LIMIT`` times their area in
+    ``Us`` are let go too (at most ``STRETCH_ROUNDS`` times), so that the pulls do not
+    crowd the rest. A map that leaves the landmarks further from their images than
+    ``Us`` did (by half as much again, or 0.01) is not taken. If nothing is taken,
+    the landmarks alone are tried, then ``Us`` itself (fold-free) is returned.
+
+    Returns the positions, ``lam`` (inf for ``Us``) and the number of folded
+    triangles (0: the result is fold-free).
     """
     from scipy.sparse.linalg import cg
 
