@@ -165,7 +165,10 @@ def bench_harmonic() -> list[str]:
 
 def bench_whole_embryo() -> list[str]:
     from embryo_viewer.core.morph import build_morphs
+    from embryo_viewer.core.parallel import workers
+    from embryo_viewer.core.partitioned import PartitionSpec
     from embryo_viewer.io.project import load_project
+    from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage
 
     path = Path(__file__).resolve().parent.parent / "resources" / "embryo" / "stage18_19.evp.json"
     p = load_project(path)
@@ -174,10 +177,23 @@ def bench_whole_embryo() -> list[str]:
         lambda: build_morphs(p.source, p.target, src, dst, p.paired_names, partitions=p.partitions),
         1,
     )
-    return [
+    rows = [
         f"- whole-embryo morph, stage 18 -> 19 ({p.source.n_faces:,} / {p.target.n_faces:,} "
-        f"faces, 8 partitions: fits, harmonic maps, junctions): **{t:.1f} s**"
+        f"faces, 8 partitions: fits, disk maps, junctions; {workers()} worker processes): "
+        f"**{t:.1f} s**"
     ]
+    # the same stages generated at 40,000 faces
+    a, b = generate_stage(18, faces=40_000), generate_stage(19, faces=40_000)
+    names = sorted(set(a.landmarks) & set(b.landmarks))
+    la = np.array([a.landmarks[n] for n in names])
+    lb = np.array([b.landmarks[n] for n in names])
+    spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
+    t40 = best_of(lambda: build_morphs(a.mesh, b.mesh, la, lb, names, partitions=spec), 1)
+    rows.append(
+        f"- the same stages generated at {a.mesh.n_faces:,} / {b.mesh.n_faces:,} faces: "
+        f"**{t40:.1f} s**"
+    )
+    return rows
 
 
 def main() -> None:

@@ -1,0 +1,43 @@
+"""The whole method on one bundled whole-embryo pair (stage 17 -> 18, 30,000 faces each,
+8 partitions): W(1) on the target, covering it, nothing turned over on the way, the
+landmarks where they belong. Numbers for every pair: docs/method.md section 5."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from embryo_viewer.core.closest import barycentric, closest_points
+from embryo_viewer.core.morph import build_morphs
+from embryo_viewer.core.quality import morph_quality
+from embryo_viewer.io.project import load_project
+
+SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+
+
+def test_stage_17_to_18_lands_on_covers_and_keeps_its_triangles() -> None:
+    p = load_project(SERIES / "stage17_18.evp.json")
+    src, dst = p.landmark_arrays()
+    morph = build_morphs(
+        p.source,
+        p.target,
+        src,
+        dst,
+        p.paired_names,
+        partitions=p.partitions,
+        methods=("proposed",),
+    )["proposed"]
+    q = morph_quality(p.source, p.target, morph.evaluate)
+    assert q.max_distance_to_target < 1e-6
+    assert q.hausdorff_target_to_result < 0.01  # was 2.9% with plain harmonic maps
+    assert q.flipped_faces == 0
+    assert q.min_triangle_quality > 1e-3
+    assert morph.spec.ears_moved > 0
+    # the landmarks carried by W(1) end near their targets (0.4% of the diagonal today)
+    V, F = p.source.V, p.source.F
+    pts, face, _ = closest_points(V, F, src)
+    bary = barycentric(pts, *(V[F[face, i]] for i in range(3)))
+    carried = np.einsum("ij,ijk->ik", bary, morph.evaluate(1.0)[F[face]])
+    rms = np.sqrt(np.mean(np.sum((carried - dst) ** 2, axis=1)))
+    assert rms < 0.01 * p.target.bbox_diagonal
