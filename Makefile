@@ -33,6 +33,9 @@ benchmarks: $(STAMP)
 docs-figures: $(STAMP)
 	$(BIN)/embryo-viewer fig3 -o docs/img/fig3.png
 	$(BIN)/embryo-viewer fig4 resources/demo/limb/limb.evp.json -o docs/img/fig4.png
+	$(BIN)/embryo-viewer fig4 resources/embryo/limb_18_23.evp.json -o docs/img/fig4_limb_18_23.png
+	$(BIN)/embryo-viewer fig5 resources/embryo/limb_18_23.evp.json -o docs/img/fig5.png
+	$(BIN)/embryo-viewer fig6 resources/embryo/stage18_19.evp.json -o docs/img/fig6.png
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache
