@@ -86,6 +86,15 @@ def _uv_of_points(mesh: Mesh, U: np.ndarray, points: np.ndarray) -> np.ndarray:
     return np.einsum("ij,ijk->ik", bary, U[mesh.F[face]])
 
 
+def _ring(mesh: Mesh) -> sp.csr_matrix:
+    """(n, n) 0/1 vertex adjacency (one edge ring)."""
+    e = mesh.edges
+    return sp.coo_matrix(
+        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
+        shape=(mesh.n_vertices,) * 2,
+    ).tocsr()
+
+
 def _face_normals(mesh: Mesh) -> np.ndarray:
     a, b, cc = (mesh.V[mesh.F[:, i]] for i in range(3))
     n = np.cross(b - a, cc - a)
@@ -190,19 +199,7 @@ def _guided_map(
     # thin part can be closest to its far side)
     w = np.einsum("ij,ij->i", vertex_normals(source.V, source.F), _face_normals(target)[face]) > 0.5
     w = w.astype(np.float64)
-    import os
-
-    sig = float(os.environ.get("EV_SIG", "0"))
-    if sig > 0:
-        e0 = source.edges
-        h = float(np.median(np.linalg.norm(source.V[e0[:, 0]] - source.V[e0[:, 1]], axis=1)))
-        dist = np.linalg.norm(q - source.V, axis=1)
-        w *= np.exp(-((dist / (sig * h)) ** 2))
-    e = source.edges
-    ring = sp.coo_matrix(
-        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
-        shape=(source.n_vertices,) * 2,
-    ).tocsr()
+    ring = _ring(source)
     # no pull next to the boundary (two rings): a pull there goes to the target's
     # boundary and would squash the vertex onto it; the smoothing spaces them
     edge = np.zeros(source.n_vertices)
@@ -334,18 +331,14 @@ def _untangle(
     target's boundary curve cuts a corner, and where a thin triangle spans a crease.
     Each round moves the interior corners of those triangles (and their rings) to
     the mean of their neighbours in the disk (those next to the boundary further in),
-    a step that is kept only where it folds nothing in the disk. Returns the disk positions,
-    H (k, 3) and the triangles still turned over.
+    a step that is kept only where it folds nothing in the disk. Returns the disk
+    positions, H (k, 3) and the triangles still turned over.
     """
     F = source.F
     normals = _face_normals(source)  # the W'(1)-deformed source: the path's orientation
     fixed = np.zeros(source.n_vertices, dtype=bool)
     fixed[loop] = True
-    e = source.edges
-    ring = sp.coo_matrix(
-        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
-        shape=(source.n_vertices,) * 2,
-    ).tocsr()
+    ring = _ring(source)
     deg = np.asarray(ring.sum(axis=1)).ravel()
     U = Us.copy()
     H = np.zeros((source.n_vertices, 3))

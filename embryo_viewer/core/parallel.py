@@ -4,9 +4,10 @@ The landmark fits are many small least-squares problems: Python-bound, so
 threads do not help and worker processes do. One pool of worker processes is
 forked on first use and kept for the life of the program. Forking is only safe
 from a process with a single thread, and the other start methods re-run an
-unguarded script's ``__main__`` in every worker; so a program that runs other
-threads (the app, whose fits run in a worker thread; a notebook kernel) does
-the work in the calling process, as does a machine with one core.
+unguarded script's ``__main__`` in every worker; so a call from another thread
+than the main one, or from a program that runs other threads (the app, whose
+fits run in a worker thread; a notebook kernel) or a Qt application, does the
+work in the calling process, as does a machine with one core.
 
 ``EMBRYO_VIEWER_WORKERS`` sets the number of processes; 1 runs everything in
 the calling process. Default: the usable cores, at most 4. Results are the same
@@ -18,6 +19,7 @@ from __future__ import annotations
 import atexit
 import multiprocessing
 import os
+import sys
 import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -42,6 +44,19 @@ def workers() -> int:
     except AttributeError:  # not on Linux
         cores = os.cpu_count() or 1
     return max(1, min(4, cores))
+
+
+def _may_fork() -> bool:
+    """True when forking is safe: called on the main thread of a process with no other
+    threads, and no Qt application running (its threads are not Python's)."""
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return False
+    if threading.current_thread() is not threading.main_thread():
+        return False
+    if threading.active_count() > 1:
+        return False
+    qt = sys.modules.get("PySide6.QtCore")  # looked up, never imported here
+    return not (qt is not None and qt.QCoreApplication.instance() is not None)
 
 
 def _get_pool(n: int) -> ProcessPoolExecutor:
@@ -74,8 +89,7 @@ def run_jobs(
     job finishes; an exception from it (a cancel) cancels the jobs not started.
     """
     n = min(workers(), len(jobs))
-    can_fork = "fork" in multiprocessing.get_all_start_methods()
-    if n <= 1 or not can_fork or (_pool is None and threading.active_count() > 1):
+    if n <= 1 or (_pool is None and not _may_fork()):
         out = []
         for i, job in enumerate(jobs):
             out.append(fn(*job))

@@ -77,3 +77,18 @@ def test_partitioned_morphs_are_the_same_on_one_or_two_processes(
         assert steps[-1][0] == steps[-1][1] and len(steps) == steps[-1][1]
         out.append(m.evaluate(0.5))
     np.testing.assert_array_equal(out[0], out[1])
+
+
+def test_no_fork_from_another_thread(monkeypatch: pytest.MonkeyPatch) -> None:
+    import threading
+
+    monkeypatch.setenv("EMBRYO_VIEWER_WORKERS", "2")
+    monkeypatch.setattr(parallel, "_pool", None)
+    out: list[object] = []
+    t = threading.Thread(
+        target=lambda: out.append(run_jobs(_job, [(1, np.ones(2)), (2, np.ones(2))]))
+    )
+    t.start()
+    t.join()
+    assert {pid for *_, pid in out[0]} == {os.getpid()}  # type: ignore[attr-defined]
+    assert parallel._pool is None
