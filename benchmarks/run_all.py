@@ -175,7 +175,7 @@ def bench_whole_embryo() -> list[str]:
     src, dst = p.landmark_arrays()
     t = best_of(
         lambda: build_morphs(p.source, p.target, src, dst, p.paired_names, partitions=p.partitions),
-        1,
+        2,
     )
     rows = [
         f"- whole-embryo morph, stage 18 -> 19 ({p.source.n_faces:,} / {p.target.n_faces:,} "
@@ -188,7 +188,7 @@ def bench_whole_embryo() -> list[str]:
     la = np.array([a.landmarks[n] for n in names])
     lb = np.array([b.landmarks[n] for n in names])
     spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
-    t40 = best_of(lambda: build_morphs(a.mesh, b.mesh, la, lb, names, partitions=spec), 1)
+    t40 = best_of(lambda: build_morphs(a.mesh, b.mesh, la, lb, names, partitions=spec), 2)
     rows.append(
         f"- the same stages generated at {a.mesh.n_faces:,} / {b.mesh.n_faces:,} faces: "
         f"**{t40:.1f} s**"
