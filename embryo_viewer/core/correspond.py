@@ -341,10 +341,13 @@ def _untangle(
     ring = _ring(source)
     deg = np.asarray(ring.sum(axis=1)).ravel()
     U = Us.copy()
-    H = np.zeros((source.n_vertices, 3))
+    face, bary = locator.locate(U)
+    changed = np.ones(source.n_vertices, dtype=bool)
     bad = np.zeros(len(F), dtype=bool)
     for _ in range(rounds + 1):
-        face, bary = locator.locate(U)
+        if not changed.all():  # only the vertices moved last round are located again
+            idx = np.flatnonzero(changed)
+            face[idx], bary[idx] = locator.locate(U[idx])
         H = np.einsum("ij,ijk->ik", bary, target.V[target.F[face]])
         if Hb is not None:
             H[loop] = Hb
@@ -373,6 +376,7 @@ def _untangle(
             trial[keep] = U[keep]
             if (signed_areas_2d(trial, F) <= 0).any():
                 break
+        changed = np.any(trial != U, axis=1)
         U = trial
     return U, H, int(bad.sum())
 

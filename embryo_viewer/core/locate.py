@@ -8,6 +8,8 @@ to the nearest point of the nearest triangle.
 
 from __future__ import annotations
 
+from itertools import chain
+
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -124,7 +126,7 @@ def closest_points_fast(
     cand = tree.query_ball_point(points, best + rmax)
     counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
     qi = np.repeat(np.arange(len(points)), counts)
-    fi = np.fromiter((f for c in cand for f in c), dtype=np.int64, count=int(counts.sum()))
+    fi = np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
     for s0 in range(0, len(qi), 500_000):
         qq, ff = qi[s0 : s0 + 500_000], fi[s0 : s0 + 500_000]
         t = tri[ff]
