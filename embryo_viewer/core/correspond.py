@@ -188,7 +188,6 @@ def _guided_map(
     Returns the positions, ``lam`` (inf for ``Us``) and the number of folded
     triangles (0: the result is fold-free).
     """
-    from scipy.sparse.linalg import cg
 
     from embryo_viewer.core.locate import closest_points_fast
 
@@ -217,26 +216,15 @@ def _guided_map(
     Lib = L[inner][:, loop]
     scale = float(np.mean(np.abs(Lii.diagonal())))
     ub = Us[loop]
-    last: list[np.ndarray] = []
 
     def solve(weights: np.ndarray, lam: float) -> np.ndarray:
         """argmin sum w |u - s|^2 + lam u^T (-L) u, boundary fixed: A u = rhs, A symmetric
-        positive definite; conjugate gradients from the previous solution (the systems of
-        the sweep differ a little), sparse LU if they stall."""
-        A = (sp.diags(weights[inner]) - (lam / scale) * Lii).tocsr()
+        positive definite, factorised (both coordinates in one solve)."""
+        A = (sp.diags(weights[inner]) - (lam / scale) * Lii).tocsc()
         rhs = weights[inner, None] * s[inner] + (lam / scale) * (Lib @ ub)
         U = Us.copy()
-        x0 = last[0] if last else Us[inner]
-        M = sp.diags(1.0 / A.diagonal())
-        out = np.empty_like(rhs)
-        for d in range(2):
-            x, info = cg(A, rhs[:, d], x0=x0[:, d], rtol=1e-10, maxiter=2000, M=M)
-            if info != 0:
-                out = factor_spd(A).solve(rhs)
-                break
-            out[:, d] = x
+        out = factor_spd(A).solve(rhs)
         U[inner] = out
-        last[:] = [out]
         return U
 
     F = source.F

@@ -102,15 +102,15 @@ def closest_points_fast(
     (and (q,) int64 faces with ``return_face``).
 
     A first guess from the ``k`` faces nearest by centroid gives a distance d;
-    every face that could hold a closer point has its centroid within
-    d + (the largest centroid-to-corner radius), so those are all tested.
+    every face that could hold a closer point has its centroid within d + its
+    centroid-to-corner radius, so those are all tested: the faces up to twice the
+    median radius against the largest radius among them, the rest against theirs.
     """
     from embryo_viewer.core.closest import _closest_on_triangles_batch
 
     points = np.asarray(points, dtype=np.float64)
     tri = V[F]
     cen = tri.mean(axis=1)
-    rmax = float(np.max(np.linalg.norm(tri - cen[:, None, :], axis=2)))
     tree = cKDTree(cen)
     _, near = tree.query(points, k=min(k, len(F)))
     near = near.reshape(len(points), -1)
@@ -123,22 +123,30 @@ def closest_points_fast(
         d = np.linalg.norm(q - points, axis=1)
         better = d < best
         out[better], best[better], face[better] = q[better], d[better], near[better, j]
-    cand = tree.query_ball_point(points, best + rmax)
-    counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
-    qi = np.repeat(np.arange(len(points)), counts)
-    fi = np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
-    for s0 in range(0, len(qi), 500_000):
-        qq, ff = qi[s0 : s0 + 500_000], fi[s0 : s0 + 500_000]
-        t = tri[ff]
-        q = _closest_on_triangles_batch(points[qq], t[:, 0], t[:, 1], t[:, 2])
-        d = np.linalg.norm(q - points[qq], axis=1)
-        order = np.lexsort((d, qq))
-        first = np.unique(qq[order], return_index=True)[1]
-        sel = order[first]
-        idx = qq[sel]
-        better = d[sel] < best[idx]
-        out[idx[better]], best[idx[better]] = q[sel][better], d[sel][better]
-        face[idx[better]] = ff[sel][better]
+    # every face that could hold a closer point has its centroid within best + its
+    # radius: faces are grouped by radius (a few large ones would widen every query)
+    radius = np.max(np.linalg.norm(tri - cen[:, None, :], axis=2), axis=1)
+    split = 2.0 * float(np.median(radius))
+    for group in (np.flatnonzero(radius <= split), np.flatnonzero(radius > split)):
+        if len(group) == 0:
+            continue
+        gtree = cKDTree(cen[group])
+        cand = gtree.query_ball_point(points, best + float(radius[group].max()))
+        counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
+        qi = np.repeat(np.arange(len(points)), counts)
+        fi = group[np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))]
+        for s0 in range(0, len(qi), 500_000):
+            qq, ff = qi[s0 : s0 + 500_000], fi[s0 : s0 + 500_000]
+            t = tri[ff]
+            q = _closest_on_triangles_batch(points[qq], t[:, 0], t[:, 1], t[:, 2])
+            d = np.linalg.norm(q - points[qq], axis=1)
+            order = np.lexsort((d, qq))
+            first = np.unique(qq[order], return_index=True)[1]
+            sel = order[first]
+            idx = qq[sel]
+            better = d[sel] < best[idx]
+            out[idx[better]], best[idx[better]] = q[sel][better], d[sel][better]
+            face[idx[better]] = ff[sel][better]
     if return_face:
         return out, best, face
     return out, best

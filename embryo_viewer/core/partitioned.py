@@ -23,12 +23,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from embryo_viewer.core.closest import closest_points
 from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
 from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, fit_landmarks
 from embryo_viewer.core.junctions import match_boundaries
+from embryo_viewer.core.locate import closest_points_fast
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.parallel import run_jobs
 from embryo_viewer.core.partitions import (
@@ -271,7 +271,7 @@ def landmark_partitions(mesh: Mesh, labels: np.ndarray, points: np.ndarray) -> n
     """The partition (p,) int64 of each point (p, 3): the label of the face it snaps to."""
     if len(points) == 0:
         return np.zeros(0, dtype=np.int64)
-    _, face, _ = closest_points(mesh.V, mesh.F, points)
+    _, _, face = closest_points_fast(mesh.V, mesh.F, points, return_face=True)
     return labels[face]
 
 
@@ -364,6 +364,8 @@ def build_partitioned_morphs(
             chosen[pid] = (global_fit, f"all {k} landmarks (all in this partition)")
         else:
             chosen[pid] = (global_fit, f"all landmarks (the partition has {k})")
+    # the largest partitions first, so that the last job to finish is a small one
+    order = sorted(ids, key=lambda pid: -int(np.count_nonzero(spec.source == pid)))
     corr_jobs = [
         (
             source,
@@ -375,14 +377,23 @@ def build_partitioned_morphs(
             src_lm[inside[pid]],
             dst_lm[inside[pid]],
         )
-        for pid in ids
+        for pid in order
     ]
     results = run_jobs(
-        _correspondence_job, corr_jobs, lambda i, _: step(f"partition {spec.name(ids[i])}")
+        _correspondence_job, corr_jobs, lambda i, _: step(f"partition {spec.name(order[i])}")
     )
+    done = dict(zip(order, results, strict=True))
     pieces = [
-        _Piece(pid, verts, corr.H, chosen[pid][0].deformation, chosen[pid][0], chosen[pid][1], corr)
-        for pid, (verts, corr) in zip(ids, results, strict=True)
+        _Piece(
+            pid,
+            done[pid][0],
+            done[pid][1].H,
+            chosen[pid][0].deformation,
+            chosen[pid][0],
+            chosen[pid][1],
+            done[pid][1],
+        )
+        for pid in ids
     ]
     out: dict[str, PartitionedMorph] = {}
     for method in methods:
