@@ -164,6 +164,7 @@ def bench_harmonic() -> list[str]:
 
 
 def bench_whole_embryo() -> list[str]:
+    from embryo_viewer.core.mesh import Mesh
     from embryo_viewer.core.morph import build_morphs
     from embryo_viewer.core.parallel import workers
     from embryo_viewer.core.partitioned import PartitionSpec
@@ -173,8 +174,14 @@ def bench_whole_embryo() -> list[str]:
     path = Path(__file__).resolve().parent.parent / "resources" / "embryo" / "stage18_19.evp.json"
     p = load_project(path)
     src, dst = p.landmark_arrays()
+
+    def fresh(m: Mesh) -> Mesh:  # no cached edges or adjacency from an earlier run
+        return Mesh(m.V.copy(), m.F.copy())
+
     t = best_of(
-        lambda: build_morphs(p.source, p.target, src, dst, p.paired_names, partitions=p.partitions),
+        lambda: build_morphs(
+            fresh(p.source), fresh(p.target), src, dst, p.paired_names, partitions=p.partitions
+        ),
         2,
     )
     rows = [
@@ -188,7 +195,9 @@ def bench_whole_embryo() -> list[str]:
     la = np.array([a.landmarks[n] for n in names])
     lb = np.array([b.landmarks[n] for n in names])
     spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
-    t40 = best_of(lambda: build_morphs(a.mesh, b.mesh, la, lb, names, partitions=spec), 2)
+    t40 = best_of(
+        lambda: build_morphs(fresh(a.mesh), fresh(b.mesh), la, lb, names, partitions=spec), 2
+    )
     rows.append(
         f"- the same stages generated at {a.mesh.n_faces:,} / {b.mesh.n_faces:,} faces: "
         f"**{t40:.1f} s**"
