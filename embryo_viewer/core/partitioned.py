@@ -23,12 +23,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from embryo_viewer.core.closest import closest_points
 from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
 from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, fit_landmarks
 from embryo_viewer.core.junctions import match_boundaries
-from embryo_viewer.core.locate import closest_points_fast
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.parallel import run_jobs
 from embryo_viewer.core.partitions import (
@@ -271,7 +271,9 @@ def landmark_partitions(mesh: Mesh, labels: np.ndarray, points: np.ndarray) -> n
     """The partition (p,) int64 of each point (p, 3): the label of the face it snaps to."""
     if len(points) == 0:
         return np.zeros(0, dtype=np.int64)
-    _, _, face = closest_points_fast(mesh.V, mesh.F, points, return_face=True)
+    # brute force: for a point on a vertex or edge shared by two partitions the lowest
+    # face index wins on both sides alike (the k-d tree search may pick either)
+    _, face, _ = closest_points(mesh.V, mesh.F, points)
     return labels[face]
 
 
