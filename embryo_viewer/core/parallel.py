@@ -89,7 +89,7 @@ def run_jobs(
     job finishes; an exception from it (a cancel) cancels the jobs not started.
     """
     n = min(workers(), len(jobs))
-    if n <= 1 or (_pool is None and not _may_fork()):
+    if n <= 1 or not _may_fork():  # an existing pool too: it may fork replacements
         out = []
         for i, job in enumerate(jobs):
             out.append(fn(*job))

@@ -18,6 +18,22 @@ def _job(k: int, a: np.ndarray) -> tuple[int, float, int]:
     return k, float(np.sum(a * k)), os.getpid()
 
 
+def _in_a_fresh_process(code: str) -> str:
+    """Run ``code`` in a new Python (no Qt application, one thread: the pool may fork
+    there, while this test process may hold pytest-qt's application)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    env = dict(os.environ, EMBRYO_VIEWER_WORKERS="2", PYTHONPATH=str(root))
+    done = subprocess.run(
+        [sys.executable, "-c", code], cwd=root, env=env, capture_output=True, text=True, timeout=300
+    )
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
 def test_the_pool_gives_the_in_process_results_in_job_order(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
@@ -25,13 +41,22 @@ def test_the_pool_gives_the_in_process_results_in_job_order(
     monkeypatch.setenv("EMBRYO_VIEWER_WORKERS", "1")
     serial = run_jobs(_job, jobs)
     assert {pid for *_, pid in serial} == {os.getpid()}
-    monkeypatch.setenv("EMBRYO_VIEWER_WORKERS", "2")
-    seen: list[int] = []
-    pooled = run_jobs(_job, jobs, lambda i, r: seen.append(i))
-    assert [r[:2] for r in pooled] == [r[:2] for r in serial]
-    assert sorted(seen) == list(range(6))
-    if parallel._pool is not None:  # forked (the test process has one thread)
-        assert os.getpid() not in {pid for *_, pid in pooled}
+    out = _in_a_fresh_process(
+        "import os, json, numpy as np\n"
+        "from embryo_viewer.core import parallel\n"
+        "from tests.core.test_parallel import _job\n"
+        "seen = []\n"
+        "r = parallel.run_jobs(_job, [(k, np.arange(10.0)) for k in range(6)],"
+        " lambda i, _: seen.append(i))\n"
+        "print(json.dumps({'r': [x[:2] for x in r], 'pids': [x[2] for x in r],"
+        " 'me': os.getpid(), 'seen': sorted(seen), 'pool': parallel._pool is not None}))\n"
+    )
+    import json
+
+    got = json.loads(out.strip().splitlines()[-1])
+    assert got["r"] == [list(r[:2]) for r in serial]
+    assert got["seen"] == list(range(6))
+    assert got["pool"] and got["me"] not in set(got["pids"])  # the work ran in workers
 
 
 def test_a_failing_job_raises_in_the_caller(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -55,28 +80,29 @@ def test_a_cancel_from_the_progress_callback_stops_the_rest(
             run_jobs(_job, [(k, np.ones(3)) for k in range(8)], done)
 
 
-def test_partitioned_morphs_are_the_same_on_one_or_two_processes(
-    monkeypatch: pytest.MonkeyPatch,
-) -> None:
-    from embryo_viewer.core.closest import closest_points
-    from embryo_viewer.core.partitioned import PartitionSpec, build_partitioned_morphs
-    from tests.core.test_junctions import _labels, _pair
-
-    src, dst = _pair()
-    idx = [0, 5, 40, 77, 120, 150, 181, 100]
-    lm_s = src.V[idx]
-    lm_t = closest_points(dst.V, dst.F, lm_s)[0]
-    spec = PartitionSpec(_labels(src), _labels(dst))
-    out = []
-    for n in ("1", "2"):
-        monkeypatch.setenv("EMBRYO_VIEWER_WORKERS", n)
-        steps: list[tuple[int, int]] = []
-        m = build_partitioned_morphs(
-            src, dst, lm_s, lm_t, spec=spec, progress=lambda d, t, w, s=steps: s.append((d, t))
-        )["proposed"]
-        assert steps[-1][0] == steps[-1][1] and len(steps) == steps[-1][1]
-        out.append(m.evaluate(0.5))
-    np.testing.assert_array_equal(out[0], out[1])
+def test_partitioned_morphs_are_the_same_on_one_or_two_processes() -> None:
+    out = _in_a_fresh_process(
+        "import os, numpy as np\n"
+        "from embryo_viewer.core import parallel\n"
+        "from embryo_viewer.core.closest import closest_points\n"
+        "from embryo_viewer.core.partitioned import PartitionSpec, build_partitioned_morphs\n"
+        "from tests.core.test_junctions import _labels, _pair\n"
+        "src, dst = _pair()\n"
+        "lm_s = src.V[[0, 5, 40, 77, 120, 150, 181, 100]]\n"
+        "lm_t = closest_points(dst.V, dst.F, lm_s)[0]\n"
+        "spec = PartitionSpec(_labels(src), _labels(dst))\n"
+        "res = []\n"
+        "for n in ('1', '2'):\n"
+        "    os.environ['EMBRYO_VIEWER_WORKERS'] = n\n"
+        "    steps = []\n"
+        "    m = build_partitioned_morphs(src, dst, lm_s, lm_t, spec=spec,"
+        " progress=lambda d, t, w: steps.append((d, t)))['proposed']\n"
+        "    assert steps[-1][0] == steps[-1][1] == len(steps)\n"
+        "    res.append(m.evaluate(0.5))\n"
+        "assert parallel._pool is not None\n"
+        "print('same' if np.array_equal(res[0], res[1]) else 'different')\n"
+    )
+    assert out.strip().splitlines()[-1] == "same"
 
 
 def test_no_fork_from_another_thread(monkeypatch: pytest.MonkeyPatch) -> None:
