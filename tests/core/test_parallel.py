@@ -48,8 +48,14 @@ def test_the_pool_gives_the_in_process_results_in_job_order(
         "seen = []\n"
         "r = parallel.run_jobs(_job, [(k, np.arange(10.0)) for k in range(6)],"
         " lambda i, _: seen.append(i))\n"
+        "try:\n"
+        "    parallel.run_jobs(_job, [(1, np.ones(3)), (-1, np.ones(3))])\n"
+        "    err = ''\n"
+        "except ValueError as exc:\n"
+        "    err = str(exc)\n"
         "print(json.dumps({'r': [x[:2] for x in r], 'pids': [x[2] for x in r],"
-        " 'me': os.getpid(), 'seen': sorted(seen), 'pool': parallel._pool is not None}))\n"
+        " 'me': os.getpid(), 'seen': sorted(seen), 'pool': parallel._pool is not None,"
+        " 'err': err}))\n"
     )
     import json
 
@@ -57,6 +63,7 @@ def test_the_pool_gives_the_in_process_results_in_job_order(
     assert got["r"] == [list(r[:2]) for r in serial]
     assert got["seen"] == list(range(6))
     assert got["pool"] and got["me"] not in set(got["pids"])  # the work ran in workers
+    assert got["err"] == "job -1 is bad"  # a worker's exception comes back to the caller
 
 
 def test_a_failing_job_raises_in_the_caller(monkeypatch: pytest.MonkeyPatch) -> None:
