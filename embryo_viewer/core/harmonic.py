@@ -23,10 +23,38 @@ __all__ = [
     "DiskMap",
     "boundary_loop",
     "circle_by_arc_length",
+    "corner_cotangents",
+    "corner_laplacian",
     "cotangent_laplacian",
     "factor_spd",
     "signed_areas_2d",
 ]
+
+
+def corner_cotangents(V: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """(m, 3) cotangent of the angle at each corner; corner k is opposite the edge
+    ``F[:, k+1] - F[:, k+2]``."""
+    out = []
+    for k in range(3):
+        i, j, o = F[:, (k + 1) % 3], F[:, (k + 2) % 3], F[:, k]
+        u, v = V[i] - V[o], V[j] - V[o]
+        cross = np.linalg.norm(np.cross(u, v), axis=1)
+        out.append(np.einsum("ij,ij->i", u, v) / np.maximum(cross, 1e-300))
+    return np.column_stack(out)
+
+
+def corner_laplacian(F: np.ndarray, n: int, w: np.ndarray) -> sp.csr_matrix:
+    """(n, n) symmetric Laplacian from per-corner weights ``w`` (m, 3), each put on the
+    edge opposite its corner (summed over the two triangles of an edge); rows sum to 0."""
+    i = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
+    j = np.concatenate([F[:, 2], F[:, 0], F[:, 1]])
+    ww = np.asarray(w, dtype=np.float64).T.ravel()
+    diag = -(np.bincount(i, ww, n) + np.bincount(j, ww, n))
+    d = np.arange(n)
+    return sp.csr_matrix(
+        (np.concatenate([ww, ww, diag]), (np.concatenate([i, j, d]), np.concatenate([j, i, d]))),
+        shape=(n, n),
+    )
 
 
 def cotangent_laplacian(V: np.ndarray, F: np.ndarray) -> sp.csr_matrix:
@@ -35,22 +63,7 @@ def cotangent_laplacian(V: np.ndarray, F: np.ndarray) -> sp.csr_matrix:
     Same sign convention as libigl's ``cotmatrix``: off-diagonal entries are
     the weights, the diagonal is minus their sum (negative semi-definite).
     """
-    n = len(V)
-    cots = []
-    for k in range(3):
-        i, j, o = F[:, (k + 1) % 3], F[:, (k + 2) % 3], F[:, k]
-        u, v = V[i] - V[o], V[j] - V[o]
-        cross = np.linalg.norm(np.cross(u, v), axis=1)
-        cots.append(np.einsum("ij,ij->i", u, v) / np.maximum(cross, 1e-300))
-    i = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
-    j = np.concatenate([F[:, 2], F[:, 0], F[:, 1]])
-    w = 0.5 * np.concatenate(cots)
-    diag = -(np.bincount(i, w, n) + np.bincount(j, w, n))
-    d = np.arange(n)
-    return sp.csr_matrix(
-        (np.concatenate([w, w, diag]), (np.concatenate([i, j, d]), np.concatenate([j, i, d]))),
-        shape=(n, n),
-    )
+    return corner_laplacian(F, len(V), 0.5 * corner_cotangents(V, F))
 
 
 def factor_spd(A: sp.spmatrix):  # type: ignore[no-untyped-def]

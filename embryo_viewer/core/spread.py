@@ -23,7 +23,12 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from embryo_viewer.core.harmonic import factor_spd, signed_areas_2d
+from embryo_viewer.core.harmonic import (
+    corner_cotangents,
+    corner_laplacian,
+    factor_spd,
+    signed_areas_2d,
+)
 from embryo_viewer.core.mesh import Mesh
 
 __all__ = ["SpreadMap", "spread_disk_map"]
@@ -51,26 +56,6 @@ class SpreadMap:
     rounds: int
 
 
-def _corner_cotangents(V: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """(m, 3) cotangent of the angle at each corner (corner k is opposite edge (k+1, k+2))."""
-    out = []
-    for k in range(3):
-        i, j, o = F[:, (k + 1) % 3], F[:, (k + 2) % 3], F[:, k]
-        u, v = V[i] - V[o], V[j] - V[o]
-        cross = np.linalg.norm(np.cross(u, v), axis=1)
-        out.append(np.einsum("ij,ij->i", u, v) / np.maximum(cross, 1e-300))
-    return np.column_stack(out)
-
-
-def _laplacian(F: np.ndarray, n: int, w: np.ndarray) -> sp.csr_matrix:
-    """(n, n) Laplacian from per-corner weights (m, 3) on the opposite edges."""
-    i = np.concatenate([F[:, (k + 1) % 3] for k in range(3)])
-    j = np.concatenate([F[:, (k + 2) % 3] for k in range(3)])
-    ww = w.T.ravel()
-    W = sp.coo_matrix((np.r_[ww, ww], (np.r_[i, j], np.r_[j, i])), shape=(n, n)).tocsr()
-    return (W - sp.diags(np.asarray(W.sum(axis=1)).ravel())).tocsr()
-
-
 def spread_disk_map(
     mesh: Mesh,
     loop: np.ndarray,
@@ -88,10 +73,9 @@ def spread_disk_map(
     V, F = mesh.V, mesh.F
     n = len(V)
     inner = np.setdiff1d(np.arange(n), loop)
-    cot = _corner_cotangents(V, F)
+    cot = corner_cotangents(V, F)
     base = np.maximum(cot, MIN_COT)
-    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
-    area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    area = mesh.face_areas
     share = area / max(area.sum(), 1e-300)
     s = np.ones(len(F))
     U = np.zeros((n, 2))
@@ -100,7 +84,7 @@ def spread_disk_map(
     done = 0
 
     def solve(weights: np.ndarray) -> sp.csr_matrix:
-        L = _laplacian(F, n, weights)
+        L = corner_laplacian(F, n, weights)
         if len(inner):
             Lc = L.tocsc()
             U[inner] = factor_spd(-Lc[inner][:, inner]).solve(Lc[inner][:, loop] @ U[loop])

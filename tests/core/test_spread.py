@@ -29,17 +29,12 @@ def _low_density(log_rho: np.ndarray, area: np.ndarray) -> float:
     return float(log_rho[order][np.searchsorted(np.cumsum(share), 0.01)])
 
 
-def _areas(m: Mesh) -> np.ndarray:
-    a, b, c = (m.V[m.F[:, i]] for i in range(3))
-    return 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
-
-
 def test_the_limb_is_crowded_by_the_harmonic_map_and_spread_without_folds() -> None:
     limb = read_mesh(SERIES / "limb23.ply")
     loop = boundary_loop(limb.F)
     circle = circle_by_arc_length(limb.V, loop)
     harmonic = DiskMap.fold_free(limb)[1]
-    area = _areas(limb)
+    area = limb.face_areas
     uv = np.maximum(signed_areas_2d(harmonic, limb.F), 1e-300)
     log_rho = np.log(uv / uv.sum()) - np.log(area / area.sum())
     assert _low_density(log_rho, area) < -15  # the hand: 1e-7 of its share and less
