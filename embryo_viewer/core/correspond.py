@@ -86,13 +86,10 @@ def _uv_of_points(mesh: Mesh, U: np.ndarray, points: np.ndarray) -> np.ndarray:
     return np.einsum("ij,ijk->ik", bary, U[mesh.F[face]])
 
 
-def _ring(mesh: Mesh) -> sp.csr_matrix:
-    """(n, n) 0/1 vertex adjacency (one edge ring)."""
-    e = mesh.edges
-    return sp.coo_matrix(
-        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])),
-        shape=(mesh.n_vertices,) * 2,
-    ).tocsr()
+def _nearest_to_folds(points: np.ndarray, U: np.ndarray, F: np.ndarray, bad: np.ndarray) -> int:
+    """Index of the disk point of ``points`` (p, 2) nearest the folded triangles ``bad``."""
+    centre = U[F[bad]].mean(axis=1)
+    return int(np.argmin(np.min(np.linalg.norm(points[:, None] - centre[None], axis=2), axis=1)))
 
 
 def _face_normals(mesh: Mesh) -> np.ndarray:
@@ -147,9 +144,7 @@ def _landmark_warp(
             if step < 1.0 / 64.0:
                 # jammed: the landmark nearest the folds asks for an arrangement the
                 # other side does not have; it is let go and the round made again
-                centre = trial[F[bad]].mean(axis=1)
-                dist = np.min(np.linalg.norm(p[:, None] - centre[None], axis=2), axis=1)
-                keep = np.arange(len(verts)) != int(np.argmin(dist))
+                keep = np.arange(len(verts)) != _nearest_to_folds(p, trial, F, bad)
                 verts, goal = verts[keep], goal[keep]
                 break
             step /= 2.0
@@ -198,7 +193,7 @@ def _guided_map(
     # thin part can be closest to its far side)
     w = np.einsum("ij,ij->i", vertex_normals(source.V, source.F), _face_normals(target)[face]) > 0.5
     w = w.astype(np.float64)
-    ring = _ring(source)
+    ring = source.vertex_neighbours
     # no pull next to the boundary (two rings): a pull there goes to the target's
     # boundary and would squash the vertex onto it; the smoothing spaces them
     edge = np.zeros(source.n_vertices)
@@ -239,8 +234,9 @@ def _guided_map(
     start = anchor_error(Us)
     allowed = max(1.5 * start, start + 0.01)
 
-    def release(ww: np.ndarray, tris: np.ndarray, keep_anchors: bool) -> bool:
-        """Let go of the pulls on the triangles ``tris`` and two rings around them."""
+    def release(ww: np.ndarray, tris: np.ndarray, keep_anchors: bool, U: np.ndarray) -> bool:
+        """Let go of the pulls on the triangles ``tris`` of the map ``U`` and two rings
+        around them."""
         near = np.zeros(source.n_vertices)
         near[np.unique(F[tris])] = 1.0
         near = ring @ (ring @ near + near) + near
@@ -251,15 +247,11 @@ def _guided_map(
             if len(held) == 0:
                 return False
             # a landmark pulls the map over further away: the one nearest the folds goes
-            centre = U_last[0][F[tris]].mean(axis=1)
-            dist = np.min(np.linalg.norm(U_last[0][held][:, None] - centre[None], axis=2), axis=1)
-            ww[held[int(np.argmin(dist))]] = 0.0
+            ww[held[_nearest_to_folds(U[held], U, F, tris)]] = 0.0
             return True
         ww[near > 0] = 0.0
         return True
 
-    U_last: list[np.ndarray] = [Us]
-    best: tuple[int, float, np.ndarray] | None = None
     tries = [w]
     if len(anchor_verts):  # then the landmarks alone, if all the pulls cannot be kept
         wa = np.zeros_like(w)
@@ -272,14 +264,11 @@ def _guided_map(
             stretch_rounds = STRETCH_ROUNDS
             for _ in range(12 + STRETCH_ROUNDS):
                 U = solve(ww, lam)
-                U_last[:] = [U]
                 area = signed_areas_2d(U, F)
                 bad = area <= 0
                 if bad.any():
-                    if best is None or int(bad.sum()) < best[0]:
-                        best = (int(bad.sum()), lam, U)
                     # where the pulls disagree the map folds: let go there
-                    if not release(ww, bad, keep_anchors=False):
+                    if not release(ww, bad, False, U):
                         break
                     continue
                 if anchor_error(U) > allowed:
@@ -290,15 +279,14 @@ def _guided_map(
                 over = area / base_area > STRETCH_LIMIT
                 if stretch_rounds == 0 or not over.any():
                     return U, lam, 0
-                if not release(ww, over, keep_anchors=True):
+                if not release(ww, over, True, U):
                     return U, lam, 0
                 stretch_rounds -= 1
             if kept is not None:
                 return kept, lam, 0
-    # nothing kept the pulls fold-free: the unguided (warped spread) map, fold-free
-    if best is None or (signed_areas_2d(Us, F) <= 0).sum() == 0:
-        return Us, float("inf"), 0
-    return best[2], best[1], best[0]
+    # nothing kept the pulls fold-free: the unguided (warped spread) map, fold-free by
+    # construction (a spread map, then only checked warp steps)
+    return Us, float("inf"), int((signed_areas_2d(Us, F) <= 0).sum())
 
 
 def _untangle(
@@ -326,7 +314,7 @@ def _untangle(
     normals = _face_normals(source)  # the W'(1)-deformed source: the path's orientation
     fixed = np.zeros(source.n_vertices, dtype=bool)
     fixed[loop] = True
-    ring = _ring(source)
+    ring = source.vertex_neighbours
     deg = np.asarray(ring.sum(axis=1)).ravel()
     U = Us.copy()
     face, bary = locator.locate(U)

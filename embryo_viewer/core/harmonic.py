@@ -16,7 +16,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.mesh import Mesh, edge_adjacency, unique_edges
 from embryo_viewer.errors import InputError
 
 __all__ = [
@@ -80,12 +80,7 @@ def factor_spd(A: sp.spmatrix):  # type: ignore[no-untyped-def]
 
 def uniform_laplacian(F: np.ndarray, n: int) -> sp.csr_matrix:
     """(n, n) graph Laplacian with unit weights (always gives a fold-free Tutte embedding)."""
-    e = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    e.sort(axis=1)
-    e = np.unique(e, axis=0)
-    W = sp.coo_matrix(
-        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n)
-    ).tocsr()
+    W = edge_adjacency(unique_edges(F), n)
     return (W - sp.diags(np.asarray(W.sum(axis=1)).ravel())).tocsr()
 
 

@@ -26,6 +26,16 @@ def unique_edges(faces: np.ndarray) -> np.ndarray:
     return np.unique(e, axis=0)
 
 
+def edge_adjacency(edges: np.ndarray, n: int):  # type: ignore[no-untyped-def]
+    """(n, n) symmetric sparse CSR 0/1 adjacency of the vertices joined by ``edges`` (e, 2)."""
+    from scipy.sparse import coo_matrix
+
+    e = np.asarray(edges, dtype=np.int64)
+    return coo_matrix(
+        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n)
+    ).tocsr()
+
+
 def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
     """Area-weighted unit vertex normals (n, 3) of (V (n, 3), F (m, 3))."""
     a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
@@ -165,6 +175,11 @@ class Mesh:
 
         a = face_adjacency(self.F)
         return (a + a.T).tocsr()
+
+    @cached_property
+    def vertex_neighbours(self):  # type: ignore[no-untyped-def]
+        """(n, n) symmetric sparse CSR 0/1 adjacency of vertices that share an edge."""
+        return edge_adjacency(self.edges, self.n_vertices)
 
     def same_connectivity(self, other: Mesh) -> bool:
         """True when ``other`` has the same vertex count and the same faces."""
