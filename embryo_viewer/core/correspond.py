@@ -31,11 +31,11 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from embryo_viewer.core.cholesky import factor_spd
 from embryo_viewer.core.closest import barycentric, closest_points
 from embryo_viewer.core.harmonic import (
     boundary_loop,
     circle_by_arc_length,
-    factor_spd,
     signed_areas_2d,
 )
 from embryo_viewer.core.junctions import BoundaryMatch

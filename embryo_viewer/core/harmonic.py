@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import splu
 
+from embryo_viewer.core.cholesky import factor_spd
 from embryo_viewer.core.mesh import Mesh, edge_adjacency, unique_edges
 from embryo_viewer.errors import InputError
 
@@ -26,7 +26,6 @@ __all__ = [
     "corner_cotangents",
     "corner_laplacian",
     "cotangent_laplacian",
-    "factor_spd",
     "signed_areas_2d",
 ]
 
@@ -34,13 +33,20 @@ __all__ = [
 def corner_cotangents(V: np.ndarray, F: np.ndarray) -> np.ndarray:
     """(m, 3) cotangent of the angle at each corner; corner k is opposite the edge
     ``F[:, k+1] - F[:, k+2]``."""
-    out = []
+    P0, P1, P2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    # |u x v| is twice the triangle's area at every corner: one cross product per face
+    e1, e2 = P1 - P0, P2 - P0
+    c = np.empty_like(e1)
+    c[:, 0] = e1[:, 1] * e2[:, 2] - e1[:, 2] * e2[:, 1]
+    c[:, 1] = e1[:, 2] * e2[:, 0] - e1[:, 0] * e2[:, 2]
+    c[:, 2] = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
+    inv = 1.0 / np.maximum(np.sqrt(np.einsum("ij,ij->i", c, c)), 1e-300)
+    P = (P0, P1, P2)
+    out = np.empty((len(F), 3))
     for k in range(3):
-        i, j, o = F[:, (k + 1) % 3], F[:, (k + 2) % 3], F[:, k]
-        u, v = V[i] - V[o], V[j] - V[o]
-        cross = np.linalg.norm(np.cross(u, v), axis=1)
-        out.append(np.einsum("ij,ij->i", u, v) / np.maximum(cross, 1e-300))
-    return np.column_stack(out)
+        o, i, j = P[k], P[(k + 1) % 3], P[(k + 2) % 3]
+        out[:, k] = np.einsum("ij,ij->i", i - o, j - o) * inv
+    return out
 
 
 def corner_laplacian(F: np.ndarray, n: int, w: np.ndarray) -> sp.csr_matrix:
@@ -64,18 +70,6 @@ def cotangent_laplacian(V: np.ndarray, F: np.ndarray) -> sp.csr_matrix:
     the weights, the diagonal is minus their sum (negative semi-definite).
     """
     return corner_laplacian(F, len(V), 0.5 * corner_cotangents(V, F))
-
-
-def factor_spd(A: sp.spmatrix):  # type: ignore[no-untyped-def]
-    """Sparse LU of a symmetric positive definite matrix, in SuperLU's symmetric mode
-    with a minimum-degree ordering of A + A^T (about twice as fast as the default
-    column ordering on mesh Laplacians); ``.solve(b)`` takes (n,) or (n, k)."""
-    return splu(
-        sp.csc_matrix(A),
-        permc_spec="MMD_AT_PLUS_A",
-        diag_pivot_thresh=0.0,
-        options={"SymmetricMode": True},
-    )
 
 
 def uniform_laplacian(F: np.ndarray, n: int) -> sp.csr_matrix:

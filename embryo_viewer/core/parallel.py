@@ -1,8 +1,10 @@
 """Independent pieces of work (the per-partition fits and correspondences) on all cores.
 
 The landmark fits are many small least-squares problems: Python-bound, so
-threads do not help and worker processes do. One pool of worker processes is
-forked on first use and kept for the life of the program. Forking is only safe
+threads do not help and worker processes do. Each call forks its own pool of
+worker processes and shuts it down (joining the pool's threads) before it
+returns, so the next call again starts from a single-threaded process and the
+workers see the program's current state. Forking is only safe
 from a process with a single thread, and the other start methods re-run an
 unguarded script's ``__main__`` in every worker; so a call from another thread
 than the main one, or from a program that runs other threads (the app, whose
@@ -16,7 +18,6 @@ either way (each job is deterministic and independent).
 
 from __future__ import annotations
 
-import atexit
 import multiprocessing
 import os
 import sys
@@ -26,10 +27,6 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from typing import Any
 
 __all__ = ["run_jobs", "workers"]
-
-_pool: ProcessPoolExecutor | None = None
-_pool_size = 0
-
 
 def workers() -> int:
     """The number of worker processes to use (1: none, work in this process)."""
@@ -59,23 +56,6 @@ def _may_fork() -> bool:
     return not (qt is not None and qt.QCoreApplication.instance() is not None)
 
 
-def _get_pool(n: int) -> ProcessPoolExecutor:
-    global _pool, _pool_size
-    if _pool is None or _pool_size != n:
-        if _pool is not None:
-            _pool.shutdown(wait=False, cancel_futures=True)
-        ctx = multiprocessing.get_context("fork")
-        _pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx)
-        _pool_size = n
-    return _pool
-
-
-@atexit.register
-def _shutdown() -> None:
-    if _pool is not None:
-        _pool.shutdown(wait=False, cancel_futures=True)
-
-
 def run_jobs(
     fn: Callable[..., Any],
     jobs: Sequence[tuple[Any, ...]],
@@ -89,14 +69,29 @@ def run_jobs(
     job finishes; an exception from it (a cancel) cancels the jobs not started.
     """
     n = min(workers(), len(jobs))
-    if n <= 1 or not _may_fork():  # an existing pool too: it may fork replacements
+    if n <= 1 or not _may_fork():
         out = []
         for i, job in enumerate(jobs):
             out.append(fn(*job))
             if done is not None:
                 done(i, out[-1])
         return out
-    pool = _get_pool(workers())
+    pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("fork"))
+    try:
+        results = _collect(pool, fn, jobs, done)
+    except BaseException:
+        pool.shutdown(wait=False, cancel_futures=True)  # do not wait for running jobs
+        raise
+    pool.shutdown(wait=True)  # joins the pool's threads: the next call may fork again
+    return results
+
+
+def _collect(
+    pool: ProcessPoolExecutor,
+    fn: Callable[..., Any],
+    jobs: Sequence[tuple[Any, ...]],
+    done: Callable[[int, Any], None] | None,
+) -> list[Any]:
     futures: dict[Future[Any], int] = {pool.submit(fn, *job): i for i, job in enumerate(jobs)}
     results: dict[int, Any] = {}
     pending = set(futures)

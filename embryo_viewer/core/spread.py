@@ -23,10 +23,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from embryo_viewer.core.cholesky import factor_spd
 from embryo_viewer.core.harmonic import (
     corner_cotangents,
     corner_laplacian,
-    factor_spd,
     signed_areas_2d,
 )
 from embryo_viewer.core.mesh import Mesh

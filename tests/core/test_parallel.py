@@ -8,13 +8,12 @@ import os
 import numpy as np
 import pytest
 
-from embryo_viewer.core import parallel
 from embryo_viewer.core.parallel import run_jobs
 
 
 def _job(k: int, a: np.ndarray) -> tuple[int, float, int]:
     if k < 0:
-        raise ValueError(f"job {k} is bad")
+        raise ValueError(f"job {k} is bad (in process {os.getpid()})")
     return k, float(np.sum(a * k)), os.getpid()
 
 
@@ -42,28 +41,33 @@ def test_the_pool_gives_the_in_process_results_in_job_order(
     serial = run_jobs(_job, jobs)
     assert {pid for *_, pid in serial} == {os.getpid()}
     out = _in_a_fresh_process(
-        "import os, json, numpy as np\n"
+        "import os, json, threading, numpy as np\n"
         "from embryo_viewer.core import parallel\n"
         "from tests.core.test_parallel import _job\n"
         "seen = []\n"
         "r = parallel.run_jobs(_job, [(k, np.arange(10.0)) for k in range(6)],"
         " lambda i, _: seen.append(i))\n"
+        "threads = threading.active_count()\n"
+        "again = parallel.run_jobs(_job, [(k, np.arange(10.0)) for k in range(6)])\n"
         "try:\n"
         "    parallel.run_jobs(_job, [(1, np.ones(3)), (-1, np.ones(3))])\n"
         "    err = ''\n"
         "except ValueError as exc:\n"
         "    err = str(exc)\n"
         "print(json.dumps({'r': [x[:2] for x in r], 'pids': [x[2] for x in r],"
-        " 'me': os.getpid(), 'seen': sorted(seen), 'pool': parallel._pool is not None,"
-        " 'err': err}))\n"
+        " 'again': [x[2] for x in again], 'threads': threads,"
+        " 'me': os.getpid(), 'seen': sorted(seen), 'err': err}))\n"
     )
     import json
 
     got = json.loads(out.strip().splitlines()[-1])
     assert got["r"] == [list(r[:2]) for r in serial]
     assert got["seen"] == list(range(6))
-    assert got["pool"] and got["me"] not in set(got["pids"])  # the work ran in workers
-    assert got["err"] == "job -1 is bad"  # a worker's exception comes back to the caller
+    assert got["me"] not in set(got["pids"])  # the work ran in workers
+    assert got["threads"] == 1  # the pool's threads are joined before run_jobs returns
+    assert got["me"] not in set(got["again"])  # so a second call forks again
+    assert got["err"].startswith("job -1 is bad")  # a worker's exception comes back
+    assert f"in process {got['me']})" not in got["err"]
 
 
 def test_a_failing_job_raises_in_the_caller(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -90,7 +94,6 @@ def test_a_cancel_from_the_progress_callback_stops_the_rest(
 def test_partitioned_morphs_are_the_same_on_one_or_two_processes() -> None:
     out = _in_a_fresh_process(
         "import os, numpy as np\n"
-        "from embryo_viewer.core import parallel\n"
         "from embryo_viewer.core.closest import closest_points\n"
         "from embryo_viewer.core.partitioned import PartitionSpec, build_partitioned_morphs\n"
         "from tests.core.test_junctions import _labels, _pair\n"
@@ -106,7 +109,6 @@ def test_partitioned_morphs_are_the_same_on_one_or_two_processes() -> None:
         " progress=lambda d, t, w: steps.append((d, t)))['proposed']\n"
         "    assert steps[-1][0] == steps[-1][1] == len(steps)\n"
         "    res.append(m.evaluate(0.5))\n"
-        "assert parallel._pool is not None\n"
         "print('same' if np.array_equal(res[0], res[1]) else 'different')\n"
     )
     assert out.strip().splitlines()[-1] == "same"
@@ -116,7 +118,6 @@ def test_no_fork_from_another_thread(monkeypatch: pytest.MonkeyPatch) -> None:
     import threading
 
     monkeypatch.setenv("EMBRYO_VIEWER_WORKERS", "2")
-    monkeypatch.setattr(parallel, "_pool", None)
     out: list[object] = []
     t = threading.Thread(
         target=lambda: out.append(run_jobs(_job, [(1, np.ones(2)), (2, np.ones(2))]))
@@ -124,4 +125,3 @@ def test_no_fork_from_another_thread(monkeypatch: pytest.MonkeyPatch) -> None:
     t.start()
     t.join()
     assert {pid for *_, pid in out[0]} == {os.getpid()}  # type: ignore[attr-defined]
-    assert parallel._pool is None
