@@ -641,6 +641,70 @@ MODELS: tuple[tuple[str, ...], ...] = tuple(
 )
 
 
+@dataclass(frozen=True)
+class _Normalised:
+    """Landmarks checked and normalised: x, y (k, 3) = (src | dst - mean) / scale."""
+
+    src: np.ndarray
+    dst: np.ndarray
+    mean: np.ndarray
+    scale: float
+    x: np.ndarray
+    y: np.ndarray
+
+
+def _normalise(source: np.ndarray, target: np.ndarray, names: Sequence[str] | None) -> _Normalised:
+    src, dst = validate_landmarks(source, target, names)
+    mean = src.mean(axis=0)
+    scale = float(np.sqrt(np.mean(np.sum((src - mean) ** 2, axis=1))))
+    x = (src - mean) / scale
+    y = (dst - mean) / scale
+    _check_orientation(x, y)
+    return _Normalised(src, dst, mean, scale, x, y)
+
+
+def _fit_models(
+    lm: _Normalised,
+    models: Sequence[tuple[str, ...]],
+    progress: Callable[[tuple[str, ...]], None] | None = None,
+    should_stop: Callable[[], bool] | None = None,
+) -> dict[tuple[str, ...], OrderFit]:
+    """Fit ``models`` (shortest first); a model with an exact shorter one inside it
+    is skipped: it could at best tie with it, and ties go to the shorter one."""
+    model_fits: dict[tuple[str, ...], OrderFit] = {}
+    cache: dict[tuple, np.ndarray] = {}
+    exact = TIE_ABS * lm.scale
+    for model in models:
+        if should_stop is not None and should_stop():
+            raise FitCancelled()
+        if not any(
+            len(m) < len(model) and f.valid and f.rms <= exact and _is_subsequence(m, model)
+            for m, f in model_fits.items()
+        ):
+            model_fits[model] = _fit_model(
+                model, lm.x, lm.y, lm.mean, lm.scale, lm.src, lm.dst, cache
+            )
+        if progress is not None:
+            progress(model)
+    return model_fits
+
+
+def _combine(lm: _Normalised, model_fits: dict[tuple[str, ...], OrderFit]) -> FitResult:
+    """The fit of every order from the fits of its sub-models, and the best order."""
+    fits = []
+    for order in ORDERS:
+        candidates = [_embed(f, order) for m, f in model_fits.items() if _is_subsequence(m, order)]
+        chosen = _choose(candidates, lm.scale)
+        assert chosen is not None or order in model_fits
+        fits.append(chosen if chosen is not None else _embed(model_fits[order], order))
+    best = _choose(fits, lm.scale)
+    if best is None:
+        raise FitError(fits[0].message)
+    assert best.deformation is not None
+    res = best.deformation.apply(lm.src, 1.0) - lm.dst
+    return FitResult(best, tuple(fits), lm.scale, np.sqrt(np.sum(res * res, axis=1)))
+
+
 def fit_landmarks(
     source: np.ndarray,
     target: np.ndarray,
@@ -666,36 +730,43 @@ def fit_landmarks(
         FitError: bad landmarks (see :func:`validate_landmarks`) or no order
             with a valid affine part (det <= 0 everywhere).
     """
-    src, dst = validate_landmarks(source, target, names)
-    mean = src.mean(axis=0)
-    scale = float(np.sqrt(np.mean(np.sum((src - mean) ** 2, axis=1))))
-    x = (src - mean) / scale
-    y = (dst - mean) / scale
-    _check_orientation(x, y)
-    model_fits: dict[tuple[str, ...], OrderFit] = {}
-    cache: dict[tuple, np.ndarray] = {}
-    exact = TIE_ABS * scale
-    for i, model in enumerate(MODELS):
-        if should_stop is not None and should_stop():
-            raise FitCancelled()
-        # a longer model can at best tie with an exact shorter one inside it, and
-        # ties go to the shorter one: skip it
-        if not any(
-            len(m) < len(model) and f.valid and f.rms <= exact and _is_subsequence(m, model)
-            for m, f in model_fits.items()
-        ):
-            model_fits[model] = _fit_model(model, x, y, mean, scale, src, dst, cache)
+    lm = _normalise(source, target, names)
+    count = [0]
+
+    def report(model: tuple[str, ...]) -> None:
+        count[0] += 1
         if progress is not None:
-            progress(i + 1, len(MODELS), order_name(model))
-    fits = []
-    for order in ORDERS:
-        candidates = [_embed(f, order) for m, f in model_fits.items() if _is_subsequence(m, order)]
-        chosen = _choose(candidates, scale)
-        assert chosen is not None or order in model_fits
-        fits.append(chosen if chosen is not None else _embed(model_fits[order], order))
-    best = _choose(fits, scale)
-    if best is None:
-        raise FitError(fits[0].message)
-    assert best.deformation is not None
-    res = best.deformation.apply(src, 1.0) - dst
-    return FitResult(best, tuple(fits), scale, np.sqrt(np.sum(res * res, axis=1)))
+            progress(count[0], len(MODELS), order_name(model))
+
+    return _combine(lm, _fit_models(lm, MODELS, report, should_stop))
+
+
+#: the models by their first stage: independent pieces of :func:`fit_landmarks`
+#: (a stage's start is shared only between models with the same stages before it)
+MODEL_GROUPS: tuple[tuple[tuple[str, ...], ...], ...] = tuple(
+    tuple(m for m in MODELS if m[0] == kind) for kind in KINDS
+)
+
+
+def fit_model_group(
+    source: np.ndarray, target: np.ndarray, names: Sequence[str] | None, group: int
+) -> dict[tuple[str, ...], OrderFit]:
+    """The fits of the models of ``MODEL_GROUPS[group]``, for :func:`combine_model_groups`.
+
+    ``fit_landmarks`` split in independent parts (to run on several processes);
+    the combined result is the same as ``fit_landmarks``'s.
+    """
+    return _fit_models(_normalise(source, target, names), MODEL_GROUPS[group])
+
+
+def combine_model_groups(
+    source: np.ndarray,
+    target: np.ndarray,
+    names: Sequence[str] | None,
+    groups: Sequence[dict[tuple[str, ...], OrderFit]],
+) -> FitResult:
+    """The :class:`FitResult` of the fits of all of :data:`MODEL_GROUPS`."""
+    merged: dict[tuple[str, ...], OrderFit] = {}
+    for g in groups:
+        merged.update(g)
+    return _combine(_normalise(source, target, names), merged)

@@ -13,7 +13,7 @@ from itertools import chain
 import numpy as np
 from scipy.spatial import cKDTree
 
-__all__ = ["TriangleLocator", "closest_points_fast"]
+__all__ = ["TriangleLocator", "closest_faces", "closest_points_fast"]
 
 
 def _barycentric_2d(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
@@ -150,3 +150,28 @@ def closest_points_fast(
     if return_face:
         return out, best, face
     return out, best
+
+
+def closest_faces(V: np.ndarray, F: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(k,) int64 face nearest each of ``points`` (k, 3), exactly as the brute-force
+    :func:`~embryo_viewer.core.closest.closest_points` picks it (the lowest face index
+    among equally near faces, e.g. at a vertex or edge that faces share), but testing
+    only the faces that can be nearest: those whose centroid lies within the distance
+    found by :func:`closest_points_fast` plus their centroid-to-corner radius."""
+    from embryo_viewer.core.closest import _closest_on_triangles
+
+    points = np.atleast_2d(np.asarray(points, dtype=np.float64))
+    if len(points) == 0:
+        return np.zeros(0, dtype=np.int64)
+    _, dist = closest_points_fast(V, F, points)
+    tri = V[F]
+    cen = tri.mean(axis=1)
+    radius = np.max(np.linalg.norm(tri - cen[:, None, :], axis=2), axis=1)
+    margin = 1e-9 * float(np.ptp(V, axis=0).max())  # rounding between the two searches
+    out = np.empty(len(points), dtype=np.int64)
+    for i, p in enumerate(points):  # a few landmarks; vectorised over the faces
+        reach = np.linalg.norm(cen - p, axis=1) - radius
+        cand = np.flatnonzero(reach <= dist[i] + margin)  # in face order
+        q = _closest_on_triangles(p, tri[cand, 0], tri[cand, 1], tri[cand, 2])
+        out[i] = cand[int(np.argmin(np.einsum("ij,ij->i", q - p, q - p)))]
+    return out

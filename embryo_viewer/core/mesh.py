@@ -191,7 +191,10 @@ class Mesh:
         f = self.F
         e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
         e.sort(axis=1)
-        uniq, inverse, counts = np.unique(e, axis=0, return_inverse=True, return_counts=True)
+        base = max(int(f.max()) + 1, 1) if len(f) else 1
+        # one int64 key per edge sorts like the rows (much faster than unique(axis=0))
+        keys, counts = np.unique(e[:, 0].astype(np.int64) * base + e[:, 1], return_counts=True)
+        uniq = np.column_stack([keys // base, keys % base])
         repeated = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
         tiny = self.face_areas <= 1e-14 * max(self.bbox_diagonal, 1e-300) ** 2
         boundary = uniq[counts == 1]

@@ -24,9 +24,11 @@ import sys
 import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["run_jobs", "workers"]
+__all__ = ["Task", "run_jobs", "run_tasks", "workers"]
+
 
 def workers() -> int:
     """The number of worker processes to use (1: none, work in this process)."""
@@ -56,59 +58,121 @@ def _may_fork() -> bool:
     return not (qt is not None and qt.QCoreApplication.instance() is not None)
 
 
+@dataclass(frozen=True)
+class Task:
+    """One job of :func:`run_tasks`: ``fn(*args)``, after the tasks ``after``.
+
+    ``args`` is a tuple, or a callable given the results of the tasks ``after``
+    (a list in that order, in this process) that returns the tuple, or None to
+    skip the task (its result is then None).
+    """
+
+    fn: Callable[..., Any]
+    args: tuple[Any, ...] | Callable[[list[Any]], tuple[Any, ...] | None]
+    after: tuple[int, ...] = ()
+
+
 def run_jobs(
     fn: Callable[..., Any],
     jobs: Sequence[tuple[Any, ...]],
     done: Callable[[int, Any], None] | None = None,
 ) -> list[Any]:
-    """``[fn(*job) for job in jobs]``, on the worker processes when there are several.
+    """``[fn(*job) for job in jobs]``, on the worker processes when there are several
+    (:func:`run_tasks` with no dependencies)."""
+    return run_tasks([Task(fn, tuple(job)) for job in jobs], done)
 
-    ``fn`` must be a module-level function and the jobs' arguments picklable (numpy
-    arrays and dataclasses are). An exception raised by a job is raised here (the
-    first one in job order). ``done(i, result)`` is called in this process as each
-    job finishes; an exception from it (a cancel) cancels the jobs not started.
+
+def run_tasks(tasks: Sequence[Task], done: Callable[[int, Any], None] | None = None) -> list[Any]:
+    """The results of ``tasks``, each run once the tasks it comes after have finished.
+
+    A task may only come after tasks listed before it. Of the tasks ready to run,
+    the one listed first starts first, so list the long ones early. ``fn`` must be
+    a module-level function and the arguments picklable (numpy arrays and
+    dataclasses are). An exception raised by a task is raised here (the first one
+    in task order) once the running tasks have finished; no new task starts after
+    it. ``done(i, result)`` is called in this process as each task finishes; an
+    exception from it (a cancel) stops the tasks not started and is raised.
     """
-    n = min(workers(), len(jobs))
+    for i, task in enumerate(tasks):
+        if any(not 0 <= j < i for j in task.after):
+            raise ValueError(f"task {i} comes after {task.after}: only earlier tasks allowed")
+    n = min(workers(), len(tasks))
     if n <= 1 or not _may_fork():
-        out = []
-        for i, job in enumerate(jobs):
-            out.append(fn(*job))
+        out: list[Any] = []
+        for i, task in enumerate(tasks):
+            args = _arguments(task, out)
+            out.append(None if args is None else task.fn(*args))
             if done is not None:
                 done(i, out[-1])
         return out
     pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("fork"))
     try:
-        results = _collect(pool, fn, jobs, done)
+        results = _schedule(pool, n, tasks, done)
     except BaseException:
-        pool.shutdown(wait=False, cancel_futures=True)  # do not wait for running jobs
+        pool.shutdown(wait=False, cancel_futures=True)  # do not wait for running tasks
         raise
     pool.shutdown(wait=True)  # joins the pool's threads: the next call may fork again
     return results
 
 
-def _collect(
+def _arguments(task: Task, results: Sequence[Any] | dict[int, Any]) -> tuple[Any, ...] | None:
+    if callable(task.args):
+        return task.args([results[j] for j in task.after])
+    return task.args
+
+
+def _schedule(
     pool: ProcessPoolExecutor,
-    fn: Callable[..., Any],
-    jobs: Sequence[tuple[Any, ...]],
+    n: int,
+    tasks: Sequence[Task],
     done: Callable[[int, Any], None] | None,
 ) -> list[Any]:
-    futures: dict[Future[Any], int] = {pool.submit(fn, *job): i for i, job in enumerate(jobs)}
+    """Run ``tasks`` on ``pool``, at most ``n`` at a time (so that the order of
+    submission is the order of start)."""
     results: dict[int, Any] = {}
-    pending = set(futures)
+    errors: dict[int, BaseException] = {}
+    waiting = list(range(len(tasks)))  # not started, in task order
+    running: dict[Future[Any], int] = {}
+
+    def finish(i: int, result: Any) -> None:
+        results[i] = result
+        if done is not None:
+            done(i, result)
+
     try:
-        while pending:
-            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for f in sorted(finished, key=lambda f: futures[f]):
-                i = futures[f]
-                if f.exception() is None:
-                    results[i] = f.result()
-                    if done is not None:
-                        done(i, results[i])
+        while waiting or running:
+            # start ready tasks (a skipped task finishes at once and may free others)
+            started = True
+            while started and not errors:
+                started = False
+                for i in list(waiting):
+                    if len(running) >= n:
+                        break
+                    if all(j in results for j in tasks[i].after):
+                        waiting.remove(i)
+                        args = _arguments(tasks[i], results)
+                        if args is None:
+                            finish(i, None)
+                            started = True
+                            break
+                        running[pool.submit(tasks[i].fn, *args)] = i
+            if errors:
+                waiting.clear()
+            if not running:  # every waiting task's dependencies are earlier: all started
+                assert not waiting
+                break
+            finished, _ = wait(running, return_when=FIRST_COMPLETED)
+            for f in sorted(finished, key=lambda f: running[f]):
+                i = running.pop(f)
+                exc = f.exception()
+                if exc is not None:
+                    errors[i] = exc
+                elif not errors:
+                    finish(i, f.result())
     except BaseException:
-        for f in pending:
+        for f in running:
             f.cancel()
         raise
-    for f, _i in sorted(futures.items(), key=lambda kv: kv[1]):
-        if f.exception() is not None:
-            raise f.exception()  # type: ignore[misc]
-    return [results[i] for i in range(len(jobs))]
+    if errors:
+        raise errors[min(errors)]
+    return [results[i] for i in range(len(tasks))]

@@ -23,14 +23,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from embryo_viewer.core.closest import closest_points
 from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
 from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
-from embryo_viewer.core.fit import FitResult, fit_landmarks
+from embryo_viewer.core.fit import (
+    MODEL_GROUPS,
+    FitResult,
+    OrderFit,
+    combine_model_groups,
+    fit_landmarks,
+    fit_model_group,
+)
 from embryo_viewer.core.junctions import match_boundaries
+from embryo_viewer.core.locate import closest_faces
 from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.parallel import run_jobs
+from embryo_viewer.core.parallel import Task, run_jobs, run_tasks
 from embryo_viewer.core.partitions import (
     PartitionTopology,
     partition_topology,
@@ -245,6 +252,26 @@ def _fit_job(src: np.ndarray, dst: np.ndarray, names: list[str]) -> FitResult | 
         return exc
 
 
+def _fit_group_job(
+    src: np.ndarray, dst: np.ndarray, names: list[str], group: int
+) -> dict[tuple[str, ...], OrderFit] | FitError:
+    """One model group of a landmark fit (run in a worker process), or the FitError."""
+    try:
+        return fit_model_group(src, dst, names, group)
+    except FitError as exc:
+        return exc
+
+
+def _combine_job(
+    src: np.ndarray, dst: np.ndarray, names: list[str], groups: Sequence[object]
+) -> FitResult | FitError:
+    """The fit from all model groups (:func:`_fit_group_job`), or the FitError."""
+    try:
+        return combine_model_groups(src, dst, names, groups)  # type: ignore[arg-type]
+    except FitError as exc:
+        return exc
+
+
 def _correspondence_job(
     source: Mesh,
     target: Mesh,
@@ -271,10 +298,9 @@ def landmark_partitions(mesh: Mesh, labels: np.ndarray, points: np.ndarray) -> n
     """The partition (p,) int64 of each point (p, 3): the label of the face it snaps to."""
     if len(points) == 0:
         return np.zeros(0, dtype=np.int64)
-    # brute force: for a point on a vertex or edge shared by two partitions the lowest
-    # face index wins on both sides alike (the k-d tree search may pick either)
-    _, face, _ = closest_points(mesh.V, mesh.F, points)
-    return labels[face]
+    # for a point on a vertex or edge shared by two partitions the lowest face index
+    # wins on both sides alike, as in a brute-force search
+    return labels[closest_faces(mesh.V, mesh.F, points)]
 
 
 def build_partitioned_morphs(
@@ -329,27 +355,75 @@ def build_partitioned_morphs(
     # H(W'(1) v) as the proposed one (as in the paper)
     own = [pid for pid in ids if 4 <= len(inside[pid]) < len(src_lm)]
     need_all = any(len(inside[pid]) < 4 or len(inside[pid]) == len(src_lm) for pid in ids)
-    # the fit over all landmarks (the longest) first, then the partitions' own
-    jobs: list[tuple[object, ...]] = [(src_lm, dst_lm, labels)] if need_all else []
-    jobs += [
-        (src_lm[inside[pid]], dst_lm[inside[pid]], [labels[i] for i in inside[pid]]) for pid in own
+    # the fit over all landmarks (the longest, in its independent model groups) first,
+    # then the partitions' own fits
+    n_groups = len(MODEL_GROUPS) if need_all else 0
+    tasks = [Task(_fit_group_job, (src_lm, dst_lm, labels, g)) for g in range(n_groups)]
+    tasks += [
+        Task(_fit_job, (src_lm[inside[pid]], dst_lm[inside[pid]], [labels[i] for i in inside[pid]]))
+        for pid in own
     ]
-    first = int(need_all)
-    total = len(jobs) + len(ids)
+    n_fits = len(tasks)
+    total = n_fits + len(ids)
     steps = [0]
+    of_all: list[FitResult | FitError] = []
 
     def step(what: str) -> None:
         steps[0] += 1
         if progress is not None:
             progress(steps[0], total, what)
 
-    fitted = run_jobs(
-        _fit_job,
-        jobs,
-        lambda i, _: step(f"fit of {spec.name(own[i - first])}" if i >= first else "fit of all"),
-    )
-    global_fit = fitted[0] if need_all else None
-    fitted = fitted[first:]
+    def fit_of_all(groups: list[object]) -> FitResult | FitError:
+        """The fit over all landmarks from its model groups (combined once)."""
+        if not of_all:
+            bad = [g for g in groups if isinstance(g, FitError)]
+            of_all.append(bad[0] if bad else _combine_job(src_lm, dst_lm, labels, groups))
+        return of_all[0]
+
+    def corr_args(pid: int, fit: object) -> tuple[object, ...] | None:
+        if not isinstance(fit, FitResult):
+            return None  # the fit failed: the choice below settles this partition
+        return (
+            source,
+            target,
+            spec.source,
+            spec.target,
+            pid,
+            fit.deformation,
+            src_lm[inside[pid]],
+            dst_lm[inside[pid]],
+        )
+
+    def corr_task(pid: int) -> Task:
+        """H of ``pid`` as soon as its fit is in: its own, or the one over all landmarks."""
+        if pid in own:
+            return Task(
+                _correspondence_job, lambda r: corr_args(pid, r[0]), (n_groups + own.index(pid),)
+            )
+        # not in own: need_all is True
+        return Task(
+            _correspondence_job, lambda r: corr_args(pid, fit_of_all(r)), tuple(range(n_groups))
+        )
+
+    # the largest partitions first, so that the last job to finish is a small one; a
+    # partition's correspondence starts as soon as its fit is done (no wait for the rest)
+    order = sorted(ids, key=lambda pid: -int(np.count_nonzero(spec.source == pid)))
+    tasks += [corr_task(pid) for pid in order]
+
+    def finished(i: int, result: object) -> None:
+        if result is None:  # a skipped correspondence: counted when it runs below
+            return
+        if i < n_groups:
+            step(f"fit of all landmarks, part {i + 1} of {n_groups}")
+        elif i < n_fits:
+            step(f"fit of {spec.name(own[i - n_groups])}")
+        else:
+            step(f"partition {spec.name(order[i - n_fits])}")
+
+    out_tasks = run_tasks(tasks, finished)
+    early = dict(zip(order, out_tasks[n_fits:], strict=True))
+    global_fit = fit_of_all(out_tasks[:n_groups]) if need_all else None
+    fitted = out_tasks[n_groups:n_fits]
     chosen: dict[int, tuple[FitResult, str]] = {}
     for pid in ids:
         k = len(inside[pid])
@@ -366,25 +440,17 @@ def build_partitioned_morphs(
             chosen[pid] = (global_fit, f"all {k} landmarks (all in this partition)")
         else:
             chosen[pid] = (global_fit, f"all landmarks (the partition has {k})")
-    # the largest partitions first, so that the last job to finish is a small one
-    order = sorted(ids, key=lambda pid: -int(np.count_nonzero(spec.source == pid)))
-    corr_jobs = [
-        (
-            source,
-            target,
-            spec.source,
-            spec.target,
-            pid,
-            chosen[pid][0].deformation,
-            src_lm[inside[pid]],
-            dst_lm[inside[pid]],
-        )
-        for pid in order
-    ]
+    # partitions whose own fit failed: their correspondence with the fit they fell back to
+    late = [pid for pid in order if early.get(pid) is None]
     results = run_jobs(
-        _correspondence_job, corr_jobs, lambda i, _: step(f"partition {spec.name(order[i])}")
+        _correspondence_job,
+        [corr_args(pid, chosen[pid][0]) for pid in late],  # type: ignore[misc]
+        lambda i, _: step(f"partition {spec.name(late[i])}"),
     )
-    done = dict(zip(order, results, strict=True))
+    done = {
+        **{pid: r for pid, r in early.items() if r is not None},
+        **dict(zip(late, results, strict=True)),
+    }
     pieces = [
         _Piece(
             pid,

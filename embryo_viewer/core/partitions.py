@@ -111,9 +111,15 @@ def smooth_junctions(mesh: Mesh, labels: np.ndarray, rounds: int = 20) -> tuple[
     F = mesh.F
     A = mesh.face_neighbours.tocoo()
     moved = 0
+    corner_lab = np.empty(F.size, dtype=np.int64)
     for _ in range(rounds):
-        pairs = np.unique(np.column_stack([F.ravel(), np.repeat(lab, 3)]), axis=0)
-        junction = np.bincount(pairs[:, 0], minlength=mesh.n_vertices) > 1
+        # a junction vertex has faces of two or more labels around it
+        corner_lab[:] = np.repeat(lab, 3)
+        vlo = np.full(mesh.n_vertices, np.iinfo(np.int64).max)
+        vhi = np.full(mesh.n_vertices, np.iinfo(np.int64).min)
+        np.minimum.at(vlo, F.ravel(), corner_lab)
+        np.maximum.at(vhi, F.ravel(), corner_lab)
+        junction = vlo < vhi
         ear = junction[F].all(axis=1)
         other = lab[A.row] != lab[A.col]
         n_other = np.bincount(A.row[other], minlength=len(F))

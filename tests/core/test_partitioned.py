@@ -120,3 +120,26 @@ def test_landmark_in_different_partitions_is_an_error() -> None:
     lms = _landmarks(m)
     with pytest.raises(InputError, match="landmark '#1' is in partition"):
         build_partitioned_morphs(m, m, lms, lms, spec=PartitionSpec(lab, other))
+
+
+def test_closest_faces_pick_the_brute_force_face_even_on_shared_vertices() -> None:
+    from pathlib import Path
+
+    from embryo_viewer.core.closest import closest_points
+    from embryo_viewer.core.locate import closest_faces
+    from embryo_viewer.io.meshes import read_mesh
+
+    mesh = read_mesh(Path(__file__).resolve().parents[2] / "resources" / "embryo" / "stage18.ply")
+    rng = np.random.default_rng(5)
+    vi = rng.choice(mesh.n_vertices, 40, replace=False)
+    on_vertices = mesh.V[vi]
+    f = mesh.F[rng.choice(mesh.n_faces, 20, replace=False)]
+    on_edges = 0.5 * (mesh.V[f[:, 0]] + mesh.V[f[:, 1]])
+    off = mesh.V[rng.choice(mesh.n_vertices, 20)] + rng.normal(0, 0.02, (20, 3))
+    points = np.vstack([on_vertices, on_edges, off])
+    got = closest_faces(mesh.V, mesh.F, points)
+    _, want, _ = closest_points(mesh.V, mesh.F, points)
+    assert np.array_equal(got, want)
+    # the ties are real: a point on a vertex is on all its faces; the lowest index wins
+    lowest = [int(np.flatnonzero((mesh.F == v).any(axis=1)).min()) for v in vi]
+    assert np.array_equal(got[:40], lowest)
