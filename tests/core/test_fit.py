@@ -158,3 +158,18 @@ def test_rigid_motions_keep_every_edge_length(rotvec: list, shift: list) -> None
         P_t = morph.evaluate(t)
         lt = np.linalg.norm(P_t[e[:, 0]] - P_t[e[:, 1]], axis=1)
         np.testing.assert_allclose(lt, l0, rtol=1e-6)
+
+
+def test_the_model_groups_combine_to_the_whole_fit() -> None:
+    from embryo_viewer.core.fit import MODEL_GROUPS, combine_model_groups, fit_model_group
+
+    rng = np.random.default_rng(11)
+    P = rng.normal(size=(9, 3)) * [0.4, 2.0, 0.4]
+    Q = P @ np.diag([1.1, 0.9, 1.0]) + 0.3 * np.sin(P[:, [1]]) + rng.normal(0, 0.01, P.shape)
+    whole = fit_landmarks(P, Q)
+    groups = [fit_model_group(P, Q, None, g) for g in range(len(MODEL_GROUPS))]
+    assert sorted(m for g in groups for m in g) == sorted(m for grp in MODEL_GROUPS for m in grp)
+    parts = combine_model_groups(P, Q, None, groups)
+    assert parts.order == whole.order
+    assert parts.residuals == whole.residuals
+    assert np.array_equal(parts.landmark_residuals, whole.landmark_residuals)

@@ -125,3 +125,45 @@ def test_no_fork_from_another_thread(monkeypatch: pytest.MonkeyPatch) -> None:
     t.start()
     t.join()
     assert {pid for *_, pid in out[0]} == {os.getpid()}  # type: ignore[attr-defined]
+
+
+def _sum_job(values: list[float]) -> float:
+    return float(sum(values))
+
+
+_GRAPH = (
+    "from embryo_viewer.core.parallel import Task, run_tasks\n"
+    "from tests.core.test_parallel import _job, _sum_job\n"
+    "import numpy as np, json, os\n"
+    "tasks = [Task(_job, (1, np.ones(3))), Task(_job, (2, np.ones(3))),\n"
+    "         Task(_sum_job, lambda r: ([x[1] for x in r],), (0, 1)),\n"
+    "         Task(_job, lambda r: None, (2,)),\n"
+    "         Task(_sum_job, lambda r: ([r[0], 10.0] if r[1] is None else [-1.0],), (2, 3))]\n"
+    "seen = []\n"
+    "out = run_tasks(tasks, lambda i, res: seen.append(i))\n"
+    "print(json.dumps({'out': [out[0][1], out[1][1], out[2], out[3], out[4]],"
+    " 'pooled': out[0][2] != os.getpid(), 'seen': seen}))\n"
+)
+
+
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_tasks_get_the_results_they_come_after(workers: str) -> None:
+    import json
+
+    code = _GRAPH.replace(
+        "import numpy", f"os.environ['EMBRYO_VIEWER_WORKERS'] = '{workers}'\nimport numpy"
+    )
+    code = "import os\n" + code
+    got = json.loads(_in_a_fresh_process(code).strip().splitlines()[-1])
+    # 3 + 6 = 9; the skipped task gives None; the last sees both
+    assert got["out"] == [3.0, 6.0, 9.0, None, 19.0]
+    assert got["pooled"] == (workers == "2")
+    assert sorted(got["seen"]) == [0, 1, 2, 3, 4]
+    assert got["seen"].index(2) > max(got["seen"].index(0), got["seen"].index(1))
+
+
+def test_a_task_may_only_come_after_earlier_ones() -> None:
+    from embryo_viewer.core.parallel import Task, run_tasks
+
+    with pytest.raises(ValueError, match="only earlier tasks"):
+        run_tasks([Task(_sum_job, ([1.0],), (1,)), Task(_sum_job, ([2.0],))])

@@ -143,3 +143,39 @@ def test_closest_faces_pick_the_brute_force_face_even_on_shared_vertices() -> No
     # the ties are real: a point on a vertex is on all its faces; the lowest index wins
     lowest = [int(np.flatnonzero((mesh.F == v).any(axis=1)).min()) for v in vi]
     assert np.array_equal(got[:40], lowest)
+
+
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_a_partition_with_degenerate_landmarks_falls_back_to_the_fit_of_all(
+    workers: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from embryo_viewer.core.closest import closest_points
+    from tests.core.test_junctions import _labels, _pair
+
+    monkeypatch.setenv("EMBRYO_VIEWER_WORKERS", workers)
+    src, dst = _pair()
+    ls, lt = _labels(src), _labels(dst)
+    cen = src.face_centroids
+    A = src.face_neighbours.tocsr()
+    same = np.array(
+        [np.all(ls[A.indices[A.indptr[f] : A.indptr[f + 1]]] == ls[f]) for f in range(len(ls))]
+    )
+    points = []
+    for pid in range(4):
+        faces = np.flatnonzero((ls == pid) & same)
+        if pid == 0:  # four faces' centroids at one height: coplanar, no 3D fit from them
+            y = np.round(cen[faces, 1], 9)
+            faces = faces[y == y[0]]
+            assert len(faces) >= 4
+            points.append(cen[faces[:4]])
+        else:
+            points.append(cen[faces[np.linspace(0, len(faces) - 1, 5).astype(int)]])
+    lm_s = np.vstack(points)
+    lm_t = closest_points(dst.V, dst.F, lm_s)[0]
+    morph = build_partitioned_morphs(src, dst, lm_s, lm_t, spec=PartitionSpec(ls, lt))["proposed"]
+    scope = {p.pid: p.fit_scope for p in morph.pieces}
+    assert "degenerate" in scope[0]
+    assert all("landmarks of the partition" in scope[pid] for pid in (1, 2, 3))
+    end = morph.evaluate(1.0)
+    _, _, d = closest_points(dst.V, dst.F, end)
+    assert d.max() < 1e-9
