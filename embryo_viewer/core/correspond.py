@@ -26,6 +26,7 @@ Every step keeps the source disk map free of folded triangles, so H is one-to-on
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -39,7 +40,7 @@ from embryo_viewer.core.harmonic import (
     signed_areas_2d,
 )
 from embryo_viewer.core.junctions import BoundaryMatch
-from embryo_viewer.core.locate import TriangleLocator
+from embryo_viewer.core.locate import TriangleLocator, closest_points_fast
 from embryo_viewer.core.mesh import Mesh, vertex_normals
 from embryo_viewer.core.spread import spread_disk_map
 
@@ -49,6 +50,12 @@ __all__ = ["Correspondence", "harmonic_correspondence"]
 #: gave it has its neighbourhood's pulls let go (at most STRETCH_ROUNDS times)
 STRETCH_LIMIT = 3.0
 STRETCH_ROUNDS = 6
+#: steps of the partition's path on which the mending step checks the flips
+PATH_STEPS = 50
+#: the least triangle quality a mending step may leave (unless it was lower before)
+MEND_QUALITY = 0.05
+#: how far from H a target vertex may end after a mending step, of the partition's diagonal
+MEND_COVER = 0.005
 
 
 @dataclass(frozen=True)
@@ -357,6 +364,123 @@ def _untangle(
     return U, H, int(bad.sum())
 
 
+def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """(m,) bool: triangles F that end the path turned over (an odd number of turns).
+
+    The path of the partition is ``frames[k] + t_k (H - frames[-1])`` at t_k = k / K,
+    with ``frames`` (K + 1, n, 3) the W'(t_k)-deformed source: W(t) before the
+    junctions are averaged. A triangle turns between two steps when its normals
+    there point against each other, as ``evaluate``'s ``flipped_faces`` counts it.
+    """
+    K = len(frames) - 1
+    R = H - frames[-1]
+    tiny = 1e-24 * float(np.ptp(frames[0], axis=0).max()) ** 4  # |n|^2 of a degenerate one
+    prev = np.zeros((len(F), 3))
+    seen = np.zeros(len(F), dtype=bool)  # has had a proper normal
+    flipped = np.zeros(len(F), dtype=bool)
+    for k in range(K + 1):
+        P = frames[k] + (k / K) * R
+        a, b, c = P[F[:, 0]], P[F[:, 1]], P[F[:, 2]]
+        n = np.cross(b - a, c - a)
+        # a triangle degenerate at a step keeps its last proper normal (as evaluate does)
+        ok = np.einsum("ij,ij->i", n, n) > tiny
+        flipped ^= ok & seen & (np.einsum("ij,ij->i", n, prev) <= 0)
+        prev[ok] = n[ok]
+        seen |= ok
+    return flipped
+
+
+def _mend_on_surface(
+    source: Mesh,
+    loop: np.ndarray,
+    H: np.ndarray,
+    target: Mesh,
+    frames: np.ndarray,
+    rounds: int = 4,
+    relax: int = 2,
+) -> tuple[np.ndarray, int]:
+    """H (k, 3) with the triangles whose path ends turned over mended on the target
+    surface; and how many are left.
+
+    What the disk cannot mend: next to a junction, where the target's junction
+    curve bends sharply between a triangle's two boundary corners, the free corner
+    lands behind the chord. It goes to the apex of a triangle on that chord (as
+    high as the chord is long, on the side the triangle starts on), a triangle
+    without a boundary edge has its free corners moved to the mean of their
+    neighbours, and the rings around follow by a few smoothing steps; all are
+    brought back onto the target by their closest points. A round is kept only
+    when fewer triangles end turned over (:func:`path_flipped`).
+    """
+    F = source.F
+    fixed = np.zeros(source.n_vertices, dtype=bool)
+    fixed[loop] = True
+    ring = source.vertex_neighbours
+    deg = np.asarray(ring.sum(axis=1)).ravel()
+    bad = path_flipped(frames, H, F)
+    cover = float(closest_points_fast(H, F, target.V)[1].max()) if bad.any() else 0.0
+    for _ in range(rounds):
+        if not bad.any():
+            break
+        trial = H.copy()
+        pinned = fixed.copy()
+        two = np.flatnonzero(bad & (fixed[F].sum(axis=1) == 2))
+        if len(two):
+            tri = F[two]
+            k = np.argmin(fixed[tri], axis=1)  # the free corner's place in the face
+            rows = np.arange(len(tri))
+            free = tri[rows, k]
+            e0, e1 = tri[rows, (k + 1) % 3], tri[rows, (k + 2) % 3]
+            d = H[e1] - H[e0]
+            # the free corner lies left of e0 -> e1 about the triangle's normal; at the
+            # end of the path that normal is the start's carried by W'(1)
+            up = _face_normals(Mesh(frames[-1], F))[two]
+            side = np.cross(up, d)
+            side /= np.maximum(np.linalg.norm(side, axis=1, keepdims=True), 1e-300)
+            apex = 0.5 * (H[e0] + H[e1]) + side * np.linalg.norm(d, axis=1, keepdims=True)
+            trial[free] = closest_points_fast(target.V, target.F, apex)[0]
+            pinned[free] = True
+        near = np.zeros(source.n_vertices, dtype=bool)
+        near[F[bad].ravel()] = True
+        idx = np.flatnonzero(near & ~pinned)
+        for _it in range(relax):
+            if len(idx) == 0:
+                break
+            trial[idx] = closest_points_fast(
+                target.V, target.F, (ring @ trial)[idx] / deg[idx, None]
+            )[0]
+        trial_bad = path_flipped(frames, trial, F)
+        # no sliver for a flip: the triangles around the moved corners keep their shape
+        moved = np.any(trial != H, axis=1)
+        around = moved[F].any(axis=1)
+        if around.any() and _quality(trial, F[around]).min() < min(
+            MEND_QUALITY, float(_quality(H, F[around]).min())
+        ):
+            break
+        if trial_bad.sum() >= bad.sum():
+            break
+        # nor a lost corner of the target: its vertices stay as near to H (or within
+        # MEND_COVER of the partition's size)
+        trial_cover = float(closest_points_fast(trial, F, target.V)[1].max())
+        if trial_cover > max(1.01 * cover, MEND_COVER * target.bbox_diagonal):
+            break
+        H, bad, cover = trial, trial_bad, trial_cover
+    return H, int(bad.sum())
+
+
+def _quality(P: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """(m,) ``4 sqrt(3) area / sum of squared edges`` of triangles F at P (1: equilateral)."""
+    a, b, c = P[F[:, 0]], P[F[:, 1]], P[F[:, 2]]
+    area2 = np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    sq = np.sum((b - a) ** 2, axis=1) + np.sum((c - b) ** 2, axis=1) + np.sum((a - c) ** 2, axis=1)
+    return 2.0 * np.sqrt(3.0) * area2 / np.maximum(sq, 1e-300)
+
+
+def _turned_over(F: np.ndarray, H: np.ndarray, up: np.ndarray) -> np.ndarray:
+    """(m,) bool: triangles F whose normal at H (k, 3) points against ``up`` (m, 3)."""
+    a, b, c = H[F[:, 0]], H[F[:, 1]], H[F[:, 2]]
+    return np.einsum("ij,ij->i", np.cross(b - a, c - a), up) <= 0
+
+
 def _matched_boundary(
     target: Mesh, tloop: np.ndarray, match: BoundaryMatch
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -379,6 +503,7 @@ def harmonic_correspondence(
     source_landmarks: np.ndarray | None = None,
     target_landmarks: np.ndarray | None = None,
     boundary: BoundaryMatch | None = None,
+    path: Callable[[float], np.ndarray] | None = None,
 ) -> Correspondence:
     """H for every vertex of the (W'-deformed) source partition onto the target partition.
 
@@ -426,4 +551,7 @@ def harmonic_correspondence(
         moved = _uv_of_points(source, Us, source_landmarks)
         err = float(np.sqrt(np.mean(np.sum((moved - dst_uv) ** 2, axis=1))))
     Us, H, turned = _untangle(source, sloop, Us, target, TriangleLocator(Ut, target.F), Hb)
+    if path is not None:
+        frames = np.stack([path(k / PATH_STEPS) for k in range(PATH_STEPS + 1)])
+        H, turned = _mend_on_surface(source, sloop, H, target, frames)
     return Correspondence(H, Us, Ut, lam, err, folds, turned, (sspread.rounds, tspread.rounds))

@@ -1,12 +1,14 @@
-"""The whole method on one bundled whole-embryo pair (stage 17 -> 18, 30,000 faces each,
-8 partitions): W(1) on the target, covering it, nothing turned over on the way, the
-landmarks where they belong. Numbers for every pair: docs/method.md section 5."""
+"""The whole method on two bundled whole-embryo pairs (30,000 faces each, 8 partitions):
+W(1) on the target, covering it, nothing turned over on the way, the landmarks where
+they belong. Stage 19 -> 20 had 3 triangles ending turned over at junctions before the
+mending step on the target surface. Numbers for every pair: docs/method.md section 5."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from embryo_viewer.core.closest import barycentric, closest_points
 from embryo_viewer.core.morph import build_morphs
@@ -16,8 +18,9 @@ from embryo_viewer.io.project import load_project
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 
 
-def test_stage_17_to_18_lands_on_covers_and_keeps_its_triangles() -> None:
-    p = load_project(SERIES / "stage17_18.evp.json")
+@pytest.mark.parametrize("pair", ["stage17_18", "stage19_20"])
+def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None:
+    p = load_project(SERIES / f"{pair}.evp.json")
     src, dst = p.landmark_arrays()
     morph = build_morphs(
         p.source,
