@@ -20,6 +20,9 @@ showed to be needed (docs/method.md §5):
    barycentric position on the target surface is H. Triangles that land turned
    over (a chord cutting a corner of the target's boundary curve) are relaxed
    in the disk (``_untangle``).
+6. Mending. Given the partition's path W'(t), the triangles that end it turned
+   over are mended on the target surface (``_mend_on_surface``), where the
+   disk cannot: a free corner behind a boundary chord goes in front of it.
 
 Every step keeps the source disk map free of folded triangles, so H is one-to-one.
 """
@@ -69,8 +72,9 @@ class Correspondence:
             inf when the pulls could not be kept and the warped spread map is used).
         landmark_error_uv: RMS distance of the landmark images in the disk (radius 1).
         folds: triangles of the source disk map that are folded (0: H is one-to-one).
-        turned: source triangles that still land turned over on the target after
-            :func:`_untangle` (see :mod:`embryo_viewer.core.quality` for flips on the path).
+        turned: source triangles left turned over: those that end the partition's
+            path turned over (:func:`path_flipped`) when the path was given, else
+            those that land against their W'(1) orientation after ``_untangle``.
         spread_rounds: re-weighting rounds of the source and target spread maps.
     """
 
@@ -516,6 +520,9 @@ def harmonic_correspondence(
             (:func:`~embryo_viewer.core.junctions.match_boundaries`); the boundary
             vertices are then sent exactly there. Default: both loops by arc
             length, started at the target point nearest the first source vertex.
+        path: ``path(t)`` (k, 3), W'(t) of the source partition's vertices before the
+            deformation (``path(1)`` is ``source.V``); with it the triangles that
+            would end the path turned over are mended (step 6).
     """
     sloop, tloop = boundary_loop(source.F), boundary_loop(target.F)
     Hb = None
