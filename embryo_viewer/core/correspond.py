@@ -409,11 +409,14 @@ def _mend_on_surface(
     What the disk cannot mend: next to a junction, where the target's junction
     curve bends sharply between a triangle's two boundary corners, the free corner
     lands behind the chord. It goes to the apex of a triangle on that chord (as
-    high as the chord is long, on the side the triangle starts on), a triangle
-    without a boundary edge has its free corners moved to the mean of their
-    neighbours, and the rings around follow by a few smoothing steps; all are
-    brought back onto the target by their closest points. A round is kept only
-    when fewer triangles end turned over (:func:`path_flipped`).
+    high as the chord is long, on the side the triangle has after W'(1)); the
+    other free corners of the turned triangles move ``relax`` times to the mean of
+    their neighbours; all are brought back onto the target by their closest
+    points. A round is kept only when fewer triangles end turned over
+    (:func:`path_flipped`), no triangle around the moved corners falls below
+    :data:`MEND_QUALITY` (unless it was below already), and no target vertex ends
+    further from H than before (or than :data:`MEND_COVER` of the diagonal).
+    ``frames`` (K + 1, k, 3) is W'(t) of the source vertices at t = 0, 1/K, ..., 1.
     """
     F = source.F
     fixed = np.zeros(source.n_vertices, dtype=bool)
