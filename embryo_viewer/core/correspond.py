@@ -45,6 +45,7 @@ from embryo_viewer.core.harmonic import (
 from embryo_viewer.core.junctions import BoundaryMatch
 from embryo_viewer.core.locate import TriangleLocator, closest_points_fast
 from embryo_viewer.core.mesh import Mesh, vertex_normals
+from embryo_viewer.core.quality import triangle_quality
 from embryo_viewer.core.spread import spread_disk_map
 
 __all__ = ["Correspondence", "harmonic_correspondence"]
@@ -459,8 +460,8 @@ def _mend_on_surface(
         # no sliver for a flip: the triangles around the moved corners keep their shape
         moved = np.any(trial != H, axis=1)
         around = moved[F].any(axis=1)
-        if around.any() and _quality(trial, F[around]).min() < min(
-            MEND_QUALITY, float(_quality(H, F[around]).min())
+        if around.any() and triangle_quality(trial, F[around]).min() < min(
+            MEND_QUALITY, float(triangle_quality(H, F[around]).min())
         ):
             break
         if trial_bad.sum() >= bad.sum():
@@ -472,20 +473,6 @@ def _mend_on_surface(
             break
         H, bad, cover = trial, trial_bad, trial_cover
     return H, int(bad.sum())
-
-
-def _quality(P: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """(m,) ``4 sqrt(3) area / sum of squared edges`` of triangles F at P (1: equilateral)."""
-    a, b, c = P[F[:, 0]], P[F[:, 1]], P[F[:, 2]]
-    area2 = np.linalg.norm(np.cross(b - a, c - a), axis=1)
-    sq = np.sum((b - a) ** 2, axis=1) + np.sum((c - b) ** 2, axis=1) + np.sum((a - c) ** 2, axis=1)
-    return 2.0 * np.sqrt(3.0) * area2 / np.maximum(sq, 1e-300)
-
-
-def _turned_over(F: np.ndarray, H: np.ndarray, up: np.ndarray) -> np.ndarray:
-    """(m,) bool: triangles F whose normal at H (k, 3) points against ``up`` (m, 3)."""
-    a, b, c = H[F[:, 0]], H[F[:, 1]], H[F[:, 2]]
-    return np.einsum("ij,ij->i", np.cross(b - a, c - a), up) <= 0
 
 
 def _matched_boundary(

@@ -19,7 +19,7 @@ import numpy as np
 from embryo_viewer.core.locate import closest_points_fast
 from embryo_viewer.core.mesh import Mesh
 
-__all__ = ["MorphQuality", "morph_quality", "path_triangles"]
+__all__ = ["MorphQuality", "morph_quality", "path_triangles", "triangle_quality"]
 
 
 @dataclass(frozen=True)
@@ -47,6 +47,12 @@ def _normals(P: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     lsum += np.sum((a - c) ** 2, axis=1)
     q = 2.0 * np.sqrt(3.0) * np.linalg.norm(n, axis=1) / np.maximum(lsum, 1e-300)
     return n, q
+
+
+def triangle_quality(P: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """(m,) ``4 sqrt(3) area / sum of squared edges`` of triangles F at P (n, 3):
+    1 for an equilateral triangle, 0 for a degenerate one."""
+    return _normals(P, F)[1]
 
 
 def path_triangles(
