@@ -29,11 +29,12 @@ Every step keeps the source disk map free of folded triangles, so H is one-to-on
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 
 from embryo_viewer.core.cholesky import factor_spd
 from embryo_viewer.core.closest import barycentric, closest_points
@@ -43,12 +44,18 @@ from embryo_viewer.core.harmonic import (
     signed_areas_2d,
 )
 from embryo_viewer.core.junctions import BoundaryMatch
-from embryo_viewer.core.locate import TriangleLocator, closest_points_fast
+from embryo_viewer.core.locate import SurfaceProjector, TriangleLocator, closest_points_fast
 from embryo_viewer.core.mesh import Mesh, vertex_normals
 from embryo_viewer.core.quality import triangle_quality
 from embryo_viewer.core.spread import spread_disk_map
 
-__all__ = ["Correspondence", "harmonic_correspondence"]
+__all__ = [
+    "Correspondence",
+    "harmonic_correspondence",
+    "mend_on_surface",
+    "path_flipped",
+    "triangles_to_mend",
+]
 
 #: a guided triangle covering more than this many times the target area the spread map
 #: gave it has its neighbourhood's pulls let go (at most STRETCH_ROUNDS times)
@@ -58,6 +65,8 @@ STRETCH_ROUNDS = 6
 PATH_STEPS = 50
 #: the least triangle quality a mending step may leave (unless it was lower before)
 MEND_QUALITY = 0.05
+#: a triangle of H below this quality is degenerate and mended like a turned one
+DEGENERATE_QUALITY = 1e-3
 #: how far from H a target vertex may end after a mending step, of the partition's diagonal
 MEND_COVER = 0.005
 
@@ -395,7 +404,7 @@ def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray
     return flipped
 
 
-def _mend_on_surface(
+def mend_on_surface(
     source: Mesh,
     loop: np.ndarray,
     H: np.ndarray,
@@ -403,9 +412,11 @@ def _mend_on_surface(
     frames: np.ndarray,
     rounds: int = 4,
     relax: int = 2,
+    bad: np.ndarray | None = None,
 ) -> tuple[np.ndarray, int]:
-    """H (k, 3) with the triangles whose path ends turned over mended on the target
-    surface; and how many are left.
+    """H (k, 3) with the triangles whose path ends turned over, or that end degenerate,
+    mended on the target surface; and how many are left (``bad``: those triangles,
+    (m,) bool, if known).
 
     What the disk cannot mend: next to a junction, where the target's junction
     curve bends sharply between a triangle's two boundary corners, the free corner
@@ -413,25 +424,32 @@ def _mend_on_surface(
     high as the chord is long, on the side the triangle has after W'(1)); the
     other free corners of the turned triangles move ``relax`` times to the mean of
     their neighbours; all are brought back onto the target by their closest
-    points. A round is kept only when fewer triangles end turned over
+    points. Each cluster of turned triangles (sharing corners) is mended on its
+    own, and kept only when fewer triangles end turned over
     (:func:`path_flipped`), no triangle around the moved corners falls below
-    :data:`MEND_QUALITY` (unless it was below already), and no target vertex ends
-    further from H than before (or than :data:`MEND_COVER` of the diagonal).
-    ``frames`` (K + 1, k, 3) is W'(t) of the source vertices at t = 0, 1/K, ..., 1.
+    :data:`MEND_QUALITY` (unless it was below already), and the target vertices
+    near the moved corners end no further from H than the farthest of them did
+    (or than :data:`MEND_COVER` of the diagonal). ``frames`` (K + 1, k, 3) is W'(t)
+    of the source vertices at t = 0, 1/K, ..., 1.
     """
     F = source.F
+    bad = triangles_to_mend(frames, H, F) if bad is None else bad.copy()
+    if not bad.any():
+        return H, 0
     fixed = np.zeros(source.n_vertices, dtype=bool)
     fixed[loop] = True
     ring = source.vertex_neighbours
     deg = np.asarray(ring.sum(axis=1)).ravel()
-    bad = path_flipped(frames, H, F)
-    cover = float(closest_points_fast(H, F, target.V)[1].max()) if bad.any() else 0.0
-    for _ in range(rounds):
-        if not bad.any():
-            break
+    up_end = _face_normals(Mesh(frames[-1], F))  # each triangle's side after W'(1)
+    lenient = MEND_COVER * target.bbox_diagonal
+    target_tree = cKDTree(target.V)
+    onto = SurfaceProjector(target.V, target.F)  # closest points on the target, built once
+
+    def propose(faces: np.ndarray) -> np.ndarray:
+        """H with the corners of the turned triangles ``faces`` moved (see above)."""
         trial = H.copy()
         pinned = fixed.copy()
-        two = np.flatnonzero(bad & (fixed[F].sum(axis=1) == 2))
+        two = faces[fixed[F[faces]].sum(axis=1) == 2]
         if len(two):
             tri = F[two]
             k = np.argmin(fixed[tri], axis=1)  # the free corner's place in the face
@@ -439,40 +457,85 @@ def _mend_on_surface(
             free = tri[rows, k]
             e0, e1 = tri[rows, (k + 1) % 3], tri[rows, (k + 2) % 3]
             d = H[e1] - H[e0]
-            # the free corner lies left of e0 -> e1 about the triangle's normal; at the
-            # end of the path that normal is the start's carried by W'(1)
-            up = _face_normals(Mesh(frames[-1], F))[two]
-            side = np.cross(up, d)
+            # the free corner lies left of e0 -> e1 about the triangle's normal
+            side = np.cross(up_end[two], d)
             side /= np.maximum(np.linalg.norm(side, axis=1, keepdims=True), 1e-300)
             apex = 0.5 * (H[e0] + H[e1]) + side * np.linalg.norm(d, axis=1, keepdims=True)
-            trial[free] = closest_points_fast(target.V, target.F, apex)[0]
+            trial[free] = onto.closest(apex)[0]
             pinned[free] = True
         near = np.zeros(source.n_vertices, dtype=bool)
-        near[F[bad].ravel()] = True
+        near[F[faces].ravel()] = True
         idx = np.flatnonzero(near & ~pinned)
-        for _it in range(relax):
+        for _ in range(relax):
             if len(idx) == 0:
                 break
-            trial[idx] = closest_points_fast(
-                target.V, target.F, (ring @ trial)[idx] / deg[idx, None]
-            )[0]
-        trial_bad = path_flipped(frames, trial, F)
-        # no sliver for a flip: the triangles around the moved corners keep their shape
-        moved = np.any(trial != H, axis=1)
-        around = moved[F].any(axis=1)
-        if around.any() and triangle_quality(trial, F[around]).min() < min(
-            MEND_QUALITY, float(triangle_quality(H, F[around]).min())
-        ):
+            trial[idx] = onto.closest((ring @ trial)[idx] / deg[idx, None])[0]
+        return trial
+
+    for _ in range(rounds):
+        if not bad.any():
             break
-        if trial_bad.sum() >= bad.sum():
+        kept = False
+        for faces in _clusters(F, bad, source.n_vertices):
+            trial = propose(faces)
+            moved = np.any(trial != H, axis=1)
+            around = np.flatnonzero(moved[F].any(axis=1))
+            if len(around) == 0:
+                continue
+            trial_bad = bad.copy()
+            trial_bad[around] = triangles_to_mend(frames, trial, F[around])
+            if trial_bad.sum() >= bad.sum():
+                continue
+            # no sliver for a flip: the triangles around keep their shape
+            q_new = triangle_quality(trial, F[around]).min()
+            if q_new < min(MEND_QUALITY, float(triangle_quality(H, F[around]).min())):
+                continue
+            # nor a lost corner of the target: no target vertex near the moved corners
+            # ends further from the triangles around them (all others keep theirs)
+            pts = np.vstack([H[moved], trial[moved]])
+            edges = H[F[around]] - H[F[around]][:, [1, 2, 0]]
+            reach = float(np.linalg.norm(edges, axis=2).max())
+            # (a target vertex left uncovered is far from H: look a few MEND_COVER out)
+            near_t = _ball(target_tree, pts, reach + 3.0 * lenient)
+            if len(near_t):
+                # measured on the triangles within two rings of the moved corners
+                local = moved.astype(np.float64)
+                for _ in range(2):
+                    local = ring @ local + local
+                faces_near = F[(local > 0)[F].any(axis=1)]
+                before = closest_points_fast(H, faces_near, target.V[near_t])[1]
+                after = closest_points_fast(trial, faces_near, target.V[near_t])[1]
+                if np.any(after > np.maximum(1.01 * before, lenient)):
+                    continue
+            H, bad, kept = trial, trial_bad, True
+        if not kept:
             break
-        # nor a lost corner of the target: its vertices stay as near to H (or within
-        # MEND_COVER of the partition's size)
-        trial_cover = float(closest_points_fast(trial, F, target.V)[1].max())
-        if trial_cover > max(1.01 * cover, MEND_COVER * target.bbox_diagonal):
-            break
-        H, bad, cover = trial, trial_bad, trial_cover
     return H, int(bad.sum())
+
+
+def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """(m,) bool: triangles F that end the path turned over or degenerate at t = 1
+    (quality below :data:`DEGENERATE_QUALITY`)."""
+    return path_flipped(frames, H, F) | (triangle_quality(H, F) < DEGENERATE_QUALITY)
+
+
+def _ball(tree: cKDTree, points: np.ndarray, r: float) -> np.ndarray:
+    """(j,) int64: the indices of ``tree``'s points within ``r`` of any of ``points``."""
+    hits = tree.query_ball_point(points, r)
+    return np.unique(np.concatenate([np.asarray(h, dtype=np.int64) for h in hits]))
+
+
+def _clusters(F: np.ndarray, bad: np.ndarray, n: int) -> list[np.ndarray]:
+    """The triangles ``bad`` (m,) bool grouped by shared corners: a list of face indices."""
+    faces = np.flatnonzero(bad)
+    # faces joined through their corners: a graph on faces + vertices
+    rows = np.repeat(np.arange(len(faces)), 3)
+    cols = len(faces) + F[faces].ravel()
+    size = len(faces) + n
+    graph = sp.coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(size, size))
+    _, comp = connected_components(graph, directed=False)
+    labels = comp[: len(faces)]
+    return [faces[labels == c] for c in np.unique(labels)]
 
 
 def _matched_boundary(
@@ -497,7 +560,6 @@ def harmonic_correspondence(
     source_landmarks: np.ndarray | None = None,
     target_landmarks: np.ndarray | None = None,
     boundary: BoundaryMatch | None = None,
-    path: Callable[[float], np.ndarray] | None = None,
 ) -> Correspondence:
     """H for every vertex of the (W'-deformed) source partition onto the target partition.
 
@@ -510,9 +572,6 @@ def harmonic_correspondence(
             (:func:`~embryo_viewer.core.junctions.match_boundaries`); the boundary
             vertices are then sent exactly there. Default: both loops by arc
             length, started at the target point nearest the first source vertex.
-        path: ``path(t)`` (k, 3), W'(t) of the source partition's vertices before the
-            deformation (``path(1)`` is ``source.V``); with it the triangles that
-            would end the path turned over are mended (step 6).
     """
     sloop, tloop = boundary_loop(source.F), boundary_loop(target.F)
     Hb = None
@@ -548,7 +607,4 @@ def harmonic_correspondence(
         moved = _uv_of_points(source, Us, source_landmarks)
         err = float(np.sqrt(np.mean(np.sum((moved - dst_uv) ** 2, axis=1))))
     Us, H, turned = _untangle(source, sloop, Us, target, TriangleLocator(Ut, target.F), Hb)
-    if path is not None:
-        frames = np.stack([path(k / PATH_STEPS) for k in range(PATH_STEPS + 1)])
-        H, turned = _mend_on_surface(source, sloop, H, target, frames)
     return Correspondence(H, Us, Ut, lam, err, folds, turned, (sspread.rounds, tspread.rounds))

@@ -13,7 +13,7 @@ from itertools import chain
 import numpy as np
 from scipy.spatial import cKDTree
 
-__all__ = ["TriangleLocator", "closest_faces", "closest_points_fast"]
+__all__ = ["SurfaceProjector", "TriangleLocator", "closest_faces", "closest_points_fast"]
 
 
 def _barycentric_2d(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
@@ -95,58 +95,76 @@ class TriangleLocator:
         return best_face, best_bary
 
 
-def closest_points_fast(
-    V: np.ndarray, F: np.ndarray, points: np.ndarray, k: int = 8, return_face: bool = False
-) -> tuple[np.ndarray, ...]:
-    """Exact closest surface points for many queries, (q, 3) points and (q,) distances
-    (and (q,) int64 faces with ``return_face``).
+class SurfaceProjector:
+    """Exact closest points on the surface (V (n, 3), F (m, 3)), its search trees
+    built once for many calls of :meth:`closest`.
 
     A first guess from the ``k`` faces nearest by centroid gives a distance d;
     every face that could hold a closer point has its centroid within d + its
     centroid-to-corner radius, so those are all tested: the faces up to twice the
     median radius against the largest radius among them, the rest against theirs.
     """
-    from embryo_viewer.core.closest import _closest_on_triangles_batch
 
-    points = np.asarray(points, dtype=np.float64)
-    tri = V[F]
-    cen = tri.mean(axis=1)
-    tree = cKDTree(cen)
-    _, near = tree.query(points, k=min(k, len(F)))
-    near = near.reshape(len(points), -1)
-    best = np.full(len(points), np.inf)
-    out = np.zeros_like(points)
-    face = np.zeros(len(points), dtype=np.int64)
-    for j in range(near.shape[1]):
-        t = tri[near[:, j]]
-        q = _closest_on_triangles_batch(points, t[:, 0], t[:, 1], t[:, 2])
-        d = np.linalg.norm(q - points, axis=1)
-        better = d < best
-        out[better], best[better], face[better] = q[better], d[better], near[better, j]
-    # every face that could hold a closer point has its centroid within best + its
-    # radius: faces are grouped by radius (a few large ones would widen every query)
-    radius = np.max(np.linalg.norm(tri - cen[:, None, :], axis=2), axis=1)
-    split = 2.0 * float(np.median(radius))
-    for group in (np.flatnonzero(radius <= split), np.flatnonzero(radius > split)):
-        if len(group) == 0:
-            continue
-        gtree = cKDTree(cen[group])
-        cand = gtree.query_ball_point(points, best + float(radius[group].max()))
-        counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
-        qi = np.repeat(np.arange(len(points)), counts)
-        fi = group[np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))]
-        for s0 in range(0, len(qi), 500_000):
-            qq, ff = qi[s0 : s0 + 500_000], fi[s0 : s0 + 500_000]
-            t = tri[ff]
-            q = _closest_on_triangles_batch(points[qq], t[:, 0], t[:, 1], t[:, 2])
-            d = np.linalg.norm(q - points[qq], axis=1)
-            order = np.lexsort((d, qq))
-            first = np.unique(qq[order], return_index=True)[1]
-            sel = order[first]
-            idx = qq[sel]
-            better = d[sel] < best[idx]
-            out[idx[better]], best[idx[better]] = q[sel][better], d[sel][better]
-            face[idx[better]] = ff[sel][better]
+    def __init__(self, V: np.ndarray, F: np.ndarray, k: int = 8) -> None:
+        self.tri = np.asarray(V, dtype=np.float64)[F]
+        cen = self.tri.mean(axis=1)
+        self.k = min(k, len(F))
+        self.tree = cKDTree(cen)
+        self.radius = np.max(np.linalg.norm(self.tri - cen[:, None, :], axis=2), axis=1)
+        split = 2.0 * float(np.median(self.radius))
+        # faces grouped by radius: a few large ones would widen every query
+        self.groups = []
+        for group in (np.flatnonzero(self.radius <= split), np.flatnonzero(self.radius > split)):
+            if len(group):
+                self.groups.append((group, cKDTree(cen[group]), float(self.radius[group].max())))
+
+    def closest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Closest points (q, 3), distances (q,) and faces (q,) int64 of ``points`` (q, 3)."""
+        from embryo_viewer.core.closest import _closest_on_triangles_batch
+
+        points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        tri = self.tri
+        best = np.full(len(points), np.inf)
+        out = np.zeros_like(points)
+        face = np.zeros(len(points), dtype=np.int64)
+        if len(points) == 0:
+            return out, best, face
+        _, near = self.tree.query(points, k=self.k)
+        near = near.reshape(len(points), -1)
+        for j in range(near.shape[1]):
+            t = tri[near[:, j]]
+            q = _closest_on_triangles_batch(points, t[:, 0], t[:, 1], t[:, 2])
+            d = np.linalg.norm(q - points, axis=1)
+            better = d < best
+            out[better], best[better], face[better] = q[better], d[better], near[better, j]
+        for group, gtree, rmax in self.groups:
+            cand = gtree.query_ball_point(points, best + rmax)
+            counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
+            qi = np.repeat(np.arange(len(points)), counts)
+            fi = group[
+                np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
+            ]
+            for s0 in range(0, len(qi), 500_000):
+                qq, ff = qi[s0 : s0 + 500_000], fi[s0 : s0 + 500_000]
+                t = tri[ff]
+                q = _closest_on_triangles_batch(points[qq], t[:, 0], t[:, 1], t[:, 2])
+                d = np.linalg.norm(q - points[qq], axis=1)
+                order = np.lexsort((d, qq))
+                first = np.unique(qq[order], return_index=True)[1]
+                sel = order[first]
+                idx = qq[sel]
+                better = d[sel] < best[idx]
+                out[idx[better]], best[idx[better]] = q[sel][better], d[sel][better]
+                face[idx[better]] = ff[sel][better]
+        return out, best, face
+
+
+def closest_points_fast(
+    V: np.ndarray, F: np.ndarray, points: np.ndarray, k: int = 8, return_face: bool = False
+) -> tuple[np.ndarray, ...]:
+    """Exact closest surface points for many queries, (q, 3) points and (q,) distances
+    (and (q,) int64 faces with ``return_face``); see :class:`SurfaceProjector`."""
+    out, best, face = SurfaceProjector(V, F, k).closest(points)
     if return_face:
         return out, best, face
     return out, best

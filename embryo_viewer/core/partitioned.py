@@ -19,11 +19,17 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
+from embryo_viewer.core.correspond import (
+    PATH_STEPS,
+    Correspondence,
+    harmonic_correspondence,
+    mend_on_surface,
+    triangles_to_mend,
+)
 from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import (
@@ -34,6 +40,7 @@ from embryo_viewer.core.fit import (
     fit_landmarks,
     fit_model_group,
 )
+from embryo_viewer.core.harmonic import boundary_loop
 from embryo_viewer.core.junctions import match_boundaries
 from embryo_viewer.core.locate import closest_faces
 from embryo_viewer.core.mesh import Mesh
@@ -296,7 +303,6 @@ def _correspondence_job(
         warp.apply(src_lm, 1.0),
         dst_lm,
         match,
-        path=lambda t: warp.apply(sub_s.V, t),
     )
     return verts, corr
 
@@ -470,9 +476,81 @@ def build_partitioned_morphs(
         )
         for pid in ids
     ]
-    out: dict[str, PartitionedMorph] = {}
     for method in methods:
         if method not in ("linear", "proposed"):
             raise InputError(f"unknown method {method!r}")
-        out[method] = PartitionedMorph(method, source.V, pieces, spec)
+    pieces = _mend_pieces(source, target, spec, pieces)
+    return {method: PartitionedMorph(method, source.V, pieces, spec) for method in methods}
+
+
+def _mend_pieces(
+    source: Mesh, target: Mesh, spec: PartitionSpec, pieces: list[_Piece]
+) -> list[_Piece]:
+    """The pieces with H mended where the proposed path ends a triangle turned over
+    (:func:`~embryo_viewer.core.correspond.mend_on_surface`).
+
+    The path is the whole morph's, junctions averaged: a junction vertex follows
+    the mean of its partitions' W'(t), which a partition's own path does not see.
+    Junction vertices are not moved, so the partitions still agree on them.
+    """
+    n = source.n_vertices
+    counts = np.zeros(n)
+    for p in pieces:
+        counts[p.verts] += 1
+    # W'(t) averaged over the partitions of each vertex, at t = k / PATH_STEPS
+    frames = np.zeros((PATH_STEPS + 1, n, 3))
+    for p in pieces:
+        ev = WarpEvaluator(p.warp, source.V[p.verts])
+        for k in range(PATH_STEPS + 1):
+            frames[k, p.verts] += ev(k / PATH_STEPS)
+    frames /= counts[None, :, None]
+    H = np.zeros((n, 3))
+    for p in pieces:
+        H[p.verts] += p.H
+    H /= counts[:, None]
+    bad = triangles_to_mend(frames, H, source.F)
+    todo = [p for p in pieces if p.correspondence is not None and bad[spec.source == p.pid].any()]
+    mended = run_jobs(
+        _mend_job,
+        [
+            (
+                source,
+                target,
+                spec.source,
+                spec.target,
+                p.pid,
+                p.H,
+                frames[:, p.verts],
+                bad[spec.source == p.pid],
+            )
+            for p in todo
+        ],
+    )
+    by_pid = {p.pid: r for p, r in zip(todo, mended, strict=True)}
+    out = []
+    for p in pieces:
+        if p.pid not in by_pid:
+            out.append(p)
+            continue
+        Hp, left = by_pid[p.pid]
+        assert p.correspondence is not None
+        corr = replace(p.correspondence, H=Hp, turned=left)
+        out.append(replace(p, H=Hp, correspondence=corr))
     return out
+
+
+def _mend_job(
+    source: Mesh,
+    target: Mesh,
+    source_labels: np.ndarray,
+    target_labels: np.ndarray,
+    pid: int,
+    H: np.ndarray,
+    frames: np.ndarray,
+    bad: np.ndarray,
+) -> tuple[np.ndarray, int]:
+    """The mending step of partition ``pid`` (run in a worker process): H and the
+    triangles left turned over."""
+    sub_s, _ = submesh(source, source_labels == pid)
+    sub_t, _ = submesh(target, target_labels == pid)
+    return mend_on_surface(sub_s, boundary_loop(sub_s.F), H, sub_t, frames, bad=bad)

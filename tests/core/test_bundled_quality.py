@@ -1,7 +1,9 @@
-"""The whole method on two bundled whole-embryo pairs (30,000 faces each, 8 partitions):
-W(1) on the target, covering it, nothing turned over on the way, the landmarks where
-they belong. Stage 19 -> 20 had 3 triangles ending turned over at junctions before the
-mending step on the target surface. Numbers for every pair: docs/method.md section 5."""
+"""The whole method on three bundled whole-embryo pairs (30,000 faces each, 8
+partitions): W(1) on the target, covering it, nothing turned over or degenerate on the
+way, the landmarks where they belong. Before the mending step on the target surface,
+stage 18 -> 19 had 2 triangles ending turned over and one ending degenerate (quality
+1e-15, at a junction), and stage 19 -> 20 had 3 ending turned over. Numbers for every
+pair: docs/method.md section 5."""
 
 from __future__ import annotations
 
@@ -18,7 +20,7 @@ from embryo_viewer.io.project import load_project
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 
 
-@pytest.mark.parametrize("pair", ["stage17_18", "stage19_20"])
+@pytest.mark.parametrize("pair", ["stage17_18", "stage18_19", "stage19_20"])
 def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None:
     p = load_project(SERIES / f"{pair}.evp.json")
     src, dst = p.landmark_arrays()
