@@ -20,9 +20,11 @@ showed to be needed (docs/method.md §5):
    barycentric position on the target surface is H. Triangles that land turned
    over (a chord cutting a corner of the target's boundary curve) are relaxed
    in the disk (``_untangle``).
-6. Mending. Given the partition's path W'(t), the triangles that end it turned
-   over are mended on the target surface (``_mend_on_surface``), where the
-   disk cannot: a free corner behind a boundary chord goes in front of it.
+6. Mending (:func:`mend_on_surface`, called by
+   :mod:`embryo_viewer.core.partitioned` once every partition has its H, on the
+   whole morph's path). Triangles that end the path turned over or degenerate
+   are mended on the target surface, where the disk cannot: a free corner
+   behind a boundary chord goes in front of it.
 
 Every step keeps the source disk map free of folded triangles, so H is one-to-one.
 """
@@ -61,8 +63,8 @@ __all__ = [
 #: gave it has its neighbourhood's pulls let go (at most STRETCH_ROUNDS times)
 STRETCH_LIMIT = 3.0
 STRETCH_ROUNDS = 6
-#: steps of the partition's path on which the mending step checks the flips
-PATH_STEPS = 50
+#: steps of the morph's path on which the mending step checks the flips
+PATH_STEPS = 100
 #: the least triangle quality a mending step may leave (unless it was lower before)
 MEND_QUALITY = 0.05
 #: a triangle of H below this quality is degenerate and mended like a turned one
@@ -82,9 +84,11 @@ class Correspondence:
             inf when the pulls could not be kept and the warped spread map is used).
         landmark_error_uv: RMS distance of the landmark images in the disk (radius 1).
         folds: triangles of the source disk map that are folded (0: H is one-to-one).
-        turned: source triangles left turned over: those that end the partition's
-            path turned over (:func:`path_flipped`) when the path was given, else
-            those that land against their W'(1) orientation after ``_untangle``.
+        turned: source triangles left turned over: from :func:`harmonic_correspondence`,
+            those that land against their W'(1) orientation after ``_untangle``;
+            in a morph's pieces (:mod:`embryo_viewer.core.partitioned`), those still
+            ending the whole path turned over or degenerate after the mending step
+            (:func:`triangles_to_mend`).
         spread_rounds: re-weighting rounds of the source and target spread maps.
     """
 

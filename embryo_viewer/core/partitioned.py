@@ -487,44 +487,18 @@ def _mend_pieces(
     source: Mesh, target: Mesh, spec: PartitionSpec, pieces: list[_Piece]
 ) -> list[_Piece]:
     """The pieces with H mended where the proposed path ends a triangle turned over
-    (:func:`~embryo_viewer.core.correspond.mend_on_surface`).
+    or degenerate (:func:`~embryo_viewer.core.correspond.mend_on_surface`), one job
+    per partition on the worker processes.
 
     The path is the whole morph's, junctions averaged: a junction vertex follows
     the mean of its partitions' W'(t), which a partition's own path does not see.
     Junction vertices are not moved, so the partitions still agree on them.
     """
-    n = source.n_vertices
-    counts = np.zeros(n)
-    for p in pieces:
-        counts[p.verts] += 1
-    # W'(t) averaged over the partitions of each vertex, at t = k / PATH_STEPS
-    frames = np.zeros((PATH_STEPS + 1, n, 3))
-    for p in pieces:
-        ev = WarpEvaluator(p.warp, source.V[p.verts])
-        for k in range(PATH_STEPS + 1):
-            frames[k, p.verts] += ev(k / PATH_STEPS)
-    frames /= counts[None, :, None]
-    H = np.zeros((n, 3))
-    for p in pieces:
-        H[p.verts] += p.H
-    H /= counts[:, None]
-    bad = triangles_to_mend(frames, H, source.F)
-    todo = [p for p in pieces if p.correspondence is not None and bad[spec.source == p.pid].any()]
+    warps = {p.pid: p.warp for p in pieces}
+    todo = [p for p in pieces if p.correspondence is not None and p.warp is not None]
     mended = run_jobs(
         _mend_job,
-        [
-            (
-                source,
-                target,
-                spec.source,
-                spec.target,
-                p.pid,
-                p.H,
-                frames[:, p.verts],
-                bad[spec.source == p.pid],
-            )
-            for p in todo
-        ],
+        [(source, target, spec.source, spec.target, p.pid, p.H, warps) for p in todo],
     )
     by_pid = {p.pid: r for p, r in zip(todo, mended, strict=True)}
     out = []
@@ -532,8 +506,8 @@ def _mend_pieces(
         if p.pid not in by_pid:
             out.append(p)
             continue
-        Hp, left = by_pid[p.pid]
         assert p.correspondence is not None
+        Hp, left = by_pid[p.pid]
         corr = replace(p.correspondence, H=Hp, turned=left)
         out.append(replace(p, H=Hp, correspondence=corr))
     return out
@@ -546,11 +520,35 @@ def _mend_job(
     target_labels: np.ndarray,
     pid: int,
     H: np.ndarray,
-    frames: np.ndarray,
-    bad: np.ndarray,
+    warps: dict[int, Composite | None],
 ) -> tuple[np.ndarray, int]:
     """The mending step of partition ``pid`` (run in a worker process): H and the
-    triangles left turned over."""
-    sub_s, _ = submesh(source, source_labels == pid)
+    triangles left to mend.
+
+    The partition's part of the whole path: W'_pid(t) for its own vertices, the
+    mean over their partitions' W'(t) for its junction vertices.
+    """
+    faces = source_labels == pid
+    sub_s, verts = submesh(source, faces)
+    Vp = source.V[verts]
+    warp = warps[pid]
+    assert warp is not None
+    frames = np.stack([warp.apply(Vp, k / PATH_STEPS) for k in range(PATH_STEPS + 1)])
+    count = np.ones(len(verts))
+    local = np.full(source.n_vertices, -1, dtype=np.int64)
+    local[verts] = np.arange(len(verts))
+    for q, wq in warps.items():
+        if q == pid or wq is None:
+            continue
+        shared = local[np.intersect1d(verts, np.unique(source.F[source_labels == q]))]
+        if len(shared) == 0:
+            continue
+        for k in range(PATH_STEPS + 1):
+            frames[k, shared] += wq.apply(Vp[shared], k / PATH_STEPS)
+        count[shared] += 1
+    frames /= count[None, :, None]
+    bad = triangles_to_mend(frames, H, sub_s.F)
+    if not bad.any():
+        return H, 0
     sub_t, _ = submesh(target, target_labels == pid)
     return mend_on_surface(sub_s, boundary_loop(sub_s.F), H, sub_t, frames, bad=bad)

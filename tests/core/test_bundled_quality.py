@@ -37,6 +37,8 @@ def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None
     assert q.max_distance_to_target < 1e-6
     assert q.hausdorff_target_to_result < 0.01  # was 2.9% with plain harmonic maps
     assert q.flipped_faces == 0
+    # and the report agrees: nothing left for the mending step in any partition
+    assert [p.correspondence.turned for p in morph.pieces] == [0] * len(morph.pieces)
     assert q.min_triangle_quality > 1e-3
     assert morph.spec.ears_moved > 0
     # the landmarks carried by W(1) end near their targets (0.4% of the diagonal today)
