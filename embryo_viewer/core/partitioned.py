@@ -377,7 +377,7 @@ def build_partitioned_morphs(
         for pid in own
     ]
     n_fits = len(tasks)
-    total = n_fits + len(ids)
+    total = n_fits + len(ids) + 1  # the fits, the correspondences, the mending step
     steps = [0]
     of_all: list[FitResult | FitError] = []
 
@@ -480,6 +480,7 @@ def build_partitioned_morphs(
         if method not in ("linear", "proposed"):
             raise InputError(f"unknown method {method!r}")
     pieces = _mend_pieces(source, target, spec, pieces)
+    step("triangles turned over mended on the target")
     return {method: PartitionedMorph(method, source.V, pieces, spec) for method in methods}
 
 
