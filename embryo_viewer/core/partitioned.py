@@ -8,7 +8,9 @@
    partition with fewer than 4 usable landmarks uses the fit over all
    landmarks, and says so).
 3. H_p: harmonic-map correspondence of the W'_p-deformed source partition onto
-   the target partition (:mod:`correspond`).
+   the target partition (:mod:`correspond`); then, on the whole morph's path,
+   the triangles that end it turned over or degenerate are mended on the target
+   surface (:func:`~embryo_viewer.core.correspond.mend_on_surface`).
 4. Junctions: a vertex shared by several partitions gets the average of the
    positions they give it, at every t; the mesh keeps the source's connectivity.
 
