@@ -385,10 +385,11 @@ def _untangle(
 def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
     """(m,) bool: triangles F that end the path turned over (an odd number of turns).
 
-    The path of the partition is ``frames[k] + t_k (H - frames[-1])`` at t_k = k / K,
-    with ``frames`` (K + 1, n, 3) the W'(t_k)-deformed source: W(t) before the
-    junctions are averaged. A triangle turns between two steps when its normals
-    there point against each other, as ``evaluate``'s ``flipped_faces`` counts it.
+    The path is ``frames[k] + t_k (H - frames[-1])`` at t_k = k / K, with ``frames``
+    (K + 1, n, 3) the W'(t_k)-deformed source (in a morph, W' averaged at the
+    junctions, so that this is the morph's W(t)). A triangle turns between two steps
+    when its normals there point against each other, as ``evaluate``'s
+    ``flipped_faces`` counts it.
     """
     K = len(frames) - 1
     R = H - frames[-1]
@@ -428,12 +429,12 @@ def mend_on_surface(
     high as the chord is long, on the side the triangle has after W'(1)); the
     other free corners of the turned triangles move ``relax`` times to the mean of
     their neighbours; all are brought back onto the target by their closest
-    points. Each cluster of turned triangles (sharing corners) is mended on its
-    own, and kept only when fewer triangles end turned over
-    (:func:`path_flipped`), no triangle around the moved corners falls below
-    :data:`MEND_QUALITY` (unless it was below already), and the target vertices
-    near the moved corners end no further from H than the farthest of them did
-    (or than :data:`MEND_COVER` of the diagonal). ``frames`` (K + 1, k, 3) is W'(t)
+    points. Each cluster of such triangles (sharing corners) is mended on its own,
+    and kept only when fewer triangles are left to mend (:func:`triangles_to_mend`),
+    no triangle around the moved corners falls below :data:`MEND_QUALITY` (unless
+    it was below already), and no target vertex near the moved corners ends
+    further from the triangles around them than it was (beyond :data:`MEND_COVER`
+    of the diagonal). ``frames`` (K + 1, k, 3) is W'(t)
     of the source vertices at t = 0, 1/K, ..., 1.
     """
     F = source.F

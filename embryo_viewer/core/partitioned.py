@@ -299,13 +299,7 @@ def _correspondence_job(
     moved_all = np.array(source.V)
     moved_all[verts] = moved.V
     match = match_boundaries(source, target, source_labels, target_labels, pid, moved_all)
-    corr = harmonic_correspondence(
-        moved,
-        sub_t,
-        warp.apply(src_lm, 1.0),
-        dst_lm,
-        match,
-    )
+    corr = harmonic_correspondence(moved, sub_t, warp.apply(src_lm, 1.0), dst_lm, match)
     return verts, corr
 
 
