@@ -117,6 +117,15 @@ def _nearest_to_folds(points: np.ndarray, U: np.ndarray, F: np.ndarray, bad: np.
     return int(np.argmin(np.min(np.linalg.norm(points[:, None] - centre[None], axis=2), axis=1)))
 
 
+def _around(ring: sp.spmatrix, marked: np.ndarray, rings: int) -> np.ndarray:
+    """(n,) bool: the ``marked`` vertices ((n,) bool) and those within ``rings`` edges
+    of them, over the vertex adjacency ``ring`` (:attr:`Mesh.vertex_neighbours`)."""
+    x = np.asarray(marked, dtype=np.float64)
+    for _ in range(rings):
+        x = ring @ x + x
+    return x > 0
+
+
 def _face_normals(mesh: Mesh) -> np.ndarray:
     a, b, cc = (mesh.V[mesh.F[:, i]] for i in range(3))
     n = np.cross(b - a, cc - a)
@@ -221,10 +230,9 @@ def _guided_map(
     ring = source.vertex_neighbours
     # no pull next to the boundary (two rings): a pull there goes to the target's
     # boundary and would squash the vertex onto it; the smoothing spaces them
-    edge = np.zeros(source.n_vertices)
-    edge[loop] = 1.0
-    edge = ring @ (ring @ edge + edge) + edge
-    w[edge > 0] = 0.0
+    on_loop = np.zeros(source.n_vertices, dtype=bool)
+    on_loop[loop] = True
+    w[_around(ring, on_loop, 2)] = 0.0
     if len(anchor_verts):
         s[anchor_verts] = anchor_uv
         w[anchor_verts] = 50.0
@@ -262,19 +270,19 @@ def _guided_map(
     def release(ww: np.ndarray, tris: np.ndarray, keep_anchors: bool, U: np.ndarray) -> bool:
         """Let go of the pulls on the triangles ``tris`` of the map ``U`` and two rings
         around them."""
-        near = np.zeros(source.n_vertices)
-        near[np.unique(F[tris])] = 1.0
-        near = ring @ (ring @ near + near) + near
+        corners = np.zeros(source.n_vertices, dtype=bool)
+        corners[F[tris].ravel()] = True
+        near = _around(ring, corners, 2)
         if keep_anchors:
-            near[anchor_verts] = 0.0
-        if not (ww[near > 0] > 0).any():
+            near[anchor_verts] = False
+        if not (ww[near] > 0).any():
             held = anchor_verts[ww[anchor_verts] > 0] if not keep_anchors else anchor_verts[:0]
             if len(held) == 0:
                 return False
             # a landmark pulls the map over further away: the one nearest the folds goes
             ww[held[_nearest_to_folds(U[held], U, F, tris)]] = 0.0
             return True
-        ww[near > 0] = 0.0
+        ww[near] = 0.0
         return True
 
     tries = [w]
@@ -356,9 +364,9 @@ def _untangle(
         bad = np.einsum("ij,ij->i", np.cross(b - a, c - a), normals) <= 0
         if not bad.any():
             break
-        move = np.zeros(source.n_vertices)
-        move[F[bad].ravel()] = 1.0
-        move = (ring @ move + move > 0) & ~fixed
+        corners = np.zeros(source.n_vertices, dtype=bool)
+        corners[F[bad].ravel()] = True
+        move = _around(ring, corners, 1) & ~fixed
         if not move.any():
             break
         trial = U.copy()
@@ -504,10 +512,7 @@ def mend_on_surface(
             near_t = _ball(target_tree, pts, reach + 3.0 * lenient)
             if len(near_t):
                 # measured on the triangles within two rings of the moved corners
-                local = moved.astype(np.float64)
-                for _ in range(2):
-                    local = ring @ local + local
-                faces_near = F[(local > 0)[F].any(axis=1)]
+                faces_near = F[_around(ring, moved, 2)[F].any(axis=1)]
                 before = closest_points_fast(H, faces_near, target.V[near_t])[1]
                 after = closest_points_fast(trial, faces_near, target.V[near_t])[1]
                 if np.any(after > np.maximum(1.01 * before, lenient)):
