@@ -48,7 +48,7 @@ from embryo_viewer.core.harmonic import (
 from embryo_viewer.core.junctions import BoundaryMatch
 from embryo_viewer.core.locate import SurfaceProjector, TriangleLocator, closest_points_fast
 from embryo_viewer.core.mesh import Mesh, vertex_normals
-from embryo_viewer.core.quality import triangle_quality
+from embryo_viewer.core.quality import path_triangles, triangle_quality
 from embryo_viewer.core.spread import spread_disk_map
 
 __all__ = [
@@ -395,25 +395,13 @@ def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray
 
     The path is ``frames[k] + t_k (H - frames[-1])`` at t_k = k / K, with ``frames``
     (K + 1, n, 3) the W'(t_k)-deformed source (in a morph, W' averaged at the
-    junctions, so that this is the morph's W(t)). A triangle turns between two steps
-    when its normals there point against each other, as ``evaluate``'s
-    ``flipped_faces`` counts it.
+    junctions, so that this is the morph's W(t)). Counted by
+    :func:`~embryo_viewer.core.quality.path_triangles`, the walk behind ``evaluate``'s
+    ``flipped_faces``.
     """
     K = len(frames) - 1
     R = H - frames[-1]
-    tiny = 1e-24 * float(np.ptp(frames[0], axis=0).max()) ** 4  # |n|^2 of a degenerate one
-    prev = np.zeros((len(F), 3))
-    seen = np.zeros(len(F), dtype=bool)  # has had a proper normal
-    flipped = np.zeros(len(F), dtype=bool)
-    for k in range(K + 1):
-        P = frames[k] + (k / K) * R
-        a, b, c = P[F[:, 0]], P[F[:, 1]], P[F[:, 2]]
-        n = np.cross(b - a, c - a)
-        # a triangle degenerate at a step keeps its last proper normal (as evaluate does)
-        ok = np.einsum("ij,ij->i", n, n) > tiny
-        flipped ^= ok & seen & (np.einsum("ij,ij->i", n, prev) <= 0)
-        prev[ok] = n[ok]
-        seen |= ok
+    _, _, flipped = path_triangles(lambda t: frames[round(t * K)] + t * R, F, K, quality=False)
     return flipped
 
 

@@ -56,25 +56,36 @@ def triangle_quality(P: np.ndarray, F: np.ndarray) -> np.ndarray:
 
 
 def path_triangles(
-    evaluate: Callable[[float], np.ndarray], F: np.ndarray, steps: int = 100
+    evaluate: Callable[[float], np.ndarray],
+    F: np.ndarray,
+    steps: int = 100,
+    quality: bool = True,
 ) -> tuple[int, float, np.ndarray]:
     """Walk t = k / steps: the most flipped triangles at a step, the smallest triangle
-    quality, and the (m,) bool triangles flipped at t = 1."""
+    quality (nan with ``quality=False``, which skips it), and the (m,) bool triangles
+    flipped at t = 1."""
+
+    def normals(P: np.ndarray) -> tuple[np.ndarray, float]:
+        if quality:
+            n, q = _normals(P, F)
+            return n, float(q.min())
+        a, b, c = P[F[:, 0]], P[F[:, 1]], P[F[:, 2]]
+        return np.cross(b - a, c - a), float("nan")
+
     P0 = evaluate(0.0)
-    ref, q0 = _normals(P0, F)
-    qmin = float(q0.min())
+    ref, qmin = normals(P0)
     tiny = 1e-24 * float(np.ptp(P0, axis=0).max()) ** 4  # |n|^2 of a degenerate triangle
     flipped = np.zeros(len(F), dtype=bool)
     worst = 0
     for k in range(1, steps + 1):
-        n, q = _normals(evaluate(k / steps), F)
+        n, q = normals(evaluate(k / steps))
         # a triangle degenerate at this step keeps its last proper normal as reference
         ok = np.einsum("ij,ij->i", n, n) > tiny
         turned = ok & (np.einsum("ij,ij->i", n, ref) <= 0)
         flipped ^= turned
         ref[ok] = n[ok]
         worst = max(worst, int(np.count_nonzero(flipped)))
-        qmin = min(qmin, float(q.min()))
+        qmin = min(qmin, q)
     return worst, qmin, flipped
 
 
