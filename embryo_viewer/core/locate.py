@@ -107,7 +107,7 @@ class SurfaceProjector:
 
     def __init__(self, V: np.ndarray, F: np.ndarray, k: int = 8) -> None:
         self.tri = np.asarray(V, dtype=np.float64)[F]
-        cen = self.tri.mean(axis=1)
+        self.centroids = cen = self.tri.mean(axis=1)
         self.k = min(k, len(F))
         self.tree = cKDTree(cen)
         self.radius = np.max(np.linalg.norm(self.tri - cen[:, None, :], axis=2), axis=1)
@@ -175,16 +175,15 @@ def closest_faces(V: np.ndarray, F: np.ndarray, points: np.ndarray) -> np.ndarra
     :func:`~embryo_viewer.core.closest.closest_points` picks it (the lowest face index
     among equally near faces, e.g. at a vertex or edge that faces share), but testing
     only the faces that can be nearest: those whose centroid lies within the distance
-    found by :func:`closest_points_fast` plus their centroid-to-corner radius."""
+    found by :class:`SurfaceProjector` plus their centroid-to-corner radius."""
     from embryo_viewer.core.closest import _closest_on_triangles
 
     points = np.atleast_2d(np.asarray(points, dtype=np.float64))
     if len(points) == 0:
         return np.zeros(0, dtype=np.int64)
-    _, dist = closest_points_fast(V, F, points)
-    tri = V[F]
-    cen = tri.mean(axis=1)
-    radius = np.max(np.linalg.norm(tri - cen[:, None, :], axis=2), axis=1)
+    proj = SurfaceProjector(V, F)
+    _, dist, _ = proj.closest(points)
+    tri, cen, radius = proj.tri, proj.centroids, proj.radius
     margin = 1e-9 * float(np.ptp(V, axis=0).max())  # rounding between the two searches
     out = np.empty(len(points), dtype=np.int64)
     for i, p in enumerate(points):  # a few landmarks; vectorised over the faces
