@@ -530,7 +530,9 @@ def _mend_job(
     Vp = source.V[verts]
     warp = warps[pid]
     assert warp is not None
-    frames = np.stack([warp.apply(Vp, k / PATH_STEPS) for k in range(PATH_STEPS + 1)])
+    # the evaluator the morph itself walks with (the same positions, less work)
+    ev = WarpEvaluator(warp, Vp)
+    frames = np.stack([ev(k / PATH_STEPS) for k in range(PATH_STEPS + 1)])
     count = np.ones(len(verts))
     local = np.full(source.n_vertices, -1, dtype=np.int64)
     local[verts] = np.arange(len(verts))
@@ -540,8 +542,9 @@ def _mend_job(
         shared = local[np.intersect1d(verts, np.unique(source.F[source_labels == q]))]
         if len(shared) == 0:
             continue
+        ev_q = WarpEvaluator(wq, Vp[shared])
         for k in range(PATH_STEPS + 1):
-            frames[k, shared] += wq.apply(Vp[shared], k / PATH_STEPS)
+            frames[k, shared] += ev_q(k / PATH_STEPS)
         count[shared] += 1
     frames /= count[None, :, None]
     bad = triangles_to_mend(frames, H, sub_s.F)
