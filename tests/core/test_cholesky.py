@@ -8,35 +8,29 @@ import scipy.sparse as sp
 
 from embryo_viewer.core import cholesky
 from embryo_viewer.core.cholesky import factor_spd, have_cholmod
-from embryo_viewer.core.harmonic import cotangent_laplacian
+from embryo_viewer.core.harmonic import boundary_loop, cotangent_laplacian
+from tests.core.test_select import _grid
 
 
-def _grid_system(n_side: int = 30) -> tuple[sp.csc_matrix, np.ndarray]:
+def _grid_system(n: int = 29) -> sp.csc_matrix:
     """Minus the interior block of a bumpy grid's cotangent Laplacian (SPD)."""
-    g = np.linspace(-1, 1, n_side)
-    xx, yy = np.meshgrid(g, g)
-    V = np.column_stack([xx.ravel(), yy.ravel(), 0.2 * np.sin(3 * xx.ravel()) * yy.ravel()])
-    i = np.arange(n_side - 1)[:, None] * n_side
-    j = np.arange(n_side - 1)[None, :]
-    a, b = i + j, i + j + 1
-    c, d = a + n_side, b + n_side
-    F = np.concatenate(
-        [np.stack([a, b, d], -1).reshape(-1, 3), np.stack([a, d, c], -1).reshape(-1, 3)]
-    )
-    L = cotangent_laplacian(V, F).tocsc()
-    inner = np.flatnonzero((np.abs(xx.ravel()) < 1) & (np.abs(yy.ravel()) < 1))
-    return (-L[inner][:, inner]).tocsc(), inner
+    grid = _grid(n)
+    V = grid.V.copy()
+    V[:, 2] = 0.2 * np.sin(3 * V[:, 0]) * V[:, 1]
+    L = cotangent_laplacian(V, grid.F).tocsc()
+    inner = np.setdiff1d(np.arange(len(V)), boundary_loop(grid.F))
+    return (-L[inner][:, inner]).tocsc()
 
 
 def test_cholmod_is_the_solver_in_use() -> None:
     assert have_cholmod()
-    A, _ = _grid_system(8)
+    A = _grid_system(7)
     assert isinstance(factor_spd(A), cholesky._CholmodFactor)
 
 
 @pytest.mark.parametrize("shape", [(1,), (2,), (3,)])
 def test_solves_match_and_fallback(shape: tuple[int], monkeypatch: pytest.MonkeyPatch) -> None:
-    A, _ = _grid_system()
+    A = _grid_system()
     rng = np.random.default_rng(3)
     b = rng.normal(size=(A.shape[0],) if shape == (1,) else (A.shape[0], shape[0]))
     x = factor_spd(A).solve(b)
@@ -57,6 +51,6 @@ def test_indefinite_matrix_falls_back_to_lu() -> None:
 
 
 def test_wrong_rhs_length_is_an_error() -> None:
-    A, _ = _grid_system(8)
+    A = _grid_system(7)
     with pytest.raises(ValueError, match="rows"):
         factor_spd(A).solve(np.ones(A.shape[0] + 1))
