@@ -68,20 +68,8 @@ def _load(path: str):  # type: ignore[no-untyped-def]
 
 
 def _morphs(project: Any, methods: Sequence[str]) -> dict[str, Any]:
-    from embryo_viewer.core.morph import build_morphs
-
-    src, dst = project.landmark_arrays()
     with _bar(15, "fitting W'") as bar:
-        return build_morphs(
-            project.source,
-            project.target,
-            src,
-            dst,
-            project.paired_names,
-            methods,
-            progress=_fit_progress(bar),
-            partitions=project.partitions,
-        )
+        return project.build_morphs(methods, progress=_fit_progress(bar))
 
 
 def _landmark_residual_rms(project: Any, morph: Any) -> float:

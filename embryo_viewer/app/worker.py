@@ -114,7 +114,6 @@ class ChainWorker(QThread):
             raise FitCancelled()
 
     def run(self) -> None:
-        from embryo_viewer.core.morph import build_morphs
         from embryo_viewer.io.project import load_project
 
         c = self.chain
@@ -126,16 +125,7 @@ class ChainWorker(QThread):
             self.progress.emit(k, total, what)
             try:
                 p = load_project(path)
-                src, dst = p.landmark_arrays()
-                morphs = build_morphs(
-                    p.source,
-                    p.target,
-                    src,
-                    dst,
-                    p.paired_names,
-                    progress=self._check_stop,
-                    partitions=p.partitions,
-                )
+                morphs = p.build_morphs(progress=self._check_stop)
             except FitCancelled:
                 return
             except Exception as exc:

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -29,6 +30,7 @@ import numpy as np
 
 from embryo_viewer.core.closest import closest_points
 from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.morph import METHODS, build_morphs
 from embryo_viewer.core.partitioned import PartitionSpec, check_partitions
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.atomic import atomic_write_text
@@ -108,6 +110,25 @@ class Project:
         src = np.array([lm.source for lm in pairs], dtype=np.float64)
         dst = np.array([lm.target for lm in pairs], dtype=np.float64)
         return src, dst
+
+    def build_morphs(
+        self,
+        methods: Sequence[str] = METHODS,
+        progress: Callable[[int, int, str], None] | None = None,
+    ) -> dict[str, Any]:
+        """The project's morphs (:func:`~embryo_viewer.core.morph.build_morphs` on its
+        meshes, paired landmarks and partitions), by method."""
+        src, dst = self.landmark_arrays()
+        return build_morphs(
+            self.source,
+            self.target,
+            src,
+            dst,
+            self.paired_names,
+            methods,
+            progress=progress,
+            partitions=self.partitions,
+        )
 
     def side_points(self, side: str) -> tuple[np.ndarray, list[int]]:
         """The (p, 3) positions on ``side`` of the landmarks that have one there, and

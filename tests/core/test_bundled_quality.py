@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 from embryo_viewer.core.closest import barycentric, closest_points
-from embryo_viewer.core.morph import build_morphs
 from embryo_viewer.core.quality import morph_quality
 from embryo_viewer.io.project import load_project
 
@@ -24,15 +23,7 @@ SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None:
     p = load_project(SERIES / f"{pair}.evp.json")
     src, dst = p.landmark_arrays()
-    morph = build_morphs(
-        p.source,
-        p.target,
-        src,
-        dst,
-        p.paired_names,
-        partitions=p.partitions,
-        methods=("proposed",),
-    )["proposed"]
+    morph = p.build_morphs(("proposed",))["proposed"]
     q = morph_quality(p.source, p.target, morph.evaluate)
     assert q.max_distance_to_target < 1e-6
     assert q.hausdorff_target_to_result < 0.01  # was 2.9% with plain harmonic maps
