@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
@@ -37,7 +38,6 @@ from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import (
     MODEL_GROUPS,
     FitResult,
-    OrderFit,
     combine_model_groups,
     fit_landmarks,
     fit_model_group,
@@ -253,30 +253,11 @@ class PartitionedMorph:
         return evaluate_trajectory(self.evaluate, edges, steps, eps, observed, progress)
 
 
-def _fit_job(src: np.ndarray, dst: np.ndarray, names: list[str]) -> FitResult | FitError:
-    """One landmark fit (run in a worker process): the result, or the FitError."""
+def _fit_job(fit: Callable[..., Any], *args: Any) -> Any:
+    """``fit(*args)`` (a landmark fit, a model group of one, or their combination; run
+    in a worker process), or the FitError it raised, returned for the caller to judge."""
     try:
-        return fit_landmarks(src, dst, names)
-    except FitError as exc:
-        return exc
-
-
-def _fit_group_job(
-    src: np.ndarray, dst: np.ndarray, names: list[str], group: int
-) -> dict[tuple[str, ...], OrderFit] | FitError:
-    """One model group of a landmark fit (run in a worker process), or the FitError."""
-    try:
-        return fit_model_group(src, dst, names, group)
-    except FitError as exc:
-        return exc
-
-
-def _combine_job(
-    src: np.ndarray, dst: np.ndarray, names: list[str], groups: Sequence[object]
-) -> FitResult | FitError:
-    """The fit from all model groups (:func:`_fit_group_job`), or the FitError."""
-    try:
-        return combine_model_groups(src, dst, names, groups)  # type: ignore[arg-type]
+        return fit(*args)
     except FitError as exc:
         return exc
 
@@ -367,9 +348,17 @@ def build_partitioned_morphs(
     # the fit over all landmarks (the longest, in its independent model groups) first,
     # then the partitions' own fits
     n_groups = len(MODEL_GROUPS) if need_all else 0
-    tasks = [Task(_fit_group_job, (src_lm, dst_lm, labels, g)) for g in range(n_groups)]
+    tasks = [Task(_fit_job, (fit_model_group, src_lm, dst_lm, labels, g)) for g in range(n_groups)]
     tasks += [
-        Task(_fit_job, (src_lm[inside[pid]], dst_lm[inside[pid]], [labels[i] for i in inside[pid]]))
+        Task(
+            _fit_job,
+            (
+                fit_landmarks,
+                src_lm[inside[pid]],
+                dst_lm[inside[pid]],
+                [labels[i] for i in inside[pid]],
+            ),
+        )
         for pid in own
     ]
     n_fits = len(tasks)
@@ -386,7 +375,9 @@ def build_partitioned_morphs(
         """The fit over all landmarks from its model groups (combined once)."""
         if not of_all:
             bad = [g for g in groups if isinstance(g, FitError)]
-            of_all.append(bad[0] if bad else _combine_job(src_lm, dst_lm, labels, groups))
+            of_all.append(
+                bad[0] if bad else _fit_job(combine_model_groups, src_lm, dst_lm, labels, groups)
+            )
         return of_all[0]
 
     def corr_args(pid: int, fit: object) -> tuple[object, ...] | None:
@@ -440,7 +431,7 @@ def build_partitioned_morphs(
             chosen[pid] = (fitted[own.index(pid)], f"{k} landmarks of the partition")
             continue
         if not isinstance(global_fit, FitResult):
-            global_fit = global_fit or _fit_job(src_lm, dst_lm, labels)
+            global_fit = global_fit or _fit_job(fit_landmarks, src_lm, dst_lm, labels)
             if not isinstance(global_fit, FitResult):
                 raise global_fit
         if pid in own:  # coplanar or degenerate inside the partition
