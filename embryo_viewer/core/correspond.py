@@ -47,7 +47,7 @@ from embryo_viewer.core.harmonic import (
 )
 from embryo_viewer.core.junctions import BoundaryMatch
 from embryo_viewer.core.locate import SurfaceProjector, TriangleLocator, closest_points_fast
-from embryo_viewer.core.mesh import Mesh, vertex_normals
+from embryo_viewer.core.mesh import Mesh, vertex_normals, vertices_around
 from embryo_viewer.core.quality import path_triangles, triangle_quality
 from embryo_viewer.core.spread import spread_disk_map
 
@@ -66,7 +66,10 @@ STRETCH_ROUNDS = 6
 #: steps of the morph's path on which the mending step checks the flips
 PATH_STEPS = 100
 #: the least triangle quality a mending step may leave (unless it was lower before)
-MEND_QUALITY = 0.05
+MEND_QUALITY = 0.01
+#: a mend that is refused is tried again with the vertices up to this many rings
+#: around relaxed too
+MEND_GROW = 2
 #: a triangle of H below this quality is degenerate and mended like a turned one
 DEGENERATE_QUALITY = 1e-3
 #: how far from H a target vertex may end after a mending step, of the partition's diagonal
@@ -115,15 +118,6 @@ def _nearest_to_folds(points: np.ndarray, U: np.ndarray, F: np.ndarray, bad: np.
     """Index of the disk point of ``points`` (p, 2) nearest the folded triangles ``bad``."""
     centre = U[F[bad]].mean(axis=1)
     return int(np.argmin(np.min(np.linalg.norm(points[:, None] - centre[None], axis=2), axis=1)))
-
-
-def _around(ring: sp.spmatrix, marked: np.ndarray, rings: int) -> np.ndarray:
-    """(n,) bool: the ``marked`` vertices ((n,) bool) and those within ``rings`` edges
-    of them, over the vertex adjacency ``ring`` (:attr:`Mesh.vertex_neighbours`)."""
-    x = np.asarray(marked, dtype=np.float64)
-    for _ in range(rings):
-        x = ring @ x + x
-    return x > 0
 
 
 def _face_normals(mesh: Mesh) -> np.ndarray:
@@ -232,7 +226,7 @@ def _guided_map(
     # boundary and would squash the vertex onto it; the smoothing spaces them
     on_loop = np.zeros(source.n_vertices, dtype=bool)
     on_loop[loop] = True
-    w[_around(ring, on_loop, 2)] = 0.0
+    w[vertices_around(ring, on_loop, 2)] = 0.0
     if len(anchor_verts):
         s[anchor_verts] = anchor_uv
         w[anchor_verts] = 50.0
@@ -272,7 +266,7 @@ def _guided_map(
         around them."""
         corners = np.zeros(source.n_vertices, dtype=bool)
         corners[F[tris].ravel()] = True
-        near = _around(ring, corners, 2)
+        near = vertices_around(ring, corners, 2)
         if keep_anchors:
             near[anchor_verts] = False
         if not (ww[near] > 0).any():
@@ -366,7 +360,7 @@ def _untangle(
             break
         corners = np.zeros(source.n_vertices, dtype=bool)
         corners[F[bad].ravel()] = True
-        move = _around(ring, corners, 1) & ~fixed
+        move = vertices_around(ring, corners, 1) & ~fixed
         if not move.any():
             break
         trial = U.copy()
@@ -446,8 +440,9 @@ def mend_on_surface(
     target_tree = cKDTree(target.V)
     onto = SurfaceProjector(target.V, target.F)  # closest points on the target, built once
 
-    def propose(faces: np.ndarray) -> np.ndarray:
-        """H with the corners of the turned triangles ``faces`` moved (see above)."""
+    def propose(faces: np.ndarray, grow: int) -> np.ndarray:
+        """H with the corners of the turned triangles ``faces`` moved (see above), and
+        the free vertices within ``grow`` rings of them relaxed with them."""
         trial = H.copy()
         pinned = fixed.copy()
         two = faces[fixed[F[faces]].sum(axis=1) == 2]
@@ -466,46 +461,67 @@ def mend_on_surface(
             pinned[free] = True
         near = np.zeros(source.n_vertices, dtype=bool)
         near[F[faces].ravel()] = True
+        near = vertices_around(ring, near, grow)
         idx = np.flatnonzero(near & ~pinned)
-        for _ in range(relax):
+        for _ in range(relax * (1 + grow)):
             if len(idx) == 0:
                 break
             trial[idx] = onto.closest((ring @ trial)[idx] / deg[idx, None])[0]
         return trial
+
+    # how far each target vertex is from H (kept up to date as H is mended)
+    cover = closest_points_fast(H, F, target.V)[1]
+
+    def accept(trial: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """(trial, its triangles to mend, the target vertices near the moved corners)
+        if the trial H is kept (see above), else None."""
+        moved = np.any(trial != H, axis=1)
+        around = np.flatnonzero(moved[F].any(axis=1))
+        if len(around) == 0:
+            return None
+        trial_bad = bad.copy()
+        trial_bad[around] = triangles_to_mend(frames, trial, F[around])
+        if trial_bad.sum() >= bad.sum():
+            return None
+        # no sliver for a flip: the triangles around keep their shape
+        q_new = triangle_quality(trial, F[around]).min()
+        if q_new < min(MEND_QUALITY, float(triangle_quality(H, F[around]).min())):
+            return None
+        # nor a lost corner of the target: no target vertex near the moved corners
+        # ends further from the triangles around them (all others keep theirs)
+        pts = np.vstack([H[moved], trial[moved]])
+        edges = H[F[around]] - H[F[around]][:, [1, 2, 0]]
+        reach = float(np.linalg.norm(edges, axis=2).max())
+        # (a target vertex left uncovered is far from H: look a few MEND_COVER out)
+        near_t = _ball(target_tree, pts, reach + 3.0 * lenient)
+        if len(near_t):
+            # measured on the triangles within two rings of the moved corners
+            faces_near = F[vertices_around(ring, moved, 2)[F].any(axis=1)]
+            before = closest_points_fast(H, faces_near, target.V[near_t])[1]
+            after = closest_points_fast(trial, faces_near, target.V[near_t])[1]
+            worse = after > np.maximum(1.01 * before, lenient)
+            # one covered by triangles further away (between digits, say) keeps that
+            worse &= before <= cover[near_t] * (1.0 + 1e-9)
+            if worse.any():
+                far = near_t[worse]
+                now = closest_points_fast(trial, F, target.V[far])[1]
+                if np.any(now > np.maximum(1.01 * cover[far], lenient)):
+                    return None
+        return trial, trial_bad, near_t
 
     for _ in range(rounds):
         if not bad.any():
             break
         kept = False
         for faces in _clusters(F, bad, source.n_vertices):
-            trial = propose(faces)
-            moved = np.any(trial != H, axis=1)
-            around = np.flatnonzero(moved[F].any(axis=1))
-            if len(around) == 0:
-                continue
-            trial_bad = bad.copy()
-            trial_bad[around] = triangles_to_mend(frames, trial, F[around])
-            if trial_bad.sum() >= bad.sum():
-                continue
-            # no sliver for a flip: the triangles around keep their shape
-            q_new = triangle_quality(trial, F[around]).min()
-            if q_new < min(MEND_QUALITY, float(triangle_quality(H, F[around]).min())):
-                continue
-            # nor a lost corner of the target: no target vertex near the moved corners
-            # ends further from the triangles around them (all others keep theirs)
-            pts = np.vstack([H[moved], trial[moved]])
-            edges = H[F[around]] - H[F[around]][:, [1, 2, 0]]
-            reach = float(np.linalg.norm(edges, axis=2).max())
-            # (a target vertex left uncovered is far from H: look a few MEND_COVER out)
-            near_t = _ball(target_tree, pts, reach + 3.0 * lenient)
-            if len(near_t):
-                # measured on the triangles within two rings of the moved corners
-                faces_near = F[_around(ring, moved, 2)[F].any(axis=1)]
-                before = closest_points_fast(H, faces_near, target.V[near_t])[1]
-                after = closest_points_fast(trial, faces_near, target.V[near_t])[1]
-                if np.any(after > np.maximum(1.01 * before, lenient)):
-                    continue
-            H, bad, kept = trial, trial_bad, True
+            for grow in range(MEND_GROW + 1):
+                found = accept(propose(faces, grow))
+                if found is not None:
+                    H, bad, near_t = found
+                    if len(near_t):
+                        cover[near_t] = closest_points_fast(H, F, target.V[near_t])[1]
+                    kept = True
+                    break
         if not kept:
             break
     return H, int(bad.sum())

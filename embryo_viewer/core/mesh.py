@@ -15,7 +15,7 @@ import numpy as np
 
 from embryo_viewer.errors import MeshError
 
-__all__ = ["Mesh", "MeshReport", "unique_edges", "vertex_normals"]
+__all__ = ["Mesh", "MeshReport", "unique_edges", "vertex_normals", "vertices_around"]
 
 
 def unique_edges(faces: np.ndarray) -> np.ndarray:
@@ -24,6 +24,15 @@ def unique_edges(faces: np.ndarray) -> np.ndarray:
     e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
     e.sort(axis=1)
     return np.unique(e, axis=0)
+
+
+def vertices_around(ring, marked: np.ndarray, rings: int) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """(n,) bool: the ``marked`` vertices ((n,) bool) and those within ``rings`` edges
+    of them, over the vertex adjacency ``ring`` (:attr:`Mesh.vertex_neighbours`)."""
+    x = np.asarray(marked, dtype=np.float64)
+    for _ in range(rings):
+        x = ring @ x + x
+    return x > 0
 
 
 def edge_adjacency(edges: np.ndarray, n: int):  # type: ignore[no-untyped-def]
@@ -186,15 +195,27 @@ class Mesh:
         return self.n_vertices == other.n_vertices and np.array_equal(self.F, other.F)
 
     @cached_property
-    def report(self) -> MeshReport:
-        """Counts of degenerate faces, non-manifold and boundary edges, topology."""
+    def _edge_counts(self) -> tuple[np.ndarray, np.ndarray]:
+        """(e, 2) int64 unique edges (i < j) and (e,) the number of faces of each."""
         f = self.F
         e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
         e.sort(axis=1)
         base = max(int(f.max()) + 1, 1) if len(f) else 1
         # one int64 key per edge sorts like the rows (much faster than unique(axis=0))
         keys, counts = np.unique(e[:, 0].astype(np.int64) * base + e[:, 1], return_counts=True)
-        uniq = np.column_stack([keys // base, keys % base])
+        return np.column_stack([keys // base, keys % base]), counts
+
+    @cached_property
+    def boundary_vertices(self) -> np.ndarray:
+        """(b,) int64 sorted vertices on an edge of exactly one face."""
+        uniq, counts = self._edge_counts
+        return np.unique(uniq[counts == 1])
+
+    @cached_property
+    def report(self) -> MeshReport:
+        """Counts of degenerate faces, non-manifold and boundary edges, topology."""
+        f = self.F
+        uniq, counts = self._edge_counts
         repeated = (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 0] == f[:, 2])
         tiny = self.face_areas <= 1e-14 * max(self.bbox_diagonal, 1e-300) ** 2
         boundary = uniq[counts == 1]

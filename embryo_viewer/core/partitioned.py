@@ -45,7 +45,7 @@ from embryo_viewer.core.fit import (
 from embryo_viewer.core.harmonic import boundary_loop
 from embryo_viewer.core.junctions import match_boundaries
 from embryo_viewer.core.locate import closest_faces
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.mesh import Mesh, vertices_around
 from embryo_viewer.core.parallel import Task, run_jobs, run_tasks
 from embryo_viewer.core.partitions import (
     PartitionTopology,
@@ -65,6 +65,10 @@ __all__ = [
     "landmark_partitions",
     "partition_status",
 ]
+
+#: rings of source vertices around the triangles left after the partitions' own
+#: mending that the mend across junctions may move
+ACROSS_RINGS = 6
 
 
 @dataclass(frozen=True)
@@ -475,12 +479,14 @@ def _mend_pieces(
     source: Mesh, target: Mesh, spec: PartitionSpec, pieces: list[_Piece]
 ) -> list[_Piece]:
     """The pieces with H mended where the proposed path ends a triangle turned over
-    or degenerate (:func:`~embryo_viewer.core.correspond.mend_on_surface`), one job
-    per partition on the worker processes.
+    or degenerate (:func:`~embryo_viewer.core.correspond.mend_on_surface`).
 
     The path is the whole morph's, junctions averaged: a junction vertex follows
     the mean of its partitions' W'(t), which a partition's own path does not see.
-    Junction vertices are not moved, so the partitions still agree on them.
+    First one job per partition on the worker processes, with its junction
+    vertices kept where they are; then, for the triangles left, one mend on the
+    whole surface around them (:func:`_mend_across`), where a junction vertex
+    moves too, the same way in all its partitions.
     """
     warps = {p.pid: p.warp for p in pieces}
     todo = [p for p in pieces if p.correspondence is not None and p.warp is not None]
@@ -488,17 +494,47 @@ def _mend_pieces(
         _mend_job,
         [(source, target, spec.source, spec.target, p.pid, p.H, warps) for p in todo],
     )
-    by_pid = {p.pid: r for p, r in zip(todo, mended, strict=True)}
+    H = {p.pid: p.H for p in pieces}
+    left = np.zeros(source.n_faces, dtype=bool)
+    for p, (Hp, faces) in zip(todo, mended, strict=True):
+        H[p.pid] = Hp
+        left[faces] = True
+    if left.any():
+        H, left = _mend_across(source, target, spec.source, pieces, H, left)
     out = []
     for p in pieces:
-        if p.pid not in by_pid:
+        if p.pid not in H or p.correspondence is None:
             out.append(p)
             continue
-        assert p.correspondence is not None
-        Hp, left = by_pid[p.pid]
-        corr = replace(p.correspondence, H=Hp, turned=left)
-        out.append(replace(p, H=Hp, correspondence=corr))
+        turned = int(np.count_nonzero(left[spec.source == p.pid]))
+        corr = replace(p.correspondence, H=H[p.pid], turned=turned)
+        out.append(replace(p, H=H[p.pid], correspondence=corr))
     return out
+
+
+def _path_frames(
+    source: Mesh, labels: np.ndarray, verts: np.ndarray, warps: dict[int, Composite | None]
+) -> np.ndarray:
+    """(PATH_STEPS + 1, k, 3) W'(t) of the source vertices ``verts`` (k,) at
+    t = 0, 1/PATH_STEPS, ..., 1: a vertex of several partitions (a junction) follows
+    the mean of their W'(t), as in the morph. ``labels`` (m,) are the faces'."""
+    frames = np.zeros((PATH_STEPS + 1, len(verts), 3))
+    count = np.zeros(len(verts))
+    local = np.full(source.n_vertices, -1, dtype=np.int64)
+    local[verts] = np.arange(len(verts))
+    for q, wq in warps.items():
+        if wq is None:
+            continue
+        members = local[np.unique(source.F[labels == q])]
+        members = members[members >= 0]
+        if len(members) == 0:
+            continue
+        # the evaluator the morph itself walks with (the same positions, less work)
+        ev = WarpEvaluator(wq, source.V[verts[members]])
+        for k in range(PATH_STEPS + 1):
+            frames[k, members] += ev(k / PATH_STEPS)
+        count[members] += 1
+    return frames / count[None, :, None]
 
 
 def _mend_job(
@@ -509,37 +545,64 @@ def _mend_job(
     pid: int,
     H: np.ndarray,
     warps: dict[int, Composite | None],
-) -> tuple[np.ndarray, int]:
+) -> tuple[np.ndarray, np.ndarray]:
     """The mending step of partition ``pid`` (run in a worker process): H and the
-    triangles left to mend.
+    (j,) int64 source faces left to mend.
 
     The partition's part of the whole path: W'_pid(t) for its own vertices, the
     mean over their partitions' W'(t) for its junction vertices.
     """
     faces = source_labels == pid
     sub_s, verts = submesh(source, faces)
-    Vp = source.V[verts]
-    warp = warps[pid]
-    assert warp is not None
-    # the evaluator the morph itself walks with (the same positions, less work)
-    ev = WarpEvaluator(warp, Vp)
-    frames = np.stack([ev(k / PATH_STEPS) for k in range(PATH_STEPS + 1)])
-    count = np.ones(len(verts))
+    frames = _path_frames(source, source_labels, verts, warps)
+    bad = triangles_to_mend(frames, H, sub_s.F)
+    if bad.any():
+        sub_t, _ = submesh(target, target_labels == pid)
+        H, _ = mend_on_surface(sub_s, boundary_loop(sub_s.F), H, sub_t, frames, bad=bad)
+        bad = triangles_to_mend(frames, H, sub_s.F)
+    return H, np.flatnonzero(faces)[bad]
+
+
+def _mend_across(
+    source: Mesh,
+    target: Mesh,
+    labels: np.ndarray,
+    pieces: list[_Piece],
+    H: dict[int, np.ndarray],
+    left: np.ndarray,
+) -> tuple[dict[int, np.ndarray], np.ndarray]:
+    """The triangles ``left`` (m,) bool mended on the whole surface: H per partition
+    and the (m,) bool triangles still to mend.
+
+    A patch of :data:`ACROSS_RINGS` rings around them (across junctions) is mended
+    on the whole target with its rim kept; a junction vertex starts from, and ends
+    at, one position for all its partitions.
+    """
+    near = np.zeros(source.n_vertices, dtype=bool)
+    near[source.F[left].ravel()] = True
+    near = vertices_around(source.vertex_neighbours, near, ACROSS_RINGS)
+    faces = np.flatnonzero(near[source.F].all(axis=1))
+    patch, verts = submesh(source, faces)
     local = np.full(source.n_vertices, -1, dtype=np.int64)
     local[verts] = np.arange(len(verts))
-    for q, wq in warps.items():
-        if q == pid or wq is None:
-            continue
-        shared = local[np.intersect1d(verts, np.unique(source.F[source_labels == q]))]
-        if len(shared) == 0:
-            continue
-        ev_q = WarpEvaluator(wq, Vp[shared])
-        for k in range(PATH_STEPS + 1):
-            frames[k, shared] += ev_q(k / PATH_STEPS)
-        count[shared] += 1
-    frames /= count[None, :, None]
-    bad = triangles_to_mend(frames, H, sub_s.F)
-    if not bad.any():
-        return H, 0
-    sub_t, _ = submesh(target, target_labels == pid)
-    return mend_on_surface(sub_s, boundary_loop(sub_s.F), H, sub_t, frames, bad=bad)
+    start = np.zeros((len(verts), 3))
+    count = np.zeros(len(verts))
+    for p in pieces:
+        mine = local[p.verts]
+        inside = mine >= 0
+        start[mine[inside]] += H[p.pid][inside]
+        count[mine[inside]] += 1
+    start /= count[:, None]
+    warps = {p.pid: p.warp for p in pieces}
+    frames = _path_frames(source, labels, verts, warps)
+    Hp, _ = mend_on_surface(patch, patch.boundary_vertices, start, target, frames, bad=left[faces])
+    out = {}
+    for p in pieces:
+        mine = local[p.verts]
+        inside = mine >= 0
+        Hq = H[p.pid].copy()
+        Hq[inside] = Hp[mine[inside]]
+        out[p.pid] = Hq
+    still = left.copy()
+    still[faces] = triangles_to_mend(frames, Hp, patch.F)
+    return out, still
