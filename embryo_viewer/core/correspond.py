@@ -20,11 +20,12 @@ showed to be needed (docs/method.md §5):
    barycentric position on the target surface is H. Triangles that land turned
    over (a chord cutting a corner of the target's boundary curve) are relaxed
    in the disk (``_untangle``).
-6. Mending (:func:`mend_on_surface`, called by
+6. Mending (:mod:`embryo_viewer.core.mend`, called by
    :mod:`embryo_viewer.core.partitioned` once every partition has its H, on the
    whole morph's path). Triangles that end the path turned over or degenerate
    are mended on the target surface, where the disk cannot: a free corner
-   behind a boundary chord goes in front of it.
+   behind a boundary chord goes in front of it; and target vertices left far
+   from H (tips smaller than a source edge) are reached for.
 
 Every step keeps the source disk map free of folded triangles, so H is one-to-one.
 """
@@ -35,8 +36,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
 
 from embryo_viewer.core.cholesky import factor_spd
 from embryo_viewer.core.closest import barycentric, closest_points
@@ -46,34 +45,19 @@ from embryo_viewer.core.harmonic import (
     signed_areas_2d,
 )
 from embryo_viewer.core.junctions import BoundaryMatch
-from embryo_viewer.core.locate import SurfaceProjector, TriangleLocator, closest_points_fast
+from embryo_viewer.core.locate import TriangleLocator, closest_points_fast
 from embryo_viewer.core.mesh import Mesh, vertex_normals, vertices_around
-from embryo_viewer.core.quality import path_triangles, triangle_quality
 from embryo_viewer.core.spread import spread_disk_map
 
 __all__ = [
     "Correspondence",
     "harmonic_correspondence",
-    "mend_on_surface",
-    "path_flipped",
-    "triangles_to_mend",
 ]
 
 #: a guided triangle covering more than this many times the target area the spread map
 #: gave it has its neighbourhood's pulls let go (at most STRETCH_ROUNDS times)
 STRETCH_LIMIT = 3.0
 STRETCH_ROUNDS = 6
-#: steps of the morph's path on which the mending step checks the flips
-PATH_STEPS = 100
-#: the least triangle quality a mending step may leave (unless it was lower before)
-MEND_QUALITY = 0.01
-#: a mend that is refused is tried again with the vertices up to this many rings
-#: around relaxed too
-MEND_GROW = 2
-#: a triangle of H below this quality is degenerate and mended like a turned one
-DEGENERATE_QUALITY = 1e-3
-#: how far from H a target vertex may end after a mending step, of the partition's diagonal
-MEND_COVER = 0.005
 
 
 @dataclass(frozen=True)
@@ -211,8 +195,6 @@ def _guided_map(
     Returns the positions, ``lam`` (inf for ``Us``) and the number of folded
     triangles (0: the result is fold-free).
     """
-
-    from embryo_viewer.core.locate import closest_points_fast
 
     q, _, face = closest_points_fast(target.V, target.F, source.V, return_face=True)
     bary = barycentric(q, *(target.V[target.F[face, i]] for i in range(3)))
@@ -382,174 +364,6 @@ def _untangle(
         changed = np.any(trial != U, axis=1)
         U = trial
     return U, H, int(bad.sum())
-
-
-def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """(m,) bool: triangles F that end the path turned over (an odd number of turns).
-
-    The path is ``frames[k] + t_k (H - frames[-1])`` at t_k = k / K, with ``frames``
-    (K + 1, n, 3) the W'(t_k)-deformed source (in a morph, W' averaged at the
-    junctions, so that this is the morph's W(t)). Counted by
-    :func:`~embryo_viewer.core.quality.path_triangles`, the walk behind ``evaluate``'s
-    ``flipped_faces``.
-    """
-    K = len(frames) - 1
-    R = H - frames[-1]
-    _, _, flipped = path_triangles(lambda t: frames[round(t * K)] + t * R, F, K, quality=False)
-    return flipped
-
-
-def mend_on_surface(
-    source: Mesh,
-    loop: np.ndarray,
-    H: np.ndarray,
-    target: Mesh,
-    frames: np.ndarray,
-    rounds: int = 4,
-    relax: int = 2,
-    bad: np.ndarray | None = None,
-) -> tuple[np.ndarray, int]:
-    """H (k, 3) with the triangles whose path ends turned over, or that end degenerate,
-    mended on the target surface; and how many are left (``bad``: those triangles,
-    (m,) bool, if known).
-
-    What the disk cannot mend: next to a junction, where the target's junction
-    curve bends sharply between a triangle's two boundary corners, the free corner
-    lands behind the chord. It goes to the apex of a triangle on that chord (as
-    high as the chord is long, on the side the triangle has after W'(1)); the
-    other free corners of the turned triangles move ``relax`` times to the mean of
-    their neighbours; all are brought back onto the target by their closest
-    points. Each cluster of such triangles (sharing corners) is mended on its own,
-    and kept only when fewer triangles are left to mend (:func:`triangles_to_mend`),
-    no triangle around the moved corners falls below :data:`MEND_QUALITY` (unless
-    it was below already), and no target vertex near the moved corners ends
-    further from the triangles around them than it was (beyond :data:`MEND_COVER`
-    of the diagonal). ``frames`` (K + 1, k, 3) is W'(t)
-    of the source vertices at t = 0, 1/K, ..., 1.
-    """
-    F = source.F
-    bad = triangles_to_mend(frames, H, F) if bad is None else bad.copy()
-    if not bad.any():
-        return H, 0
-    fixed = np.zeros(source.n_vertices, dtype=bool)
-    fixed[loop] = True
-    ring = source.vertex_neighbours
-    deg = np.asarray(ring.sum(axis=1)).ravel()
-    up_end = _face_normals(Mesh(frames[-1], F))  # each triangle's side after W'(1)
-    lenient = MEND_COVER * target.bbox_diagonal
-    target_tree = cKDTree(target.V)
-    onto = SurfaceProjector(target.V, target.F)  # closest points on the target, built once
-
-    def propose(faces: np.ndarray, grow: int) -> np.ndarray:
-        """H with the corners of the turned triangles ``faces`` moved (see above), and
-        the free vertices within ``grow`` rings of them relaxed with them."""
-        trial = H.copy()
-        pinned = fixed.copy()
-        two = faces[fixed[F[faces]].sum(axis=1) == 2]
-        if len(two):
-            tri = F[two]
-            k = np.argmin(fixed[tri], axis=1)  # the free corner's place in the face
-            rows = np.arange(len(tri))
-            free = tri[rows, k]
-            e0, e1 = tri[rows, (k + 1) % 3], tri[rows, (k + 2) % 3]
-            d = H[e1] - H[e0]
-            # the free corner lies left of e0 -> e1 about the triangle's normal
-            side = np.cross(up_end[two], d)
-            side /= np.maximum(np.linalg.norm(side, axis=1, keepdims=True), 1e-300)
-            apex = 0.5 * (H[e0] + H[e1]) + side * np.linalg.norm(d, axis=1, keepdims=True)
-            trial[free] = onto.closest(apex)[0]
-            pinned[free] = True
-        near = np.zeros(source.n_vertices, dtype=bool)
-        near[F[faces].ravel()] = True
-        near = vertices_around(ring, near, grow)
-        idx = np.flatnonzero(near & ~pinned)
-        for _ in range(relax * (1 + grow)):
-            if len(idx) == 0:
-                break
-            trial[idx] = onto.closest((ring @ trial)[idx] / deg[idx, None])[0]
-        return trial
-
-    # how far each target vertex is from H (kept up to date as H is mended)
-    cover = closest_points_fast(H, F, target.V)[1]
-
-    def accept(trial: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-        """(trial, its triangles to mend, the target vertices near the moved corners)
-        if the trial H is kept (see above), else None."""
-        moved = np.any(trial != H, axis=1)
-        around = np.flatnonzero(moved[F].any(axis=1))
-        if len(around) == 0:
-            return None
-        trial_bad = bad.copy()
-        trial_bad[around] = triangles_to_mend(frames, trial, F[around])
-        if trial_bad.sum() >= bad.sum():
-            return None
-        # no sliver for a flip: the triangles around keep their shape
-        q_new = triangle_quality(trial, F[around]).min()
-        if q_new < min(MEND_QUALITY, float(triangle_quality(H, F[around]).min())):
-            return None
-        # nor a lost corner of the target: no target vertex near the moved corners
-        # ends further from the triangles around them (all others keep theirs)
-        pts = np.vstack([H[moved], trial[moved]])
-        edges = H[F[around]] - H[F[around]][:, [1, 2, 0]]
-        reach = float(np.linalg.norm(edges, axis=2).max())
-        # (a target vertex left uncovered is far from H: look a few MEND_COVER out)
-        near_t = _ball(target_tree, pts, reach + 3.0 * lenient)
-        if len(near_t):
-            # measured on the triangles within two rings of the moved corners
-            faces_near = F[vertices_around(ring, moved, 2)[F].any(axis=1)]
-            before = closest_points_fast(H, faces_near, target.V[near_t])[1]
-            after = closest_points_fast(trial, faces_near, target.V[near_t])[1]
-            worse = after > np.maximum(1.01 * before, lenient)
-            # one covered by triangles further away (between digits, say) keeps that
-            worse &= before <= cover[near_t] * (1.0 + 1e-9)
-            if worse.any():
-                far = near_t[worse]
-                now = closest_points_fast(trial, F, target.V[far])[1]
-                if np.any(now > np.maximum(1.01 * cover[far], lenient)):
-                    return None
-        return trial, trial_bad, near_t
-
-    for _ in range(rounds):
-        if not bad.any():
-            break
-        kept = False
-        for faces in _clusters(F, bad, source.n_vertices):
-            for grow in range(MEND_GROW + 1):
-                found = accept(propose(faces, grow))
-                if found is not None:
-                    H, bad, near_t = found
-                    if len(near_t):
-                        cover[near_t] = closest_points_fast(H, F, target.V[near_t])[1]
-                    kept = True
-                    break
-        if not kept:
-            break
-    return H, int(bad.sum())
-
-
-def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """(m,) bool: triangles F that end the path turned over or degenerate at t = 1
-    (quality below :data:`DEGENERATE_QUALITY`)."""
-    return path_flipped(frames, H, F) | (triangle_quality(H, F) < DEGENERATE_QUALITY)
-
-
-def _ball(tree: cKDTree, points: np.ndarray, r: float) -> np.ndarray:
-    """(j,) int64: the indices of ``tree``'s points within ``r`` of any of ``points``."""
-    hits = tree.query_ball_point(points, r)
-    return np.unique(np.concatenate([np.asarray(h, dtype=np.int64) for h in hits]))
-
-
-def _clusters(F: np.ndarray, bad: np.ndarray, n: int) -> list[np.ndarray]:
-    """The triangles ``bad`` (m,) bool grouped by shared corners: a list of face indices."""
-    faces = np.flatnonzero(bad)
-    # faces joined through their corners: a graph on faces + vertices
-    rows = np.repeat(np.arange(len(faces)), 3)
-    cols = len(faces) + F[faces].ravel()
-    size = len(faces) + n
-    graph = sp.coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(size, size))
-    _, comp = connected_components(graph, directed=False)
-    labels = comp[: len(faces)]
-    return [faces[labels == c] for c in np.unique(labels)]
 
 
 def _matched_boundary(

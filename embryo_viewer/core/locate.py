@@ -15,6 +15,9 @@ from scipy.spatial import cKDTree
 
 __all__ = ["SurfaceProjector", "TriangleLocator", "closest_faces", "closest_points_fast"]
 
+#: up to this many point-triangle pairs, :func:`closest_points_fast` tests them all
+BRUTE_FORCE_PAIRS = 40_000
+
 
 def _barycentric_2d(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     v0, v1, v2 = b - a, c - a, p - a
@@ -163,8 +166,26 @@ def closest_points_fast(
     V: np.ndarray, F: np.ndarray, points: np.ndarray, k: int = 8, return_face: bool = False
 ) -> tuple[np.ndarray, ...]:
     """Exact closest surface points for many queries, (q, 3) points and (q,) distances
-    (and (q,) int64 faces with ``return_face``); see :class:`SurfaceProjector`."""
-    out, best, face = SurfaceProjector(V, F, k).closest(points)
+    (and (q,) int64 faces with ``return_face``); see :class:`SurfaceProjector`.
+
+    Few points against few faces (a mending step's neighbourhood) are tested all
+    against all in one batch, which is cheaper than building the search trees.
+    """
+    points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    F = np.asarray(F, dtype=np.int64)
+    if 0 < len(F) * len(points) <= BRUTE_FORCE_PAIRS:
+        from embryo_viewer.core.closest import _closest_on_triangles_batch
+
+        tri = np.asarray(V, dtype=np.float64)[F]
+        pi = np.repeat(np.arange(len(points)), len(F))
+        fi = np.tile(np.arange(len(F)), len(points))
+        q = _closest_on_triangles_batch(points[pi], tri[fi, 0], tri[fi, 1], tri[fi, 2])
+        d = np.linalg.norm(q - points[pi], axis=1).reshape(len(points), len(F))
+        face = np.argmin(d, axis=1)
+        rows = np.arange(len(points))
+        out, best = q.reshape(len(points), len(F), 3)[rows, face], d[rows, face]
+    else:
+        out, best, face = SurfaceProjector(V, F, k).closest(points)
     if return_face:
         return out, best, face
     return out, best

@@ -10,7 +10,7 @@
 3. H_p: harmonic-map correspondence of the W'_p-deformed source partition onto
    the target partition (:mod:`correspond`); then, on the whole morph's path,
    the triangles that end it turned over or degenerate are mended on the target
-   surface (:func:`~embryo_viewer.core.correspond.mend_on_surface`).
+   surface (:func:`~embryo_viewer.core.mend.mend_on_surface`).
 4. Junctions: a vertex shared by several partitions gets the average of the
    positions they give it, at every t; the mesh keeps the source's connectivity.
 
@@ -26,13 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from embryo_viewer.core.correspond import (
-    PATH_STEPS,
-    Correspondence,
-    harmonic_correspondence,
-    mend_on_surface,
-    triangles_to_mend,
-)
+from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
 from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import (
@@ -45,6 +39,13 @@ from embryo_viewer.core.fit import (
 from embryo_viewer.core.harmonic import boundary_loop
 from embryo_viewer.core.junctions import match_boundaries
 from embryo_viewer.core.locate import closest_faces
+from embryo_viewer.core.mend import (
+    MEND_COVER,
+    PATH_STEPS,
+    mend_on_surface,
+    reach_on_surface,
+    triangles_to_mend,
+)
 from embryo_viewer.core.mesh import Mesh, vertices_around
 from embryo_viewer.core.parallel import Task, run_jobs, run_tasks
 from embryo_viewer.core.partitions import (
@@ -479,7 +480,7 @@ def _mend_pieces(
     source: Mesh, target: Mesh, spec: PartitionSpec, pieces: list[_Piece]
 ) -> list[_Piece]:
     """The pieces with H mended where the proposed path ends a triangle turned over
-    or degenerate (:func:`~embryo_viewer.core.correspond.mend_on_surface`).
+    or degenerate (:func:`~embryo_viewer.core.mend.mend_on_surface`).
 
     The path is the whole morph's, junctions averaged: a junction vertex follows
     the mean of its partitions' W'(t), which a partition's own path does not see.
@@ -490,9 +491,10 @@ def _mend_pieces(
     """
     warps = {p.pid: p.warp for p in pieces}
     todo = [p for p in pieces if p.correspondence is not None and p.warp is not None]
+    reach = MEND_COVER * target.bbox_diagonal
     mended = run_jobs(
         _mend_job,
-        [(source, target, spec.source, spec.target, p.pid, p.H, warps) for p in todo],
+        [(source, target, spec.source, spec.target, p.pid, p.H, warps, reach) for p in todo],
     )
     H = {p.pid: p.H for p in pieces}
     left = np.zeros(source.n_faces, dtype=bool)
@@ -545,21 +547,25 @@ def _mend_job(
     pid: int,
     H: np.ndarray,
     warps: dict[int, Composite | None],
+    reach: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """The mending step of partition ``pid`` (run in a worker process): H and the
     (j,) int64 source faces left to mend.
 
     The partition's part of the whole path: W'_pid(t) for its own vertices, the
-    mean over their partitions' W'(t) for its junction vertices.
+    mean over their partitions' W'(t) for its junction vertices. Turned-over
+    triangles are mended first, then the target vertices further than ``reach``
+    from H are reached for (:func:`~embryo_viewer.core.mend.reach_on_surface`).
     """
     faces = source_labels == pid
     sub_s, verts = submesh(source, faces)
     frames = _path_frames(source, source_labels, verts, warps)
+    sub_t, _ = submesh(target, target_labels == pid)
+    rim = boundary_loop(sub_s.F)
     bad = triangles_to_mend(frames, H, sub_s.F)
     if bad.any():
-        sub_t, _ = submesh(target, target_labels == pid)
-        H, _ = mend_on_surface(sub_s, boundary_loop(sub_s.F), H, sub_t, frames, bad=bad)
-        bad = triangles_to_mend(frames, H, sub_s.F)
+        H, bad = mend_on_surface(sub_s, rim, H, sub_t, frames, bad=bad)
+    H, _ = reach_on_surface(sub_s, rim, H, sub_t, frames, reach, bad=bad)
     return H, np.flatnonzero(faces)[bad]
 
 
@@ -595,7 +601,9 @@ def _mend_across(
     start /= count[:, None]
     warps = {p.pid: p.warp for p in pieces}
     frames = _path_frames(source, labels, verts, warps)
-    Hp, _ = mend_on_surface(patch, patch.boundary_vertices, start, target, frames, bad=left[faces])
+    Hp, still_patch = mend_on_surface(
+        patch, patch.boundary_vertices, start, target, frames, bad=left[faces]
+    )
     out = {}
     for p in pieces:
         mine = local[p.verts]
@@ -604,5 +612,5 @@ def _mend_across(
         Hq[inside] = Hp[mine[inside]]
         out[p.pid] = Hq
     still = left.copy()
-    still[faces] = triangles_to_mend(frames, Hp, patch.F)
+    still[faces] = still_patch
     return out, still

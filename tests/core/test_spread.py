@@ -125,7 +125,7 @@ def test_the_morph_moves_the_ears_and_no_junction_triangle_ends_flat() -> None:
 
 
 def test_path_flipped_counts_turns_not_rotations() -> None:
-    from embryo_viewer.core.correspond import path_flipped
+    from embryo_viewer.core.mend import path_flipped
 
     F = np.array([[0, 1, 2]])
     V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])

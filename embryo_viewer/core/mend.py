@@ -1,0 +1,390 @@
+"""Mending H on the target surface, once the disk maps have given it (docs/method.md §5).
+
+The disk maps of :mod:`embryo_viewer.core.correspond` leave two kinds of defect
+that only the target surface can see:
+
+* triangles that end the morph's path turned over, or degenerate
+  (:func:`mend_on_surface`): a chord of the target's junction curve cuts a
+  corner, or a digit's tip is reached through too few source vertices;
+* target vertices left far from every triangle of H, the tips of features
+  smaller than a source edge (:func:`reach_on_surface`).
+
+Both move a few corners of H along the target surface (every trial is brought
+back onto it by closest points) and keep a trial only when an :class:`_Editor`
+finds that it mends something and breaks nothing: no triangle newly turned over,
+on the path or at its end; no sliver; no target vertex newly uncovered.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+from embryo_viewer.core.locate import SurfaceProjector, closest_points_fast
+from embryo_viewer.core.mesh import Mesh, vertices_around
+from embryo_viewer.core.quality import triangle_quality
+
+__all__ = [
+    "DEGENERATE_QUALITY",
+    "MEND_COVER",
+    "MEND_QUALITY",
+    "PATH_STEPS",
+    "mend_on_surface",
+    "path_flipped",
+    "reach_on_surface",
+    "triangles_to_mend",
+]
+
+#: steps of the morph's path on which the mending step checks the flips
+PATH_STEPS = 100
+#: the least triangle quality a mending step may leave (unless it was lower before)
+MEND_QUALITY = 0.01
+#: a mend that is refused is tried again with the vertices up to this many rings
+#: around relaxed too
+MEND_GROW = 2
+#: a triangle of H below this quality is degenerate and mended like a turned one
+DEGENERATE_QUALITY = 1e-3
+#: how far from H a target vertex may end after a mending step, of the target's
+#: diagonal; :func:`reach_on_surface` reaches for the target vertices further out
+MEND_COVER = 0.005
+#: the source vertices (nearest first) tried for each target vertex to reach
+REACH_CANDIDATES = 6
+#: how far along the way to the target vertex a reaching corner is tried
+REACH_STEPS = (1.0, 0.6, 0.3)
+
+
+def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """(m,) bool: triangles F that end the path turned over (an odd number of turns).
+
+    The path is ``frames[k] + t_k (H - frames[-1])`` at t_k = k / K, with ``frames``
+    (K + 1, n, 3) the W'(t_k)-deformed source (in a morph, W' averaged at the
+    junctions, so that this is the morph's W(t)). Counted by
+    :func:`~embryo_viewer.core.quality.path_triangles`, the walk behind ``evaluate``'s
+    ``flipped_faces``.
+    """
+    return _path_walk(frames, H, F)[1]
+
+
+def _path_walk(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> tuple[int, np.ndarray, float]:
+    """The most triangles of F turned over at one step of the path (see
+    :func:`path_flipped`), the (m,) bool ones turned over at its end, and the
+    smallest triangle quality on the way.
+
+    The walk of :func:`~embryo_viewer.core.quality.path_triangles`, all steps at
+    once (in blocks of triangles): a triangle turns at a step when its normal
+    points against its last proper (not degenerate) normal before.
+    """
+    K = len(frames) - 1
+    t = (np.arange(K + 1) / K)[:, None, None]
+    R = H - frames[-1]
+    tiny = 1e-24 * float(np.ptp(frames[0], axis=0).max()) ** 4  # |n|^2 of a degenerate one
+    per_step = np.zeros(K + 1, dtype=np.int64)
+    flipped = np.zeros(len(F), dtype=bool)
+    qmin = np.inf
+    block = max(1, 200_000 // (K + 1))
+    for lo in range(0, len(F), block):
+        f = F[lo : lo + block]
+        a, b, c = (frames[:, f[:, i]] + t * R[f[:, i]] for i in range(3))  # (K + 1, j, 3)
+        n = np.cross(b - a, c - a)
+        nn = np.einsum("kji,kji->kj", n, n)
+        lsum = sum(np.einsum("kji,kji->kj", d, d) for d in (b - a, c - b, a - c))
+        q = 2.0 * np.sqrt(3.0) * np.sqrt(nn) / np.maximum(lsum, 1e-300)
+        qmin = min(qmin, float(q.min()))
+        ok = nn > tiny
+        ok[0] = True  # the source's own orientation is the first reference
+        # the last proper step before each step
+        idx = np.where(ok, np.arange(K + 1)[:, None], 0)
+        last = np.maximum.accumulate(idx, axis=0)[:-1]
+        ref = np.take_along_axis(n, last[:, :, None], axis=0)
+        turned = ok[1:] & (np.einsum("kji,kji->kj", n[1:], ref) <= 0)
+        state = np.cumsum(turned, axis=0) % 2 == 1  # (K, j): turned over after step k
+        per_step[1:] += state.sum(axis=1)
+        flipped[lo : lo + block] = state[-1]
+    return int(per_step.max()), flipped, qmin
+
+
+def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """(m,) bool: triangles F that end the path turned over or degenerate at t = 1
+    (quality below :data:`DEGENERATE_QUALITY`)."""
+    return path_flipped(frames, H, F) | (triangle_quality(H, F) < DEGENERATE_QUALITY)
+
+
+def _face_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
+    a, b, c = (V[F[:, i]] for i in range(3))
+    n = np.cross(b - a, c - a)
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+
+
+def _ball(tree: cKDTree, points: np.ndarray, r: float) -> np.ndarray:
+    """(j,) int64: the indices of ``tree``'s points within ``r`` of any of ``points``."""
+    hits = tree.query_ball_point(points, r)
+    return np.unique(np.concatenate([np.asarray(h, dtype=np.int64) for h in hits]))
+
+
+def _clusters(F: np.ndarray, bad: np.ndarray, n: int) -> list[np.ndarray]:
+    """The triangles ``bad`` (m,) bool grouped by shared corners: a list of face indices."""
+    faces = np.flatnonzero(bad)
+    # faces joined through their corners: a graph on faces + vertices
+    rows = np.repeat(np.arange(len(faces)), 3)
+    cols = len(faces) + F[faces].ravel()
+    size = len(faces) + n
+    graph = sp.coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(size, size))
+    _, comp = connected_components(graph, directed=False)
+    labels = comp[: len(faces)]
+    return [faces[labels == c] for c in np.unique(labels)]
+
+
+class _Editor:
+    """H (k, 3) of ``source`` on ``target`` under trial edits, and the judge of each.
+
+    ``loop`` (b,) are the source vertices that must not move; ``frames``
+    (K + 1, k, 3) is W'(t) of the source vertices at t = 0, 1/K, ..., 1;
+    ``lenient`` how far (model units) a target vertex may end from H after an
+    edit (default :data:`MEND_COVER` of the target's diagonal).
+    """
+
+    def __init__(
+        self,
+        source: Mesh,
+        loop: np.ndarray,
+        H: np.ndarray,
+        target: Mesh,
+        frames: np.ndarray,
+        bad: np.ndarray | None,
+        lenient: float | None = None,
+    ) -> None:
+        self.F = F = source.F
+        self.n = source.n_vertices
+        self.frames = frames
+        self.H = np.array(H, dtype=np.float64)
+        self.bad = triangles_to_mend(frames, self.H, F) if bad is None else bad.copy()
+        self.fixed = np.zeros(self.n, dtype=bool)
+        self.fixed[loop] = True
+        self.ring = source.vertex_neighbours
+        self.deg = np.asarray(self.ring.sum(axis=1)).ravel()
+        self.target = target
+        self.lenient = MEND_COVER * target.bbox_diagonal if lenient is None else lenient
+        self.target_tree = cKDTree(target.V)
+        self.onto = SurfaceProjector(target.V, target.F)  # closest points, trees built once
+        self._cover: np.ndarray | None = None
+
+    @property
+    def cover(self) -> np.ndarray:
+        """(k_t,) how far each target vertex is from the triangles of H (kept up to
+        date as H is edited)."""
+        if self._cover is None:
+            self._cover = closest_points_fast(self.H, self.F, self.target.V)[1]
+        return self._cover
+
+    def relax(self, trial: np.ndarray, idx: np.ndarray, times: int) -> None:
+        """Move the vertices ``idx`` of ``trial`` ``times`` to the mean of their
+        neighbours, each time back onto the target (in place)."""
+        for _ in range(times):
+            if len(idx) == 0:
+                break
+            trial[idx] = self.onto.closest((self.ring @ trial)[idx] / self.deg[idx, None])[0]
+
+    def judge(
+        self, trial: np.ndarray, fewer: bool
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """(the trial's triangles to mend, the target vertices near its moved corners,
+        their distances to the trial's triangles around the moved corners) when
+        ``trial`` may replace H, else None.
+
+        It may when it leaves fewer triangles to mend (``fewer``) or, without
+        ``fewer``, none that H did not have; turns no more triangles around the
+        moved corners over at any step of the path; leaves no triangle there below
+        :data:`MEND_QUALITY`, at the end or on the way (unless one was below
+        already); and leaves no target
+        vertex near the moved corners further from H than it was (beyond
+        :data:`MEND_COVER` of the target's diagonal).
+        """
+        F, H, bad = self.F, self.H, self.bad
+        moved = np.any(trial != H, axis=1)
+        around = np.flatnonzero(moved[F].any(axis=1))
+        if len(around) == 0:
+            return None
+        q_new = triangle_quality(trial, F[around])
+        trial_worst, trial_end, trial_q = _path_walk(self.frames, trial, F[around])
+        trial_bad = bad.copy()
+        trial_bad[around] = trial_end | (q_new < DEGENERATE_QUALITY)
+        if fewer and trial_bad.sum() >= bad.sum():
+            return None
+        if not fewer and np.any(trial_bad[around] & ~bad[around]):
+            return None
+        # no triangle turned over on the way that was not before, and no sliver for a
+        # flip: the triangles around keep their shape, at the end and on the way
+        worst, _, q = _path_walk(self.frames, H, F[around])
+        if trial_worst > worst:
+            return None
+        if q_new.min() < min(MEND_QUALITY, float(triangle_quality(H, F[around]).min())):
+            return None
+        if trial_q < min(MEND_QUALITY, q):
+            return None
+        # nor a lost corner of the target: no target vertex near the moved corners
+        # ends further from the triangles around them (all others keep theirs)
+        pts = np.vstack([H[moved], trial[moved]])
+        edges = H[F[around]] - H[F[around]][:, [1, 2, 0]]
+        reach = float(np.linalg.norm(edges, axis=2).max())
+        # (a target vertex left uncovered is far from H: look a few MEND_COVER out)
+        near_t = _ball(self.target_tree, pts, reach + 3.0 * self.lenient)
+        after = np.zeros(0)
+        if len(near_t):
+            # measured on the triangles within two rings of the moved corners
+            faces_near = F[vertices_around(self.ring, moved, 2)[F].any(axis=1)]
+            tv = self.target.V[near_t]
+            before = closest_points_fast(H, faces_near, tv)[1]
+            after = closest_points_fast(trial, faces_near, tv)[1]
+            worse = after > np.maximum(1.01 * before, self.lenient)
+            # one covered by triangles further away (between digits, say) keeps that
+            worse &= before <= self.cover[near_t] * (1.0 + 1e-9)
+            if worse.any():
+                far = near_t[worse]
+                now = closest_points_fast(trial, F, self.target.V[far])[1]
+                if np.any(now > np.maximum(1.01 * self.cover[far], self.lenient)):
+                    return None
+        return trial_bad, near_t, after
+
+    def keep(self, trial: np.ndarray, judged: tuple[np.ndarray, np.ndarray, np.ndarray]) -> None:
+        """Make ``trial`` H (``judged``: what :meth:`judge` said of it)."""
+        self.H = trial
+        self.bad, near_t, _ = judged
+        if len(near_t):
+            self.cover[near_t] = closest_points_fast(trial, self.F, self.target.V[near_t])[1]
+
+
+def mend_on_surface(
+    source: Mesh,
+    loop: np.ndarray,
+    H: np.ndarray,
+    target: Mesh,
+    frames: np.ndarray,
+    rounds: int = 4,
+    relax: int = 2,
+    bad: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """H (k, 3) with the triangles whose path ends turned over, or that end degenerate,
+    mended on the target surface; and the (m,) bool triangles left to mend
+    (``bad``: those triangles before, if known).
+
+    What the disk cannot mend: next to a junction, where the target's junction
+    curve bends sharply between a triangle's two boundary corners, the free corner
+    lands behind the chord. It goes to the apex of a triangle on that chord (as
+    high as the chord is long, on the side the triangle has after W'(1)); the
+    other free corners of the turned triangles move ``relax`` times to the mean of
+    their neighbours; all are brought back onto the target by their closest
+    points. Each cluster of such triangles (sharing corners) is mended on its own
+    and kept when fewer triangles are left to mend and nothing else breaks
+    (:meth:`_Editor.judge`); a cluster refused is tried again with the free
+    vertices up to :data:`MEND_GROW` rings around relaxed too. The vertices
+    ``loop`` (b,) stay where they are. ``frames`` (K + 1, k, 3) is W'(t) of the
+    source vertices at t = 0, 1/K, ..., 1.
+    """
+    ed = _Editor(source, loop, H, target, frames, bad)
+    if not ed.bad.any():
+        return ed.H, ed.bad
+    F = source.F
+    up_end = _face_normals(frames[-1], F)  # each triangle's side after W'(1)
+
+    def propose(faces: np.ndarray, grow: int) -> np.ndarray:
+        """H with the corners of the turned triangles ``faces`` moved (see above), and
+        the free vertices within ``grow`` rings of them relaxed with them."""
+        H = ed.H
+        trial = H.copy()
+        pinned = ed.fixed.copy()
+        two = faces[ed.fixed[F[faces]].sum(axis=1) == 2]
+        if len(two):
+            tri = F[two]
+            k = np.argmin(ed.fixed[tri], axis=1)  # the free corner's place in the face
+            rows = np.arange(len(tri))
+            free = tri[rows, k]
+            e0, e1 = tri[rows, (k + 1) % 3], tri[rows, (k + 2) % 3]
+            d = H[e1] - H[e0]
+            # the free corner lies left of e0 -> e1 about the triangle's normal
+            side = np.cross(up_end[two], d)
+            side /= np.maximum(np.linalg.norm(side, axis=1, keepdims=True), 1e-300)
+            apex = 0.5 * (H[e0] + H[e1]) + side * np.linalg.norm(d, axis=1, keepdims=True)
+            trial[free] = ed.onto.closest(apex)[0]
+            pinned[free] = True
+        near = np.zeros(ed.n, dtype=bool)
+        near[F[faces].ravel()] = True
+        near = vertices_around(ed.ring, near, grow)
+        ed.relax(trial, np.flatnonzero(near & ~pinned), relax * (1 + grow))
+        return trial
+
+    for _ in range(rounds):
+        if not ed.bad.any():
+            break
+        kept = False
+        for faces in _clusters(F, ed.bad, ed.n):
+            for grow in range(MEND_GROW + 1):
+                trial = propose(faces, grow)
+                judged = ed.judge(trial, fewer=True)
+                if judged is not None:
+                    ed.keep(trial, judged)
+                    kept = True
+                    break
+        if not kept:
+            break
+    return ed.H, ed.bad
+
+
+def reach_on_surface(
+    source: Mesh,
+    loop: np.ndarray,
+    H: np.ndarray,
+    target: Mesh,
+    frames: np.ndarray,
+    reach: float,
+    bad: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """H (k, 3) with source vertices moved towards the target vertices that are
+    further than ``reach`` (model units) from every triangle of H; and the (k_t,)
+    bool target vertices still that far.
+
+    A target vertex far from H is the tip of a feature smaller than a source
+    edge (a fingertip of stage 23, say). For each such vertex, furthest first,
+    the nearest free source vertices (:data:`REACH_CANDIDATES`) are tried in
+    turn: moved all the way to it, or part of the way (:data:`REACH_STEPS`), their
+    neighbours relaxed once; a trial is kept when the target vertex ends nearer,
+    and it turns no triangle over, makes no sliver and uncovers no other target
+    vertex (:meth:`_Editor.judge`). The vertices ``loop`` (b,) stay where they
+    are; ``frames`` (K + 1, k, 3) is W'(t) of the source vertices; ``bad``
+    (m,) bool the triangles that are to be mended already, if known.
+    """
+    ed = _Editor(source, loop, H, target, frames, bad, lenient=reach)
+    far = np.flatnonzero(ed.cover > reach)
+    if len(far) == 0:
+        return ed.H, ed.cover > reach
+    far = far[np.argsort(-ed.cover[far])]
+    ring = ed.ring
+    k = min(REACH_CANDIDATES, ed.n)
+    _, cands = cKDTree(ed.H).query(target.V[far], k=k)
+    for t, cand in zip(far, np.reshape(cands, (len(far), k)), strict=True):
+        goal = target.V[t]
+        for c in cand:
+            if ed.cover[t] <= reach:
+                break
+            if ed.fixed[c]:
+                continue
+            nbrs = ring.indices[ring.indptr[c] : ring.indptr[c + 1]]
+            nbrs = nbrs[~ed.fixed[nbrs]]
+            done = False
+            for frac in REACH_STEPS:
+                trial = ed.H.copy()
+                trial[c] = ed.onto.closest(ed.H[c] + frac * (goal - ed.H[c]))[0]
+                ed.relax(trial, nbrs, 1)
+                judged = ed.judge(trial, fewer=False)
+                if judged is None:
+                    continue
+                # only the triangles around the moved corners came nearer
+                here = np.flatnonzero(judged[1] == t)
+                if len(here) and judged[2][here[0]] < 0.99 * ed.cover[t]:
+                    ed.keep(trial, judged)
+                    done = True
+                    break
+            if done:
+                break
+    return ed.H, ed.cover > reach
