@@ -31,6 +31,7 @@ __all__ = [
     "MEND_COVER",
     "MEND_QUALITY",
     "PATH_STEPS",
+    "mend_and_reach",
     "mend_on_surface",
     "path_flipped",
     "reach_on_surface",
@@ -43,7 +44,7 @@ PATH_STEPS = 100
 MEND_QUALITY = 0.01
 #: a mend that is refused is tried again with the vertices up to this many rings
 #: around relaxed too
-MEND_GROW = 2
+MEND_GROW = 4
 #: a triangle of H below this quality is degenerate and mended like a turned one
 DEGENERATE_QUALITY = 1e-3
 #: how far from H a target vertex may end after a mending step, of the target's
@@ -77,31 +78,40 @@ def _path_walk(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> tuple[int, n
     points against its last proper (not degenerate) normal before.
     """
     K = len(frames) - 1
-    t = (np.arange(K + 1) / K)[:, None, None]
-    R = H - frames[-1]
     tiny = 1e-24 * float(np.ptp(frames[0], axis=0).max()) ** 4  # |n|^2 of a degenerate one
+    used, inverse = np.unique(F, return_inverse=True)
+    F = inverse.reshape(-1, 3)
+    # the path of each corner, (k, K + 1, 3): rows gather much faster than columns
+    t = (np.arange(K + 1) / K)[None, :, None]
+    P = np.ascontiguousarray(frames[:, used].transpose(1, 0, 2))
+    P += t * (H[used] - frames[-1, used])[:, None, :]
     per_step = np.zeros(K + 1, dtype=np.int64)
     flipped = np.zeros(len(F), dtype=bool)
     qmin = np.inf
+    steps = np.arange(K + 1)[None, :]
     block = max(1, 200_000 // (K + 1))
     for lo in range(0, len(F), block):
         f = F[lo : lo + block]
-        a, b, c = (frames[:, f[:, i]] + t * R[f[:, i]] for i in range(3))  # (K + 1, j, 3)
-        n = np.cross(b - a, c - a)
-        nn = np.einsum("kji,kji->kj", n, n)
-        lsum = sum(np.einsum("kji,kji->kj", d, d) for d in (b - a, c - b, a - c))
+        u = P[f[:, 1]] - P[f[:, 0]]  # the triangles' edges at every step, (j, K + 1, 3)
+        v = P[f[:, 2]] - P[f[:, 0]]
+        n = np.empty_like(u)  # u x v, written out (np.cross is slower on these shapes)
+        n[..., 0] = u[..., 1] * v[..., 2] - u[..., 2] * v[..., 1]
+        n[..., 1] = u[..., 2] * v[..., 0] - u[..., 0] * v[..., 2]
+        n[..., 2] = u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+        nn = np.einsum("jki,jki->jk", n, n)
+        w = v - u
+        lsum = sum(np.einsum("jki,jki->jk", d, d) for d in (u, v, w))
         q = 2.0 * np.sqrt(3.0) * np.sqrt(nn) / np.maximum(lsum, 1e-300)
         qmin = min(qmin, float(q.min()))
         ok = nn > tiny
-        ok[0] = True  # the source's own orientation is the first reference
+        ok[:, 0] = True  # the source's own orientation is the first reference
         # the last proper step before each step
-        idx = np.where(ok, np.arange(K + 1)[:, None], 0)
-        last = np.maximum.accumulate(idx, axis=0)[:-1]
-        ref = np.take_along_axis(n, last[:, :, None], axis=0)
-        turned = ok[1:] & (np.einsum("kji,kji->kj", n[1:], ref) <= 0)
-        state = np.cumsum(turned, axis=0) % 2 == 1  # (K, j): turned over after step k
-        per_step[1:] += state.sum(axis=1)
-        flipped[lo : lo + block] = state[-1]
+        last = np.maximum.accumulate(np.where(ok, steps, 0), axis=1)[:, :-1]
+        ref = np.take_along_axis(n, last[:, :, None], axis=1)
+        turned = ok[:, 1:] & (np.einsum("jki,jki->jk", n[:, 1:], ref) <= 0)
+        state = np.cumsum(turned, axis=1) % 2 == 1  # (j, K): turned over after step k
+        per_step[1:] += state.sum(axis=0)
+        flipped[lo : lo + block] = state[:, -1]
     return int(per_step.max()), flipped, qmin
 
 
@@ -181,17 +191,17 @@ class _Editor:
     def relax(self, trial: np.ndarray, idx: np.ndarray, times: int) -> None:
         """Move the vertices ``idx`` of ``trial`` ``times`` to the mean of their
         neighbours, each time back onto the target (in place)."""
+        if len(idx) == 0 or times == 0:
+            return
+        rows = self.ring[idx]  # the neighbours of the moving vertices only
         for _ in range(times):
-            if len(idx) == 0:
-                break
-            trial[idx] = self.onto.closest((self.ring @ trial)[idx] / self.deg[idx, None])[0]
+            trial[idx] = self.onto.closest((rows @ trial) / self.deg[idx, None])[0]
 
     def judge(
         self, trial: np.ndarray, fewer: bool
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """(the trial's triangles to mend, the target vertices near its moved corners,
-        their distances to the trial's triangles around the moved corners) when
-        ``trial`` may replace H, else None.
+        their distances to the trial) when ``trial`` may replace H, else None.
 
         It may when it leaves fewer triangles to mend (``fewer``) or, without
         ``fewer``, none that H did not have; turns no more triangles around the
@@ -230,29 +240,33 @@ class _Editor:
         reach = float(np.linalg.norm(edges, axis=2).max())
         # (a target vertex left uncovered is far from H: look a few MEND_COVER out)
         near_t = _ball(self.target_tree, pts, reach + 3.0 * self.lenient)
-        after = np.zeros(0)
+        new_cover = np.zeros(0)
         if len(near_t):
             # measured on the triangles within two rings of the moved corners
             faces_near = F[vertices_around(self.ring, moved, 2)[F].any(axis=1)]
             tv = self.target.V[near_t]
+            was = self.cover[near_t]
             before = closest_points_fast(H, faces_near, tv)[1]
             after = closest_points_fast(trial, faces_near, tv)[1]
-            worse = after > np.maximum(1.01 * before, self.lenient)
             # one covered by triangles further away (between digits, say) keeps that
-            worse &= before <= self.cover[near_t] * (1.0 + 1e-9)
+            local = before <= was * (1.0 + 1e-9)
+            worse = local & (after > np.maximum(1.01 * before, self.lenient))
+            # the distances to the trial: the unchanged triangles are as far as before
+            new_cover = np.where(local, after, np.minimum(was, after))
             if worse.any():
-                far = near_t[worse]
-                now = closest_points_fast(trial, F, self.target.V[far])[1]
-                if np.any(now > np.maximum(1.01 * self.cover[far], self.lenient)):
+                now = closest_points_fast(trial, F, tv[worse])[1]
+                if np.any(now > np.maximum(1.01 * was[worse], self.lenient)):
                     return None
-        return trial_bad, near_t, after
+                new_cover[worse] = now
+        return trial_bad, near_t, new_cover
 
     def keep(self, trial: np.ndarray, judged: tuple[np.ndarray, np.ndarray, np.ndarray]) -> None:
         """Make ``trial`` H (``judged``: what :meth:`judge` said of it)."""
         self.H = trial
-        self.bad, near_t, _ = judged
-        if len(near_t):
-            self.cover[near_t] = closest_points_fast(trial, self.F, self.target.V[near_t])[1]
+        self.bad, near_t, new_cover = judged
+        # (a target vertex whose nearest triangle moved away may be nearer another:
+        # its distance is then an upper bound, the one the edit was judged by)
+        self.cover[near_t] = new_cover
 
 
 def mend_on_surface(
@@ -264,6 +278,7 @@ def mend_on_surface(
     rounds: int = 4,
     relax: int = 2,
     bad: np.ndarray | None = None,
+    lenient: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """H (k, 3) with the triangles whose path ends turned over, or that end degenerate,
     mended on the target surface; and the (m,) bool triangles left to mend
@@ -280,12 +295,20 @@ def mend_on_surface(
     (:meth:`_Editor.judge`); a cluster refused is tried again with the free
     vertices up to :data:`MEND_GROW` rings around relaxed too. The vertices
     ``loop`` (b,) stay where they are. ``frames`` (K + 1, k, 3) is W'(t) of the
-    source vertices at t = 0, 1/K, ..., 1.
+    source vertices at t = 0, 1/K, ..., 1. ``lenient``: how far (model units) a
+    target vertex may end from H (default :data:`MEND_COVER` of the target's
+    diagonal).
     """
-    ed = _Editor(source, loop, H, target, frames, bad)
+    ed = _Editor(source, loop, H, target, frames, bad, lenient)
+    _mend(ed, rounds, relax)
+    return ed.H, ed.bad
+
+
+def _mend(ed: _Editor, rounds: int = 4, relax: int = 2) -> None:
+    """The edits of :func:`mend_on_surface`, made on ``ed``."""
     if not ed.bad.any():
-        return ed.H, ed.bad
-    F = source.F
+        return
+    F, frames = ed.F, ed.frames
     up_end = _face_normals(frames[-1], F)  # each triangle's side after W'(1)
 
     def propose(faces: np.ndarray, grow: int) -> np.ndarray:
@@ -314,13 +337,31 @@ def mend_on_surface(
         ed.relax(trial, np.flatnonzero(near & ~pinned), relax * (1 + grow))
         return trial
 
+    end = frames[-1]
+
+    def smooth_residual(faces: np.ndarray, grow: int) -> np.ndarray:
+        """H with the residual H - W'(1) of the free vertices within ``grow`` rings of
+        the triangles ``faces`` made the mean of their neighbours' (the path moves
+        the triangles more nearly rigidly), back onto the target each time."""
+        trial = ed.H.copy()
+        near = np.zeros(ed.n, dtype=bool)
+        near[F[faces].ravel()] = True
+        idx = np.flatnonzero(vertices_around(ed.ring, near, grow) & ~ed.fixed)
+        rows = ed.ring[idx]
+        for _ in range(relax * (1 + grow) if len(idx) else 0):
+            res = (rows @ (trial - end)) / ed.deg[idx, None]
+            trial[idx] = ed.onto.closest(end[idx] + res)[0]
+        return trial
+
+    trials = [(propose, g) for g in range(MEND_GROW + 1)]
+    trials += [(smooth_residual, g) for g in range(MEND_GROW + 1)]
     for _ in range(rounds):
         if not ed.bad.any():
             break
         kept = False
         for faces in _clusters(F, ed.bad, ed.n):
-            for grow in range(MEND_GROW + 1):
-                trial = propose(faces, grow)
+            for how, grow in trials:
+                trial = how(faces, grow)
                 judged = ed.judge(trial, fewer=True)
                 if judged is not None:
                     ed.keep(trial, judged)
@@ -328,7 +369,6 @@ def mend_on_surface(
                     break
         if not kept:
             break
-    return ed.H, ed.bad
 
 
 def reach_on_surface(
@@ -355,9 +395,16 @@ def reach_on_surface(
     (m,) bool the triangles that are to be mended already, if known.
     """
     ed = _Editor(source, loop, H, target, frames, bad, lenient=reach)
+    _reach(ed, reach)
+    return ed.H, ed.cover > reach
+
+
+def _reach(ed: _Editor, reach: float) -> None:
+    """The edits of :func:`reach_on_surface`, made on ``ed``."""
+    target = ed.target
     far = np.flatnonzero(ed.cover > reach)
     if len(far) == 0:
-        return ed.H, ed.cover > reach
+        return
     far = far[np.argsort(-ed.cover[far])]
     ring = ed.ring
     k = min(REACH_CANDIDATES, ed.n)
@@ -379,7 +426,6 @@ def reach_on_surface(
                 judged = ed.judge(trial, fewer=False)
                 if judged is None:
                     continue
-                # only the triangles around the moved corners came nearer
                 here = np.flatnonzero(judged[1] == t)
                 if len(here) and judged[2][here[0]] < 0.99 * ed.cover[t]:
                     ed.keep(trial, judged)
@@ -387,4 +433,21 @@ def reach_on_surface(
                     break
             if done:
                 break
-    return ed.H, ed.cover > reach
+
+
+def mend_and_reach(
+    source: Mesh,
+    loop: np.ndarray,
+    H: np.ndarray,
+    target: Mesh,
+    frames: np.ndarray,
+    reach: float,
+    bad: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`mend_on_surface`, then :func:`reach_on_surface` with tolerance ``reach``
+    for both (one neighbourhood search for the two): H (k, 3) and the (m,) bool
+    triangles left to mend."""
+    ed = _Editor(source, loop, H, target, frames, bad, lenient=reach)
+    _mend(ed)
+    _reach(ed, reach)
+    return ed.H, ed.bad

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
 from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
@@ -42,9 +43,8 @@ from embryo_viewer.core.locate import closest_faces
 from embryo_viewer.core.mend import (
     MEND_COVER,
     PATH_STEPS,
+    mend_and_reach,
     mend_on_surface,
-    reach_on_surface,
-    triangles_to_mend,
 )
 from embryo_viewer.core.mesh import Mesh, vertices_around
 from embryo_viewer.core.parallel import Task, run_jobs, run_tasks
@@ -562,10 +562,7 @@ def _mend_job(
     frames = _path_frames(source, source_labels, verts, warps)
     sub_t, _ = submesh(target, target_labels == pid)
     rim = boundary_loop(sub_s.F)
-    bad = triangles_to_mend(frames, H, sub_s.F)
-    if bad.any():
-        H, bad = mend_on_surface(sub_s, rim, H, sub_t, frames, bad=bad)
-    H, _ = reach_on_surface(sub_s, rim, H, sub_t, frames, reach, bad=bad)
+    H, bad = mend_and_reach(sub_s, rim, H, sub_t, frames, reach)
     return H, np.flatnonzero(faces)[bad]
 
 
@@ -581,8 +578,8 @@ def _mend_across(
     and the (m,) bool triangles still to mend.
 
     A patch of :data:`ACROSS_RINGS` rings around them (across junctions) is mended
-    on the whole target with its rim kept; a junction vertex starts from, and ends
-    at, one position for all its partitions.
+    on the target around it (all partitions) with its rim kept; a junction vertex
+    starts from, and ends at, one position for all its partitions.
     """
     near = np.zeros(source.n_vertices, dtype=bool)
     near[source.F[left].ravel()] = True
@@ -601,8 +598,16 @@ def _mend_across(
     start /= count[:, None]
     warps = {p.pid: p.warp for p in pieces}
     frames = _path_frames(source, labels, verts, warps)
+    # the target around the patch (a patch's corners move a few of its edges at most)
+    lenient = MEND_COVER * target.bbox_diagonal
+    edges = np.linalg.norm(start[patch.edges[:, 0]] - start[patch.edges[:, 1]], axis=1)
+    reach = 3.0 * float(edges.max()) + 3.0 * lenient
+    hits = cKDTree(target.V).query_ball_point(start, reach)
+    close = np.zeros(target.n_vertices, dtype=bool)
+    close[np.concatenate([np.asarray(h, dtype=np.int64) for h in hits])] = True
+    around, _ = submesh(target, close[target.F].any(axis=1))
     Hp, still_patch = mend_on_surface(
-        patch, patch.boundary_vertices, start, target, frames, bad=left[faces]
+        patch, patch.boundary_vertices, start, around, frames, bad=left[faces], lenient=lenient
     )
     out = {}
     for p in pieces:

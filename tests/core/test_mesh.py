@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from embryo_viewer.core.closest import closest_points
-from embryo_viewer.core.mesh import Mesh, unique_edges
+from embryo_viewer.core.mesh import Mesh, unique_edges, vertices_around
 from embryo_viewer.errors import MeshError
 from tests.conftest import tetrahedron
 
@@ -96,3 +96,20 @@ def test_closest_points_agree_with_dense_sampling() -> None:
     dense = np.min(np.linalg.norm(q[:, None] - samples[None], axis=2), axis=1)
     assert (dist <= dense + 1e-12).all()
     np.testing.assert_allclose(dist, dense, atol=0.02)
+
+
+def test_boundary_vertices_and_rings_around() -> None:
+    # a strip of 3 squares (8 vertices, all on the boundary) and a closed tetrahedron
+    V = np.array([[x, y, 0.0] for y in (0, 1) for x in range(4)])
+    F = np.array([[0, 1, 5], [0, 5, 4], [1, 2, 6], [1, 6, 5], [2, 3, 7], [2, 7, 6]])
+    strip = Mesh(V, F)
+    np.testing.assert_array_equal(strip.boundary_vertices, np.arange(8))
+    assert len(Mesh(*tetrahedron()).boundary_vertices) == 0
+    marked = np.zeros(8, dtype=bool)
+    marked[0] = True
+    ring = strip.vertex_neighbours
+    np.testing.assert_array_equal(vertices_around(ring, marked, 0), marked)
+    np.testing.assert_array_equal(np.flatnonzero(vertices_around(ring, marked, 1)), [0, 1, 4, 5])
+    np.testing.assert_array_equal(
+        np.flatnonzero(vertices_around(ring, marked, 2)), [0, 1, 2, 4, 5, 6]
+    )

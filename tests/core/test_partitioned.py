@@ -179,3 +179,40 @@ def test_a_partition_with_degenerate_landmarks_falls_back_to_the_fit_of_all(
     end = morph.evaluate(1.0)
     _, _, d = closest_points(dst.V, dst.F, end)
     assert d.max() < 1e-9
+
+
+def test_a_junction_vertex_is_mended_across_the_junction_alike_in_both_partitions() -> None:
+    from embryo_viewer.core.deform import Composite
+    from embryo_viewer.core.harmonic import boundary_loop
+    from embryo_viewer.core.mend import PATH_STEPS, mend_on_surface, triangles_to_mend
+    from embryo_viewer.core.partitioned import _mend_across, _Piece
+    from embryo_viewer.core.partitions import submesh
+    from tests.core.test_select import _grid
+
+    source, target = _grid(8), _grid(21)  # one square, two tessellations
+    labels = (source.face_centroids[:, 0] > 0.5).astype(np.int64)  # the junction: x = 0.5
+    j = int(np.argmin(np.linalg.norm(source.V - [0.5, 0.5, 0.0], axis=1)))
+    H_all = source.V.copy()
+    H_all[j] += [0.2, 0.14, 0.0]  # the junction vertex pushed past its neighbours
+    frames = np.repeat(source.V[None], PATH_STEPS + 1, axis=0)  # W'(t): the identity
+    left = triangles_to_mend(frames, H_all, source.F)
+    assert left.any() and np.all(np.any(source.F[left] == j, axis=1))
+    pieces, H = [], {}
+    for pid in (0, 1):
+        sub, verts = submesh(source, labels == pid)
+        pieces.append(_Piece(pid, verts, H_all[verts], Composite(()), None, "", None))
+        H[pid] = H_all[verts]
+        # a partition on its own keeps its junction vertices, and cannot mend this
+        _, still = mend_on_surface(sub, boundary_loop(sub.F), H[pid], target, frames[:, verts])
+        assert still.sum() == left[labels == pid].sum()
+    out, still = _mend_across(source, target, labels, pieces, H, left)
+    assert not still.any()
+    mended = np.zeros_like(source.V)
+    for p in pieces:
+        mended[p.verts] = out[p.pid]
+    for p in pieces:  # the partitions agree on every vertex they share
+        np.testing.assert_array_equal(out[p.pid], mended[p.verts])
+    assert not triangles_to_mend(frames, mended, source.F).any()
+    assert np.abs(mended[:, 2]).max() < 1e-12
+    rim = source.boundary_vertices
+    np.testing.assert_array_equal(mended[rim], source.V[rim])

@@ -122,27 +122,3 @@ def test_the_morph_moves_the_ears_and_no_junction_triangle_ends_flat() -> None:
     assert q.max_distance_to_target < 1e-6
     assert q.flipped_faces == 0
     assert q.min_triangle_quality > 1e-3
-
-
-def test_path_flipped_counts_turns_not_rotations() -> None:
-    from embryo_viewer.core.mend import path_flipped
-
-    F = np.array([[0, 1, 2]])
-    V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
-    # W'(t): a half turn about the x axis, in 50 steps; H = W'(1) V: no residual
-    angles = np.linspace(0.0, np.pi, 51)
-    rot = np.stack(
-        [
-            np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
-            for a in angles
-        ]
-    )
-    frames = np.einsum("kij,nj->kni", rot, V)
-    assert not path_flipped(frames, frames[-1], F).any()  # turned smoothly: no flip
-    # no W'(t) motion; the residual pulls the third corner through the opposite edge
-    still = np.repeat(V[None], 51, axis=0)
-    H = V.copy()
-    H[2] = [0.5, -1.0, 0.0]
-    assert path_flipped(still, H, F).all()
-    H[2] = [0.5, 2.0, 0.0]  # the same corner moved the other way: no flip
-    assert not path_flipped(still, H, F).any()

@@ -1,0 +1,132 @@
+"""Mending H on the target surface (core/mend.py): the path walk, turned triangles
+mended, far target vertices reached, and nothing else broken on the way."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from embryo_viewer.core.locate import SurfaceProjector, closest_points_fast
+from embryo_viewer.core.mend import (
+    _path_walk,
+    mend_on_surface,
+    path_flipped,
+    reach_on_surface,
+    triangles_to_mend,
+)
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.quality import path_triangles
+from tests.core.test_select import _grid
+
+
+def test_path_walk_is_the_quality_walk_all_steps_at_once() -> None:
+    rng = np.random.default_rng(1)
+    K = 20
+    for trial in range(60):
+        F = rng.integers(0, 12, (30, 3))
+        F = F[(F[:, 0] != F[:, 1]) & (F[:, 1] != F[:, 2]) & (F[:, 0] != F[:, 2])]
+        frames = np.cumsum(0.3 * rng.normal(size=(K + 1, 12, 3)), axis=0)
+        if trial % 3 == 0:  # a few steps where every triangle is degenerate
+            frames[5:9, :, 2] = 0.0
+            frames[5:9, :, 1] = frames[5:9, :, 0]
+        H = rng.normal(size=(12, 3))
+        R = H - frames[-1]
+
+        def at(t: float, frames: np.ndarray = frames, R: np.ndarray = R) -> np.ndarray:
+            return frames[round(t * K)] + t * R
+
+        worst, qmin, flipped = path_triangles(at, F, K)
+        w, f, q = _path_walk(frames, H, F)
+        assert w == worst
+        np.testing.assert_array_equal(f, flipped)
+        assert abs(q - qmin) <= 1e-12
+
+
+def test_path_flipped_counts_turns_not_rotations() -> None:
+    F = np.array([[0, 1, 2]])
+    V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    # W'(t): a half turn about the x axis, in 50 steps; H = W'(1) V: no residual
+    angles = np.linspace(0.0, np.pi, 51)
+    rot = np.stack(
+        [
+            np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
+            for a in angles
+        ]
+    )
+    frames = np.einsum("kij,nj->kni", rot, V)
+    assert not path_flipped(frames, frames[-1], F).any()  # turned smoothly: no flip
+    # no W'(t) motion; the residual pulls the third corner through the opposite edge
+    still = np.repeat(V[None], 51, axis=0)
+    H = V.copy()
+    H[2] = [0.5, -1.0, 0.0]
+    assert path_flipped(still, H, F).all()
+    H[2] = [0.5, 2.0, 0.0]  # the same corner moved the other way: no flip
+    assert not path_flipped(still, H, F).any()
+
+
+def _still(mesh: Mesh, steps: int = 20) -> np.ndarray:
+    """W'(t) = identity: the source at every step, (steps + 1, n, 3)."""
+    return np.repeat(mesh.V[None], steps + 1, axis=0)
+
+
+def test_mend_turns_a_pushed_vertex_back_on_the_target_plane() -> None:
+    source = _grid(8)
+    target = _grid(21)  # the same square, another tessellation
+    frames = _still(source)
+    H = source.V.copy()
+    v = int(np.argmin(np.linalg.norm(source.V - [0.5, 0.5, 0.0], axis=1)))
+    H[v] += [0.2, 0.15, 0.0]  # past its neighbours: the triangles around it turn over
+    bad = triangles_to_mend(frames, H, source.F)
+    assert bad.sum() >= 2
+    rim = source.boundary_vertices
+    mended, left = mend_on_surface(source, rim, H, target, frames)
+    assert not left.any()
+    assert not triangles_to_mend(frames, mended, source.F).any()
+    np.testing.assert_array_equal(mended[rim], H[rim])  # the rim stays
+    assert np.abs(mended[:, 2]).max() < 1e-12  # on the target
+    assert mended[:, :2].min() >= -1e-12 and mended[:, :2].max() <= 1 + 1e-12
+
+
+def test_reach_moves_a_corner_onto_a_tip_the_source_missed() -> None:
+    source = _grid(8)  # edges of 1/8
+    fine = _grid(48)
+    V = fine.V.copy()
+    tip = np.array([0.56, 0.44])  # a narrow bump between source vertices
+    V[:, 2] = 0.06 * np.exp(-np.sum((V[:, :2] - tip) ** 2, axis=1) / 0.006)
+    target = Mesh(V, fine.F)
+    frames = _still(source)
+    H = SurfaceProjector(target.V, target.F).closest(source.V)[0]
+    apex = int(np.argmax(V[:, 2]))
+    reach = 0.015
+    before = closest_points_fast(H, source.F, V[[apex]])[1][0]
+    assert before > 3 * reach
+    assert not triangles_to_mend(frames, H, source.F).any()
+    rim = source.boundary_vertices
+    reached, far = reach_on_surface(source, rim, H, target, frames, reach)
+    after = closest_points_fast(reached, source.F, V)[1]
+    assert after[apex] <= reach
+    np.testing.assert_array_equal(far, after > reach)
+    # on the target, nothing turned over or degenerate, the rim where it was
+    assert closest_points_fast(target.V, target.F, reached)[1].max() < 1e-9
+    assert not triangles_to_mend(frames, reached, source.F).any()
+    assert _path_walk(frames, reached, source.F)[0] == 0
+    np.testing.assert_array_equal(reached[rim], H[rim])
+    # and no other target vertex is uncovered for it
+    was = closest_points_fast(H, source.F, V)[1]
+    assert np.all(after <= np.maximum(1.01 * was, reach) + 1e-12)
+
+
+def test_small_closest_point_queries_match_the_search_trees() -> None:
+    rng = np.random.default_rng(4)
+    grid = _grid(6)
+    V = grid.V + 0.05 * rng.normal(size=grid.V.shape)
+    pts = rng.uniform(-0.2, 1.2, size=(30, 3))
+    q, d, f = closest_points_fast(V, grid.F, pts, return_face=True)  # all pairs (2,160)
+    q2, d2, _ = SurfaceProjector(V, grid.F).closest(pts)
+    np.testing.assert_allclose(d, d2, atol=1e-12)
+    np.testing.assert_allclose(q, q2, atol=1e-12)
+    # the face given holds the point given
+    tri = V[grid.F[f]]
+    assert np.all(
+        np.linalg.norm(tri.mean(axis=1) - q, axis=1)
+        <= np.max(np.linalg.norm(tri - tri.mean(axis=1)[:, None], axis=2), axis=1) + 1e-12
+    )
