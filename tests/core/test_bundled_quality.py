@@ -1,9 +1,13 @@
-"""The whole method on three bundled whole-embryo pairs (30,000 faces each, 8
-partitions): W(1) on the target, covering it, nothing turned over or degenerate on the
-way, the landmarks where they belong. Before the mending step on the target surface,
-stage 18 -> 19 had 2 triangles ending turned over and one ending degenerate (quality
-1e-15, at a junction), and stage 19 -> 20 had 3 ending turned over. Numbers for every
-pair: docs/method.md section 5."""
+"""The whole method on bundled whole-embryo pairs (30,000 faces each, 8 partitions):
+W(1) on the target, covering it, nothing turned over or degenerate on the way, the
+landmarks where they belong.
+
+Before the mending step on the target surface, stage 18 -> 19 had 2 triangles ending
+turned over and one ending degenerate (quality 1e-15, at a junction), and stage
+19 -> 20 had 3 ending turned over. Before the mend across junctions, 20 -> 21 and
+21 -> 22 had 2 each, next to a junction. Before target vertices were reached for,
+22 -> 23 left a fingertip 1.5% of the diagonal from W(1). Numbers for every pair:
+docs/method.md section 5."""
 
 from __future__ import annotations
 
@@ -19,7 +23,9 @@ from embryo_viewer.io.project import load_project
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 
 
-@pytest.mark.parametrize("pair", ["stage17_18", "stage18_19", "stage19_20"])
+@pytest.mark.parametrize(
+    "pair", ["stage17_18", "stage18_19", "stage19_20", "stage20_21", "stage21_22"]
+)
 def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None:
     p = load_project(SERIES / f"{pair}.evp.json")
     src, dst = p.landmark_arrays()
@@ -39,3 +45,12 @@ def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None
     carried = np.einsum("ij,ijk->ik", bary, morph.evaluate(1.0)[F[face]])
     rms = np.sqrt(np.mean(np.sum((carried - dst) ** 2, axis=1)))
     assert rms < 0.01 * p.target.bbox_diagonal
+
+
+def test_the_fingertips_of_stage_23_are_reached() -> None:
+    p = load_project(SERIES / "stage22_23.evp.json")
+    morph = p.build_morphs(("proposed",))["proposed"]
+    q = morph_quality(p.source, p.target, morph.evaluate)
+    assert q.max_distance_to_target < 1e-6
+    assert q.hausdorff_target_to_result < 0.01  # 0.6% today, 1.5% before
+    assert q.min_triangle_quality > 1e-3
