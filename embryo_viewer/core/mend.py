@@ -65,13 +65,16 @@ def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray
     :func:`~embryo_viewer.core.quality.path_triangles`, the walk behind ``evaluate``'s
     ``flipped_faces``.
     """
-    return _path_walk(frames, H, F)[1]
+    return _path_walk(frames, H, F, quality=False)[1]
 
 
-def _path_walk(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> tuple[int, np.ndarray, float]:
+def _path_walk(
+    frames: np.ndarray, H: np.ndarray, F: np.ndarray, quality: bool = True
+) -> tuple[int, np.ndarray, float]:
     """The most triangles of F turned over at one step of the path (see
     :func:`path_flipped`), the (m,) bool ones turned over at its end, and the
-    smallest triangle quality on the way.
+    smallest triangle quality on the way (nan with ``quality=False``, which
+    skips it).
 
     The walk of :func:`~embryo_viewer.core.quality.path_triangles`, all steps at
     once (in blocks of triangles): a triangle turns at a step when its normal
@@ -81,10 +84,11 @@ def _path_walk(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> tuple[int, n
     tiny = 1e-24 * float(np.ptp(frames[0], axis=0).max()) ** 4  # |n|^2 of a degenerate one
     used, inverse = np.unique(F, return_inverse=True)
     F = inverse.reshape(-1, 3)
-    # the path of each corner, (k, K + 1, 3): rows gather much faster than columns
-    t = (np.arange(K + 1) / K)[None, :, None]
-    P = np.ascontiguousarray(frames[:, used].transpose(1, 0, 2))
-    P += t * (H[used] - frames[-1, used])[:, None, :]
+    # the path of each corner by coordinate, (3, k, K + 1): every gather below takes
+    # whole rows, and the cross products work on contiguous planes
+    t = np.arange(K + 1) / K
+    P = np.ascontiguousarray(frames[:, used].transpose(2, 1, 0))
+    P += (H[used] - frames[-1, used]).T[:, :, None] * t
     per_step = np.zeros(K + 1, dtype=np.int64)
     flipped = np.zeros(len(F), dtype=bool)
     qmin = np.inf
@@ -92,27 +96,29 @@ def _path_walk(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> tuple[int, n
     block = max(1, 200_000 // (K + 1))
     for lo in range(0, len(F), block):
         f = F[lo : lo + block]
-        u = P[f[:, 1]] - P[f[:, 0]]  # the triangles' edges at every step, (j, K + 1, 3)
-        v = P[f[:, 2]] - P[f[:, 0]]
-        n = np.empty_like(u)  # u x v, written out (np.cross is slower on these shapes)
-        n[..., 0] = u[..., 1] * v[..., 2] - u[..., 2] * v[..., 1]
-        n[..., 1] = u[..., 2] * v[..., 0] - u[..., 0] * v[..., 2]
-        n[..., 2] = u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
-        nn = np.einsum("jki,jki->jk", n, n)
-        w = v - u
-        lsum = sum(np.einsum("jki,jki->jk", d, d) for d in (u, v, w))
-        q = 2.0 * np.sqrt(3.0) * np.sqrt(nn) / np.maximum(lsum, 1e-300)
-        qmin = min(qmin, float(q.min()))
+        u = P[:, f[:, 1]] - P[:, f[:, 0]]  # the triangles' edges at every step, (3, j, K + 1)
+        v = P[:, f[:, 2]] - P[:, f[:, 0]]
+        n = np.stack(
+            [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+        )
+        nn = np.einsum("ijk,ijk->jk", n, n)
+        if quality:
+            w = v - u
+            lsum = sum(np.einsum("ijk,ijk->jk", d, d) for d in (u, v, w))
+            q = 2.0 * np.sqrt(3.0) * np.sqrt(nn) / np.maximum(lsum, 1e-300)
+            qmin = min(qmin, float(q.min()))
         ok = nn > tiny
         ok[:, 0] = True  # the source's own orientation is the first reference
-        # the last proper step before each step
-        last = np.maximum.accumulate(np.where(ok, steps, 0), axis=1)[:, :-1]
-        ref = np.take_along_axis(n, last[:, :, None], axis=1)
-        turned = ok[:, 1:] & (np.einsum("jki,jki->jk", n[:, 1:], ref) <= 0)
-        state = np.cumsum(turned, axis=1) % 2 == 1  # (j, K): turned over after step k
+        if ok.all():
+            ref = n[:, :, :-1]
+        else:  # a degenerate step: the last proper normal before it is the reference
+            last = np.maximum.accumulate(np.where(ok, steps, 0), axis=1)[:, :-1]
+            ref = np.take_along_axis(n, np.broadcast_to(last, (3, *last.shape)), axis=2)
+        turned = ok[:, 1:] & (np.einsum("ijk,ijk->jk", n[:, :, 1:], ref) <= 0)
+        state = np.logical_xor.accumulate(turned, axis=1)  # (j, K): turned over after step k
         per_step[1:] += state.sum(axis=0)
         flipped[lo : lo + block] = state[:, -1]
-    return int(per_step.max()), flipped, qmin
+    return int(per_step.max()), flipped, qmin if quality else float("nan")
 
 
 def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
