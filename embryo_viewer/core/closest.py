@@ -32,27 +32,28 @@ def _closest_on_triangles_batch(
     va = d3 * d6 - d5 * d4
     vb = d5 * d2 - d1 * d6
     vc = d1 * d4 - d3 * d2
-    with np.errstate(divide="ignore", invalid="ignore"):
-        denom = va + vb + vc
-        v = np.where(denom != 0, vb / denom, 0.0)
-        w = np.where(denom != 0, vc / denom, 0.0)
-        out = a + ab * v[:, None] + ac * w[:, None]
-        # edges and vertices, later ones taking precedence as in Ericson's order
-        bc_w = (d4 - d3) / ((d4 - d3) + (d5 - d6))
-        m = (va <= 0) & ((d4 - d3) >= 0) & ((d5 - d6) >= 0)
-        out = np.where(m[:, None], b + (c - b) * np.nan_to_num(bc_w)[:, None], out)
-        ac_w = d2 / (d2 - d6)
-        m = (vb <= 0) & (d2 >= 0) & (d6 <= 0)
-        out = np.where(m[:, None], a + ac * np.nan_to_num(ac_w)[:, None], out)
-        m = (d6 >= 0) & (d5 <= d6)
-        out = np.where(m[:, None], c, out)
-        ab_v = d1 / (d1 - d3)
-        m = (vc <= 0) & (d1 >= 0) & (d3 <= 0)
-        out = np.where(m[:, None], a + ab * np.nan_to_num(ab_v)[:, None], out)
-        m = (d3 >= 0) & (d4 <= d3)
-        out = np.where(m[:, None], b, out)
-        m = (d1 <= 0) & (d2 <= 0)
-        out = np.where(m[:, None], a, out)
+
+    def ratio(num: np.ndarray, den: np.ndarray) -> np.ndarray:
+        """num / den, 0 where den is 0 (where it is used, num is 0 then too)."""
+        return np.divide(num, den, out=np.zeros_like(num), where=den != 0)
+
+    denom = va + vb + vc
+    v, w = ratio(vb, denom), ratio(vc, denom)
+    out = a + ab * v[:, None] + ac * w[:, None]
+    # edges and vertices, later ones taking precedence as in Ericson's order
+    m = (va <= 0) & ((d4 - d3) >= 0) & ((d5 - d6) >= 0)
+    bc_w = ratio(d4 - d3, (d4 - d3) + (d5 - d6))
+    out = np.where(m[:, None], b + (c - b) * bc_w[:, None], out)
+    m = (vb <= 0) & (d2 >= 0) & (d6 <= 0)
+    out = np.where(m[:, None], a + ac * ratio(d2, d2 - d6)[:, None], out)
+    m = (d6 >= 0) & (d5 <= d6)
+    out = np.where(m[:, None], c, out)
+    m = (vc <= 0) & (d1 >= 0) & (d3 <= 0)
+    out = np.where(m[:, None], a + ab * ratio(d1, d1 - d3)[:, None], out)
+    m = (d3 >= 0) & (d4 <= d3)
+    out = np.where(m[:, None], b, out)
+    m = (d1 <= 0) & (d2 <= 0)
+    out = np.where(m[:, None], a, out)
     return out
 
 

@@ -108,7 +108,7 @@ class SurfaceProjector:
     median radius against the largest radius among them, the rest against theirs.
     """
 
-    def __init__(self, V: np.ndarray, F: np.ndarray, k: int = 8) -> None:
+    def __init__(self, V: np.ndarray, F: np.ndarray, k: int = 3) -> None:
         self.tri = np.asarray(V, dtype=np.float64)[F]
         self.centroids = cen = self.tri.mean(axis=1)
         self.k = min(k, len(F))
@@ -163,7 +163,7 @@ class SurfaceProjector:
 
 
 def closest_points_fast(
-    V: np.ndarray, F: np.ndarray, points: np.ndarray, k: int = 8, return_face: bool = False
+    V: np.ndarray, F: np.ndarray, points: np.ndarray, k: int = 3, return_face: bool = False
 ) -> tuple[np.ndarray, ...]:
     """Exact closest surface points for many queries, (q, 3) points and (q,) distances
     (and (q,) int64 faces with ``return_face``); see :class:`SurfaceProjector`.

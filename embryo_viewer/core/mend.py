@@ -194,6 +194,13 @@ class _Editor:
             self._cover = closest_points_fast(self.H, self.F, self.target.V)[1]
         return self._cover
 
+    def cover_of(self, idx: np.ndarray) -> np.ndarray:
+        """(j,) how far the target vertices ``idx`` are from the triangles of H (the
+        whole :attr:`cover` is measured only once an edit needs it)."""
+        if self._cover is not None:
+            return self._cover[idx]
+        return closest_points_fast(self.H, self.F, self.target.V[idx])[1]
+
     def relax(self, trial: np.ndarray, idx: np.ndarray, times: int) -> None:
         """Move the vertices ``idx`` of ``trial`` ``times`` to the mean of their
         neighbours, each time back onto the target (in place)."""
@@ -361,11 +368,15 @@ def _mend(ed: _Editor, rounds: int = 4, relax: int = 2) -> None:
 
     trials = [(propose, g) for g in range(MEND_GROW + 1)]
     trials += [(smooth_residual, g) for g in range(MEND_GROW + 1)]
+    refused: set[tuple[int, ...]] = set()  # clusters every proposal failed, as they were
     for _ in range(rounds):
         if not ed.bad.any():
             break
         kept = False
         for faces in _clusters(F, ed.bad, ed.n):
+            key = tuple(faces.tolist())
+            if key in refused:
+                continue
             for how, grow in trials:
                 trial = how(faces, grow)
                 judged = ed.judge(trial, fewer=True)
@@ -373,6 +384,8 @@ def _mend(ed: _Editor, rounds: int = 4, relax: int = 2) -> None:
                     ed.keep(trial, judged)
                     kept = True
                     break
+            else:
+                refused.add(key)
         if not kept:
             break
 
@@ -408,7 +421,11 @@ def reach_on_surface(
 def _reach(ed: _Editor, reach: float) -> None:
     """The edits of :func:`reach_on_surface`, made on ``ed``."""
     target = ed.target
-    far = np.flatnonzero(ed.cover > reach)
+    # a target vertex near a corner of H is near H: only the others are measured
+    maybe = np.flatnonzero(cKDTree(ed.H).query(target.V)[0] > reach)
+    if len(maybe) == 0:
+        return
+    far = maybe[ed.cover_of(maybe) > reach]
     if len(far) == 0:
         return
     far = far[np.argsort(-ed.cover[far])]

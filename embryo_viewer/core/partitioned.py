@@ -367,7 +367,8 @@ def build_partitioned_morphs(
         for pid in own
     ]
     n_fits = len(tasks)
-    total = n_fits + len(ids) + 1  # the fits, the correspondences, the mending step
+    # the fits, the correspondences, their mending, the mending across junctions
+    total = n_fits + 2 * len(ids) + 1
     steps = [0]
     of_all: list[FitResult | FitError] = []
 
@@ -414,19 +415,54 @@ def build_partitioned_morphs(
     # partition's correspondence starts as soon as its fit is done (no wait for the rest)
     order = sorted(ids, key=lambda pid: -int(np.count_nonzero(spec.source == pid)))
     tasks += [corr_task(pid) for pid in order]
+    n_corr = len(tasks)
+    reach = MEND_COVER * target.bbox_diagonal
+
+    def warps_of(fits: list[object]) -> dict[int, Composite | None] | None:
+        """Each partition's W' from the fits' results, as chosen below (None when a
+        fit failed, and the choice is left to below)."""
+        out: dict[int, Composite | None] = {}
+        for pid in ids:
+            if pid in own and isinstance(fits[n_groups + own.index(pid)], FitResult):
+                out[pid] = fits[n_groups + own.index(pid)].deformation  # type: ignore[union-attr]
+                continue
+            whole = fit_of_all(fits[:n_groups]) if need_all else None
+            if not isinstance(whole, FitResult):
+                return None
+            out[pid] = whole.deformation
+        return out
+
+    def mend_task(pid: int) -> Task:
+        """The mending of ``pid`` as soon as its H is in (it needs every fit: the
+        junctions follow the mean of their partitions' W'(t))."""
+
+        def args(r: list[object]) -> tuple[object, ...] | None:
+            corr, warps = r[-1], warps_of(r[:-1])
+            if corr is None or warps is None:
+                return None  # mended below, once the fits are settled
+            H = corr[1].H  # type: ignore[index]
+            return (source, target, spec.source, spec.target, pid, H, warps, reach)
+
+        return Task(_mend_job, args, (*range(n_fits), n_fits + order.index(pid)))
+
+    # after the correspondences, so that a free core takes a correspondence first
+    tasks += [mend_task(pid) for pid in order]
 
     def finished(i: int, result: object) -> None:
-        if result is None:  # a skipped correspondence: counted when it runs below
+        if result is None:  # a skipped task: counted when it runs below
             return
         if i < n_groups:
             step(f"fit of all landmarks, part {i + 1} of {n_groups}")
         elif i < n_fits:
             step(f"fit of {spec.name(own[i - n_groups])}")
-        else:
+        elif i < n_corr:
             step(f"partition {spec.name(order[i - n_fits])}")
+        else:
+            step(f"mending {spec.name(order[i - n_corr])}")
 
     out_tasks = run_tasks(tasks, finished)
-    early = dict(zip(order, out_tasks[n_fits:], strict=True))
+    early = dict(zip(order, out_tasks[n_fits:n_corr], strict=True))
+    mended = {pid: r for pid, r in zip(order, out_tasks[n_corr:], strict=True) if r is not None}
     global_fit = fit_of_all(out_tasks[:n_groups]) if need_all else None
     fitted = out_tasks[n_groups:n_fits]
     chosen: dict[int, tuple[FitResult, str]] = {}
@@ -471,35 +507,47 @@ def build_partitioned_morphs(
     for method in methods:
         if method not in ("linear", "proposed"):
             raise InputError(f"unknown method {method!r}")
-    pieces = _mend_pieces(source, target, spec, pieces)
-    step("triangles turned over mended on the target")
+    pieces = _mend_pieces(source, target, spec, pieces, mended, step)
+    step("triangles turned over mended across junctions")
     return {method: PartitionedMorph(method, source.V, pieces, spec) for method in methods}
 
 
 def _mend_pieces(
-    source: Mesh, target: Mesh, spec: PartitionSpec, pieces: list[_Piece]
+    source: Mesh,
+    target: Mesh,
+    spec: PartitionSpec,
+    pieces: list[_Piece],
+    mended: dict[int, tuple[np.ndarray, np.ndarray]],
+    step: Callable[[str], None],
 ) -> list[_Piece]:
     """The pieces with H mended where the proposed path ends a triangle turned over
-    or degenerate (:func:`~embryo_viewer.core.mend.mend_on_surface`).
+    or degenerate, and where it leaves target vertices uncovered (:mod:`~embryo_viewer.core.mend`).
 
     The path is the whole morph's, junctions averaged: a junction vertex follows
     the mean of its partitions' W'(t), which a partition's own path does not see.
-    First one job per partition on the worker processes, with its junction
-    vertices kept where they are; then, for the triangles left, one mend on the
-    whole surface around them (:func:`_mend_across`), where a junction vertex
-    moves too, the same way in all its partitions.
+    First one job per partition (:func:`_mend_job`, with its junction vertices kept
+    where they are; ``mended`` holds those already run in the task graph, the rest
+    run here on the worker processes); then, for the triangles left, one mend on
+    the surface around them (:func:`_mend_across`), where a junction vertex moves
+    too, the same way in all its partitions.
     """
     warps = {p.pid: p.warp for p in pieces}
-    todo = [p for p in pieces if p.correspondence is not None and p.warp is not None]
+    todo = [
+        p
+        for p in pieces
+        if p.correspondence is not None and p.warp is not None and p.pid not in mended
+    ]
     reach = MEND_COVER * target.bbox_diagonal
-    mended = run_jobs(
+    late = run_jobs(
         _mend_job,
         [(source, target, spec.source, spec.target, p.pid, p.H, warps, reach) for p in todo],
+        lambda i, _: step(f"mending {spec.name(todo[i].pid)}"),
     )
+    mended = {**mended, **{p.pid: r for p, r in zip(todo, late, strict=True)}}
     H = {p.pid: p.H for p in pieces}
     left = np.zeros(source.n_faces, dtype=bool)
-    for p, (Hp, faces) in zip(todo, mended, strict=True):
-        H[p.pid] = Hp
+    for pid, (Hp, faces) in mended.items():
+        H[pid] = Hp
         left[faces] = True
     if left.any():
         H, left = _mend_across(source, target, spec.source, pieces, H, left)
