@@ -188,6 +188,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         "hausdorff_target_to_result",
         "flipped_faces",
         "min_triangle_quality",
+        "folded_faces",
     ]
     print(f"{'':28s}{'linear':>14s}{'proposed':>14s}")
     for key in keys:

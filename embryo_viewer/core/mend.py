@@ -24,7 +24,7 @@ from scipy.spatial import cKDTree
 
 from embryo_viewer.core.locate import SurfaceProjector, closest_points_fast
 from embryo_viewer.core.mesh import Mesh, vertices_around
-from embryo_viewer.core.quality import triangle_quality
+from embryo_viewer.core.quality import FOLD_ANGLE, triangle_quality
 
 __all__ = [
     "DEGENERATE_QUALITY",
@@ -152,6 +152,10 @@ def _clusters(F: np.ndarray, bad: np.ndarray, n: int) -> list[np.ndarray]:
     return [faces[labels == c] for c in np.unique(labels)]
 
 
+#: what :meth:`_Editor.judge` says of a trial it lets through
+Judged = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
 class _Editor:
     """H (k, 3) of ``source`` on ``target`` under trial edits, and the judge of each.
 
@@ -175,10 +179,12 @@ class _Editor:
         self.n = source.n_vertices
         self.frames = frames
         self.H = np.array(H, dtype=np.float64)
-        self.bad = triangles_to_mend(frames, self.H, F) if bad is None else bad.copy()
         self.fixed = np.zeros(self.n, dtype=bool)
         self.fixed[loop] = True
         self.ring = source.vertex_neighbours
+        self.face_ring = source.face_neighbours  # triangles sharing an edge
+        # turned over at the end of the path or degenerate
+        self.turned = triangles_to_mend(frames, self.H, F) if bad is None else bad.copy()
         self.deg = np.asarray(self.ring.sum(axis=1)).ravel()
         self.target = target
         self.lenient = MEND_COVER * target.bbox_diagonal if lenient is None else lenient
@@ -201,6 +207,22 @@ class _Editor:
             return self._cover[idx]
         return closest_points_fast(self.H, self.F, self.target.V[idx])[1]
 
+    @property
+    def bad(self) -> np.ndarray:
+        """(m,) bool: the triangles to mend, turned over or degenerate."""
+        return self.turned
+
+    def folded(self, P: np.ndarray, faces: np.ndarray) -> np.ndarray:
+        """(j,) bool: the triangles ``faces`` that face more than :data:`FOLD_ANGLE`
+        degrees away from a triangle sharing an edge, at the positions P (a pleat
+        that no turn on the path shows, but the shading does)."""
+        rows = self.face_ring[faces].tocoo()
+        na = _face_normals(P, self.F[faces[rows.row]])
+        nb = _face_normals(P, self.F[rows.col])
+        out = np.zeros(len(faces), dtype=bool)
+        out[rows.row[np.einsum("ij,ij->i", na, nb) < np.cos(np.radians(FOLD_ANGLE))]] = True
+        return out
+
     def relax(self, trial: np.ndarray, idx: np.ndarray, times: int) -> None:
         """Move the vertices ``idx`` of ``trial`` ``times`` to the mean of their
         neighbours, each time back onto the target (in place)."""
@@ -210,32 +232,37 @@ class _Editor:
         for _ in range(times):
             trial[idx] = self.onto.closest((rows @ trial) / self.deg[idx, None])[0]
 
-    def judge(
-        self, trial: np.ndarray, fewer: bool
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-        """(the trial's triangles to mend, the target vertices near its moved corners,
-        their distances to the trial) when ``trial`` may replace H, else None.
+    def judge(self, trial: np.ndarray, fewer: bool) -> Judged | None:
+        """(the trial's triangles turned over or degenerate, the target vertices near
+        its moved corners, their distances to the trial) when ``trial`` may replace
+        H, else None.
 
         It may when it leaves fewer triangles to mend (``fewer``) or, without
-        ``fewer``, none that H did not have; turns no more triangles around the
-        moved corners over at any step of the path; leaves no triangle there below
+        ``fewer``, none that H did not have; folds no more triangles against a
+        neighbour (:meth:`folded`); turns no more triangles around the moved
+        corners over at any step of the path; leaves no triangle there below
         :data:`MEND_QUALITY`, at the end or on the way (unless one was below
         already); and leaves no target
         vertex near the moved corners further from H than it was (beyond
         :data:`MEND_COVER` of the target's diagonal).
         """
-        F, H, bad = self.F, self.H, self.bad
+        F, H = self.F, self.H
         moved = np.any(trial != H, axis=1)
         around = np.flatnonzero(moved[F].any(axis=1))
         if len(around) == 0:
             return None
         q_new = triangle_quality(trial, F[around])
         trial_worst, trial_end, trial_q = _path_walk(self.frames, trial, F[around])
-        trial_bad = bad.copy()
-        trial_bad[around] = trial_end | (q_new < DEGENERATE_QUALITY)
-        if fewer and trial_bad.sum() >= bad.sum():
+        trial_turned = self.turned.copy()
+        trial_turned[around] = trial_end | (q_new < DEGENERATE_QUALITY)
+        if fewer and trial_turned.sum() >= self.turned.sum():
             return None
-        if not fewer and np.any(trial_bad[around] & ~bad[around]):
+        if not fewer and np.any(trial_turned[around] & ~self.turned[around]):
+            return None
+        # no fold: no more triangles face against a neighbour (a turn is not traded for a
+        # pleat, which no turn on the path shows but the shading does)
+        touched = np.union1d(around, self.face_ring[around].indices)
+        if self.folded(trial, touched).sum() > self.folded(H, touched).sum():
             return None
         # no triangle turned over on the way that was not before, and no sliver for a
         # flip: the triangles around keep their shape, at the end and on the way
@@ -271,12 +298,12 @@ class _Editor:
                 if np.any(now > np.maximum(1.01 * was[worse], self.lenient)):
                     return None
                 new_cover[worse] = now
-        return trial_bad, near_t, new_cover
+        return trial_turned, near_t, new_cover
 
-    def keep(self, trial: np.ndarray, judged: tuple[np.ndarray, np.ndarray, np.ndarray]) -> None:
+    def keep(self, trial: np.ndarray, judged: Judged) -> None:
         """Make ``trial`` H (``judged``: what :meth:`judge` said of it)."""
         self.H = trial
-        self.bad, near_t, new_cover = judged
+        self.turned, near_t, new_cover = judged
         # (a target vertex whose nearest triangle moved away may be nearer another:
         # its distance is then an upper bound, the one the edit was judged by)
         self.cover[near_t] = new_cover

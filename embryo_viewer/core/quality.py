@@ -19,7 +19,14 @@ import numpy as np
 from embryo_viewer.core.locate import closest_points_fast
 from embryo_viewer.core.mesh import Mesh
 
-__all__ = ["MorphQuality", "morph_quality", "path_triangles", "triangle_quality"]
+__all__ = [
+    "FOLD_ANGLE",
+    "MorphQuality",
+    "folded_triangles",
+    "morph_quality",
+    "path_triangles",
+    "triangle_quality",
+]
 
 
 @dataclass(frozen=True)
@@ -32,12 +39,34 @@ class MorphQuality:
         flipped_faces: the most triangles flipped at any step (see the module).
         min_triangle_quality: the smallest ``4 sqrt(3) area / sum of squared edges`` on
             the path (1 for an equilateral triangle, 0 for a degenerate one).
+        folded_faces: triangles of W(1) that face more than :data:`FOLD_ANGLE` degrees
+            away from a triangle sharing an edge (a pleat: the shading shows it as a
+            dark crease, though no triangle turned over on the way).
     """
 
     max_distance_to_target: float
     hausdorff_target_to_result: float
     flipped_faces: int
     min_triangle_quality: float
+    folded_faces: int = 0
+
+
+#: two triangles sharing an edge that face more than this many degrees apart are a fold
+FOLD_ANGLE = 120.0
+
+
+def folded_triangles(
+    P: np.ndarray, F: np.ndarray, pairs: tuple[np.ndarray, np.ndarray]
+) -> np.ndarray:
+    """(m,) bool: the triangles F at P (n, 3) that face more than :data:`FOLD_ANGLE`
+    degrees away from a neighbour; ``pairs`` (two (p,) int64 arrays) are the
+    edge-sharing triangle pairs (both orders, e.g. :attr:`Mesh.face_neighbours`' COO)."""
+    n, _ = _normals(P, F)
+    n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+    a, b = pairs
+    out = np.zeros(len(F), dtype=bool)
+    out[a[np.einsum("ij,ij->i", n[a], n[b]) < np.cos(np.radians(FOLD_ANGLE))]] = True
+    return out
 
 
 def _normals(P: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -98,4 +127,6 @@ def morph_quality(
     _, d_on = closest_points_fast(target.V, target.F, end)
     _, d_cover = closest_points_fast(end, source.F, target.V)
     worst, qmin, _ = path_triangles(evaluate, source.F, steps)
-    return MorphQuality(float(d_on.max() / diag), float(d_cover.max() / diag), worst, qmin)
+    pairs = source.face_neighbours.tocoo()
+    folds = int(np.count_nonzero(folded_triangles(end, source.F, (pairs.row, pairs.col))))
+    return MorphQuality(float(d_on.max() / diag), float(d_cover.max() / diag), worst, qmin, folds)

@@ -14,7 +14,7 @@ from embryo_viewer.core.mend import (
     triangles_to_mend,
 )
 from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.quality import path_triangles
+from embryo_viewer.core.quality import FOLD_ANGLE, folded_triangles, path_triangles
 from tests.core.test_select import _grid
 
 
@@ -63,6 +63,24 @@ def test_path_flipped_counts_turns_not_rotations() -> None:
     assert not path_flipped(still, H, F).any()
 
 
+def _folds(mesh: Mesh, P: np.ndarray) -> np.ndarray:
+    """(m,) bool: triangles of ``mesh`` at P facing more than FOLD_ANGLE from a neighbour."""
+    pairs = mesh.face_neighbours.tocoo()
+    return folded_triangles(P, mesh.F, (pairs.row, pairs.col))
+
+
+def test_a_pleat_is_a_fold_and_a_bend_is_not() -> None:
+    V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 1.0, 0.0], [0.5, -1.0, 0.0]])
+    pair = Mesh(V, np.array([[0, 1, 2], [1, 0, 3]]))
+    assert not _folds(pair, V).any()  # flat
+    for degrees, folded in ((100.0, False), (150.0, True)):
+        a = np.radians(degrees)  # the second triangle turned about the shared edge
+        P = V.copy()
+        P[3] = [0.5, -np.cos(a), np.sin(a)]
+        assert _folds(pair, P).tolist() == [folded, folded]
+    assert FOLD_ANGLE == 120.0
+
+
 def _still(mesh: Mesh, steps: int = 20) -> np.ndarray:
     """W'(t) = identity: the source at every step, (steps + 1, n, 3)."""
     return np.repeat(mesh.V[None], steps + 1, axis=0)
@@ -81,6 +99,7 @@ def test_mend_turns_a_pushed_vertex_back_on_the_target_plane() -> None:
     mended, left = mend_on_surface(source, rim, H, target, frames)
     assert not left.any()
     assert not triangles_to_mend(frames, mended, source.F).any()
+    assert _folds(source, H).any() and not _folds(source, mended).any()
     np.testing.assert_array_equal(mended[rim], H[rim])  # the rim stays
     assert np.abs(mended[:, 2]).max() < 1e-12  # on the target
     assert mended[:, :2].min() >= -1e-12 and mended[:, :2].max() <= 1 + 1e-12
@@ -96,9 +115,9 @@ def test_reach_moves_a_corner_onto_a_tip_the_source_missed() -> None:
     frames = _still(source)
     H = SurfaceProjector(target.V, target.F).closest(source.V)[0]
     apex = int(np.argmax(V[:, 2]))
-    reach = 0.015
+    reach = 0.02
     before = closest_points_fast(H, source.F, V[[apex]])[1][0]
-    assert before > 3 * reach
+    assert before > 2 * reach
     assert not triangles_to_mend(frames, H, source.F).any()
     rim = source.boundary_vertices
     reached, far = reach_on_surface(source, rim, H, target, frames, reach)
@@ -110,6 +129,7 @@ def test_reach_moves_a_corner_onto_a_tip_the_source_missed() -> None:
     assert not triangles_to_mend(frames, reached, source.F).any()
     assert _path_walk(frames, reached, source.F)[0] == 0
     np.testing.assert_array_equal(reached[rim], H[rim])
+    assert not _folds(source, reached).any()
     # and no other target vertex is uncovered for it
     was = closest_points_fast(H, source.F, V)[1]
     assert np.all(after <= np.maximum(1.01 * was, reach) + 1e-12)
