@@ -12,7 +12,8 @@ that only the target surface can see:
 Both move a few corners of H along the target surface (every trial is brought
 back onto it by closest points) and keep a trial only when an :class:`_Editor`
 finds that it mends something and breaks nothing: no triangle newly turned over,
-on the path or at its end; no sliver; no target vertex newly uncovered.
+on the path or at its end; no sliver; no triangle newly folded against its
+neighbour; no target vertex newly uncovered.
 """
 
 from __future__ import annotations
@@ -183,8 +184,8 @@ class _Editor:
         self.fixed[loop] = True
         self.ring = source.vertex_neighbours
         self.face_ring = source.face_neighbours  # triangles sharing an edge
-        # turned over at the end of the path or degenerate
-        self.turned = triangles_to_mend(frames, self.H, F) if bad is None else bad.copy()
+        # the triangles to mend: turned over at the end of the path, or degenerate
+        self.bad = triangles_to_mend(frames, self.H, F) if bad is None else bad.copy()
         self.deg = np.asarray(self.ring.sum(axis=1)).ravel()
         self.target = target
         self.lenient = MEND_COVER * target.bbox_diagonal if lenient is None else lenient
@@ -207,11 +208,6 @@ class _Editor:
             return self._cover[idx]
         return closest_points_fast(self.H, self.F, self.target.V[idx])[1]
 
-    @property
-    def bad(self) -> np.ndarray:
-        """(m,) bool: the triangles to mend, turned over or degenerate."""
-        return self.turned
-
     def folded(self, P: np.ndarray, faces: np.ndarray) -> np.ndarray:
         """(j,) bool: the triangles ``faces`` that face more than :data:`FOLD_ANGLE`
         degrees away from a triangle sharing an edge, at the positions P (a pleat
@@ -233,18 +229,16 @@ class _Editor:
             trial[idx] = self.onto.closest((rows @ trial) / self.deg[idx, None])[0]
 
     def judge(self, trial: np.ndarray, fewer: bool) -> Judged | None:
-        """(the trial's triangles turned over or degenerate, the target vertices near
-        its moved corners, their distances to the trial) when ``trial`` may replace
-        H, else None.
+        """(the trial's triangles to mend, the target vertices near its moved corners,
+        their distances to the trial) when ``trial`` may replace H, else None.
 
         It may when it leaves fewer triangles to mend (``fewer``) or, without
         ``fewer``, none that H did not have; folds no more triangles against a
         neighbour (:meth:`folded`); turns no more triangles around the moved
         corners over at any step of the path; leaves no triangle there below
         :data:`MEND_QUALITY`, at the end or on the way (unless one was below
-        already); and leaves no target
-        vertex near the moved corners further from H than it was (beyond
-        :data:`MEND_COVER` of the target's diagonal).
+        already); and leaves no target vertex near the moved corners further from
+        H than it was (beyond ``lenient``).
         """
         F, H = self.F, self.H
         moved = np.any(trial != H, axis=1)
@@ -253,11 +247,11 @@ class _Editor:
             return None
         q_new = triangle_quality(trial, F[around])
         trial_worst, trial_end, trial_q = _path_walk(self.frames, trial, F[around])
-        trial_turned = self.turned.copy()
-        trial_turned[around] = trial_end | (q_new < DEGENERATE_QUALITY)
-        if fewer and trial_turned.sum() >= self.turned.sum():
+        trial_bad = self.bad.copy()
+        trial_bad[around] = trial_end | (q_new < DEGENERATE_QUALITY)
+        if fewer and trial_bad.sum() >= self.bad.sum():
             return None
-        if not fewer and np.any(trial_turned[around] & ~self.turned[around]):
+        if not fewer and np.any(trial_bad[around] & ~self.bad[around]):
             return None
         # no fold: no more triangles face against a neighbour (a turn is not traded for a
         # pleat, which no turn on the path shows but the shading does)
@@ -298,12 +292,12 @@ class _Editor:
                 if np.any(now > np.maximum(1.01 * was[worse], self.lenient)):
                     return None
                 new_cover[worse] = now
-        return trial_turned, near_t, new_cover
+        return trial_bad, near_t, new_cover
 
     def keep(self, trial: np.ndarray, judged: Judged) -> None:
         """Make ``trial`` H (``judged``: what :meth:`judge` said of it)."""
         self.H = trial
-        self.turned, near_t, new_cover = judged
+        self.bad, near_t, new_cover = judged
         # (a target vertex whose nearest triangle moved away may be nearer another:
         # its distance is then an upper bound, the one the edit was judged by)
         self.cover[near_t] = new_cover
