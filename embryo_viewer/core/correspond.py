@@ -47,12 +47,10 @@ from embryo_viewer.core.harmonic import (
 from embryo_viewer.core.junctions import BoundaryMatch
 from embryo_viewer.core.locate import TriangleLocator, closest_points_fast
 from embryo_viewer.core.mesh import Mesh, vertex_normals, vertices_around
+from embryo_viewer.core.quality import unit_normals
 from embryo_viewer.core.spread import spread_disk_map
 
-__all__ = [
-    "Correspondence",
-    "harmonic_correspondence",
-]
+__all__ = ["Correspondence", "harmonic_correspondence"]
 
 #: a guided triangle covering more than this many times the target area the spread map
 #: gave it has its neighbourhood's pulls let go (at most STRETCH_ROUNDS times)
@@ -102,12 +100,6 @@ def _nearest_to_folds(points: np.ndarray, U: np.ndarray, F: np.ndarray, bad: np.
     """Index of the disk point of ``points`` (p, 2) nearest the folded triangles ``bad``."""
     centre = U[F[bad]].mean(axis=1)
     return int(np.argmin(np.min(np.linalg.norm(points[:, None] - centre[None], axis=2), axis=1)))
-
-
-def _face_normals(mesh: Mesh) -> np.ndarray:
-    a, b, cc = (mesh.V[mesh.F[:, i]] for i in range(3))
-    n = np.cross(b - a, cc - a)
-    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
 
 
 def _landmark_warp(
@@ -201,7 +193,8 @@ def _guided_map(
     s = np.einsum("ij,ijk->ik", bary, Ut[target.F[face]])
     # trust a closest point only where the surfaces face the same way (a point near a
     # thin part can be closest to its far side)
-    w = np.einsum("ij,ij->i", vertex_normals(source.V, source.F), _face_normals(target)[face]) > 0.5
+    facing = unit_normals(target.V, target.F[face])
+    w = np.einsum("ij,ij->i", vertex_normals(source.V, source.F), facing) > 0.5
     w = w.astype(np.float64)
     ring = source.vertex_neighbours
     # no pull next to the boundary (two rings): a pull there goes to the target's
@@ -320,7 +313,7 @@ def _untangle(
     positions, H (k, 3) and the triangles still turned over.
     """
     F = source.F
-    normals = _face_normals(source)  # the W'(1)-deformed source: the path's orientation
+    normals = unit_normals(source.V, source.F)  # the W'(1)-deformed source: the path's orientation
     fixed = np.zeros(source.n_vertices, dtype=bool)
     fixed[loop] = True
     ring = source.vertex_neighbours

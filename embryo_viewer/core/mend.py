@@ -25,7 +25,7 @@ from scipy.spatial import cKDTree
 
 from embryo_viewer.core.locate import SurfaceProjector, closest_points_fast
 from embryo_viewer.core.mesh import Mesh, vertices_around
-from embryo_viewer.core.quality import FOLD_ANGLE, triangle_quality
+from embryo_viewer.core.quality import folded_triangles, triangle_quality, unit_normals
 
 __all__ = [
     "DEGENERATE_QUALITY",
@@ -128,12 +128,6 @@ def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.nd
     return path_flipped(frames, H, F) | (triangle_quality(H, F) < DEGENERATE_QUALITY)
 
 
-def _face_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
-    a, b, c = (V[F[:, i]] for i in range(3))
-    n = np.cross(b - a, c - a)
-    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
-
-
 def _ball(tree: cKDTree, points: np.ndarray, r: float) -> np.ndarray:
     """(j,) int64: the indices of ``tree``'s points within ``r`` of any of ``points``."""
     hits = tree.query_ball_point(points, r)
@@ -209,15 +203,11 @@ class _Editor:
         return closest_points_fast(self.H, self.F, self.target.V[idx])[1]
 
     def folded(self, P: np.ndarray, faces: np.ndarray) -> np.ndarray:
-        """(j,) bool: the triangles ``faces`` that face more than :data:`FOLD_ANGLE`
-        degrees away from a triangle sharing an edge, at the positions P (a pleat
-        that no turn on the path shows, but the shading does)."""
+        """(j,) bool: the triangles ``faces`` folded against a triangle sharing an
+        edge at the positions P (:func:`~embryo_viewer.core.quality.folded_triangles`:
+        a pleat that no turn on the path shows, but the shading does)."""
         rows = self.face_ring[faces].tocoo()
-        na = _face_normals(P, self.F[faces[rows.row]])
-        nb = _face_normals(P, self.F[rows.col])
-        out = np.zeros(len(faces), dtype=bool)
-        out[rows.row[np.einsum("ij,ij->i", na, nb) < np.cos(np.radians(FOLD_ANGLE))]] = True
-        return out
+        return folded_triangles(P, self.F, (faces[rows.row], rows.col))[faces]
 
     def relax(self, trial: np.ndarray, idx: np.ndarray, times: int) -> None:
         """Move the vertices ``idx`` of ``trial`` ``times`` to the mean of their
@@ -343,7 +333,7 @@ def _mend(ed: _Editor, rounds: int = 4, relax: int = 2) -> None:
     if not ed.bad.any():
         return
     F, frames = ed.F, ed.frames
-    up_end = _face_normals(frames[-1], F)  # each triangle's side after W'(1)
+    up_end = unit_normals(frames[-1], F)  # each triangle's side after W'(1)
 
     def propose(faces: np.ndarray, grow: int) -> np.ndarray:
         """H with the corners of the turned triangles ``faces`` moved (see above), and
@@ -442,8 +432,9 @@ def reach_on_surface(
 def _reach(ed: _Editor, reach: float) -> None:
     """The edits of :func:`reach_on_surface`, made on ``ed``."""
     target = ed.target
+    corners = cKDTree(ed.H)
     # a target vertex near a corner of H is near H: only the others are measured
-    maybe = np.flatnonzero(cKDTree(ed.H).query(target.V)[0] > reach)
+    maybe = np.flatnonzero(corners.query(target.V)[0] > reach)
     if len(maybe) == 0:
         return
     far = maybe[ed.cover_of(maybe) > reach]
@@ -452,7 +443,7 @@ def _reach(ed: _Editor, reach: float) -> None:
     far = far[np.argsort(-ed.cover[far])]
     ring = ed.ring
     k = min(REACH_CANDIDATES, ed.n)
-    _, cands = cKDTree(ed.H).query(target.V[far], k=k)
+    _, cands = corners.query(target.V[far], k=k)  # H is not edited before here
     for t, cand in zip(far, np.reshape(cands, (len(far), k)), strict=True):
         goal = target.V[t]
         for c in cand:

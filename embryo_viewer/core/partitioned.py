@@ -507,7 +507,7 @@ def build_partitioned_morphs(
     for method in methods:
         if method not in ("linear", "proposed"):
             raise InputError(f"unknown method {method!r}")
-    pieces = _mend_pieces(source, target, spec, pieces, mended, step)
+    pieces = _mend_pieces(source, target, spec, pieces, mended, reach, step)
     step("triangles turned over mended across junctions")
     return {method: PartitionedMorph(method, source.V, pieces, spec) for method in methods}
 
@@ -518,6 +518,7 @@ def _mend_pieces(
     spec: PartitionSpec,
     pieces: list[_Piece],
     mended: dict[int, tuple[np.ndarray, np.ndarray]],
+    reach: float,
     step: Callable[[str], None],
 ) -> list[_Piece]:
     """The pieces with H mended where the proposed path ends a triangle turned over
@@ -527,7 +528,8 @@ def _mend_pieces(
     the mean of its partitions' W'(t), which a partition's own path does not see.
     First one job per partition (:func:`_mend_job`, with its junction vertices kept
     where they are; ``mended`` holds those already run in the task graph, the rest
-    run here on the worker processes); then, for the triangles left, one mend on
+    run here on the worker processes, reaching for target vertices further than
+    ``reach``); then, for the triangles left, one mend on
     the surface around them (:func:`_mend_across`), where a junction vertex moves
     too, the same way in all its partitions.
     """
@@ -537,7 +539,6 @@ def _mend_pieces(
         for p in pieces
         if p.correspondence is not None and p.warp is not None and p.pid not in mended
     ]
-    reach = MEND_COVER * target.bbox_diagonal
     late = run_jobs(
         _mend_job,
         [(source, target, spec.source, spec.target, p.pid, p.H, warps, reach) for p in todo],

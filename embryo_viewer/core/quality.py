@@ -26,6 +26,7 @@ __all__ = [
     "morph_quality",
     "path_triangles",
     "triangle_quality",
+    "unit_normals",
 ]
 
 
@@ -60,13 +61,20 @@ def folded_triangles(
 ) -> np.ndarray:
     """(m,) bool: the triangles F at P (n, 3) that face more than :data:`FOLD_ANGLE`
     degrees away from a neighbour; ``pairs`` (two (p,) int64 arrays) are the
-    edge-sharing triangle pairs (both orders, e.g. :attr:`Mesh.face_neighbours`' COO)."""
-    n, _ = _normals(P, F)
-    n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+    edge-sharing triangle pairs to test (both orders, e.g. :attr:`Mesh.face_neighbours`'
+    COO; a triangle in no pair's first place is not tested)."""
     a, b = pairs
+    cos = np.einsum("ij,ij->i", unit_normals(P, F[a]), unit_normals(P, F[b]))
     out = np.zeros(len(F), dtype=bool)
-    out[a[np.einsum("ij,ij->i", n[a], n[b]) < np.cos(np.radians(FOLD_ANGLE))]] = True
+    out[a[cos < np.cos(np.radians(FOLD_ANGLE))]] = True
     return out
+
+
+def unit_normals(P: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """(m, 3) unit normals of triangles F at P (n, 3) (0 for a degenerate one)."""
+    a, b, c = (P[F[:, i]] for i in range(3))
+    n = np.cross(b - a, c - a)
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
 
 
 def _normals(P: np.ndarray, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
