@@ -37,23 +37,34 @@ def _closest_on_triangles_batch(
         """num / den, 0 where den is 0 (where it is used, num is 0 then too)."""
         return np.divide(num, den, out=np.zeros_like(num), where=den != 0)
 
-    denom = va + vb + vc
-    v, w = ratio(vb, denom), ratio(vc, denom)
-    out = a + ab * v[:, None] + ac * w[:, None]
-    # edges and vertices, later ones taking precedence as in Ericson's order
-    m = (va <= 0) & ((d4 - d3) >= 0) & ((d5 - d6) >= 0)
-    bc_w = ratio(d4 - d3, (d4 - d3) + (d5 - d6))
-    out = np.where(m[:, None], b + (c - b) * bc_w[:, None], out)
-    m = (vb <= 0) & (d2 >= 0) & (d6 <= 0)
-    out = np.where(m[:, None], a + ac * ratio(d2, d2 - d6)[:, None], out)
-    m = (d6 >= 0) & (d5 <= d6)
-    out = np.where(m[:, None], c, out)
-    m = (vc <= 0) & (d1 >= 0) & (d3 <= 0)
-    out = np.where(m[:, None], a + ab * ratio(d1, d1 - d3)[:, None], out)
-    m = (d3 >= 0) & (d4 <= d3)
-    out = np.where(m[:, None], b, out)
-    m = (d1 <= 0) & (d2 <= 0)
-    out = np.where(m[:, None], a, out)
+    # the region of each row, later ones taking precedence as in Ericson's order; then
+    # each row's point by its region's formula, computed on those rows only
+    region = np.zeros(len(d1), dtype=np.int8)
+    region[(va <= 0) & ((d4 - d3) >= 0) & ((d5 - d6) >= 0)] = 1  # edge bc
+    region[(vb <= 0) & (d2 >= 0) & (d6 <= 0)] = 2  # edge ac
+    region[(d6 >= 0) & (d5 <= d6)] = 3  # corner c
+    region[(vc <= 0) & (d1 >= 0) & (d3 <= 0)] = 4  # edge ab
+    region[(d3 >= 0) & (d4 <= d3)] = 5  # corner b
+    region[(d1 <= 0) & (d2 <= 0)] = 6  # corner a
+    out = np.empty_like(ab)
+    i = np.flatnonzero(region == 0)  # inside the face
+    if len(i):
+        denom = va[i] + vb[i] + vc[i]
+        v, w = ratio(vb[i], denom), ratio(vc[i], denom)
+        out[i] = a[i] + ab[i] * v[:, None] + ac[i] * w[:, None]
+    i = np.flatnonzero(region == 1)
+    if len(i):
+        e43, e56 = d4[i] - d3[i], d5[i] - d6[i]
+        out[i] = b[i] + (c[i] - b[i]) * ratio(e43, e43 + e56)[:, None]
+    i = np.flatnonzero(region == 2)
+    if len(i):
+        out[i] = a[i] + ac[i] * ratio(d2[i], d2[i] - d6[i])[:, None]
+    i = np.flatnonzero(region == 4)
+    if len(i):
+        out[i] = a[i] + ab[i] * ratio(d1[i], d1[i] - d3[i])[:, None]
+    for r, corner in ((3, c), (5, b), (6, a)):
+        i = np.flatnonzero(region == r)
+        out[i] = corner[i]
     return out
 
 

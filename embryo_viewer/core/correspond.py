@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from embryo_viewer.core.cholesky import factor_spd
+from embryo_viewer.core.cholesky import solve_spd
 from embryo_viewer.core.closest import barycentric, closest_points
 from embryo_viewer.core.harmonic import (
     boundary_loop,
@@ -220,7 +220,7 @@ def _guided_map(
         A = (sp.diags(weights[inner]) - (lam / scale) * Lii).tocsc()
         rhs = weights[inner, None] * s[inner] + (lam / scale) * (Lib @ ub)
         U = Us.copy()
-        out = factor_spd(A).solve(rhs)
+        out = solve_spd(A, rhs)
         U[inner] = out
         return U
 

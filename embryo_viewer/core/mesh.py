@@ -20,10 +20,21 @@ __all__ = ["Mesh", "MeshReport", "unique_edges", "vertex_normals", "vertices_aro
 
 def unique_edges(faces: np.ndarray) -> np.ndarray:
     """Unique undirected edges of triangles ``faces`` (m, 3) -> (e, 2) int64, i < j, sorted."""
+    return _edges_counted(faces)[0]
+
+
+def _edges_counted(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(e, 2) int64 unique undirected edges of ``faces`` (m, 3), i < j, sorted; and (e,)
+    the number of faces of each."""
     f = np.asarray(faces, dtype=np.int64)
+    if len(f) == 0:
+        return np.zeros((0, 2), dtype=np.int64), np.zeros(0, dtype=np.int64)
     e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
     e.sort(axis=1)
-    return np.unique(e, axis=0)
+    base = int(f.max()) + 1
+    # one int64 key per edge sorts like the rows (much faster than unique(axis=0))
+    keys, counts = np.unique(e[:, 0] * base + e[:, 1], return_counts=True)
+    return np.column_stack([keys // base, keys % base]), counts
 
 
 def vertices_around(ring, marked: np.ndarray, rings: int) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -197,13 +208,7 @@ class Mesh:
     @cached_property
     def _edge_counts(self) -> tuple[np.ndarray, np.ndarray]:
         """(e, 2) int64 unique edges (i < j) and (e,) the number of faces of each."""
-        f = self.F
-        e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
-        e.sort(axis=1)
-        base = max(int(f.max()) + 1, 1) if len(f) else 1
-        # one int64 key per edge sorts like the rows (much faster than unique(axis=0))
-        keys, counts = np.unique(e[:, 0].astype(np.int64) * base + e[:, 1], return_counts=True)
-        return np.column_stack([keys // base, keys % base]), counts
+        return _edges_counted(self.F)
 
     @cached_property
     def boundary_vertices(self) -> np.ndarray:

@@ -647,11 +647,14 @@ def _mend_across(
     start /= count[:, None]
     warps = {p.pid: p.warp for p in pieces}
     frames = _path_frames(source, labels, verts, warps)
-    # the target around the patch (a patch's corners move a few of its edges at most)
+    # the target around the patch (a patch's corner moves a few of its own edges at most)
     lenient = MEND_COVER * target.bbox_diagonal
-    edges = np.linalg.norm(start[patch.edges[:, 0]] - start[patch.edges[:, 1]], axis=1)
-    reach = 3.0 * float(edges.max()) + 3.0 * lenient
-    hits = cKDTree(target.V).query_ball_point(start, reach)
+    e = patch.edges
+    lengths = np.linalg.norm(start[e[:, 0]] - start[e[:, 1]], axis=1)
+    longest = np.zeros(len(verts))
+    np.maximum.at(longest, e[:, 0], lengths)
+    np.maximum.at(longest, e[:, 1], lengths)
+    hits = cKDTree(target.V).query_ball_point(start, 3.0 * longest + 3.0 * lenient)
     close = np.zeros(target.n_vertices, dtype=bool)
     close[np.concatenate([np.asarray(h, dtype=np.int64) for h in hits])] = True
     around, _ = submesh(target, close[target.F].any(axis=1))

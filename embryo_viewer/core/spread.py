@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from embryo_viewer.core.cholesky import factor_spd
+from embryo_viewer.core.cholesky import solve_spd
 from embryo_viewer.core.harmonic import (
     corner_cotangents,
     corner_laplacian,
@@ -87,7 +87,7 @@ def spread_disk_map(
         L = corner_laplacian(F, n, weights)
         if len(inner):
             Lc = L.tocsc()
-            U[inner] = factor_spd(-Lc[inner][:, inner]).solve(Lc[inner][:, loop] @ U[loop])
+            U[inner] = solve_spd(-Lc[inner][:, inner], Lc[inner][:, loop] @ U[loop])
         return L
 
     # round 0 is the cotangent harmonic map itself when it folds nothing (on a flat

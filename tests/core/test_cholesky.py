@@ -7,7 +7,7 @@ import pytest
 import scipy.sparse as sp
 
 from embryo_viewer.core import cholesky
-from embryo_viewer.core.cholesky import factor_spd, have_cholmod
+from embryo_viewer.core.cholesky import factor_spd, have_cholmod, solve_spd
 from embryo_viewer.core.harmonic import boundary_loop, cotangent_laplacian
 from tests.core.test_select import _grid
 
@@ -54,3 +54,34 @@ def test_wrong_rhs_length_is_an_error() -> None:
     A = _grid_system(7)
     with pytest.raises(ValueError, match="rows"):
         factor_spd(A).solve(np.ones(A.shape[0] + 1))
+
+
+def test_solve_spd_reuses_the_pattern_and_matches_a_fresh_factor() -> None:
+    A = _grid_system(9)
+    rng = np.random.default_rng(5)
+    b = rng.normal(size=(A.shape[0], 2))
+    cholesky._SYMBOLIC.clear()
+    x1 = solve_spd(A, b)
+    assert len(cholesky._SYMBOLIC) == 1
+    (first,) = cholesky._SYMBOLIC.values()
+    # the same pattern with other values: the symbolic analysis is reused
+    D = sp.diags(rng.uniform(0.5, 2.0, A.shape[0]))
+    B = (D @ A @ D).tocsc()  # still SPD
+    assert B.nnz == A.nnz
+    x2 = solve_spd(B, b)
+    assert len(cholesky._SYMBOLIC) == 1 and next(iter(cholesky._SYMBOLIC.values())) is first
+    # bit for bit what a fresh factorisation gives, for both matrices
+    assert np.array_equal(x2, factor_spd(B).solve(b))
+    assert np.array_equal(x1, factor_spd(A).solve(b))
+    assert np.array_equal(solve_spd(A, b), x1)
+    # other patterns are kept too, up to the limit
+    for n in range(3, 3 + cholesky._PATTERNS + 2):
+        C = _grid_system(n)
+        assert np.abs(C @ solve_spd(C, np.ones(C.shape[0])) - 1.0).max() < 1e-10
+    assert len(cholesky._SYMBOLIC) == cholesky._PATTERNS
+
+
+def test_solve_spd_falls_back_on_an_indefinite_matrix() -> None:
+    A = sp.csc_matrix(np.array([[2.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 3.0]]))
+    b = np.array([1.0, 2.0, 3.0])
+    assert np.allclose(A @ solve_spd(A, b), b)
