@@ -198,6 +198,11 @@ def validate_landmarks(
 # points are (B, k, 3), so that a finite-difference Jacobian is one call.
 
 
+#: [k]x from k (3,): the rows of the flattened 3x3 matrix as entries of k, and their signs
+_CROSS_IDX = np.array([0, 2, 1, 2, 0, 0, 1, 0, 0])
+_CROSS_SIGN = np.array([0.0, -1.0, 1.0, 1.0, 0.0, -1.0, -1.0, 1.0, 0.0])
+
+
 def _rodrigues_batch(r: np.ndarray) -> np.ndarray:
     """(B, 3) rotation vectors -> (B, 3, 3) matrices (exact identity at zero)."""
     theta = np.sqrt(np.einsum("bi,bi->b", r, r))
@@ -205,17 +210,9 @@ def _rodrigues_batch(r: np.ndarray) -> np.ndarray:
     k = r / safe[:, None]
     s, c = np.sin(theta), np.cos(theta)
     # R = c I + s [k]x + (1 - c) k k^T
-    out = (1.0 - c)[:, None, None] * (k[:, :, None] * k[:, None, :])
-    sk = s[:, None] * k
-    out[:, 0, 0] += c
-    out[:, 1, 1] += c
-    out[:, 2, 2] += c
-    out[:, 0, 1] -= sk[:, 2]
-    out[:, 1, 0] += sk[:, 2]
-    out[:, 0, 2] += sk[:, 1]
-    out[:, 2, 0] -= sk[:, 1]
-    out[:, 1, 2] -= sk[:, 0]
-    out[:, 2, 1] += sk[:, 0]
+    cross = ((s[:, None] * k)[:, _CROSS_IDX] * _CROSS_SIGN).reshape(-1, 3, 3)
+    out = (1.0 - c)[:, None, None] * (k[:, :, None] * k[:, None, :]) + cross
+    out += c[:, None, None] * np.eye(3)
     return out
 
 
@@ -260,7 +257,11 @@ def _twist_apply(p: np.ndarray, x: np.ndarray) -> np.ndarray:
 
 
 def _bend_apply(p: np.ndarray, x: np.ndarray) -> np.ndarray:
-    loc, m = _local(p, x)
+    return _bend_local(p, *_local(p, x))
+
+
+def _bend_local(p: np.ndarray, loc: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """The bend of points given in its frame: ``loc`` (B, k, 3), ``m`` (B, 3, 3)."""
     k = p[:, 6:7]
     y = loc[..., 1]
     phi = k * y
@@ -330,10 +331,12 @@ def _forward_with_folds(
     cur = np.broadcast_to(x, (len(params), *x.shape))
     folds = []
     for kind, p in zip(order, _split(order, params), strict=True):
-        if kind == "bend":
-            loc, _ = _local(p, cur)
+        if kind == "bend":  # the fold residual and the bend from one change of frame
+            loc, m = _local(p, cur)
             folds.append(FOLD_WEIGHT * np.maximum(p[:, 6:7] * loc[..., 0] - FOLD_LIMIT, 0.0))
-        cur = _stage_apply(kind, p, cur)
+            cur = _bend_local(p, loc, m)
+        else:
+            cur = _stage_apply(kind, p, cur)
     empty = np.zeros((len(params), 0))
     return cur, np.concatenate(folds, axis=1) if folds else empty
 

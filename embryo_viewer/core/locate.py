@@ -105,7 +105,8 @@ class SurfaceProjector:
     A first guess from the ``k`` faces nearest by centroid gives a distance d;
     every face that could hold a closer point has its centroid within d + its
     centroid-to-corner radius, so those are all tested: the faces up to twice the
-    median radius against the largest radius among them, the rest against theirs.
+    median radius are looked up against the largest radius among them, the rest
+    against theirs, and each is tested only if its own radius lets it be nearer.
     """
 
     def __init__(self, V: np.ndarray, F: np.ndarray, k: int = 3) -> None:
@@ -114,6 +115,7 @@ class SurfaceProjector:
         self.k = min(k, len(F))
         self.tree = cKDTree(cen)
         self.radius = np.max(np.linalg.norm(self.tri - cen[:, None, :], axis=2), axis=1)
+        self.margin = 1e-9 * float(self.radius.max()) if len(F) else 0.0
         split = 2.0 * float(np.median(self.radius))
         # faces grouped by radius: a few large ones would widen every query
         self.groups = []
@@ -147,6 +149,12 @@ class SurfaceProjector:
             fi = group[
                 np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
             ]
+            # only the faces whose own bound (centroid distance less radius) lets them be
+            # nearer than the guess (the ball used the group's largest radius); the
+            # margin keeps every face that rounding could make tie
+            low = np.linalg.norm(points[qi] - self.centroids[fi], axis=1) - self.radius[fi]
+            keep = low <= best[qi] * (1.0 + 1e-9) + self.margin
+            qi, fi = qi[keep], fi[keep]
             for s0 in range(0, len(qi), 500_000):
                 qq, ff = qi[s0 : s0 + 500_000], fi[s0 : s0 + 500_000]
                 t = tri[ff]
