@@ -136,37 +136,45 @@ class SurfaceProjector:
             return out, best, face
         _, near = self.tree.query(points, k=self.k)
         near = near.reshape(len(points), -1)
-        for j in range(near.shape[1]):
-            t = tri[near[:, j]]
-            q = _closest_on_triangles_batch(points, t[:, 0], t[:, 1], t[:, 2])
-            d = np.linalg.norm(q - points, axis=1)
-            better = d < best
-            out[better], best[better], face[better] = q[better], d[better], near[better, j]
+        # the first guess: the nearest of the k faces nearest by centroid (all in one batch)
+        rep = np.repeat(points, near.shape[1], axis=0)
+        t = tri[near.ravel()]
+        q = _closest_on_triangles_batch(rep, t[:, 0], t[:, 1], t[:, 2])
+        d = np.linalg.norm(q - rep, axis=1).reshape(near.shape)
+        rows = np.arange(len(points))
+        j = np.argmin(d, axis=1)  # the first of equals, as a scan in order keeps it
+        out, best = q.reshape(*near.shape, 3)[rows, j], d[rows, j]
+        face = near[rows, j]
+        # every face that could be nearer, of both groups in one batch
+        qis, fis = [], []
         for group, gtree, rmax in self.groups:
             cand = gtree.query_ball_point(points, best + rmax)
             counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
-            qi = np.repeat(np.arange(len(points)), counts)
-            fi = group[
-                np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
-            ]
-            # only the faces whose own bound (centroid distance less radius) lets them be
-            # nearer than the guess (the ball used the group's largest radius); the
-            # margin keeps every face that rounding could make tie
-            low = np.linalg.norm(points[qi] - self.centroids[fi], axis=1) - self.radius[fi]
-            keep = low <= best[qi] * (1.0 + 1e-9) + self.margin
-            qi, fi = qi[keep], fi[keep]
-            for s0 in range(0, len(qi), 500_000):
-                qq, ff = qi[s0 : s0 + 500_000], fi[s0 : s0 + 500_000]
-                t = tri[ff]
-                q = _closest_on_triangles_batch(points[qq], t[:, 0], t[:, 1], t[:, 2])
-                d = np.linalg.norm(q - points[qq], axis=1)
-                order = np.lexsort((d, qq))
-                first = np.unique(qq[order], return_index=True)[1]
-                sel = order[first]
-                idx = qq[sel]
-                better = d[sel] < best[idx]
-                out[idx[better]], best[idx[better]] = q[sel][better], d[sel][better]
-                face[idx[better]] = ff[sel][better]
+            qis.append(np.repeat(rows, counts))
+            fis.append(
+                group[
+                    np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
+                ]
+            )
+        qi, fi = np.concatenate(qis), np.concatenate(fis)
+        # only the faces whose own bound (centroid distance less radius) lets them be
+        # nearer than the guess (the ball used the group's largest radius); the
+        # margin keeps every face that rounding could make tie
+        low = np.linalg.norm(points[qi] - self.centroids[fi], axis=1) - self.radius[fi]
+        keep = low <= best[qi] * (1.0 + 1e-9) + self.margin
+        qi, fi = qi[keep], fi[keep]
+        for s0 in range(0, len(qi), 500_000):
+            qq, ff = qi[s0 : s0 + 500_000], fi[s0 : s0 + 500_000]
+            t = tri[ff]
+            q = _closest_on_triangles_batch(points[qq], t[:, 0], t[:, 1], t[:, 2])
+            d = np.linalg.norm(q - points[qq], axis=1)
+            order = np.lexsort((d, qq))  # stable: of equals, the first in qq's order
+            first = np.unique(qq[order], return_index=True)[1]
+            sel = order[first]
+            idx = qq[sel]
+            better = d[sel] < best[idx]
+            out[idx[better]], best[idx[better]] = q[sel][better], d[sel][better]
+            face[idx[better]] = ff[sel][better]
         return out, best, face
 
 
