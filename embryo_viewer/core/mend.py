@@ -55,6 +55,9 @@ MEND_COVER = 0.005
 REACH_CANDIDATES = 6
 #: how far along the way to the target vertex a reaching corner is tried
 REACH_STEPS = (1.0, 0.6, 0.3)
+#: a reaching corner refused alone is tried with the vertices up to this many rings
+#: around dragged along
+DRAG_RINGS = 2
 
 
 def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
@@ -75,7 +78,18 @@ def _path_walk(
     """The most triangles of F turned over at one step of the path (see
     :func:`path_flipped`), the (m,) bool ones turned over at its end, and the
     smallest triangle quality on the way (nan with ``quality=False``, which
-    skips it).
+    skips it)."""
+    state, qmin = _path_states(frames, H, F, quality)
+    worst = int(state.sum(axis=0).max()) if state.size else 0
+    return worst, state[:, -1], float(qmin.min()) if len(qmin) and quality else float("nan")
+
+
+def _path_states(
+    frames: np.ndarray, H: np.ndarray, F: np.ndarray, quality: bool = True
+) -> tuple[np.ndarray, np.ndarray]:
+    """(m, K) bool: whether each triangle of F (m, 3) is turned over after step
+    k = 1 .. K of the path (see :func:`path_flipped`); and (m,) the smallest quality
+    of each on the way (inf with ``quality=False``, which skips it).
 
     The walk of :func:`~embryo_viewer.core.quality.path_triangles`, all steps at
     once (in blocks of triangles): a triangle turns at a step when its normal
@@ -90,9 +104,8 @@ def _path_walk(
     t = np.arange(K + 1) / K
     P = np.ascontiguousarray(frames[:, used].transpose(2, 1, 0))
     P += (H[used] - frames[-1, used]).T[:, :, None] * t
-    per_step = np.zeros(K + 1, dtype=np.int64)
-    flipped = np.zeros(len(F), dtype=bool)
-    qmin = np.inf
+    states = np.zeros((len(F), K), dtype=bool)
+    qmin = np.full(len(F), np.inf)
     steps = np.arange(K + 1)[None, :]
     block = max(1, 200_000 // (K + 1))
     for lo in range(0, len(F), block):
@@ -107,7 +120,7 @@ def _path_walk(
             w = v - u
             lsum = sum(np.einsum("ijk,ijk->jk", d, d) for d in (u, v, w))
             q = 2.0 * np.sqrt(3.0) * np.sqrt(nn) / np.maximum(lsum, 1e-300)
-            qmin = min(qmin, float(q.min()))
+            qmin[lo : lo + block] = q.min(axis=1)
         ok = nn > tiny
         ok[:, 0] = True  # the source's own orientation is the first reference
         if ok.all():
@@ -116,10 +129,8 @@ def _path_walk(
             last = np.maximum.accumulate(np.where(ok, steps, 0), axis=1)[:, :-1]
             ref = np.take_along_axis(n, np.broadcast_to(last, (3, *last.shape)), axis=2)
         turned = ok[:, 1:] & (np.einsum("ijk,ijk->jk", n[:, :, 1:], ref) <= 0)
-        state = np.logical_xor.accumulate(turned, axis=1)  # (j, K): turned over after step k
-        per_step[1:] += state.sum(axis=0)
-        flipped[lo : lo + block] = state[:, -1]
-    return int(per_step.max()), flipped, qmin if quality else float("nan")
+        states[lo : lo + block] = np.logical_xor.accumulate(turned, axis=1)
+    return states, qmin
 
 
 def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
@@ -147,8 +158,10 @@ def _clusters(F: np.ndarray, bad: np.ndarray, n: int) -> list[np.ndarray]:
     return [faces[labels == c] for c in np.unique(labels)]
 
 
-#: what :meth:`_Editor.judge` says of a trial it lets through
-Judged = tuple[np.ndarray, np.ndarray, np.ndarray]
+#: what :meth:`_Editor.judge` says of a trial it lets through: its triangles to mend,
+#: the target vertices it measured and their distances, the triangles around its moved
+#: corners and their path states and least qualities (:func:`_path_states`)
+Judged = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 
 class _Editor:
@@ -178,13 +191,20 @@ class _Editor:
         self.fixed[loop] = True
         self.ring = source.vertex_neighbours
         self.face_ring = source.face_neighbours  # triangles sharing an edge
+        # each triangle's turns on the path under H, and its least quality there (nan
+        # until a judge needs it); both kept up to date
+        self.state, _ = _path_states(frames, self.H, F, quality=False)
+        self._qpath = np.full(len(F), np.nan)
         # the triangles to mend: turned over at the end of the path, or degenerate
-        self.bad = triangles_to_mend(frames, self.H, F) if bad is None else bad.copy()
+        if bad is None:
+            bad = self.state[:, -1] | (triangle_quality(self.H, F) < DEGENERATE_QUALITY)
+        self.bad = bad.copy()
         self.deg = np.asarray(self.ring.sum(axis=1)).ravel()
         self.target = target
         self.lenient = MEND_COVER * target.bbox_diagonal if lenient is None else lenient
         self.target_tree = cKDTree(target.V)
         self.onto = SurfaceProjector(target.V, target.F)  # closest points, trees built once
+        self.target_normals = unit_normals(target.V, target.F)
         self._cover: np.ndarray | None = None
 
     @property
@@ -202,12 +222,24 @@ class _Editor:
             return self._cover[idx]
         return closest_points_fast(self.H, self.F, self.target.V[idx])[1]
 
+    def qpath(self, faces: np.ndarray) -> np.ndarray:
+        """(j,) the least quality of the triangles ``faces`` on the path under H."""
+        todo = faces[np.isnan(self._qpath[faces])]
+        if len(todo):
+            self._qpath[todo] = _path_states(self.frames, self.H, self.F[todo])[1]
+        return self._qpath[faces]
+
     def folded(self, P: np.ndarray, faces: np.ndarray) -> np.ndarray:
         """(j,) bool: the triangles ``faces`` folded against a triangle sharing an
         edge at the positions P (:func:`~embryo_viewer.core.quality.folded_triangles`:
-        a pleat that no turn on the path shows, but the shading does)."""
+        a pleat that no turn on the path shows, but the shading does; not where the
+        target itself turns that way, at a fingertip smaller than an edge)."""
         rows = self.face_ring[faces].tocoo()
-        return folded_triangles(P, self.F, (faces[rows.row], rows.col))[faces]
+
+        def along(asked: np.ndarray) -> np.ndarray:
+            return self.target_normals[self.onto.closest(P[self.F[asked]].mean(axis=1))[2]]
+
+        return folded_triangles(P, self.F, (faces[rows.row], rows.col), along)[faces]
 
     def relax(self, trial: np.ndarray, idx: np.ndarray, times: int) -> None:
         """Move the vertices ``idx`` of ``trial`` ``times`` to the mean of their
@@ -236,9 +268,9 @@ class _Editor:
         if len(around) == 0:
             return None
         q_new = triangle_quality(trial, F[around])
-        trial_worst, trial_end, trial_q = _path_walk(self.frames, trial, F[around])
+        trial_state, trial_qpath = _path_states(self.frames, trial, F[around])
         trial_bad = self.bad.copy()
-        trial_bad[around] = trial_end | (q_new < DEGENERATE_QUALITY)
+        trial_bad[around] = trial_state[:, -1] | (q_new < DEGENERATE_QUALITY)
         if fewer and trial_bad.sum() >= self.bad.sum():
             return None
         if not fewer and np.any(trial_bad[around] & ~self.bad[around]):
@@ -250,12 +282,11 @@ class _Editor:
             return None
         # no triangle turned over on the way that was not before, and no sliver for a
         # flip: the triangles around keep their shape, at the end and on the way
-        worst, _, q = _path_walk(self.frames, H, F[around])
-        if trial_worst > worst:
+        if trial_state.sum(axis=0).max() > self.state[around].sum(axis=0).max():
             return None
         if q_new.min() < min(MEND_QUALITY, float(triangle_quality(H, F[around]).min())):
             return None
-        if trial_q < min(MEND_QUALITY, q):
+        if trial_qpath.min() < min(MEND_QUALITY, float(self.qpath(around).min())):
             return None
         # nor a lost corner of the target: no target vertex near the moved corners
         # ends further from the triangles around them (all others keep theirs)
@@ -282,12 +313,13 @@ class _Editor:
                 if np.any(now > np.maximum(1.01 * was[worse], self.lenient)):
                     return None
                 new_cover[worse] = now
-        return trial_bad, near_t, new_cover
+        return trial_bad, near_t, new_cover, around, trial_state, trial_qpath
 
     def keep(self, trial: np.ndarray, judged: Judged) -> None:
         """Make ``trial`` H (``judged``: what :meth:`judge` said of it)."""
         self.H = trial
-        self.bad, near_t, new_cover = judged
+        self.bad, near_t, new_cover, around, state, qpath = judged
+        self.state[around], self._qpath[around] = state, qpath
         # (a target vertex whose nearest triangle moved away may be nearer another:
         # its distance is then an upper bound, the one the edit was judged by)
         self.cover[near_t] = new_cover
@@ -453,21 +485,49 @@ def _reach(ed: _Editor, reach: float) -> None:
                 continue
             nbrs = ring.indices[ring.indptr[c] : ring.indptr[c + 1]]
             nbrs = nbrs[~ed.fixed[nbrs]]
+            # the corner alone, its neighbours relaxed after it; then the corner with
+            # the free vertices up to DRAG_RINGS rings around dragged along, less
+            # the further out (one corner pulled to a tip can fold its fan over)
+            drags = [_drag_weights(ring, c, ed.fixed, r) for r in range(1, DRAG_RINGS + 1)]
             done = False
-            for frac in REACH_STEPS:
-                trial = ed.H.copy()
-                trial[c] = ed.onto.closest(ed.H[c] + frac * (goal - ed.H[c]))[0]
-                ed.relax(trial, nbrs, 1)
-                judged = ed.judge(trial, fewer=False)
-                if judged is None:
-                    continue
-                here = np.flatnonzero(judged[1] == t)
-                if len(here) and judged[2][here[0]] < 0.99 * ed.cover[t]:
-                    ed.keep(trial, judged)
-                    done = True
+            for weights in [None, *drags]:
+                for frac in REACH_STEPS:
+                    trial = ed.H.copy()
+                    step = frac * (goal - ed.H[c])
+                    if weights is None:
+                        trial[c] = ed.onto.closest(ed.H[c] + step)[0]
+                        ed.relax(trial, nbrs, 1)
+                    else:
+                        idx, w = weights
+                        trial[idx] = ed.onto.closest(ed.H[idx] + w[:, None] * step)[0]
+                    judged = ed.judge(trial, fewer=False)
+                    if judged is None:
+                        continue
+                    here = np.flatnonzero(judged[1] == t)
+                    if len(here) and judged[2][here[0]] < 0.99 * ed.cover[t]:
+                        ed.keep(trial, judged)
+                        done = True
+                        break
+                if done:
                     break
             if done:
                 break
+
+
+def _drag_weights(ring, c: int, fixed: np.ndarray, rings: int) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
+    """The free vertices within ``rings`` edges of ``c`` (``ring``: the vertex adjacency)
+    and how far each is dragged along with it: 1 for ``c``, less by ``1 / (rings + 1)``
+    for each ring out."""
+    hops = np.full(len(fixed), -1, dtype=np.int64)
+    hops[c] = 0
+    front = np.array([c])
+    for r in range(1, rings + 1):
+        nxt = np.unique(ring[front].indices)
+        nxt = nxt[hops[nxt] < 0]
+        hops[nxt] = r
+        front = nxt
+    idx = np.flatnonzero((hops >= 0) & ~fixed)
+    return idx, 1.0 - hops[idx] / (rings + 1.0)
 
 
 def mend_and_reach(

@@ -20,10 +20,12 @@ from embryo_viewer.core.locate import closest_points_fast
 from embryo_viewer.core.mesh import Mesh
 
 __all__ = [
+    "ALONG_ANGLE",
     "FOLD_ANGLE",
     "MorphQuality",
     "folded_triangles",
     "morph_quality",
+    "normals_under",
     "path_triangles",
     "triangle_quality",
     "unit_normals",
@@ -42,7 +44,8 @@ class MorphQuality:
             the path (1 for an equilateral triangle, 0 for a degenerate one).
         folded_faces: triangles of W(1) that face more than :data:`FOLD_ANGLE` degrees
             away from a triangle sharing an edge (a pleat: the shading shows it as a
-            dark crease, though no triangle turned over on the way).
+            dark crease, though no triangle turned over on the way), unless the target
+            surface under them turns that way too (:func:`folded_triangles`).
     """
 
     max_distance_to_target: float
@@ -54,20 +57,62 @@ class MorphQuality:
 
 #: two triangles sharing an edge that face more than this many degrees apart are a fold
 FOLD_ANGLE = 120.0
+#: ... unless each faces within this many degrees of the surface it lies on, and that
+#: surface itself turns more than 90 degrees between them (a fingertip smaller than an
+#: edge: the fold is the target's own shape, not a pleat)
+ALONG_ANGLE = 60.0
 
 
 def folded_triangles(
-    P: np.ndarray, F: np.ndarray, pairs: tuple[np.ndarray, np.ndarray]
+    P: np.ndarray,
+    F: np.ndarray,
+    pairs: tuple[np.ndarray, np.ndarray],
+    along: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> np.ndarray:
     """(m,) bool: the triangles F at P (n, 3) that face more than :data:`FOLD_ANGLE`
     degrees away from a neighbour; ``pairs`` (two (p,) int64 arrays) are the
     edge-sharing triangle pairs to test (both orders, e.g. :attr:`Mesh.face_neighbours`'
-    COO; a triangle in no pair's first place is not tested)."""
+    COO; a triangle in no pair's first place is not tested).
+
+    ``along``, optional: given (j,) int64 triangles, the (j, 3) unit normals of the
+    surface they lie on (:func:`normals_under`; asked only for the triangles of folded
+    pairs). A fold is then not counted where both triangles face within
+    :data:`ALONG_ANGLE` degrees of their surface and the surface itself turns more
+    than 90 degrees between them.
+    """
     a, b = pairs
-    cos = np.einsum("ij,ij->i", unit_normals(P, F[a]), unit_normals(P, F[b]))
+    na, nb = unit_normals(P, F[a]), unit_normals(P, F[b])
+    fold = np.einsum("ij,ij->i", na, nb) < np.cos(np.radians(FOLD_ANGLE))
+    if along is not None and fold.any():
+        i = np.flatnonzero(fold)
+        s = along(np.concatenate([a[i], b[i]]))
+        sa, sb = s[: len(i)], s[len(i) :]
+        near = np.cos(np.radians(ALONG_ANGLE))
+        shape = (
+            (np.einsum("ij,ij->i", na[i], sa) > near)
+            & (np.einsum("ij,ij->i", nb[i], sb) > near)
+            & (np.einsum("ij,ij->i", sa, sb) < 0.0)
+        )
+        fold[i[shape]] = False
     out = np.zeros(len(F), dtype=bool)
-    out[a[cos < np.cos(np.radians(FOLD_ANGLE))]] = True
+    out[a[fold]] = True
     return out
+
+
+def normals_under(
+    P: np.ndarray, F: np.ndarray, surface: Mesh
+) -> Callable[[np.ndarray], np.ndarray]:
+    """The ``along`` of :func:`folded_triangles` for triangles F at P (n, 3) on
+    ``surface``: the unit normal of ``surface`` where each asked triangle has its
+    centroid nearest."""
+    normals = unit_normals(surface.V, surface.F)
+
+    def along(faces: np.ndarray) -> np.ndarray:
+        centroids = P[F[faces]].mean(axis=1)
+        _, _, face = closest_points_fast(surface.V, surface.F, centroids, return_face=True)
+        return normals[face]
+
+    return along
 
 
 def unit_normals(P: np.ndarray, F: np.ndarray) -> np.ndarray:
@@ -136,5 +181,6 @@ def morph_quality(
     _, d_cover = closest_points_fast(end, source.F, target.V)
     worst, qmin, _ = path_triangles(evaluate, source.F, steps)
     pairs = source.face_neighbours.tocoo()
-    folds = int(np.count_nonzero(folded_triangles(end, source.F, (pairs.row, pairs.col))))
+    along = normals_under(end, source.F, target)
+    folds = int(np.count_nonzero(folded_triangles(end, source.F, (pairs.row, pairs.col), along)))
     return MorphQuality(float(d_on.max() / diag), float(d_cover.max() / diag), worst, qmin, folds)

@@ -6,7 +6,8 @@ Before the mending step on the target surface, stage 18 -> 19 had 2 triangles en
 turned over and one ending degenerate (quality 1e-15, at a junction), and stage
 19 -> 20 had 3 ending turned over. Before the mend across junctions, 20 -> 21 and
 21 -> 22 had 2 each, next to a junction. Before target vertices were reached for,
-22 -> 23 left a fingertip 1.5% of the diagonal from W(1). Numbers for every pair:
+22 -> 23 left a fingertip 1.5% of the diagonal from W(1) (1.1% while a reaching
+corner could not drag its neighbours along). Numbers for every pair:
 docs/method.md section 5."""
 
 from __future__ import annotations
@@ -55,8 +56,8 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
     morph = p.build_morphs(("proposed",))["proposed"]
     q = morph_quality(p.source, p.target, morph.evaluate)
     assert q.max_distance_to_target < 1e-6
-    # 1.1% today: reaching is refused where it would fold a triangle against its
-    # neighbour (the goal is 1%); 1.5% before target vertices were reached for
-    assert q.hausdorff_target_to_result < 0.012
+    # 0.5% today, within the goal of 1%: a corner refused alone is dragged with its
+    # rings around (1.1% without, 1.5% before target vertices were reached for)
+    assert q.hausdorff_target_to_result < 0.01
     assert q.min_triangle_quality > 1e-3
     assert q.flipped_faces <= 1

@@ -4,7 +4,9 @@ mended, far target vertices reached, and nothing else broken on the way."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
+from embryo_viewer.core import mend
 from embryo_viewer.core.locate import SurfaceProjector, closest_points_fast
 from embryo_viewer.core.mend import (
     _path_walk,
@@ -14,7 +16,13 @@ from embryo_viewer.core.mend import (
     triangles_to_mend,
 )
 from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.quality import FOLD_ANGLE, folded_triangles, path_triangles
+from embryo_viewer.core.quality import (
+    ALONG_ANGLE,
+    FOLD_ANGLE,
+    folded_triangles,
+    path_triangles,
+    unit_normals,
+)
 from tests.core.test_select import _grid
 
 
@@ -133,6 +141,63 @@ def test_reach_moves_a_corner_onto_a_tip_the_source_missed() -> None:
     # and no other target vertex is uncovered for it
     was = closest_points_fast(H, source.F, V)[1]
     assert np.all(after <= np.maximum(1.01 * was, reach) + 1e-12)
+
+
+def test_reach_drags_the_ring_along_where_one_corner_would_fold_its_fan(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    source = _grid(8)
+    fine = _grid(64)
+    V = fine.V.copy()
+    # a tip taller and narrower than a source edge: one corner pulled up alone folds
+    # or turns the triangles around it, so it only gets part of the way
+    V[:, 2] = 0.12 * np.exp(-np.sum((V[:, :2] - [0.5, 0.5]) ** 2, axis=1) / 0.003)
+    target = Mesh(V, fine.F)
+    frames = _still(source)
+    H = SurfaceProjector(target.V, target.F).closest(source.V)[0]
+    apex = int(np.argmax(V[:, 2]))
+    rim = source.boundary_vertices
+
+    def reach(rings: int) -> tuple[np.ndarray, float]:
+        monkeypatch.setattr(mend, "DRAG_RINGS", rings)
+        reached, _ = reach_on_surface(source, rim, H, target, frames, 0.02)
+        return reached, float(closest_points_fast(reached, source.F, V[[apex]])[1][0])
+
+    before = float(closest_points_fast(H, source.F, V[[apex]])[1][0])
+    rings = mend.DRAG_RINGS
+    _, alone = reach(0)
+    dragged, along = reach(rings)
+    assert along < 0.8 * alone < before
+    # and the drag breaks nothing: on the target, nothing turned over or folded, the
+    # rim where it was, no other target vertex uncovered
+    assert closest_points_fast(target.V, target.F, dragged)[1].max() < 1e-9
+    assert not triangles_to_mend(frames, dragged, source.F).any()
+    assert _path_walk(frames, dragged, source.F)[0] == 0
+    assert not _folds(source, dragged).any()
+    np.testing.assert_array_equal(dragged[rim], H[rim])
+    was = closest_points_fast(H, source.F, V)[1]
+    after = closest_points_fast(dragged, source.F, V)[1]
+    assert np.all(after <= np.maximum(1.01 * was, 0.02) + 1e-12)
+
+
+def test_a_fold_the_target_has_is_not_a_pleat() -> None:
+    V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 1.0, 0.0], [0.5, -1.0, 0.0]])
+    F = np.array([[0, 1, 2], [1, 0, 3]])
+    pairs = (np.array([0, 1]), np.array([1, 0]))
+    a = np.radians(150.0)
+    P = V.copy()
+    P[3] = [0.5, -np.cos(a), np.sin(a)]  # folded 150 degrees about the shared edge
+    own = unit_normals(P, F)
+    # over a fingertip the target turns as the triangles do: its own shape, no pleat
+    assert not folded_triangles(P, F, pairs, lambda faces: own[faces]).any()
+    # over a flat target one triangle faces against it: a pleat
+    flat = np.tile([0.0, 0.0, 1.0], (2, 1))
+    assert folded_triangles(P, F, pairs, lambda faces: flat[faces]).all()
+    # nor is a fold excused where a triangle faces away from its own surface
+    tilted = own.copy()
+    tilted[1] = -own[1]
+    assert folded_triangles(P, F, pairs, lambda faces: tilted[faces]).all()
+    assert ALONG_ANGLE == 60.0
 
 
 def test_small_closest_point_queries_match_the_search_trees() -> None:
