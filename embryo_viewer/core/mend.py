@@ -56,8 +56,10 @@ REACH_CANDIDATES = 6
 #: how far along the way to the target vertex a reaching corner is tried
 REACH_STEPS = (1.0, 0.6, 0.3)
 #: a reaching corner refused alone is tried with the vertices up to this many rings
-#: around dragged along
+#: around dragged along ...
 DRAG_RINGS = 2
+#: ... when it is one of this many nearest the target vertex
+DRAG_CANDIDATES = 3
 
 
 def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
@@ -450,9 +452,13 @@ def reach_on_surface(
     edge (a fingertip of stage 23, say). For each such vertex, furthest first,
     the nearest free source vertices (:data:`REACH_CANDIDATES`) are tried in
     turn: moved all the way to it, or part of the way (:data:`REACH_STEPS`), their
-    neighbours relaxed once; a trial is kept when the target vertex ends nearer,
-    and it turns no triangle over, makes no sliver and uncovers no other target
-    vertex (:meth:`_Editor.judge`). The vertices ``loop`` (b,) stay where they
+    neighbours relaxed once; if that is refused, and the vertex is one of the
+    :data:`DRAG_CANDIDATES` nearest, with the free vertices up to 1 and 2 rings
+    around dragged along (the further, the less; :data:`DRAG_RINGS`). A trial is
+    kept when the target vertex ends nearer, and it turns no triangle over, makes
+    no sliver or pleat and uncovers no other target vertex (:meth:`_Editor.judge`).
+    A target vertex whose nearest candidates all failed for the previous one is
+    not tried (until an edit is kept). The vertices ``loop`` (b,) stay where they
     are; ``frames`` (K + 1, k, 3) is W'(t) of the source vertices; ``bad``
     (m,) bool the triangles that are to be mended already, if known.
     """
@@ -476,19 +482,30 @@ def _reach(ed: _Editor, reach: float) -> None:
     ring = ed.ring
     k = min(REACH_CANDIDATES, ed.n)
     _, cands = corners.query(target.V[far], k=k)  # H is not edited before here
+    failed: set[tuple[int, ...]] = set()  # candidates that reached nothing, as they were
     for t, cand in zip(far, np.reshape(cands, (len(far), k)), strict=True):
         goal = target.V[t]
-        for c in cand:
+        # a target vertex whose nearest corners all failed for a further one next to it
+        # (the same DRAG_CANDIDATES nearest, H unchanged since) is not tried again
+        key = tuple(cand[:DRAG_CANDIDATES].tolist())
+        if key in failed:
+            continue
+        for rank, c in enumerate(cand):
             if ed.cover[t] <= reach:
                 break
             if ed.fixed[c]:
                 continue
             nbrs = ring.indices[ring.indptr[c] : ring.indptr[c + 1]]
             nbrs = nbrs[~ed.fixed[nbrs]]
-            # the corner alone, its neighbours relaxed after it; then the corner with
-            # the free vertices up to DRAG_RINGS rings around dragged along, less
-            # the further out (one corner pulled to a tip can fold its fan over)
-            drags = [_drag_weights(ring, c, ed.fixed, r) for r in range(1, DRAG_RINGS + 1)]
+            # the corner alone, its neighbours relaxed after it; then (for the nearest
+            # DRAG_CANDIDATES) the corner with the free vertices up to DRAG_RINGS rings
+            # around dragged along, less the further out (one corner pulled to a tip
+            # alone can fold its fan over)
+            drags = (
+                [_drag_weights(ring, c, ed.fixed, r) for r in range(1, DRAG_RINGS + 1)]
+                if rank < DRAG_CANDIDATES
+                else []
+            )
             done = False
             for weights in [None, *drags]:
                 for frac in REACH_STEPS:
@@ -511,7 +528,11 @@ def _reach(ed: _Editor, reach: float) -> None:
                 if done:
                     break
             if done:
+                failed.clear()  # H changed: what failed may not fail now
                 break
+        else:
+            if ed.cover[t] > reach:
+                failed.add(key)
 
 
 def _drag_weights(ring, c: int, fixed: np.ndarray, rings: int) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
