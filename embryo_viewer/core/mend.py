@@ -83,7 +83,8 @@ def _path_walk(
     skips it)."""
     state, qmin = _path_states(frames, H, F, quality)
     worst = int(state.sum(axis=0).max()) if state.size else 0
-    return worst, state[:, -1], float(qmin.min()) if len(qmin) and quality else float("nan")
+    least = float(qmin.min()) if len(qmin) else float("inf")
+    return worst, state[:, -1], least if quality else float("nan")
 
 
 def _path_states(
@@ -539,15 +540,12 @@ def _drag_weights(ring, c: int, fixed: np.ndarray, rings: int) -> tuple[np.ndarr
     """The free vertices within ``rings`` edges of ``c`` (``ring``: the vertex adjacency)
     and how far each is dragged along with it: 1 for ``c``, less by ``1 / (rings + 1)``
     for each ring out."""
-    hops = np.full(len(fixed), -1, dtype=np.int64)
-    hops[c] = 0
-    front = np.array([c])
-    for r in range(1, rings + 1):
-        nxt = np.unique(ring[front].indices)
-        nxt = nxt[hops[nxt] < 0]
-        hops[nxt] = r
-        front = nxt
-    idx = np.flatnonzero((hops >= 0) & ~fixed)
+    hops = np.full(len(fixed), rings + 1)
+    start = np.zeros(len(fixed), dtype=bool)
+    start[c] = True
+    for r in range(rings, -1, -1):  # the nearer rings overwrite the further
+        hops[vertices_around(ring, start, r)] = r
+    idx = np.flatnonzero((hops <= rings) & ~fixed)
     return idx, 1.0 - hops[idx] / (rings + 1.0)
 
 
