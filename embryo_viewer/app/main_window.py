@@ -283,6 +283,7 @@ class MainWindow(QMainWindow):
         s.selection_changed.connect(self._show_landmarks)
         s.stale_changed.connect(self._on_stale)
         s.undo_stack.indexChanged.connect(self._on_undo_index)
+        self._undo_wired = True  # disconnected once, on close
         s.tool_changed.connect(self._on_tool)
         s.partitions_painted.connect(self._on_painted)
         s.partitions_changed.connect(self._show_partitions)
@@ -1017,10 +1018,9 @@ class MainWindow(QMainWindow):
         clear_autosave()
         self._play.stop()
         self._autosave_timer.stop()
-        try:
+        if getattr(self, "_undo_wired", False):  # a second close has nothing to undo
+            self._undo_wired = False
             self.state.undo_stack.indexChanged.disconnect(self._on_undo_index)
-        except (RuntimeError, TypeError):
-            pass
         if self.worker is not None and self.worker.isRunning():
             self.worker.cancel()
             self.worker.wait(30000)
