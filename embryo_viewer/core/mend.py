@@ -163,8 +163,11 @@ def _clusters(F: np.ndarray, bad: np.ndarray, n: int) -> list[np.ndarray]:
 
 #: what :meth:`_Editor.judge` says of a trial it lets through: its triangles to mend,
 #: the target vertices it measured and their distances, the triangles around its moved
-#: corners and their path states and least qualities (:func:`_path_states`)
-Judged = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+#: corners and their path states and least qualities (:func:`_path_states`), and those
+#: triangles with their neighbours and which of them are folded
+Judged = tuple[
+    np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray
+]
 
 
 class _Editor:
@@ -198,6 +201,7 @@ class _Editor:
         # until a judge needs it); both kept up to date
         self.state, _ = _path_states(frames, self.H, F, quality=False)
         self._qpath = np.full(len(F), np.nan)
+        self._folds = np.full(len(F), -1, dtype=np.int8)  # folded under H: 1, 0, -1 unknown
         # the triangles to mend: turned over at the end of the path, or degenerate
         if bad is None:
             bad = self.state[:, -1] | (triangle_quality(self.H, F) < DEGENERATE_QUALITY)
@@ -231,6 +235,14 @@ class _Editor:
         if len(todo):
             self._qpath[todo] = _path_states(self.frames, self.H, self.F[todo])[1]
         return self._qpath[faces]
+
+    def folds_of(self, faces: np.ndarray) -> np.ndarray:
+        """(j,) bool: the triangles ``faces`` folded against a neighbour under H
+        (:meth:`folded`, remembered until an edit moves them)."""
+        todo = faces[self._folds[faces] < 0]
+        if len(todo):
+            self._folds[todo] = self.folded(self.H, todo)
+        return self._folds[faces] > 0
 
     def folded(self, P: np.ndarray, faces: np.ndarray) -> np.ndarray:
         """(j,) bool: the triangles ``faces`` folded against a triangle sharing an
@@ -281,7 +293,8 @@ class _Editor:
         # no fold: no more triangles face against a neighbour (a turn is not traded for a
         # pleat, which no turn on the path shows but the shading does)
         touched = np.union1d(around, self.face_ring[around].indices)
-        if self.folded(trial, touched).sum() > self.folded(H, touched).sum():
+        trial_folds = self.folded(trial, touched)
+        if trial_folds.sum() > self.folds_of(touched).sum():
             return None
         # no triangle turned over on the way that was not before, and no sliver for a
         # flip: the triangles around keep their shape, at the end and on the way
@@ -316,13 +329,24 @@ class _Editor:
                 if np.any(now > np.maximum(1.01 * was[worse], self.lenient)):
                     return None
                 new_cover[worse] = now
-        return trial_bad, near_t, new_cover, around, trial_state, trial_qpath
+        return (
+            trial_bad,
+            near_t,
+            new_cover,
+            around,
+            trial_state,
+            trial_qpath,
+            touched,
+            trial_folds,
+        )
 
     def keep(self, trial: np.ndarray, judged: Judged) -> None:
         """Make ``trial`` H (``judged``: what :meth:`judge` said of it)."""
         self.H = trial
-        self.bad, near_t, new_cover, around, state, qpath = judged
+        self.bad, near_t, new_cover, around, state, qpath, touched, folds = judged
         self.state[around], self._qpath[around] = state, qpath
+        # the folds change only where a corner moved or a neighbour's did
+        self._folds[touched] = folds
         # (a target vertex whose nearest triangle moved away may be nearer another:
         # its distance is then an upper bound, the one the edit was judged by)
         self.cover[near_t] = new_cover
