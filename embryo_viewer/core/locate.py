@@ -13,7 +13,13 @@ from itertools import chain
 import numpy as np
 from scipy.spatial import cKDTree
 
-__all__ = ["SurfaceProjector", "TriangleLocator", "closest_faces", "closest_points_fast"]
+__all__ = [
+    "SurfaceProjector",
+    "TriangleLocator",
+    "closest_faces",
+    "closest_points_fast",
+    "points_near",
+]
 
 #: up to this many point-triangle pairs, :func:`closest_points_fast` tests them all
 BRUTE_FORCE_PAIRS = 40_000
@@ -229,3 +235,10 @@ def closest_faces(V: np.ndarray, F: np.ndarray, points: np.ndarray) -> np.ndarra
         q = _closest_on_triangles(p, tri[cand, 0], tri[cand, 1], tri[cand, 2])
         out[i] = cand[int(np.argmin(np.einsum("ij,ij->i", q - p, q - p)))]
     return out
+
+
+def points_near(tree: cKDTree, points: np.ndarray, r: float | np.ndarray) -> np.ndarray:
+    """(j,) int64 sorted: the indices of ``tree``'s points within ``r`` (a float, or
+    (q,) one per point) of any of ``points`` (q, 3)."""
+    hits = tree.query_ball_point(points, r)
+    return np.unique(np.concatenate([np.asarray(h, dtype=np.int64) for h in hits]))

@@ -23,7 +23,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from embryo_viewer.core.locate import SurfaceProjector, closest_points_fast
+from embryo_viewer.core.locate import SurfaceProjector, closest_points_fast, points_near
 from embryo_viewer.core.mesh import Mesh, vertices_around
 from embryo_viewer.core.quality import folded_triangles, triangle_quality, unit_normals
 
@@ -140,12 +140,6 @@ def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.nd
     """(m,) bool: triangles F that end the path turned over or degenerate at t = 1
     (quality below :data:`DEGENERATE_QUALITY`)."""
     return path_flipped(frames, H, F) | (triangle_quality(H, F) < DEGENERATE_QUALITY)
-
-
-def _ball(tree: cKDTree, points: np.ndarray, r: float) -> np.ndarray:
-    """(j,) int64: the indices of ``tree``'s points within ``r`` of any of ``points``."""
-    hits = tree.query_ball_point(points, r)
-    return np.unique(np.concatenate([np.asarray(h, dtype=np.int64) for h in hits]))
 
 
 def _clusters(F: np.ndarray, bad: np.ndarray, n: int) -> list[np.ndarray]:
@@ -310,7 +304,7 @@ class _Editor:
         edges = H[F[around]] - H[F[around]][:, [1, 2, 0]]
         reach = float(np.linalg.norm(edges, axis=2).max())
         # (a target vertex left uncovered is far from H: look a few MEND_COVER out)
-        near_t = _ball(self.target_tree, pts, reach + 3.0 * self.lenient)
+        near_t = points_near(self.target_tree, pts, reach + 3.0 * self.lenient)
         new_cover = np.zeros(0)
         if len(near_t):
             # measured on the triangles within two rings of the moved corners
@@ -504,12 +498,10 @@ def _reach(ed: _Editor, reach: float) -> None:
     if len(far) == 0:
         return
     far = far[np.argsort(-ed.cover[far])]
-    ring = ed.ring
     k = min(REACH_CANDIDATES, ed.n)
     _, cands = corners.query(target.V[far], k=k)  # H is not edited before here
     failed: set[tuple[int, ...]] = set()  # candidates that reached nothing, as they were
     for t, cand in zip(far, np.reshape(cands, (len(far), k)), strict=True):
-        goal = target.V[t]
         # a target vertex whose nearest corners all failed for a further one next to it
         # (the same DRAG_CANDIDATES nearest, H unchanged since) is not tried again
         key = tuple(cand[:DRAG_CANDIDATES].tolist())
@@ -520,44 +512,45 @@ def _reach(ed: _Editor, reach: float) -> None:
                 break
             if ed.fixed[c]:
                 continue
-            nbrs = ring.indices[ring.indptr[c] : ring.indptr[c + 1]]
-            nbrs = nbrs[~ed.fixed[nbrs]]
-            # the corner alone, its neighbours relaxed after it; then (for the nearest
-            # DRAG_CANDIDATES) the corner with the free vertices up to DRAG_RINGS rings
-            # around dragged along, less the further out (one corner pulled to a tip
-            # alone can fold its fan over)
-            drags = (
-                [_drag_weights(ring, c, ed.fixed, r) for r in range(1, DRAG_RINGS + 1)]
-                if rank < DRAG_CANDIDATES
-                else []
-            )
-            done = False
-            for weights in [None, *drags]:
-                for frac in REACH_STEPS:
-                    trial = ed.H.copy()
-                    step = frac * (goal - ed.H[c])
-                    if weights is None:
-                        trial[c] = ed.onto.closest(ed.H[c] + step)[0]
-                        ed.relax(trial, nbrs, 1)
-                    else:
-                        idx, w = weights
-                        trial[idx] = ed.onto.closest(ed.H[idx] + w[:, None] * step)[0]
-                    judged = ed.judge(trial, fewer=False)
-                    if judged is None:
-                        continue
-                    here = np.flatnonzero(judged[1] == t)
-                    if len(here) and judged[2][here[0]] < 0.99 * ed.cover[t]:
-                        ed.keep(trial, judged)
-                        done = True
-                        break
-                if done:
-                    break
-            if done:
+            if _reach_with(ed, c, t, DRAG_RINGS if rank < DRAG_CANDIDATES else 0):
                 failed.clear()  # H changed: what failed may not fail now
                 break
         else:
             if ed.cover[t] > reach:
                 failed.add(key)
+
+
+def _reach_with(ed: _Editor, c: int, t: int, drag_rings: int) -> bool:
+    """One corner ``c`` of H moved towards the target vertex ``t``: alone, its
+    neighbours relaxed after it; then with the free vertices up to 1, ...,
+    ``drag_rings`` rings around dragged along, less the further out (one corner
+    pulled to a tip alone can fold its fan over). Each all the way or part of it
+    (:data:`REACH_STEPS`); the first trial the editor keeps that brings ``t``
+    nearer is kept (True)."""
+    ring = ed.ring
+    goal = ed.target.V[t]
+    for rings in range(drag_rings + 1):
+        if rings == 0:
+            nbrs = ring.indices[ring.indptr[c] : ring.indptr[c + 1]]
+            nbrs = nbrs[~ed.fixed[nbrs]]
+        else:  # only once the corner alone was refused
+            idx, w = _drag_weights(ring, c, ed.fixed, rings)
+        for frac in REACH_STEPS:
+            trial = ed.H.copy()
+            step = frac * (goal - ed.H[c])
+            if rings == 0:
+                trial[c] = ed.onto.closest(ed.H[c] + step)[0]
+                ed.relax(trial, nbrs, 1)
+            else:
+                trial[idx] = ed.onto.closest(ed.H[idx] + w[:, None] * step)[0]
+            judged = ed.judge(trial, fewer=False)
+            if judged is None:
+                continue
+            here = np.flatnonzero(judged[1] == t)
+            if len(here) and judged[2][here[0]] < 0.99 * ed.cover[t]:
+                ed.keep(trial, judged)
+                return True
+    return False
 
 
 def _drag_weights(ring, c: int, fixed: np.ndarray, rings: int) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]

@@ -168,7 +168,7 @@ class Mesh:
     @cached_property
     def edges(self) -> np.ndarray:
         """(e, 2) int64 unique undirected edges, i < j."""
-        e = unique_edges(self.F)
+        e = self._edge_counts[0]  # the boundary's count comes with them
         e.setflags(write=False)
         return e
 

@@ -39,7 +39,7 @@ from embryo_viewer.core.fit import (
 )
 from embryo_viewer.core.harmonic import boundary_loop
 from embryo_viewer.core.junctions import match_boundaries
-from embryo_viewer.core.locate import closest_faces
+from embryo_viewer.core.locate import closest_faces, points_near
 from embryo_viewer.core.mend import (
     MEND_COVER,
     PATH_STEPS,
@@ -654,9 +654,8 @@ def _mend_across(
     longest = np.zeros(len(verts))
     np.maximum.at(longest, e[:, 0], lengths)
     np.maximum.at(longest, e[:, 1], lengths)
-    hits = cKDTree(target.V).query_ball_point(start, 3.0 * longest + 3.0 * lenient)
     close = np.zeros(target.n_vertices, dtype=bool)
-    close[np.concatenate([np.asarray(h, dtype=np.int64) for h in hits])] = True
+    close[points_near(cKDTree(target.V), start, 3.0 * longest + 3.0 * lenient)] = True
     around, _ = submesh(target, close[target.F].any(axis=1))
     Hp, still_patch = mend_on_surface(
         patch, patch.boundary_vertices, start, around, frames, bad=left[faces], lenient=lenient
