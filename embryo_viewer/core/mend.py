@@ -60,6 +60,16 @@ REACH_STEPS = (1.0, 0.6, 0.3)
 DRAG_RINGS = 2
 #: ... when it is one of this many nearest the target vertex
 DRAG_CANDIDATES = 3
+#: a cluster every other proposal failed is searched for: each free corner in turn
+#: goes to the best of the points on the target this many fractions of its edges
+#: away ...
+SEARCH_RADII = (0.1, 0.25, 0.5)
+#: ... in this many directions around it ...
+SEARCH_DIRECTIONS = 12
+#: ... for at most this many sweeps over the corners ...
+SEARCH_SWEEPS = 3
+#: ... with the free vertices up to this many rings around searched too, if refused
+SEARCH_GROW = 1
 
 
 def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
@@ -137,9 +147,12 @@ def _path_states(
 
 
 def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
-    """(m,) bool: triangles F that end the path turned over or degenerate at t = 1
-    (quality below :data:`DEGENERATE_QUALITY`)."""
-    return path_flipped(frames, H, F) | (triangle_quality(H, F) < DEGENERATE_QUALITY)
+    """(m,) bool: triangles F turned over at some step of the path (see
+    :func:`path_flipped`; at its end, or turned and back on the way, which
+    ``evaluate``'s ``flipped_faces`` counts too) or degenerate at t = 1 (quality
+    below :data:`DEGENERATE_QUALITY`)."""
+    state, _ = _path_states(frames, H, F, quality=False)
+    return state.any(axis=1) | (triangle_quality(H, F) < DEGENERATE_QUALITY)
 
 
 def _clusters(F: np.ndarray, bad: np.ndarray, n: int) -> list[np.ndarray]:
@@ -196,9 +209,9 @@ class _Editor:
         self.state, _ = _path_states(frames, self.H, F, quality=False)
         self._qpath = np.full(len(F), np.nan)
         self._folds = np.full(len(F), -1, dtype=np.int8)  # folded under H: 1, 0, -1 unknown
-        # the triangles to mend: turned over at the end of the path, or degenerate
+        # the triangles to mend: turned over at some step of the path, or degenerate
         if bad is None:
-            bad = self.state[:, -1] | (triangle_quality(self.H, F) < DEGENERATE_QUALITY)
+            bad = self.state.any(axis=1) | (triangle_quality(self.H, F) < DEGENERATE_QUALITY)
         self.bad = bad.copy()
         self.deg = np.asarray(self.ring.sum(axis=1)).ravel()
         self.target = target
@@ -207,6 +220,11 @@ class _Editor:
         self.onto = SurfaceProjector(target.V, target.F)  # closest points, trees built once
         self.target_normals = unit_normals(target.V, target.F)
         self._cover: np.ndarray | None = None
+        m = len(F)
+        # the triangles around each vertex: row v of a (n, m) CSR incidence
+        self.fans = sp.csr_matrix(
+            (np.ones(3 * m), (F.ravel(), np.repeat(np.arange(m), 3))), shape=(self.n, m)
+        )
 
     @property
     def cover(self) -> np.ndarray:
@@ -250,6 +268,72 @@ class _Editor:
 
         return folded_triangles(P, self.F, (faces[rows.row], rows.col), along)[faces]
 
+    def place(self, trial: np.ndarray, v: int) -> bool:
+        """Move the vertex ``v`` of ``trial`` (in place) to the best of the points on
+        the target around it (:data:`SEARCH_RADII` of its triangles' mean edge away,
+        in :data:`SEARCH_DIRECTIONS` directions in the target's tangent plane, each
+        brought back onto it): best is fewest triangles around ``v`` turned over on
+        the path or folded against a neighbour at its end, then the highest least
+        quality of those triangles on the path. True when ``v`` moved."""
+        F = self.F
+        fan = self.fans.indices[self.fans.indptr[v] : self.fans.indptr[v + 1]]
+        corners = trial[F[fan]]
+        step = float(np.linalg.norm(corners - corners[:, [1, 2, 0]], axis=2).mean())
+        normal = self.target_normals[self.onto.closest(trial[v])[2][0]]
+        # a basis of the plane across the normal
+        a = np.cross(normal, np.eye(3)[np.argmin(np.abs(normal))])
+        a /= np.linalg.norm(a)
+        b = np.cross(normal, a)
+        turn = 2.0 * np.pi * np.arange(SEARCH_DIRECTIONS) / SEARCH_DIRECTIONS
+        ring = np.cos(turn)[:, None] * a + np.sin(turn)[:, None] * b
+        offsets = np.concatenate([r * step * ring for r in SEARCH_RADII])
+        places = np.vstack([trial[v], self.onto.closest(trial[v] + offsets)[0]])
+        bad, quality = self._fan_scores(trial, v, fan, places)
+        # the first of the best (a stable sort: the place it has, unless one is better)
+        best = np.lexsort((-quality, bad))[0]
+        if best == 0:
+            return False
+        trial[v] = places[best]
+        return True
+
+    def _fan_scores(
+        self, trial: np.ndarray, v: int, fan: np.ndarray, places: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """For each of ``places`` (c, 3) of the vertex ``v`` in ``trial``: (c,) how many
+        of the triangles ``fan`` around ``v`` and their neighbours are turned over at
+        some step of the path or folded against each other at its end, and (c,) the
+        least quality of ``fan`` on the path. All places at once, on c copies of the
+        triangles around."""
+        F = self.F
+        nbrs = self.face_ring[fan].tocoo()
+        touched, inverse = np.unique(np.concatenate([fan, nbrs.col]), return_inverse=True)
+        used, corner = np.unique(F[touched], return_inverse=True)
+        local = corner.reshape(-1, 3)  # the touched triangles on the used vertices
+        c, u, k = len(places), len(used), len(touched)
+        P = np.broadcast_to(trial[used], (c, u, 3)).copy()
+        P[:, np.searchsorted(used, v)] = places
+        P = P.reshape(-1, 3)
+        shift = (u * np.arange(c))[:, None, None]
+        mine = inverse[: len(fan)]  # the fan among the touched
+        fan_F = (local[mine][None] + shift).reshape(-1, 3)
+        frames = np.tile(self.frames[:, used], (1, c, 1))
+        state, qpath = _path_states(frames, P, fan_F)
+        turned = state.any(axis=1).reshape(c, -1)
+        # folds: each fan triangle against each neighbour, both ways
+        a, b = mine[nbrs.row], inverse[len(fan) :]
+        ab = np.concatenate([a, b]), np.concatenate([b, a])
+        all_F = (local[None] + shift).reshape(-1, 3)
+        offs = k * np.arange(c)[:, None]
+        pairs = ((ab[0][None] + offs).ravel(), (ab[1][None] + offs).ravel())
+
+        def along(asked: np.ndarray) -> np.ndarray:
+            return self.target_normals[self.onto.closest(P[all_F[asked]].mean(axis=1))[2]]
+
+        folds = folded_triangles(P, all_F, pairs, along).reshape(c, k)
+        # a fan triangle turned and folded is one bad triangle
+        folds[:, mine] |= turned
+        return folds.sum(axis=1), qpath.reshape(c, -1).min(axis=1)
+
     def relax(self, trial: np.ndarray, idx: np.ndarray, times: int) -> None:
         """Move the vertices ``idx`` of ``trial`` ``times`` to the mean of their
         neighbours, each time back onto the target (in place)."""
@@ -279,7 +363,7 @@ class _Editor:
         q_new = triangle_quality(trial, F[around])
         trial_state, trial_qpath = _path_states(self.frames, trial, F[around])
         trial_bad = self.bad.copy()
-        trial_bad[around] = trial_state[:, -1] | (q_new < DEGENERATE_QUALITY)
+        trial_bad[around] = trial_state.any(axis=1) | (q_new < DEGENERATE_QUALITY)
         if fewer and trial_bad.sum() >= self.bad.sum():
             return None
         if not fewer and np.any(trial_bad[around] & ~self.bad[around]):
@@ -370,7 +454,12 @@ def mend_on_surface(
     points. Each cluster of such triangles (sharing corners) is mended on its own
     and kept when fewer triangles are left to mend and nothing else breaks
     (:meth:`_Editor.judge`); a cluster refused is tried again with the free
-    vertices up to :data:`MEND_GROW` rings around relaxed too. The vertices
+    vertices up to :data:`MEND_GROW` rings around relaxed too; then with the
+    residual H - W'(1) smoothed over those rings instead. A cluster every such
+    proposal failed is searched for: each of its free corners in turn goes to the
+    best of a few points on the target around it, where its triangles end least
+    turned over or folded and stay thickest on the path (:meth:`_Editor.place`;
+    the path then swings a corner around, not through, its opposite edge). The vertices
     ``loop`` (b,) stay where they are. ``frames`` (K + 1, k, 3) is W'(t) of the
     source vertices at t = 0, 1/K, ..., 1. ``lenient``: how far (model units) a
     target vertex may end from H (default :data:`MEND_COVER` of the target's
@@ -381,8 +470,9 @@ def mend_on_surface(
     return ed.H, ed.bad
 
 
-def _mend(ed: _Editor, rounds: int = 4, relax: int = 2) -> None:
-    """The edits of :func:`mend_on_surface`, made on ``ed``."""
+def _mend(ed: _Editor, rounds: int = 4, relax: int = 2, search: bool = True) -> None:
+    """The edits of :func:`mend_on_surface`, made on ``ed`` (the search for places
+    last, unless not ``search``)."""
     if not ed.bad.any():
         return
     F, frames = ed.F, ed.frames
@@ -430,8 +520,25 @@ def _mend(ed: _Editor, rounds: int = 4, relax: int = 2) -> None:
             trial[idx] = ed.onto.closest(end[idx] + res)[0]
         return trial
 
+    def search_places(faces: np.ndarray, grow: int) -> np.ndarray:
+        """H with the free corners of the triangles ``faces``, and the free vertices
+        within ``grow`` rings, each in turn placed where its triangles end least
+        turned over, folded or thin (:meth:`_Editor.place`), sweep after sweep
+        until none moves (at most :data:`SEARCH_SWEEPS`)."""
+        trial = ed.H.copy()
+        near = np.zeros(ed.n, dtype=bool)
+        near[F[faces].ravel()] = True
+        verts = np.flatnonzero(vertices_around(ed.ring, near, grow) & ~ed.fixed)
+        for _ in range(SEARCH_SWEEPS):
+            moved = [ed.place(trial, int(v)) for v in verts]
+            if not any(moved):
+                break
+        return trial
+
     trials = [(propose, g) for g in range(MEND_GROW + 1)]
     trials += [(smooth_residual, g) for g in range(MEND_GROW + 1)]
+    if search:
+        trials += [(search_places, g) for g in range(SEARCH_GROW + 1)]
     refused: set[tuple[int, ...]] = set()  # clusters every proposal failed, as they were
     for _ in range(rounds):
         if not ed.bad.any():
@@ -575,10 +682,12 @@ def mend_and_reach(
     reach: float,
     bad: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`mend_on_surface`, then :func:`reach_on_surface` with tolerance ``reach``
-    for both (one neighbourhood search for the two): H (k, 3) and the (m,) bool
-    triangles left to mend."""
+    """:func:`mend_on_surface` (without its search for places, which is left for the
+    few clusters still there after every partition's mend: the mend across
+    junctions), then :func:`reach_on_surface` with tolerance ``reach`` for both (one
+    neighbourhood search for the two): H (k, 3) and the (m,) bool triangles left
+    to mend."""
     ed = _Editor(source, loop, H, target, frames, bad, lenient=reach)
-    _mend(ed)
+    _mend(ed, search=False)
     _reach(ed, reach)
     return ed.H, ed.bad

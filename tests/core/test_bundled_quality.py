@@ -7,8 +7,9 @@ turned over and one ending degenerate (quality 1e-15, at a junction), and stage
 19 -> 20 had 3 ending turned over. Before the mend across junctions, 20 -> 21 and
 21 -> 22 had 2 each, next to a junction. Before target vertices were reached for,
 22 -> 23 left a fingertip 1.5% of the diagonal from W(1) (1.1% while a reaching
-corner could not drag its neighbours along). Numbers for every pair:
-docs/method.md section 5."""
+corner could not drag its neighbours along). Before the search for places, 18 -> 19
+kept one tail triangle that swung through degenerate in the last step, and 22 -> 23
+one on a foot plate mid-path. Numbers for every pair: docs/method.md section 5."""
 
 from __future__ import annotations
 
@@ -24,10 +25,10 @@ from embryo_viewer.io.project import load_project
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 #: triangles of W(1) folded against a neighbour by the disk maps, measured with the
 #: mending switched off (2026-12-15); the mending may mend some, never add any
-FOLDS_BEFORE_MENDING = {"stage17_18": 152, "stage19_20": 48, "stage20_21": 100}
+FOLDS_BEFORE_MENDING = {"stage17_18": 152, "stage18_19": 156, "stage19_20": 48, "stage20_21": 100}
 
 
-@pytest.mark.parametrize("pair", ["stage17_18", "stage19_20", "stage20_21"])
+@pytest.mark.parametrize("pair", ["stage17_18", "stage18_19", "stage19_20", "stage20_21"])
 def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None:
     p = load_project(SERIES / f"{pair}.evp.json")
     src, dst = p.landmark_arrays()
@@ -60,4 +61,4 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
     # rings around (1.1% without, 1.5% before target vertices were reached for)
     assert q.hausdorff_target_to_result < 0.01
     assert q.min_triangle_quality > 1e-3
-    assert q.flipped_faces <= 1
+    assert q.flipped_faces == 0  # 1 before the search for places

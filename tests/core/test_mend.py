@@ -71,6 +71,18 @@ def test_path_flipped_counts_turns_not_rotations() -> None:
     assert not path_flipped(still, H, F).any()
 
 
+def test_a_triangle_turned_over_and_back_on_the_way_is_to_mend() -> None:
+    F = np.array([[0, 1, 2]])
+    V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    still = np.repeat(V[None], 101, axis=0)
+    # straight to x -> -2x, y -> -y / 2: the same orientation at the end, but the
+    # area (1 - t)^2 - 2.5 t (1 - t) + t^2 is negative for t in (0.29, 0.71)
+    H = V * [-2.0, -0.5, 1.0]
+    assert not path_flipped(still, H, F).any()
+    assert triangles_to_mend(still, H, F).all()
+    assert _path_walk(still, H, F)[0] == 1  # evaluate's flipped_faces counts it
+
+
 def _folds(mesh: Mesh, P: np.ndarray) -> np.ndarray:
     """(m,) bool: triangles of ``mesh`` at P facing more than FOLD_ANGLE from a neighbour."""
     pairs = mesh.face_neighbours.tocoo()
@@ -215,3 +227,29 @@ def test_small_closest_point_queries_match_the_search_trees() -> None:
         np.linalg.norm(tri.mean(axis=1) - q, axis=1)
         <= np.max(np.linalg.norm(tri - tri.mean(axis=1)[:, None], axis=2), axis=1) + 1e-12
     )
+
+
+def test_a_place_is_searched_where_the_fan_turns_over_least_and_stays_thickest() -> None:
+    source = _grid(8)
+    target = _grid(21)
+    frames = _still(source)
+    H = source.V.copy()
+    v = int(np.argmin(np.linalg.norm(source.V - [0.5, 0.5, 0.0], axis=1)))
+    H[v] += [0.2, 0.15, 0.0]  # past its neighbours: its fan turns over on the way
+    ed = mend._Editor(source, source.boundary_vertices, H, target, frames, None)
+    fan = np.flatnonzero((source.F == v).any(axis=1))
+    turned_before = int(triangles_to_mend(frames, H, source.F)[fan].sum())
+    assert turned_before >= 2
+    trial = H.copy()
+    moves = 0
+    while ed.place(trial, v):  # each move at most half an edge of its fan
+        moves += 1
+        assert moves < 20
+    assert moves >= 2
+    # only v moved, along the target plane, to where none of its triangles turns over
+    moved = np.flatnonzero(np.any(trial != H, axis=1))
+    assert moved.tolist() == [v]
+    assert abs(trial[v, 2]) < 1e-12
+    assert not triangles_to_mend(frames, trial, source.F)[fan].any()
+    assert not _folds(source, trial).any()
+    assert _path_walk(frames, trial, source.F[fan])[2] > 0.1
