@@ -9,7 +9,7 @@
    landmarks, and says so).
 3. H_p: harmonic-map correspondence of the W'_p-deformed source partition onto
    the target partition (:mod:`correspond`); then, on the whole morph's path,
-   the triangles that end it turned over or degenerate are mended on the target
+   the triangles turned over on it, or ending it degenerate, are mended on the target
    surface (:func:`~embryo_viewer.core.mend.mend_on_surface`).
 4. Junctions: a vertex shared by several partitions gets the average of the
    positions they give it, at every t; the mesh keeps the source's connectivity.
@@ -521,17 +521,18 @@ def _mend_pieces(
     reach: float,
     step: Callable[[str], None],
 ) -> list[_Piece]:
-    """The pieces with H mended where the proposed path ends a triangle turned over
-    or degenerate, and where it leaves target vertices uncovered (:mod:`~embryo_viewer.core.mend`).
+    """The pieces with H mended where the proposed path turns a triangle over, or
+    ends it degenerate, and where it leaves target vertices uncovered
+    (:mod:`~embryo_viewer.core.mend`).
 
     The path is the whole morph's, junctions averaged: a junction vertex follows
     the mean of its partitions' W'(t), which a partition's own path does not see.
     First one job per partition (:func:`_mend_job`, with its junction vertices kept
     where they are; ``mended`` holds those already run in the task graph, the rest
     run here on the worker processes, reaching for target vertices further than
-    ``reach``); then, for the triangles left, one mend on
-    the surface around them (:func:`_mend_across`), where a junction vertex moves
-    too, the same way in all its partitions.
+    ``reach``); then, for the triangles left, one mend on the surface around them
+    (:func:`_mend_across`, with the search for places), where a junction vertex
+    moves too, the same way in all its partitions.
     """
     warps = {p.pid: p.warp for p in pieces}
     todo = [
