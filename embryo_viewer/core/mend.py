@@ -219,7 +219,7 @@ class _Editor:
         self.target_tree = cKDTree(target.V)
         self.onto = SurfaceProjector(target.V, target.F)  # closest points, trees built once
         self.target_normals = unit_normals(target.V, target.F)
-        self._cover: np.ndarray | None = None
+        self._cover = np.full(target.n_vertices, np.nan)  # nan: not measured yet
         m = len(F)
         # the triangles around each vertex: row v of a (n, m) CSR incidence
         self.fans = sp.csr_matrix(
@@ -228,18 +228,21 @@ class _Editor:
 
     @property
     def cover(self) -> np.ndarray:
-        """(k_t,) how far each target vertex is from the triangles of H (kept up to
-        date as H is edited)."""
-        if self._cover is None:
-            self._cover = closest_points_fast(self.H, self.F, self.target.V)[1]
-        return self._cover
+        """(k_t,) how far each target vertex is from the triangles of H."""
+        return self.cover_of(np.arange(self.target.n_vertices))
 
     def cover_of(self, idx: np.ndarray) -> np.ndarray:
-        """(j,) how far the target vertices ``idx`` are from the triangles of H (the
-        whole :attr:`cover` is measured only once an edit needs it)."""
-        if self._cover is not None:
-            return self._cover[idx]
-        return closest_points_fast(self.H, self.F, self.target.V[idx])[1]
+        """(j,) how far the target vertices ``idx`` are from the triangles of H: each
+        measured once, when first asked, then kept up to date as H is edited (for
+        the target vertices near the moved corners; the others keep theirs)."""
+        todo = idx[np.isnan(self._cover[idx])]
+        if len(todo):
+            self._cover[todo] = closest_points_fast(self.H, self.F, self.target.V[todo])[1]
+        return self._cover[idx]
+
+    def cover_at(self, t: int) -> float:
+        """How far the target vertex ``t`` is from the triangles of H (:meth:`cover_of`)."""
+        return float(self.cover_of(np.array([t]))[0])
 
     def qpath(self, faces: np.ndarray) -> np.ndarray:
         """(j,) the least quality of the triangles ``faces`` on the path under H."""
@@ -394,7 +397,7 @@ class _Editor:
             # measured on the triangles within two rings of the moved corners
             faces_near = F[vertices_around(self.ring, moved, 2)[F].any(axis=1)]
             tv = self.target.V[near_t]
-            was = self.cover[near_t]
+            was = self.cover_of(near_t)
             before = closest_points_fast(H, faces_near, tv)[1]
             after = closest_points_fast(trial, faces_near, tv)[1]
             # one covered by triangles further away (between digits, say) keeps that
@@ -427,7 +430,7 @@ class _Editor:
         self._folds[touched] = folds
         # (a target vertex whose nearest triangle moved away may be nearer another:
         # its distance is then an upper bound, the one the edit was judged by)
-        self.cover[near_t] = new_cover
+        self._cover[near_t] = new_cover
 
 
 def mend_on_surface(
@@ -604,7 +607,7 @@ def _reach(ed: _Editor, reach: float) -> None:
     far = maybe[ed.cover_of(maybe) > reach]
     if len(far) == 0:
         return
-    far = far[np.argsort(-ed.cover[far])]
+    far = far[np.argsort(-ed.cover_of(far))]
     k = min(REACH_CANDIDATES, ed.n)
     _, cands = corners.query(target.V[far], k=k)  # H is not edited before here
     failed: set[tuple[int, ...]] = set()  # candidates that reached nothing, as they were
@@ -615,7 +618,7 @@ def _reach(ed: _Editor, reach: float) -> None:
         if key in failed:
             continue
         for rank, c in enumerate(cand):
-            if ed.cover[t] <= reach:
+            if ed.cover_at(t) <= reach:
                 break
             if ed.fixed[c]:
                 continue
@@ -623,7 +626,7 @@ def _reach(ed: _Editor, reach: float) -> None:
                 failed.clear()  # H changed: what failed may not fail now
                 break
         else:
-            if ed.cover[t] > reach:
+            if ed.cover_at(t) > reach:
                 failed.add(key)
 
 
@@ -654,7 +657,7 @@ def _reach_with(ed: _Editor, c: int, t: int, drag_rings: int) -> bool:
             if judged is None:
                 continue
             here = np.flatnonzero(judged[1] == t)
-            if len(here) and judged[2][here[0]] < 0.99 * ed.cover[t]:
+            if len(here) and judged[2][here[0]] < 0.99 * ed.cover_at(t):
                 ed.keep(trial, judged)
                 return True
     return False
