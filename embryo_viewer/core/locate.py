@@ -228,10 +228,17 @@ def closest_faces(V: np.ndarray, F: np.ndarray, points: np.ndarray) -> np.ndarra
     _, dist, _ = proj.closest(points)
     tri, cen, radius = proj.tri, proj.centroids, proj.radius
     margin = 1e-9 * float(np.ptp(V, axis=0).max())  # rounding between the two searches
+    # the faces whose centroid is near enough for their group's largest radius (a
+    # margin more: the test below decides, in the arithmetic of the brute force)
+    near: list[list[np.ndarray]] = [[] for _ in points]
+    for group, gtree, rmax in proj.groups:
+        for i, hit in enumerate(gtree.query_ball_point(points, dist + 2.0 * margin + rmax)):
+            near[i].append(group[np.asarray(hit, dtype=np.int64)])
     out = np.empty(len(points), dtype=np.int64)
-    for i, p in enumerate(points):  # a few landmarks; vectorised over the faces
-        reach = np.linalg.norm(cen - p, axis=1) - radius
-        cand = np.flatnonzero(reach <= dist[i] + margin)  # in face order
+    for i, p in enumerate(points):  # a few landmarks
+        cand = np.sort(np.concatenate(near[i]))  # in face order
+        reach = np.linalg.norm(cen[cand] - p, axis=1) - radius[cand]
+        cand = cand[reach <= dist[i] + margin]
         q = _closest_on_triangles(p, tri[cand, 0], tri[cand, 1], tri[cand, 2])
         out[i] = cand[int(np.argmin(np.einsum("ij,ij->i", q - p, q - p)))]
     return out

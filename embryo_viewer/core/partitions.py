@@ -80,19 +80,50 @@ class PartitionTopology:
 
 
 def partition_topology(mesh: Mesh, labels: np.ndarray) -> dict[int, PartitionTopology]:
-    """Topology of every label in ``labels`` (m,) int."""
-    out = {}
-    adj = mesh.face_neighbours
-    for lab in np.unique(labels):
-        mask = labels == lab
-        sub, _ = submesh(mesh, mask)
-        rep = sub.report
-        idx = np.flatnonzero(mask)
-        n_comp = connected_components(adj[idx][:, idx], directed=False)[0]
-        out[int(lab)] = PartitionTopology(
-            int(mask.sum()), int(n_comp), rep.boundary_loops, rep.euler
-        )
-    return out
+    """Topology of every label in ``labels`` (m,) int: all labels at once, each as its
+    faces alone would have it (a vertex or edge two labels share counts for both)."""
+    labels = np.asarray(labels)
+    if len(labels) == 0:
+        return {}
+    ids, lab = np.unique(labels, return_inverse=True)
+    lab = lab.astype(np.int64).ravel()
+    k, n = len(ids), mesh.n_vertices
+    F = mesh.F
+    # the vertices and edges of each label: one int64 key per (label, vertex) and
+    # per (label, edge)
+    corners = np.unique(np.repeat(lab, 3) * n + F.ravel())
+    e = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    e.sort(axis=1)
+    keys, counts = np.unique((np.tile(lab, 3) * n + e[:, 0]) * n + e[:, 1], return_counts=True)
+    edge_lab = keys // (n * n)
+    n_faces = np.bincount(lab, minlength=k)
+    euler = np.bincount(corners // n, minlength=k) - np.bincount(edge_lab, minlength=k) + n_faces
+    # boundary loops: the connected pieces of each label's edges of one face, their
+    # vertices taken per label
+    open_ = keys[counts == 1]
+    ends = np.column_stack([open_ // n, (open_ // n // n) * n + open_ % n])
+    nodes, local = np.unique(ends, return_inverse=True)
+    local = local.reshape(-1, 2)
+    graph = coo_matrix(
+        (np.ones(len(local)), (local[:, 0], local[:, 1])), shape=(len(nodes), len(nodes))
+    )
+    piece = connected_components(graph, directed=False)[1]
+    loops = _pieces_per_label(nodes // n, piece, k)
+    # connected pieces by shared edges within a label
+    adj = mesh.face_neighbours.tocoo()
+    same = lab[adj.row] == lab[adj.col]
+    within = coo_matrix((np.ones(int(same.sum())), (adj.row[same], adj.col[same])), shape=adj.shape)
+    comps = _pieces_per_label(lab, connected_components(within, directed=False)[1], k)
+    return {
+        int(ids[i]): PartitionTopology(int(n_faces[i]), int(comps[i]), int(loops[i]), int(euler[i]))
+        for i in range(k)
+    }
+
+
+def _pieces_per_label(owner: np.ndarray, piece: np.ndarray, k: int) -> np.ndarray:
+    """(k,) how many distinct ``piece`` labels the items of each owner 0 .. k-1 have."""
+    pairs = np.unique(owner.astype(np.int64) * (int(piece.max(initial=0)) + 1) + piece)
+    return np.bincount(pairs // (int(piece.max(initial=0)) + 1), minlength=k)
 
 
 def smooth_junctions(mesh: Mesh, labels: np.ndarray, rounds: int = 20) -> tuple[np.ndarray, int]:

@@ -35,3 +35,33 @@ def test_unassigned_faces_are_an_error_naming_the_side() -> None:
     labels[5] = -1
     with pytest.raises(InputError, match="1 faces of the target have no partition.*face 5"):
         check_partitions(m, m, PartitionSpec(np.zeros(m.n_faces, dtype=np.int64), labels))
+
+
+def test_all_labels_at_once_agree_with_each_partition_on_its_own() -> None:
+    """partition_topology counts every label in one pass; each must be what the
+    label's faces alone give: their own mesh's boundary loops and Euler
+    characteristic, and their pieces by shared edges."""
+    from scipy.sparse.csgraph import connected_components
+
+    from embryo_viewer.core.partitions import partition_topology, submesh
+
+    m = _grid(12)
+    c = m.face_centroids
+    rng = np.random.default_rng(3)
+    labelings = [
+        rng.integers(-1, 4, m.n_faces),  # scattered: many pieces, holes, pinches
+        (np.floor(c[:, 0] * 5) % 2).astype(np.int64),  # stripes: several pieces a label
+        np.where(np.hypot(c[:, 0] - 0.5, c[:, 1] - 0.5) < 0.25, 7, 2),  # a disk, an annulus
+    ]
+    for labels in labelings:
+        got = partition_topology(m, labels)
+        assert sorted(got) == sorted(np.unique(labels).tolist())
+        for lab, topo in got.items():
+            mask = labels == lab
+            own, _ = submesh(m, mask)
+            idx = np.flatnonzero(mask)
+            pieces = connected_components(m.face_neighbours[idx][:, idx], directed=False)[0]
+            assert (topo.faces, topo.components) == (int(mask.sum()), pieces)
+            report = own.report
+            assert (topo.boundary_loops, topo.euler) == (report.boundary_loops, report.euler)
+    assert got[7].is_disk and got[2].boundary_loops == 2
