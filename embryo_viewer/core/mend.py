@@ -23,7 +23,12 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from embryo_viewer.core.locate import SurfaceProjector, closest_points_fast, points_near
+from embryo_viewer.core.locate import (
+    BRUTE_FORCE_PAIRS,
+    SurfaceProjector,
+    closest_points_fast,
+    points_near,
+)
 from embryo_viewer.core.mesh import Mesh, vertices_around
 from embryo_viewer.core.quality import folded_triangles, triangle_quality, unit_normals
 
@@ -220,6 +225,10 @@ class _Editor:
         self.onto = SurfaceProjector(target.V, target.F)  # closest points, trees built once
         self.target_normals = unit_normals(target.V, target.F)
         self._cover = np.full(target.n_vertices, np.nan)  # nan: not measured yet
+        # the closest points on H, searched once: on the triangles as they were then,
+        # those moved since (kept edits) looked at apart
+        self._cover_search: SurfaceProjector | None = None
+        self._moved = np.zeros(len(F), dtype=bool)
         m = len(F)
         # the triangles around each vertex: row v of a (n, m) CSR incidence
         self.fans = sp.csr_matrix(
@@ -237,8 +246,29 @@ class _Editor:
         the target vertices near the moved corners; the others keep theirs)."""
         todo = idx[np.isnan(self._cover[idx])]
         if len(todo):
-            self._cover[todo] = closest_points_fast(self.H, self.F, self.target.V[todo])[1]
+            self._cover[todo] = self._distances(self.target.V[todo])
         return self._cover[idx]
+
+    def _distances(self, points: np.ndarray) -> np.ndarray:
+        """(j,) how far ``points`` (j, 3) are from the triangles of H, exactly: the
+        search trees are built once, on H as it was then; a point whose nearest
+        triangle there has moved since is measured afresh, and the others against
+        the moved triangles too."""
+        F = self.F
+        if len(F) * len(points) <= BRUTE_FORCE_PAIRS:
+            return closest_points_fast(self.H, F, points)[1]
+        if self._cover_search is None:
+            self._cover_search = SurfaceProjector(self.H, F)
+            self._moved[:] = False
+        _, d, face = self._cover_search.closest(points)
+        stale = self._moved[face]
+        if stale.any():
+            d[stale] = closest_points_fast(self.H, F, points[stale])[1]
+        moved = np.flatnonzero(self._moved)
+        if len(moved) and not stale.all():
+            fresh = ~stale
+            d[fresh] = np.minimum(d[fresh], closest_points_fast(self.H, F[moved], points[fresh])[1])
+        return d
 
     def cover_at(self, t: int) -> float:
         """How far the target vertex ``t`` is from the triangles of H (:meth:`cover_of`)."""
@@ -330,7 +360,9 @@ class _Editor:
         pairs = ((ab[0][None] + offs).ravel(), (ab[1][None] + offs).ravel())
 
         def along(asked: np.ndarray) -> np.ndarray:
-            return self.target_normals[self.onto.closest(P[all_F[asked]].mean(axis=1))[2]]
+            # (the face with the nearest centroid: near enough to rank the places by,
+            # and much cheaper than the closest point; the judge uses that)
+            return self.target_normals[self.onto.tree.query(P[all_F[asked]].mean(axis=1))[1]]
 
         folds = folded_triangles(P, all_F, pairs, along).reshape(c, k)
         # a fan triangle turned and folded is one bad triangle
@@ -428,6 +460,7 @@ class _Editor:
         self.state[around], self._qpath[around] = state, qpath
         # the folds change only where a corner moved or a neighbour's did
         self._folds[touched] = folds
+        self._moved[around] = True
         # (a target vertex whose nearest triangle moved away may be nearer another:
         # its distance is then an upper bound, the one the edit was judged by)
         self._cover[near_t] = new_cover
