@@ -61,10 +61,14 @@ def _fit_progress(bar: Any) -> Callable[[int, int, str], None]:
     return cb
 
 
-def _load(path: str):  # type: ignore[no-untyped-def]
+def _load(path: str, args: argparse.Namespace | None = None):  # type: ignore[no-untyped-def]
+    """The project at ``path``, with the command line's ``--mend-folds`` applied."""
     from embryo_viewer.io.project import load_project
 
-    return load_project(path)
+    project = load_project(path)
+    if args is not None and getattr(args, "mend_folds", False):
+        project.mend_folds = True
+    return project
 
 
 def _morphs(project: Any, methods: Sequence[str]) -> dict[str, Any]:
@@ -97,7 +101,7 @@ def cmd_morph(args: argparse.Namespace) -> int:
 
     if args.steps < 1:
         raise InputError(f"--steps must be at least 1, got {args.steps}")
-    project = _load(args.project)
+    project = _load(args.project, args)
     morph = _morphs(project, [args.method])[args.method]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -173,7 +177,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         raise InputError(f"--steps must be at least 1, got {args.steps}")
     if args.eps < 0:
         raise InputError(f"--eps must be >= 0, got {args.eps}")
-    project = _load(args.project)
+    project = _load(args.project, args)
     result = evaluate_project(project, args.steps, args.eps)
     if args.json:
         print(json.dumps(result))
@@ -241,7 +245,7 @@ def cmd_fig4(args: argparse.Namespace) -> int:
 
     if args.steps < 1:
         raise InputError(f"--steps must be at least 1, got {args.steps}")
-    project = _load(args.project)
+    project = _load(args.project, args)
     morphs = _morphs(project, ["linear", "proposed"])
     if args.edges:
         pairs = _parse_edges(args.edges, project.source.n_vertices)
@@ -368,7 +372,7 @@ def _render_frames(args: argparse.Namespace, times: Sequence[float], methods: Se
     from embryo_viewer.core.mesh import Mesh
     from embryo_viewer.render import render_strip
 
-    project = _load(args.project)
+    project = _load(args.project, args)
     morphs = _morphs(project, list(methods))
     meshes, labels = [], []
     for method in methods:
@@ -443,7 +447,7 @@ def cmd_screenshot(args: argparse.Namespace) -> int:
         w, h = (int(v) for v in args.size.lower().split("x"))
     except ValueError as exc:
         raise InputError(f"--size must be WxH (e.g. 1200x500), got {args.size!r}") from exc
-    project = _load(args.project)
+    project = _load(args.project, args)
     morphs = _morphs(project, ["linear", "proposed"])
     if args.compare:
         meshes = [
@@ -503,6 +507,14 @@ def cmd_default(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--debug", action="store_true", help="show the traceback on errors")
+    # for the commands that build a project's morphs
+    building = argparse.ArgumentParser(add_help=False)
+    building.add_argument(
+        "--mend-folds",
+        action="store_true",
+        help="mend the pleats too (triangles of W(1) folded against a neighbour; "
+        'slower); the project\'s "mending": {"folds": true} does the same',
+    )
     parser = argparse.ArgumentParser(
         prog=PROG,
         description="Medically valid 3D morphing of human-embryo growth (Carnegie stages 13-23).",
@@ -536,7 +548,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser(
         "screenshot",
-        parents=[common],
+        parents=[common, building],
         help="render the panes off-screen (PNG)",
         description="Render the source, W(t) and target (or one of them, or "
         "linear vs proposed) off-screen with a fixed camera, size and lighting.",
@@ -551,7 +563,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser(
         "morph",
-        parents=[common],
+        parents=[common, building],
         help="write the intermediate meshes as PLY",
         description="Write DIR/frame_0000.ply ... DIR/frame_{N:04d}.ply for "
         "t = k/N (binary PLY, the source's faces) and DIR/frames.json.",
@@ -564,7 +576,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser(
         "evaluate",
-        parents=[common],
+        parents=[common, building],
         help="monotone-edge criterion for linear and proposed",
         description="Rates of every edge at N steps, the monotone edge ratio, "
         "sign changes and the landmark residuals, for both methods.",
@@ -587,7 +599,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser(
         "fig4",
-        parents=[common],
+        parents=[common, building],
         help="the paper's Fig. 4 (rates of edges a-d)",
         description="(a) the source with the observed edges, (b) their change "
         "rates under linear interpolation, (c) under the proposed method.",
@@ -650,7 +662,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser(
         "fig5",
-        parents=[common],
+        parents=[common, building],
         help="the paper's Fig. 5 (linear vs proposed)",
         description="Off-screen render of the morph at t = 0, 0.4, 0.6, 1: "
         "linear interpolation (top row) and the proposed method (bottom row).",
@@ -661,7 +673,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser(
         "fig6",
-        parents=[common],
+        parents=[common, building],
         help="the paper's Fig. 6 (t = 0, 0.4, 1)",
         description="Off-screen render of the proposed morph at t = 0, 0.4 and 1.",
     )

@@ -25,6 +25,7 @@ __all__ = [
     "RemoveLandmark",
     "RemovePartition",
     "RenameLandmark",
+    "SetMendFolds",
     "SetObservedEdges",
     "SetPartitionName",
 ]
@@ -196,6 +197,27 @@ class SetObservedEdges(QUndoCommand):
         if self.state.project is not None:
             self.state.project.observed_edges = np.array(self.state.observed_edges)
         self.state.observed_edges_changed.emit()
+
+    def redo(self) -> None:
+        self._set(self.new)
+
+    def undo(self) -> None:
+        self._set(self.old)
+
+
+class SetMendFolds(QUndoCommand):
+    """Switch the mending of pleats on or off (the project's ``"mending": {"folds": ...}``);
+    the fit goes stale."""
+
+    def __init__(self, state: AppState, value: bool) -> None:
+        super().__init__("mend pleats" if value else "leave pleats")
+        self.state, self.new = state, bool(value)
+        self.old = state.project.mend_folds  # type: ignore[union-attr]
+
+    def _set(self, value: bool) -> None:
+        self.state.project.mend_folds = value  # type: ignore[union-attr]
+        self.state.mend_folds_changed.emit(value)
+        self.state.edited()
 
     def redo(self) -> None:
         self._set(self.new)

@@ -265,6 +265,14 @@ class MainWindow(QMainWindow):
         refit.setToolTip("Fit W' in all 6 orders and rebuild the morph (in the background)")
         refit.triggered.connect(self.start_fit)
         fit_menu.addAction(refit)
+        self.mend_folds_action = QAction("Mend &pleats too (slower)", self)
+        self.mend_folds_action.setCheckable(True)
+        self.mend_folds_action.setToolTip(
+            "Also mend the triangles that W(1) folds against a neighbour (dark creases); "
+            "takes effect at the next fit"
+        )
+        self.mend_folds_action.toggled.connect(self.state.set_mend_folds)
+        fit_menu.addAction(self.mend_folds_action)
         tools.addSeparator()
         fit_button = QAction("Fit", self)
         fit_button.setToolTip(refit.toolTip())
@@ -288,6 +296,18 @@ class MainWindow(QMainWindow):
         s.partitions_painted.connect(self._on_painted)
         s.partitions_changed.connect(self._show_partitions)
         s.observed_edges_changed.connect(self._on_observed_edges)
+        s.mend_folds_changed.connect(self._show_mend_folds)
+        s.project_changed.connect(lambda: self._show_mend_folds(self._project_mends_folds()))
+
+    def _project_mends_folds(self) -> bool:
+        return self.state.project is not None and self.state.project.mend_folds
+
+    def _show_mend_folds(self, value: bool) -> None:
+        """The Fit menu's check mark follows the project (without pushing an edit)."""
+        if self.mend_folds_action.isChecked() != value:
+            self.mend_folds_action.blockSignals(True)
+            self.mend_folds_action.setChecked(value)
+            self.mend_folds_action.blockSignals(False)
 
     # ------------------------------------------------------------------ cameras
     def _link_cameras(self, panes: list[MeshPane]) -> None:

@@ -32,6 +32,7 @@ class AppState(QObject):
         partitions_changed(): labels or partition names changed (an undo step).
         partitions_painted(str): labels of one side changed during a stroke (live).
         observed_edges_changed(): the Fig. 4 edges changed.
+        mend_folds_changed(bool): the morphs are to mend pleats too (or not).
         tool_changed(str): one of :data:`TOOLS`.
     """
 
@@ -45,6 +46,7 @@ class AppState(QObject):
     partitions_changed = Signal()
     partitions_painted = Signal(str)
     observed_edges_changed = Signal()
+    mend_folds_changed = Signal(bool)
     tool_changed = Signal(str)
     selection_changed = Signal()
 
@@ -78,6 +80,13 @@ class AppState(QObject):
     def mesh(self, side: str):  # type: ignore[no-untyped-def]
         assert self.project is not None
         return self.project.source if side == "source" else self.project.target
+
+    def set_mend_folds(self, value: bool) -> None:
+        """Mend the pleats when the morphs are next built (slower), or not; undoable."""
+        from embryo_viewer.app.edits import SetMendFolds
+
+        if self.project is not None and bool(value) != self.project.mend_folds:
+            self.undo_stack.push(SetMendFolds(self, value))
 
     def edited(self) -> None:
         """Called by the undo commands after any edit that invalidates the fit."""

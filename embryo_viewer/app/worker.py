@@ -52,6 +52,7 @@ class FitWorker(QThread):
             if spec is None
             else PartitionSpec(spec.source.copy(), spec.target.copy(), dict(spec.names))
         )
+        self.mend_folds = project.mend_folds
 
     def cancel(self) -> None:
         self._stop = True
@@ -75,6 +76,7 @@ class FitWorker(QThread):
                 self.names,
                 progress=self._progress,
                 partitions=self.partitions,
+                mend_folds=self.mend_folds,
             )
         except FitCancelled:
             self.cancelled.emit()

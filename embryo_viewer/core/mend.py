@@ -476,6 +476,7 @@ def mend_on_surface(
     relax: int = 2,
     bad: np.ndarray | None = None,
     lenient: float | None = None,
+    folds: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
     """H (k, 3) with the triangles whose path ends turned over, or that end degenerate,
     mended on the target surface; and the (m,) bool triangles left to mend
@@ -499,10 +500,14 @@ def mend_on_surface(
     ``loop`` (b,) stay where they are. ``frames`` (K + 1, k, 3) is W'(t) of the
     source vertices at t = 0, 1/K, ..., 1. ``lenient``: how far (model units) a
     target vertex may end from H (default :data:`MEND_COVER` of the target's
-    diagonal).
+    diagonal). With ``folds``, the pleats are mended afterwards too: triangles
+    folded against a neighbour at t = 1, though none turned over on the way
+    (:func:`_mend_folds`).
     """
     ed = _Editor(source, loop, H, target, frames, bad, lenient)
     _mend(ed, rounds, relax)
+    if folds:
+        _mend_folds(ed)
     return ed.H, ed.bad
 
 
@@ -557,19 +562,7 @@ def _mend(ed: _Editor, rounds: int = 4, relax: int = 2, search: bool = True) -> 
         return trial
 
     def search_places(faces: np.ndarray, grow: int) -> np.ndarray:
-        """H with the free corners of the triangles ``faces``, and the free vertices
-        within ``grow`` rings, each in turn placed where its triangles end least
-        turned over, folded or thin (:meth:`_Editor.place`), sweep after sweep
-        until none moves (at most :data:`SEARCH_SWEEPS`)."""
-        trial = ed.H.copy()
-        near = np.zeros(ed.n, dtype=bool)
-        near[F[faces].ravel()] = True
-        verts = np.flatnonzero(vertices_around(ed.ring, near, grow) & ~ed.fixed)
-        for _ in range(SEARCH_SWEEPS):
-            moved = [ed.place(trial, int(v)) for v in verts]
-            if not any(moved):
-                break
-        return trial
+        return _search_places(ed, faces, grow)
 
     trials = [(propose, g) for g in range(MEND_GROW + 1)]
     trials += [(smooth_residual, g) for g in range(MEND_GROW + 1)]
@@ -588,6 +581,68 @@ def _mend(ed: _Editor, rounds: int = 4, relax: int = 2, search: bool = True) -> 
                 trial = how(faces, grow)
                 judged = ed.judge(trial, fewer=True)
                 if judged is not None:
+                    ed.keep(trial, judged)
+                    kept = True
+                    break
+            else:
+                refused.add(key)
+        if not kept:
+            break
+
+
+def _search_places(ed: _Editor, faces: np.ndarray, grow: int) -> np.ndarray:
+    """H with the free corners of the triangles ``faces``, and the free vertices
+    within ``grow`` rings, each in turn placed where its triangles end least turned
+    over, folded or thin (:meth:`_Editor.place`), sweep after sweep until none moves
+    (at most :data:`SEARCH_SWEEPS`)."""
+    trial = ed.H.copy()
+    near = np.zeros(ed.n, dtype=bool)
+    near[ed.F[faces].ravel()] = True
+    verts = np.flatnonzero(vertices_around(ed.ring, near, grow) & ~ed.fixed)
+    for _ in range(SEARCH_SWEEPS):
+        moved = [ed.place(trial, int(v)) for v in verts]
+        if not any(moved):
+            break
+    return trial
+
+
+def _mend_folds(ed: _Editor, rounds: int = 2, relax: int = 2) -> None:
+    """Pleats mended on ``ed`` (:func:`mend_on_surface` with ``folds``): each cluster
+    of triangles folded against a neighbour (sharing corners; :meth:`_Editor.folded`)
+    has its free corners moved ``relax`` times to the mean of their neighbours;
+    failing that, with the free vertices one ring around too (twice as many times);
+    failing that, searched for places (:func:`_search_places`). A trial is kept when
+    fewer triangles around it are folded and nothing else breaks
+    (:meth:`_Editor.judge`: no triangle newly turned over on the path, no sliver, no
+    target vertex uncovered)."""
+    every = np.arange(len(ed.F))
+
+    def relaxed(faces: np.ndarray, grow: int) -> np.ndarray:
+        trial = ed.H.copy()
+        near = np.zeros(ed.n, dtype=bool)
+        near[ed.F[faces].ravel()] = True
+        moving = np.flatnonzero(vertices_around(ed.ring, near, grow) & ~ed.fixed)
+        ed.relax(trial, moving, relax * (1 + grow))
+        return trial
+
+    proposals = [
+        lambda faces: relaxed(faces, 0),
+        lambda faces: relaxed(faces, 1),
+        lambda faces: _search_places(ed, faces, 0),
+    ]
+    refused: set[tuple[int, ...]] = set()
+    for _ in range(rounds):
+        folded = ed.folds_of(every)
+        kept = False
+        for faces in _clusters(ed.F, folded, ed.n) if folded.any() else []:
+            key = tuple(faces.tolist())
+            if key in refused:
+                continue
+            for propose in proposals:
+                trial = propose(faces)
+                judged = ed.judge(trial, fewer=False)
+                # (judged[6], judged[7]: the triangles around and which of them fold)
+                if judged is not None and judged[7].sum() < ed.folds_of(judged[6]).sum():
                     ed.keep(trial, judged)
                     kept = True
                     break

@@ -125,12 +125,14 @@ def build_morphs(
     methods: Sequence[str] = METHODS,
     progress: Callable[[int, int, str], None] | None = None,
     partitions: PartitionSpec | None = None,
+    mend_folds: bool = False,
 ) -> dict[str, Morph | PartitionedMorph]:
     """Build the requested morphs of ``source`` onto ``target``.
 
     A target with the source's connectivity and no partitions: ``H = V'``
     and one W'. Otherwise the whole method: per-partition W', harmonic-map
-    correspondence, averaging at the junctions (:mod:`partitioned`).
+    correspondence, averaging at the junctions (:mod:`partitioned`); there
+    ``mend_folds`` mends the pleats too (slower; H = V' has none to mend).
 
     Raises:
         InputError: bad partitions, or landmarks that cannot be fitted (FitError).
@@ -149,6 +151,7 @@ def build_morphs(
                 partitions,
                 methods,
                 progress,
+                mend_folds,
             )
         )
     h = correspondence(source, target)

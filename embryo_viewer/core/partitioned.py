@@ -54,6 +54,7 @@ from embryo_viewer.core.partitions import (
     smooth_junctions,
     submesh,
 )
+from embryo_viewer.core.quality import folded_triangles, normals_under
 from embryo_viewer.core.warp_eval import WarpEvaluator
 from embryo_viewer.errors import FitError, InputError
 
@@ -70,6 +71,9 @@ __all__ = [
 #: rings of source vertices around the triangles left after the partitions' own
 #: mending that the mend across junctions may move
 ACROSS_RINGS = 6
+#: ... and this many around the triangles folded against a neighbour at t = 1 (pleats,
+#: mended too when asked for)
+FOLD_RINGS = 3
 
 
 @dataclass(frozen=True)
@@ -307,8 +311,12 @@ def build_partitioned_morphs(
     spec: PartitionSpec | None = None,
     methods: Sequence[str] = ("linear", "proposed"),
     progress: Callable[[int, int, str], None] | None = None,
+    mend_folds: bool = False,
 ) -> dict[str, PartitionedMorph]:
     """The morphs of ``source`` onto ``target`` (each with its own connectivity).
+
+    ``mend_folds``: mend the pleats too (triangles folded against a neighbour at
+    t = 1; slower, see :func:`_mend_pieces`).
 
     Raises:
         InputError: bad partitions, landmarks in different partitions on the
@@ -507,7 +515,7 @@ def build_partitioned_morphs(
     for method in methods:
         if method not in ("linear", "proposed"):
             raise InputError(f"unknown method {method!r}")
-    pieces = _mend_pieces(source, target, spec, pieces, mended, reach, step)
+    pieces = _mend_pieces(source, target, spec, pieces, mended, reach, step, mend_folds)
     step("triangles turned over mended across junctions")
     return {method: PartitionedMorph(method, source.V, pieces, spec) for method in methods}
 
@@ -520,10 +528,13 @@ def _mend_pieces(
     mended: dict[int, tuple[np.ndarray, np.ndarray]],
     reach: float,
     step: Callable[[str], None],
+    mend_folds: bool = False,
 ) -> list[_Piece]:
     """The pieces with H mended where the proposed path turns a triangle over, or
     ends it degenerate, and where it leaves target vertices uncovered
-    (:mod:`~embryo_viewer.core.mend`).
+    (:mod:`~embryo_viewer.core.mend`); with ``mend_folds``, where W(1) folds a
+    triangle against a neighbour too (most pleats touch a junction, so these are
+    mended across junctions, after the partitions).
 
     The path is the whole morph's, junctions averaged: a junction vertex follows
     the mean of its partitions' W'(t), which a partition's own path does not see.
@@ -551,8 +562,9 @@ def _mend_pieces(
     for pid, (Hp, faces) in mended.items():
         H[pid] = Hp
         left[faces] = True
-    if left.any():
-        H, left = _mend_across(source, target, spec.source, pieces, H, left)
+    folded = _folded_at_end(source, target, pieces, H) if mend_folds else np.zeros_like(left)
+    if left.any() or folded.any():
+        H, left = _mend_across(source, target, spec.source, pieces, H, left, folded)
     out = []
     for p in pieces:
         if p.pid not in H or p.correspondence is None:
@@ -616,6 +628,28 @@ def _mend_job(
     return H, np.flatnonzero(faces)[bad]
 
 
+def _junction_mean(source: Mesh, pieces: list[_Piece], H: dict[int, np.ndarray]) -> np.ndarray:
+    """(n, 3) H of every source vertex, a junction vertex's the mean of its partitions'."""
+    out = np.zeros((source.n_vertices, 3))
+    count = np.zeros(source.n_vertices)
+    for p in pieces:
+        if p.pid in H:
+            out[p.verts] += H[p.pid]
+            count[p.verts] += 1
+    return out / np.maximum(count, 1)[:, None]
+
+
+def _folded_at_end(
+    source: Mesh, target: Mesh, pieces: list[_Piece], H: dict[int, np.ndarray]
+) -> np.ndarray:
+    """(m,) bool: the source triangles folded against a neighbour at t = 1
+    (:func:`~embryo_viewer.core.quality.folded_triangles`, as ``evaluate`` counts them)."""
+    end = _junction_mean(source, pieces, H)
+    pairs = source.face_neighbours.tocoo()
+    along = normals_under(end, source.F, target)
+    return folded_triangles(end, source.F, (pairs.row, pairs.col), along)
+
+
 def _mend_across(
     source: Mesh,
     target: Mesh,
@@ -623,29 +657,29 @@ def _mend_across(
     pieces: list[_Piece],
     H: dict[int, np.ndarray],
     left: np.ndarray,
+    folded: np.ndarray | None = None,
 ) -> tuple[dict[int, np.ndarray], np.ndarray]:
-    """The triangles ``left`` (m,) bool mended on the whole surface: H per partition
-    and the (m,) bool triangles still to mend.
+    """The triangles ``left`` (m,) bool mended on the whole surface, and the pleats
+    ``folded`` (m,) bool: H per partition and the (m,) bool triangles still to mend.
 
-    A patch of :data:`ACROSS_RINGS` rings around them (across junctions) is mended
-    on the target around it (all partitions) with its rim kept; a junction vertex
-    starts from, and ends at, one position for all its partitions.
+    A patch of :data:`ACROSS_RINGS` rings around the triangles to mend, and
+    :data:`FOLD_RINGS` around the folded ones (across junctions), is mended on the
+    target around it (all partitions) with its rim kept; a junction vertex starts
+    from, and ends at, one position for all its partitions.
     """
+    ring = source.vertex_neighbours
     near = np.zeros(source.n_vertices, dtype=bool)
     near[source.F[left].ravel()] = True
-    near = vertices_around(source.vertex_neighbours, near, ACROSS_RINGS)
+    near = vertices_around(ring, near, ACROSS_RINGS)
+    if folded is not None and folded.any():
+        pleat = np.zeros(source.n_vertices, dtype=bool)
+        pleat[source.F[folded].ravel()] = True
+        near |= vertices_around(ring, pleat, FOLD_RINGS)
     faces = np.flatnonzero(near[source.F].all(axis=1))
     patch, verts = submesh(source, faces)
     local = np.full(source.n_vertices, -1, dtype=np.int64)
     local[verts] = np.arange(len(verts))
-    start = np.zeros((len(verts), 3))
-    count = np.zeros(len(verts))
-    for p in pieces:
-        mine = local[p.verts]
-        inside = mine >= 0
-        start[mine[inside]] += H[p.pid][inside]
-        count[mine[inside]] += 1
-    start /= count[:, None]
+    start = _junction_mean(source, pieces, H)[verts]
     warps = {p.pid: p.warp for p in pieces}
     frames = _path_frames(source, labels, verts, warps)
     # the target around the patch (a patch's corner moves a few of its own edges at most)
@@ -659,7 +693,14 @@ def _mend_across(
     close[points_near(cKDTree(target.V), start, 3.0 * longest + 3.0 * lenient)] = True
     around, _ = submesh(target, close[target.F].any(axis=1))
     Hp, still_patch = mend_on_surface(
-        patch, patch.boundary_vertices, start, around, frames, bad=left[faces], lenient=lenient
+        patch,
+        patch.boundary_vertices,
+        start,
+        around,
+        frames,
+        bad=left[faces],
+        lenient=lenient,
+        folds=folded is not None and bool(folded.any()),
     )
     out = {}
     for p in pieces:

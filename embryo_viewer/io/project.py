@@ -111,13 +111,24 @@ class Project:
         dst = np.array([lm.target for lm in pairs], dtype=np.float64)
         return src, dst
 
+    @property
+    def mend_folds(self) -> bool:
+        """Whether the morphs mend pleats too (``"mending": {"folds": true}`` in the
+        project file; slower)."""
+        return bool(self.extra.get("mending", {}).get("folds", False))
+
+    @mend_folds.setter
+    def mend_folds(self, value: bool) -> None:
+        self.extra["mending"] = {**self.extra.get("mending", {}), "folds": bool(value)}
+
     def build_morphs(
         self,
         methods: Sequence[str] = METHODS,
         progress: Callable[[int, int, str], None] | None = None,
     ) -> dict[str, Any]:
         """The project's morphs (:func:`~embryo_viewer.core.morph.build_morphs` on its
-        meshes, paired landmarks and partitions), by method."""
+        meshes, paired landmarks and partitions, mending pleats if
+        :attr:`mend_folds`), by method."""
         src, dst = self.landmark_arrays()
         return build_morphs(
             self.source,
@@ -128,6 +139,7 @@ class Project:
             methods,
             progress=progress,
             partitions=self.partitions,
+            mend_folds=self.mend_folds,
         )
 
     def side_points(self, side: str) -> tuple[np.ndarray, list[int]]:
@@ -260,6 +272,9 @@ def load_project(path: str | os.PathLike[str]) -> Project:
             placed[side][i] = v
     landmarks = [Landmark(n, placed["source"][i], placed["target"][i]) for i, n in enumerate(names)]
 
+    mending = data.get("mending", {})
+    if not isinstance(mending, dict) or not isinstance(mending.get("folds", False), bool):
+        raise ProjectError(f"{p}: 'mending' must be an object like {{\"folds\": true}}")
     edges = parse_observed_edges(data.get("observed_edges", []), source, str(p))
     spec = None
     if "partitions" in data:

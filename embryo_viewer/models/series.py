@@ -89,6 +89,7 @@ def _project(
     description: str,
     partitions: dict[str, Any] | None = None,
     observed: list[list[int]] | None = None,
+    mending: dict[str, Any] | None = None,
 ) -> None:
     common = [k for k in src.landmarks if k in dst.landmarks]
     data: dict[str, Any] = {
@@ -106,6 +107,8 @@ def _project(
         data["observed_edges"] = observed
     if partitions:
         data["partitions"] = partitions
+    if mending:
+        data["mending"] = mending
     _json(out / name, data)
 
 
@@ -179,6 +182,9 @@ def write_series(
             models[s1],
             f"whole embryo, stage {s0} to {s1}",
             partitions=_pair_partitions(out, models[s0], models[s1]),
+            # pleat-free W(1) (about 1 s more a pair at 30,000 faces); not on the limb
+            # pair, whose pleats are between digits thinner than a source edge
+            mending={"folds": True},
         )
         pairs.append(name)
     _json(

@@ -143,3 +143,17 @@ def test_a_background_drag_still_turns_the_linked_cameras(window, qtbot) -> None
     _stroke(src, [(3, 3 + 4 * k) for k in range(10)], qtbot)
     assert window.state.project.partitions is None  # nothing painted
     assert np.linalg.norm(np.array(dst.plotter.camera.position) - before) > 1e-3
+
+
+def test_the_mend_pleats_switch_is_undoable_and_reaches_the_fit(window) -> None:  # type: ignore[no-untyped-def]
+    from embryo_viewer.app.worker import FitWorker
+
+    state, action = window.state, window.mend_folds_action
+    assert not action.isChecked() and not state.project.mend_folds
+    action.trigger()  # Fit > Mend pleats too
+    assert state.project.mend_folds and state.stale
+    assert FitWorker(state.project).mend_folds  # the fit's snapshot asks for it
+    state.undo_stack.undo()
+    assert not state.project.mend_folds and not action.isChecked()
+    state.undo_stack.redo()
+    assert state.project.mend_folds and action.isChecked()

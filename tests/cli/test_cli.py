@@ -259,3 +259,22 @@ def test_bundled_demo_regenerates_identically(tmp_path: Path, demo_project_path:
     assert main(["demo-limb", "--out", str(tmp_path)]) == 0
     for f in demo_project_path.parent.iterdir():
         assert (tmp_path / f.name).read_bytes() == f.read_bytes(), f.name
+
+
+def test_mend_folds_flag_asks_the_build_for_it(
+    demo_project_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture
+) -> None:
+    import embryo_viewer.io.project as project_module
+
+    asked: list[bool] = []
+    build = project_module.build_morphs
+
+    def spy(*args, **kwargs):  # type: ignore[no-untyped-def]
+        asked.append(kwargs["mend_folds"])
+        return build(*args, **kwargs)
+
+    monkeypatch.setattr(project_module, "build_morphs", spy)
+    for flag in ([], ["--mend-folds"]):
+        assert main(["evaluate", str(demo_project_path), "--steps", "4", "--json", *flag]) == 0
+    assert asked == [False, True]
+    capsys.readouterr()

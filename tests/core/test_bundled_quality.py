@@ -9,7 +9,9 @@ turned over and one ending degenerate (quality 1e-15, at a junction), and stage
 22 -> 23 left a fingertip 1.5% of the diagonal from W(1) (1.1% while a reaching
 corner could not drag its neighbours along). Before the search for places, 18 -> 19
 kept one tail triangle that swung through degenerate in the last step, and 22 -> 23
-one on a foot plate mid-path. Numbers for every pair: docs/method.md section 5."""
+one on a foot plate mid-path. The bundled pairs ask for their pleats to be mended
+too ("mending": {"folds": true}): 40-190 triangles a pair were folded against a
+neighbour at t = 1 without. Numbers for every pair: docs/method.md section 5."""
 
 from __future__ import annotations
 
@@ -36,8 +38,9 @@ def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None
     q = morph_quality(p.source, p.target, morph.evaluate)
     assert q.max_distance_to_target < 1e-6
     assert q.hausdorff_target_to_result < 0.01  # was 2.9% with plain harmonic maps
-    # the mending makes no pleats (before the guard it added about 100 a pair)
-    assert q.folded_faces <= FOLDS_BEFORE_MENDING[pair]
+    # the pleats mended: a tenth or less of what the disk maps leave (0-3 today)
+    assert p.mend_folds
+    assert q.folded_faces <= FOLDS_BEFORE_MENDING[pair] // 10
     assert q.flipped_faces == 0
     # and the report agrees: nothing left for the mending step in any partition
     assert [p.correspondence.turned for p in morph.pieces] == [0] * len(morph.pieces)
@@ -62,3 +65,4 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
     assert q.hausdorff_target_to_result < 0.01
     assert q.min_triangle_quality > 1e-3
     assert q.flipped_faces == 0  # 1 before the search for places
+    assert q.folded_faces <= 20  # 106 before the pleats were mended (14 today)

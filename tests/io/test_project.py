@@ -78,6 +78,8 @@ def test_far_landmark_is_an_error_naming_it(project_dir: Path) -> None:
         ),
         (lambda d: d.__setitem__("source", {"mesh": "missing.ply"}), "missing.ply: no such file"),
         (lambda d: d["landmarks"][2].__setitem__("name", d["landmarks"][0]["name"]), "used twice"),
+        (lambda d: d.__setitem__("mending", {"folds": "yes"}), "'mending' must be an object"),
+        (lambda d: d.__setitem__("mending", True), "'mending' must be an object"),
     ],
 )
 def test_bad_project_files(project_dir: Path, change, match: str) -> None:  # type: ignore[no-untyped-def]
@@ -85,6 +87,18 @@ def test_bad_project_files(project_dir: Path, change, match: str) -> None:  # ty
     _edit(path, change)
     with pytest.raises(ProjectError if "missing" not in match else Exception, match=match):
         load_project(path)
+
+
+def test_mending_pleats_is_a_project_setting_that_is_saved(
+    project_dir: Path, tmp_path: Path
+) -> None:
+    path = project_dir / "limb.evp.json"
+    p = load_project(path)
+    assert not p.mend_folds  # off unless asked for
+    p.mend_folds = True
+    out = save_project(p, tmp_path / "saved.evp.json")
+    assert json.loads(out.read_text())["mending"] == {"folds": True}
+    assert load_project(out).mend_folds
 
 
 def test_malformed_json_says_where(project_dir: Path) -> None:
