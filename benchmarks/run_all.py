@@ -202,6 +202,29 @@ def bench_whole_embryo() -> list[str]:
         f"- the same stages generated at {a.mesh.n_faces:,} / {b.mesh.n_faces:,} faces: "
         f"**{t40:.1f} s**"
     )
+    # with the pleats mended too (as the bundled stage pairs ask)
+    t_folds = best_of(
+        lambda: build_morphs(
+            fresh(p.source),
+            fresh(p.target),
+            src,
+            dst,
+            p.paired_names,
+            partitions=p.partitions,
+            mend_folds=True,
+        ),
+        2,
+    )
+    t40_folds = best_of(
+        lambda: build_morphs(
+            fresh(a.mesh), fresh(b.mesh), la, lb, names, partitions=spec, mend_folds=True
+        ),
+        2,
+    )
+    rows.append(
+        f"- both with the pleats mended too (`mend_folds`): **{t_folds:.1f} s** at "
+        f"{p.source.n_faces:,} faces, **{t40_folds:.1f} s** at {a.mesh.n_faces:,}"
+    )
     return rows
 
 
