@@ -25,6 +25,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
+from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
@@ -650,6 +651,21 @@ def _folded_at_end(
     return folded_triangles(end, source.F, (pairs.row, pairs.col), along)
 
 
+def _mend_piece(
+    patch: Mesh,
+    rim: np.ndarray,
+    start: np.ndarray,
+    around: Mesh,
+    frames: np.ndarray,
+    bad: np.ndarray,
+    lenient: float,
+    folds: bool,
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`~embryo_viewer.core.mend.mend_on_surface` of one piece of the patch of
+    :func:`_mend_across` (run in a worker process)."""
+    return mend_on_surface(patch, rim, start, around, frames, bad=bad, lenient=lenient, folds=folds)
+
+
 def _mend_across(
     source: Mesh,
     target: Mesh,
@@ -665,7 +681,8 @@ def _mend_across(
     A patch of :data:`ACROSS_RINGS` rings around the triangles to mend, and
     :data:`FOLD_RINGS` around the folded ones (across junctions), is mended on the
     target around it (all partitions) with its rim kept; a junction vertex starts
-    from, and ends at, one position for all its partitions.
+    from, and ends at, one position for all its partitions. The patch's separate
+    pieces are mended apart, on the worker processes (:func:`_mend_piece`).
     """
     ring = source.vertex_neighbours
     near = np.zeros(source.n_vertices, dtype=bool)
@@ -692,16 +709,27 @@ def _mend_across(
     close = np.zeros(target.n_vertices, dtype=bool)
     close[points_near(cKDTree(target.V), start, 3.0 * longest + 3.0 * lenient)] = True
     around, _ = submesh(target, close[target.F].any(axis=1))
-    Hp, still_patch = mend_on_surface(
-        patch,
-        patch.boundary_vertices,
-        start,
-        around,
-        frames,
-        bad=left[faces],
-        lenient=lenient,
-        folds=folded is not None and bool(folded.any()),
-    )
+    folds = folded is not None and bool(folded.any())
+    # the patch's separate pieces (around clusters far apart, pleats most of all) are
+    # mended apart, on the worker processes, the piece with the most to mend first
+    _, piece = connected_components(patch.vertex_neighbours, directed=False)
+    face_piece = piece[patch.F[:, 0]]
+    bad = left[faces]
+    todo = bad | folded[faces] if folded is not None else bad
+    work = np.bincount(face_piece[todo], minlength=int(face_piece.max()) + 1)
+    ids = np.argsort(-work, kind="stable")
+    jobs, parts = [], []
+    for c in ids:
+        mine = face_piece == c
+        sub, sv = submesh(patch, mine)
+        # (every edge of the patch lies in one piece: its rim is the patch's there)
+        rim = sub.boundary_vertices
+        jobs.append((sub, rim, start[sv], around, frames[:, sv], bad[mine], lenient, folds))
+        parts.append((mine, sv))
+    Hp = start.copy()
+    still_patch = np.zeros(len(patch.F), dtype=bool)
+    for (mine, sv), (Hc, still_c) in zip(parts, run_jobs(_mend_piece, jobs), strict=True):
+        Hp[sv], still_patch[mine] = Hc, still_c
     out = {}
     for p in pieces:
         mine = local[p.verts]
