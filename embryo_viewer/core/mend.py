@@ -214,6 +214,7 @@ class _Editor:
         self.state, _ = _path_states(frames, self.H, F, quality=False)
         self._qpath = np.full(len(F), np.nan)
         self._folds = np.full(len(F), -1, dtype=np.int8)  # folded under H: 1, 0, -1 unknown
+        self._under = np.full((len(F), 3), np.nan)  # the target's normal under each, under H
         # the triangles to mend: turned over at some step of the path, or degenerate
         if bad is None:
             bad = self.state.any(axis=1) | (triangle_quality(self.H, F) < DEGENERATE_QUALITY)
@@ -297,7 +298,19 @@ class _Editor:
         rows = self.face_ring[faces].tocoo()
 
         def along(asked: np.ndarray) -> np.ndarray:
-            return self.target_normals[self.onto.closest(P[self.F[asked]].mean(axis=1))[2]]
+            # the target normal under a triangle whose corners are where H has them is
+            # remembered (until an edit moves it)
+            corners = P[self.F[asked]]
+            same = np.all(corners == self.H[self.F[asked]], axis=(1, 2))
+            known = same & ~np.isnan(self._under[asked, 0])
+            out = np.empty((len(asked), 3))
+            out[known] = self._under[asked[known]]
+            need = ~known
+            if need.any():
+                out[need] = self.target_normals[self.onto.closest(corners[need].mean(axis=1))[2]]
+                fresh = need & same
+                self._under[asked[fresh]] = out[fresh]
+            return out
 
         return folded_triangles(P, self.F, (faces[rows.row], rows.col), along)[faces]
 
@@ -460,6 +473,7 @@ class _Editor:
         self.state[around], self._qpath[around] = state, qpath
         # the folds change only where a corner moved or a neighbour's did
         self._folds[touched] = folds
+        self._under[around] = np.nan
         self._moved[around] = True
         # (a target vertex whose nearest triangle moved away may be nearer another:
         # its distance is then an upper bound, the one the edit was judged by)
