@@ -517,7 +517,8 @@ def build_partitioned_morphs(
         if method not in ("linear", "proposed"):
             raise InputError(f"unknown method {method!r}")
     pieces = _mend_pieces(source, target, spec, pieces, mended, reach, step, mend_folds)
-    step("triangles turned over" + (" and pleats" if mend_folds else "") + " mended across junctions")
+    what = "triangles turned over and pleats" if mend_folds else "triangles turned over"
+    step(f"{what} mended across junctions")
     return {method: PartitionedMorph(method, source.V, pieces, spec) for method in methods}
 
 
