@@ -423,8 +423,7 @@ def build_partitioned_morphs(
     # the largest partitions first, so that the last job to finish is a small one; a
     # partition's correspondence starts as soon as its fit is done (no wait for the rest)
     order = sorted(ids, key=lambda pid: -int(np.count_nonzero(spec.source == pid)))
-    tasks += [corr_task(pid) for pid in order]
-    n_corr = len(tasks)
+    corr_tasks = [corr_task(pid) for pid in order]
     reach = MEND_COVER * target.bbox_diagonal
 
     def warps_of(fits: list[object]) -> dict[int, Composite | None] | None:
@@ -452,10 +451,13 @@ def build_partitioned_morphs(
             H = corr[1].H  # type: ignore[index]
             return (source, target, spec.source, spec.target, pid, H, warps, reach)
 
-        return Task(_mend_job, args, (*range(n_fits), n_fits + order.index(pid)))
+        return Task(_mend_job, args, (*range(n_fits), n_fits + 2 * order.index(pid)))
 
-    # after the correspondences, so that a free core takes a correspondence first
-    tasks += [mend_task(pid) for pid in order]
+    # each mending listed right after its correspondence: a free core takes it before
+    # the next correspondence, so that a long one (reaching for fingertips) is not
+    # left to the end
+    for pid, corr in zip(order, corr_tasks, strict=True):
+        tasks += [corr, mend_task(pid)]
 
     def finished(i: int, result: object) -> None:
         if result is None:  # a skipped task: counted when it runs below
@@ -464,14 +466,15 @@ def build_partitioned_morphs(
             step(f"fit of all landmarks, part {i + 1} of {n_groups}")
         elif i < n_fits:
             step(f"fit of {spec.name(own[i - n_groups])}")
-        elif i < n_corr:
-            step(f"partition {spec.name(order[i - n_fits])}")
         else:
-            step(f"mending {spec.name(order[i - n_corr])}")
+            k, mending = divmod(i - n_fits, 2)
+            step(f"{'mending ' if mending else 'partition '}{spec.name(order[k])}")
 
     out_tasks = run_tasks(tasks, finished)
-    early = dict(zip(order, out_tasks[n_fits:n_corr], strict=True))
-    mended = {pid: r for pid, r in zip(order, out_tasks[n_corr:], strict=True) if r is not None}
+    early = dict(zip(order, out_tasks[n_fits::2], strict=True))
+    mended = {
+        pid: r for pid, r in zip(order, out_tasks[n_fits + 1 :: 2], strict=True) if r is not None
+    }
     global_fit = fit_of_all(out_tasks[:n_groups]) if need_all else None
     fitted = out_tasks[n_groups:n_fits]
     chosen: dict[int, tuple[FitResult, str]] = {}
