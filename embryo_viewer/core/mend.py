@@ -416,12 +416,6 @@ class _Editor:
             return None
         if not fewer and np.any(trial_bad[around] & ~self.bad[around]):
             return None
-        # no fold: no more triangles face against a neighbour (a turn is not traded for a
-        # pleat, which no turn on the path shows but the shading does)
-        touched = np.union1d(around, self.face_ring[around].indices)
-        trial_folds = self.folded(trial, touched)
-        if trial_folds.sum() > self.folds_of(touched).sum():
-            return None
         # no triangle turned over on the way that was not before, and no sliver for a
         # flip: the triangles around keep their shape, at the end and on the way
         if trial_state.sum(axis=0).max() > self.state[around].sum(axis=0).max():
@@ -429,6 +423,13 @@ class _Editor:
         if q_new.min() < min(MEND_QUALITY, float(triangle_quality(H, F[around]).min())):
             return None
         if trial_qpath.min() < min(MEND_QUALITY, float(self.qpath(around).min())):
+            return None
+        # no fold: no more triangles face against a neighbour (a turn is not traded for a
+        # pleat, which no turn on the path shows but the shading does); tested after the
+        # path, which is cheaper to ask
+        touched = np.union1d(around, self.face_ring[around].indices)
+        trial_folds = self.folded(trial, touched)
+        if trial_folds.sum() > self.folds_of(touched).sum():
             return None
         # nor a lost corner of the target: no target vertex near the moved corners
         # ends further from the triangles around them (all others keep theirs)
