@@ -36,6 +36,7 @@ docs-figures: $(STAMP)
 	$(BIN)/embryo-viewer fig4 resources/embryo/limb_18_23.evp.json -o docs/img/fig4_limb_18_23.png
 	$(BIN)/embryo-viewer fig5 resources/embryo/limb_18_23.evp.json -o docs/img/fig5.png
 	$(BIN)/embryo-viewer fig6 resources/embryo/stage18_19.evp.json -o docs/img/fig6.png
+	$(BIN)/python scripts/pleat_figure.py resources/embryo/stage14_15.evp.json -o docs/img/pleats.png
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache

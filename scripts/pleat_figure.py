@@ -1,0 +1,77 @@
+"""The pleats figure of docs/method.md: W(1) of a bundled stage pair where the disk
+maps fold the most triangles, without and with the pleats mended, the folded
+triangles in red.
+
+.venv/bin/python scripts/pleat_figure.py [PROJECT] [-o docs/img/pleats.png]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from embryo_viewer.core.quality import folded_triangles, normals_under  # noqa: E402
+from embryo_viewer.io.project import load_project  # noqa: E402
+
+
+def _end_and_folds(project_path: Path, mend: bool) -> tuple[object, np.ndarray, np.ndarray]:
+    """The project, W(1) (n, 3) and its (m,) bool folded triangles."""
+    p = load_project(project_path)
+    p.mend_folds = mend
+    end = p.build_morphs(("proposed",))["proposed"].evaluate(1.0)
+    pairs = p.source.face_neighbours.tocoo()
+    along = normals_under(end, p.source.F, p.target)
+    return p, end, folded_triangles(end, p.source.F, (pairs.row, pairs.col), along)
+
+
+def _poly(V: np.ndarray, F: np.ndarray):  # type: ignore[no-untyped-def]
+    import pyvista as pv
+
+    return pv.PolyData(V, np.hstack([np.full((len(F), 1), 3), F]).ravel())
+
+
+def main() -> None:
+    import pyvista as pv
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    default = ROOT / "resources" / "embryo" / "stage14_15.evp.json"
+    ap.add_argument("project", nargs="?", default=str(default))
+    ap.add_argument("-o", "--output", default=str(ROOT / "docs/img/pleats.png"))
+    args = ap.parse_args()
+    runs = [_end_and_folds(Path(args.project), mend) for mend in (False, True)]
+    p, end, folds = runs[0]
+    F = p.source.F  # type: ignore[attr-defined]
+    # the camera looks at the densest cluster of folded triangles, from outside
+    centres = end[F[folds]].mean(axis=1)
+    diagonal = p.target.bbox_diagonal  # type: ignore[attr-defined]
+    crowd = [len(h) for h in cKDTree(centres).query_ball_point(centres, 0.03 * diagonal)]
+    focus = centres[int(np.argmax(crowd))]
+    out = focus - end.mean(axis=0)
+    out /= np.linalg.norm(out)
+    pl = pv.Plotter(off_screen=True, window_size=(1000, 500), shape=(1, 2), border=False)
+    pl.ren_win.SetMultiSamples(0)  # deterministic pixels
+    titles = ("default build", "pleats mended")
+    for i, (title, (_, V, f)) in enumerate(zip(titles, runs, strict=True)):
+        pl.subplot(0, i)
+        pl.set_background("white")
+        pl.add_mesh(_poly(V, F), color="#e8c4a8")
+        if f.any():
+            pl.add_mesh(_poly(V, F[f]), color="red")
+        pl.add_text(f"{title}: {int(f.sum())} folded (whole embryo)", font_size=12, color="black")
+        pl.camera.focal_point = focus
+        pl.camera.position = focus + 0.3 * diagonal * out
+        pl.camera.view_angle = 30
+    pl.add_text("synthetic models - not medical data", position="lower_right", font_size=8)
+    pl.screenshot(args.output)
+    print(f"wrote {args.output}")
+
+
+if __name__ == "__main__":
+    main()
