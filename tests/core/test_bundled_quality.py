@@ -1,6 +1,6 @@
-"""The whole method on bundled whole-embryo pairs (30,000 faces each, 8 partitions):
-W(1) on the target, covering it, nothing turned over or degenerate on the way, the
-landmarks where they belong.
+"""The whole method on the bundled projects (the whole-embryo pairs: 30,000 faces
+each, 8 partitions; and the limb pair): W(1) on the target, covering it, nothing
+turned over or degenerate on the way, the landmarks where they belong.
 
 Before the mending step on the target surface, stage 18 -> 19 had 2 triangles ending
 turned over and one ending degenerate (quality 1e-15, at a junction), and stage
@@ -66,3 +66,21 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
     assert q.min_triangle_quality > 1e-3
     assert q.flipped_faces == 0  # 1 before the search for places
     assert q.folded_faces <= 20  # 106 before the pleats were mended (14 today)
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["stage13_14", "stage14_15", "stage15_16", "stage16_17", "stage21_22", "limb_18_23"],
+)
+def test_every_other_bundled_morph_lands_covers_and_turns_no_triangle_over(name: str) -> None:
+    """The rest of the bundled projects (the pairs above are tested in more detail):
+    W(1) on the target, covering it within 1%, and no triangle turned over or
+    degenerate on the way (21 -> 22 and the limb had one and two before the search
+    for places)."""
+    p = load_project(SERIES / f"{name}.evp.json")
+    morph = p.build_morphs(("proposed",))["proposed"]
+    q = morph_quality(p.source, p.target, morph.evaluate)
+    assert q.max_distance_to_target < 1e-6
+    assert q.hausdorff_target_to_result < 0.01
+    assert q.flipped_faces == 0
+    assert q.min_triangle_quality > 1e-3
