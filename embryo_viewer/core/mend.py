@@ -18,6 +18,9 @@ neighbour; no target vertex newly uncovered.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import partial
+
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
@@ -382,6 +385,13 @@ class _Editor:
         folds[:, mine] |= turned
         return folds.sum(axis=1), qpath.reshape(c, -1).min(axis=1)
 
+    def around(self, faces: np.ndarray, grow: int) -> np.ndarray:
+        """(n,) bool: the corners of the triangles ``faces`` and the vertices within
+        ``grow`` rings of them."""
+        near = np.zeros(self.n, dtype=bool)
+        near[self.F[faces].ravel()] = True
+        return vertices_around(self.ring, near, grow)
+
     def relax(self, trial: np.ndarray, idx: np.ndarray, times: int) -> None:
         """Move the vertices ``idx`` of ``trial`` ``times`` to the mean of their
         neighbours, each time back onto the target (in place)."""
@@ -554,10 +564,7 @@ def _mend(ed: _Editor, rounds: int = 4, relax: int = 2, search: bool = True) -> 
             apex = 0.5 * (H[e0] + H[e1]) + side * np.linalg.norm(d, axis=1, keepdims=True)
             trial[free] = ed.onto.closest(apex)[0]
             pinned[free] = True
-        near = np.zeros(ed.n, dtype=bool)
-        near[F[faces].ravel()] = True
-        near = vertices_around(ed.ring, near, grow)
-        ed.relax(trial, np.flatnonzero(near & ~pinned), relax * (1 + grow))
+        ed.relax(trial, np.flatnonzero(ed.around(faces, grow) & ~pinned), relax * (1 + grow))
         return trial
 
     end = frames[-1]
@@ -567,9 +574,7 @@ def _mend(ed: _Editor, rounds: int = 4, relax: int = 2, search: bool = True) -> 
         the triangles ``faces`` made the mean of their neighbours' (the path moves
         the triangles more nearly rigidly), back onto the target each time."""
         trial = ed.H.copy()
-        near = np.zeros(ed.n, dtype=bool)
-        near[F[faces].ravel()] = True
-        idx = np.flatnonzero(vertices_around(ed.ring, near, grow) & ~ed.fixed)
+        idx = np.flatnonzero(ed.around(faces, grow) & ~ed.fixed)
         rows = ed.ring[idx]
         for _ in range(relax * (1 + grow) if len(idx) else 0):
             res = (rows @ (trial - end)) / ed.deg[idx, None]
@@ -583,19 +588,37 @@ def _mend(ed: _Editor, rounds: int = 4, relax: int = 2, search: bool = True) -> 
     trials += [(smooth_residual, g) for g in range(MEND_GROW + 1)]
     if search:
         trials += [(search_places, g) for g in range(SEARCH_GROW + 1)]
-    refused: set[tuple[int, ...]] = set()  # clusters every proposal failed, as they were
+    proposals = [partial(how, grow=g) for how, g in trials]
+    _mend_rounds(ed, lambda: ed.bad, proposals, rounds, fewer=True)
+
+
+def _mend_rounds(
+    ed: _Editor,
+    marked: Callable[[], np.ndarray],
+    proposals: list[Callable[[np.ndarray], np.ndarray]],
+    rounds: int,
+    fewer: bool,
+    accept: Callable[[Judged], bool] = lambda judged: True,
+) -> None:
+    """Round after round (at most ``rounds``, while an edit is kept), each cluster of
+    the triangles ``marked()`` (m,) bool (sharing corners) tried with ``proposals``
+    in turn, each giving a trial H for the cluster's faces; the first the editor lets
+    through (:meth:`_Editor.judge` with ``fewer``) and ``accept`` takes is kept. A
+    cluster every proposal failed is not tried again as it was."""
+    refused: set[tuple[int, ...]] = set()
     for _ in range(rounds):
-        if not ed.bad.any():
+        bad = marked()
+        if not bad.any():
             break
         kept = False
-        for faces in _clusters(F, ed.bad, ed.n):
+        for faces in _clusters(ed.F, bad, ed.n):
             key = tuple(faces.tolist())
             if key in refused:
                 continue
-            for how, grow in trials:
-                trial = how(faces, grow)
-                judged = ed.judge(trial, fewer=True)
-                if judged is not None:
+            for propose in proposals:
+                trial = propose(faces)
+                judged = ed.judge(trial, fewer=fewer)
+                if judged is not None and accept(judged):
                     ed.keep(trial, judged)
                     kept = True
                     break
@@ -611,9 +634,7 @@ def _search_places(ed: _Editor, faces: np.ndarray, grow: int) -> np.ndarray:
     over, folded or thin (:meth:`_Editor.place`), sweep after sweep until none moves
     (at most :data:`SEARCH_SWEEPS`)."""
     trial = ed.H.copy()
-    near = np.zeros(ed.n, dtype=bool)
-    near[ed.F[faces].ravel()] = True
-    verts = np.flatnonzero(vertices_around(ed.ring, near, grow) & ~ed.fixed)
+    verts = np.flatnonzero(ed.around(faces, grow) & ~ed.fixed)
     for _ in range(SEARCH_SWEEPS):
         moved = [ed.place(trial, int(v)) for v in verts]
         if not any(moved):
@@ -634,37 +655,19 @@ def _mend_folds(ed: _Editor, rounds: int = 2, relax: int = 2) -> None:
 
     def relaxed(faces: np.ndarray, grow: int) -> np.ndarray:
         trial = ed.H.copy()
-        near = np.zeros(ed.n, dtype=bool)
-        near[ed.F[faces].ravel()] = True
-        moving = np.flatnonzero(vertices_around(ed.ring, near, grow) & ~ed.fixed)
-        ed.relax(trial, moving, relax * (1 + grow))
+        ed.relax(trial, np.flatnonzero(ed.around(faces, grow) & ~ed.fixed), relax * (1 + grow))
         return trial
 
+    def fewer_folds(judged: Judged) -> bool:
+        # (judged[6], judged[7]: the triangles around and which of them fold)
+        return bool(judged[7].sum() < ed.folds_of(judged[6]).sum())
+
     proposals = [
-        lambda faces: relaxed(faces, 0),
-        lambda faces: relaxed(faces, 1),
-        lambda faces: _search_places(ed, faces, 0),
+        partial(relaxed, grow=0),
+        partial(relaxed, grow=1),
+        partial(_search_places, ed, grow=0),
     ]
-    refused: set[tuple[int, ...]] = set()
-    for _ in range(rounds):
-        folded = ed.folds_of(every)
-        kept = False
-        for faces in _clusters(ed.F, folded, ed.n) if folded.any() else []:
-            key = tuple(faces.tolist())
-            if key in refused:
-                continue
-            for propose in proposals:
-                trial = propose(faces)
-                judged = ed.judge(trial, fewer=False)
-                # (judged[6], judged[7]: the triangles around and which of them fold)
-                if judged is not None and judged[7].sum() < ed.folds_of(judged[6]).sum():
-                    ed.keep(trial, judged)
-                    kept = True
-                    break
-            else:
-                refused.add(key)
-        if not kept:
-            break
+    _mend_rounds(ed, lambda: ed.folds_of(every), proposals, rounds, False, fewer_folds)
 
 
 def reach_on_surface(
