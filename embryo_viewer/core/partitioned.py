@@ -214,13 +214,7 @@ class PartitionedMorph:
         self.V = np.asarray(V, dtype=np.float64)
         self.pieces = pieces
         self.spec = spec
-        n = len(self.V)
-        self.counts = np.zeros(n)
-        Hsum = np.zeros((n, 3))
-        for p in pieces:
-            self.counts[p.verts] += 1
-            Hsum[p.verts] += p.H
-        self.H = Hsum / self.counts[:, None]
+        self.H, self.counts = _junction_mean(len(self.V), pieces, {p.pid: p.H for p in pieces})
         for p in pieces:
             if method == "proposed" and p.warp is not None:
                 Vp = self.V[p.verts]
@@ -633,15 +627,18 @@ def _mend_job(
     return H, np.flatnonzero(faces)[bad]
 
 
-def _junction_mean(source: Mesh, pieces: list[_Piece], H: dict[int, np.ndarray]) -> np.ndarray:
-    """(n, 3) H of every source vertex, a junction vertex's the mean of its partitions'."""
-    out = np.zeros((source.n_vertices, 3))
-    count = np.zeros(source.n_vertices)
+def _junction_mean(
+    n: int, pieces: list[_Piece], H: dict[int, np.ndarray]
+) -> tuple[np.ndarray, np.ndarray]:
+    """(n, 3) H of every one of the n source vertices, a junction vertex's the mean of
+    its partitions' (``H``: each piece's, by partition id); and (n,) how many
+    partitions each vertex is in."""
+    out = np.zeros((n, 3))
+    count = np.zeros(n)
     for p in pieces:
-        if p.pid in H:
-            out[p.verts] += H[p.pid]
-            count[p.verts] += 1
-    return out / np.maximum(count, 1)[:, None]
+        out[p.verts] += H[p.pid]
+        count[p.verts] += 1
+    return out / count[:, None], count
 
 
 def _folded_at_end(
@@ -649,7 +646,7 @@ def _folded_at_end(
 ) -> np.ndarray:
     """(m,) bool: the source triangles folded against a neighbour at t = 1
     (:func:`~embryo_viewer.core.quality.folded_triangles`, as ``evaluate`` counts them)."""
-    end = _junction_mean(source, pieces, H)
+    end = _junction_mean(source.n_vertices, pieces, H)[0]
     pairs = source.face_neighbours.tocoo()
     along = normals_under(end, source.F, target)
     return folded_triangles(end, source.F, (pairs.row, pairs.col), along)
@@ -700,7 +697,7 @@ def _mend_across(
     patch, verts = submesh(source, faces)
     local = np.full(source.n_vertices, -1, dtype=np.int64)
     local[verts] = np.arange(len(verts))
-    start = _junction_mean(source, pieces, H)[verts]
+    start = _junction_mean(source.n_vertices, pieces, H)[0][verts]
     warps = {p.pid: p.warp for p in pieces}
     frames = _path_frames(source, labels, verts, warps)
     # the target around the patch (a patch's corner moves a few of its own edges at most)
