@@ -12,7 +12,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.mesh import Mesh, _edges_counted
 
 __all__ = [
     "PartitionTopology",
@@ -88,27 +88,20 @@ def partition_topology(mesh: Mesh, labels: np.ndarray) -> dict[int, PartitionTop
     ids, lab = np.unique(labels, return_inverse=True)
     lab = lab.astype(np.int64).ravel()
     k, n = len(ids), mesh.n_vertices
-    F = mesh.F
-    # the vertices and edges of each label: one int64 key per (label, vertex) and
-    # per (label, edge)
-    corners = np.unique(np.repeat(lab, 3) * n + F.ravel())
-    e = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    e.sort(axis=1)
-    keys, counts = np.unique((np.tile(lab, 3) * n + e[:, 0]) * n + e[:, 1], return_counts=True)
-    edge_lab = keys // (n * n)
+    # each label's faces on its own copy of the vertices (label * n + vertex): their
+    # vertices, edges and edges of one face are the label's own
+    own = mesh.F + (lab * n)[:, None]
+    edges, counts = _edges_counted(own)
     n_faces = np.bincount(lab, minlength=k)
-    euler = np.bincount(corners // n, minlength=k) - np.bincount(edge_lab, minlength=k) + n_faces
-    # boundary loops: the connected pieces of each label's edges of one face, their
-    # vertices taken per label
-    open_ = keys[counts == 1]
-    ends = np.column_stack([open_ // n, (open_ // n // n) * n + open_ % n])
-    nodes, local = np.unique(ends, return_inverse=True)
+    n_verts = np.bincount(np.unique(own) // n, minlength=k)
+    euler = n_verts - np.bincount(edges[:, 0] // n, minlength=k) + n_faces
+    # boundary loops: the connected pieces of each label's edges of one face
+    nodes, local = np.unique(edges[counts == 1], return_inverse=True)
     local = local.reshape(-1, 2)
     graph = coo_matrix(
         (np.ones(len(local)), (local[:, 0], local[:, 1])), shape=(len(nodes), len(nodes))
     )
-    piece = connected_components(graph, directed=False)[1]
-    loops = _pieces_per_label(nodes // n, piece, k)
+    loops = _pieces_per_label(nodes // n, connected_components(graph, directed=False)[1], k)
     # connected pieces by shared edges within a label
     adj = mesh.face_neighbours.tocoo()
     same = lab[adj.row] == lab[adj.col]
@@ -122,8 +115,9 @@ def partition_topology(mesh: Mesh, labels: np.ndarray) -> dict[int, PartitionTop
 
 def _pieces_per_label(owner: np.ndarray, piece: np.ndarray, k: int) -> np.ndarray:
     """(k,) how many distinct ``piece`` labels the items of each owner 0 .. k-1 have."""
-    pairs = np.unique(owner.astype(np.int64) * (int(piece.max(initial=0)) + 1) + piece)
-    return np.bincount(pairs // (int(piece.max(initial=0)) + 1), minlength=k)
+    base = int(piece.max(initial=0)) + 1
+    pairs = np.unique(owner.astype(np.int64) * base + piece)
+    return np.bincount(pairs // base, minlength=k)
 
 
 def smooth_junctions(mesh: Mesh, labels: np.ndarray, rounds: int = 20) -> tuple[np.ndarray, int]:
