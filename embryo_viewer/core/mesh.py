@@ -251,14 +251,18 @@ def _count_components(faces: np.ndarray, n: int) -> int:
 
 def _count_loops(boundary: np.ndarray) -> int:
     """Connected components of the boundary-edge graph (each a loop on a manifold)."""
-    if len(boundary) == 0:
-        return 0
+    return int(len(np.unique(_edge_pieces(boundary)[1])))
+
+
+def _edge_pieces(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The (v,) sorted vertices of ``edges`` (e, 2) and (v,) the connected piece of the
+    edge graph each is in."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
-    verts, local = np.unique(boundary, return_inverse=True)
+    verts, local = np.unique(edges, return_inverse=True)
     local = local.reshape(-1, 2)
     graph = coo_matrix(
         (np.ones(len(local)), (local[:, 0], local[:, 1])), shape=(len(verts), len(verts))
     )
-    return int(connected_components(graph, directed=False)[0])
+    return verts, connected_components(graph, directed=False)[1]

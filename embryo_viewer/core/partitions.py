@@ -12,7 +12,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from embryo_viewer.core.mesh import Mesh, _edges_counted
+from embryo_viewer.core.mesh import Mesh, _edge_pieces, _edges_counted
 
 __all__ = [
     "PartitionTopology",
@@ -96,12 +96,8 @@ def partition_topology(mesh: Mesh, labels: np.ndarray) -> dict[int, PartitionTop
     n_verts = np.bincount(np.unique(own) // n, minlength=k)
     euler = n_verts - np.bincount(edges[:, 0] // n, minlength=k) + n_faces
     # boundary loops: the connected pieces of each label's edges of one face
-    nodes, local = np.unique(edges[counts == 1], return_inverse=True)
-    local = local.reshape(-1, 2)
-    graph = coo_matrix(
-        (np.ones(len(local)), (local[:, 0], local[:, 1])), shape=(len(nodes), len(nodes))
-    )
-    loops = _pieces_per_label(nodes // n, connected_components(graph, directed=False)[1], k)
+    nodes, piece = _edge_pieces(edges[counts == 1])
+    loops = _pieces_per_label(nodes // n, piece, k)
     # connected pieces by shared edges within a label
     adj = mesh.face_neighbours.tocoo()
     same = lab[adj.row] == lab[adj.col]
