@@ -17,7 +17,7 @@ from scipy.spatial import cKDTree
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from embryo_viewer.core.quality import folded_triangles, normals_under  # noqa: E402
+from embryo_viewer.core.quality import folded_on  # noqa: E402
 from embryo_viewer.io.project import load_project  # noqa: E402
 
 
@@ -26,9 +26,7 @@ def _end_and_folds(project_path: Path, mend: bool) -> tuple[object, np.ndarray, 
     p = load_project(project_path)
     p.mend_folds = mend
     end = p.build_morphs(("proposed",))["proposed"].evaluate(1.0)
-    pairs = p.source.face_neighbours.tocoo()
-    along = normals_under(end, p.source.F, p.target)
-    return p, end, folded_triangles(end, p.source.F, (pairs.row, pairs.col), along)
+    return p, end, folded_on(p.source, end, p.target)
 
 
 def _poly(V: np.ndarray, F: np.ndarray):  # type: ignore[no-untyped-def]

@@ -55,7 +55,7 @@ from embryo_viewer.core.partitions import (
     smooth_junctions,
     submesh,
 )
-from embryo_viewer.core.quality import folded_triangles, normals_under
+from embryo_viewer.core.quality import folded_on
 from embryo_viewer.core.warp_eval import WarpEvaluator
 from embryo_viewer.errors import FitError, InputError
 
@@ -645,11 +645,8 @@ def _folded_at_end(
     source: Mesh, target: Mesh, pieces: list[_Piece], H: dict[int, np.ndarray]
 ) -> np.ndarray:
     """(m,) bool: the source triangles folded against a neighbour at t = 1
-    (:func:`~embryo_viewer.core.quality.folded_triangles`, as ``evaluate`` counts them)."""
-    end = _junction_mean(source.n_vertices, pieces, H)[0]
-    pairs = source.face_neighbours.tocoo()
-    along = normals_under(end, source.F, target)
-    return folded_triangles(end, source.F, (pairs.row, pairs.col), along)
+    (:func:`~embryo_viewer.core.quality.folded_on`, as ``evaluate`` counts them)."""
+    return folded_on(source, _junction_mean(source.n_vertices, pieces, H)[0], target)
 
 
 def _mend_piece(

@@ -23,6 +23,7 @@ __all__ = [
     "ALONG_ANGLE",
     "FOLD_ANGLE",
     "MorphQuality",
+    "folded_on",
     "folded_triangles",
     "morph_quality",
     "normals_under",
@@ -97,6 +98,15 @@ def folded_triangles(
     out = np.zeros(len(F), dtype=bool)
     out[a[fold]] = True
     return out
+
+
+def folded_on(source: Mesh, P: np.ndarray, target: Mesh) -> np.ndarray:
+    """(m,) bool: the triangles of ``source`` at P (n, 3) (W(1), on ``target``) folded
+    against a neighbour, by the rule of :func:`folded_triangles` with the target's
+    normals under them (``evaluate``'s ``folded_faces``)."""
+    pairs = source.face_neighbours.tocoo()
+    along = normals_under(P, source.F, target)
+    return folded_triangles(P, source.F, (pairs.row, pairs.col), along)
 
 
 def normals_under(
@@ -180,7 +190,5 @@ def morph_quality(
     _, d_on = closest_points_fast(target.V, target.F, end)
     _, d_cover = closest_points_fast(end, source.F, target.V)
     worst, qmin, _ = path_triangles(evaluate, source.F, steps)
-    pairs = source.face_neighbours.tocoo()
-    along = normals_under(end, source.F, target)
-    folds = int(np.count_nonzero(folded_triangles(end, source.F, (pairs.row, pairs.col), along)))
+    folds = int(np.count_nonzero(folded_on(source, end, target)))
     return MorphQuality(float(d_on.max() / diag), float(d_cover.max() / diag), worst, qmin, folds)
