@@ -561,9 +561,8 @@ def _mend_pieces(
     for pid, (Hp, faces) in mended.items():
         H[pid] = Hp
         left[faces] = True
-    folded = _folded_at_end(source, target, pieces, H) if mend_folds else np.zeros_like(left)
-    if left.any() or folded.any():
-        H, left = _mend_across(source, target, spec.source, pieces, H, left, folded)
+    if left.any() or mend_folds:
+        H, left = _mend_across(source, target, spec.source, pieces, H, left, mend_folds)
     out = []
     for p in pieces:
         if p.pid not in H or p.correspondence is None:
@@ -641,14 +640,6 @@ def _junction_mean(
     return out / count[:, None], count
 
 
-def _folded_at_end(
-    source: Mesh, target: Mesh, pieces: list[_Piece], H: dict[int, np.ndarray]
-) -> np.ndarray:
-    """(m,) bool: the source triangles folded against a neighbour at t = 1
-    (:func:`~embryo_viewer.core.quality.folded_on`, as ``evaluate`` counts them)."""
-    return folded_on(source, _junction_mean(source.n_vertices, pieces, H)[0], target)
-
-
 def _mend_piece(
     patch: Mesh,
     rim: np.ndarray,
@@ -671,10 +662,12 @@ def _mend_across(
     pieces: list[_Piece],
     H: dict[int, np.ndarray],
     left: np.ndarray,
-    folded: np.ndarray | None = None,
+    mend_folds: bool = False,
 ) -> tuple[dict[int, np.ndarray], np.ndarray]:
-    """The triangles ``left`` (m,) bool mended on the whole surface, and the pleats
-    ``folded`` (m,) bool: H per partition and the (m,) bool triangles still to mend.
+    """The triangles ``left`` (m,) bool mended on the whole surface, and with
+    ``mend_folds`` the pleats (the triangles W(1) folds against a neighbour,
+    :func:`~embryo_viewer.core.quality.folded_on`, as ``evaluate`` counts them): H per
+    partition and the (m,) bool triangles still to mend.
 
     A patch of :data:`ACROSS_RINGS` rings around the triangles to mend, and
     :data:`FOLD_RINGS` around the folded ones (across junctions), is mended on the
@@ -682,11 +675,15 @@ def _mend_across(
     from, and ends at, one position for all its partitions. The patch's separate
     pieces are mended apart, on the worker processes (:func:`_mend_piece`).
     """
+    end = _junction_mean(source.n_vertices, pieces, H)[0]  # W(1)
+    folded = folded_on(source, end, target) if mend_folds else np.zeros_like(left)
+    if not (left.any() or folded.any()):
+        return H, left
     ring = source.vertex_neighbours
     near = np.zeros(source.n_vertices, dtype=bool)
     near[source.F[left].ravel()] = True
     near = vertices_around(ring, near, ACROSS_RINGS)
-    if folded is not None and folded.any():
+    if folded.any():
         pleat = np.zeros(source.n_vertices, dtype=bool)
         pleat[source.F[folded].ravel()] = True
         near |= vertices_around(ring, pleat, FOLD_RINGS)
@@ -694,7 +691,7 @@ def _mend_across(
     patch, verts = submesh(source, faces)
     local = np.full(source.n_vertices, -1, dtype=np.int64)
     local[verts] = np.arange(len(verts))
-    start = _junction_mean(source.n_vertices, pieces, H)[0][verts]
+    start = end[verts]
     warps = {p.pid: p.warp for p in pieces}
     frames = _path_frames(source, labels, verts, warps)
     # the target around the patch (a patch's corner moves a few of its own edges at most)
@@ -707,13 +704,13 @@ def _mend_across(
     close = np.zeros(target.n_vertices, dtype=bool)
     close[points_near(cKDTree(target.V), start, 3.0 * longest + 3.0 * lenient)] = True
     around, _ = submesh(target, close[target.F].any(axis=1))
-    folds = folded is not None and bool(folded.any())
+    folds = bool(folded.any())
     # the patch's separate pieces (around clusters far apart, pleats most of all) are
     # mended apart, on the worker processes, the piece with the most to mend first
     _, piece = connected_components(patch.vertex_neighbours, directed=False)
     face_piece = piece[patch.F[:, 0]]
     bad = left[faces]
-    todo = bad | folded[faces] if folded is not None else bad
+    todo = bad | folded[faces]
     work = np.bincount(face_piece[todo], minlength=int(face_piece.max()) + 1)
     ids = np.argsort(-work, kind="stable")
     jobs, parts = [], []
