@@ -22,6 +22,8 @@ from typing import Any
 import numpy as np
 
 from embryo_viewer import __version__
+from embryo_viewer.core.morph import METHODS
+from embryo_viewer.core.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError
 
 PROG = "embryo-viewer"
@@ -62,12 +64,15 @@ def _fit_progress(bar: Any) -> Callable[[int, int, str], None]:
 
 
 def _load(path: str, args: argparse.Namespace | None = None):  # type: ignore[no-untyped-def]
-    """The project at ``path``, with the command line's ``--mend-folds`` applied."""
+    """The project at ``path``, with the command line's ``--mend-folds`` and
+    ``--correction`` applied."""
     from embryo_viewer.io.project import load_project
 
     project = load_project(path)
     if args is not None and getattr(args, "mend_folds", False):
         project.mend_folds = True
+    if args is not None and getattr(args, "correction", None):
+        project.correction = args.correction
     return project
 
 
@@ -139,8 +144,8 @@ def quality_report(source: Any, target: Any, morph: Any, steps: int) -> dict[str
 
 
 def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str, Any]]:
-    """The numbers of ``embryo-viewer evaluate`` for both methods."""
-    morphs = _morphs(project, ["linear", "proposed"])
+    """The numbers of ``embryo-viewer evaluate`` for every method."""
+    morphs = _morphs(project, list(METHODS))
     result: dict[str, dict[str, Any]] = {}
     for method, morph in morphs.items():
         with _bar(steps + 1, f"criterion ({method})") as bar:
@@ -168,8 +173,18 @@ def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str
             row["order"] = "-".join(morph.fit.order)
             row["fit_residual_rms"] = morph.fit.residual_rms
             row["residuals"] = morph.fit.residuals
+        if method == "proposed":
+            row["trajectory"] = _choices(morph)
         result[method] = row
     return result
+
+
+def _choices(morph: Any) -> dict[str, dict[str, Any]]:
+    """What the criterion chose for each piece of a proposed morph, and why."""
+    choices = getattr(morph, "choices", None)
+    if choices is None:
+        choices = {"whole mesh": morph.choice}
+    return {name: c.to_dict() for name, c in choices.items() if c is not None}
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
@@ -194,10 +209,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         "min_triangle_quality",
         "folded_faces",
     ]
-    print(f"{'':28s}{'linear':>14s}{'proposed':>14s}")
+    print(f"{'':28s}" + "".join(f"{m:>14s}" for m in METHODS))
     for key in keys:
         cells = []
-        for method in ("linear", "proposed"):
+        for method in METHODS:
             v = result[method][key]
             cells.append(f"{v:14.6f}" if isinstance(v, float) else f"{v:14d}")
         print(f"{key:28s}{''.join(cells)}")
@@ -208,8 +223,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     )
     print("fit RMS of every order:")
     for name, v in sorted(prop["residuals"].items(), key=lambda kv: kv[1]):
-        mark = "  <- chosen" if name == prop["order"] else ""
+        mark = "  <- fitted for H" if name == prop["order"] else ""
         print(f"  {name:20s}{v:14.6g}{mark}")
+    print("trajectory chosen by the criterion:")
+    for name, c in prop["trajectory"].items():
+        print(f"  {name}: {c['reason']}")
     return 0
 
 
@@ -289,6 +307,40 @@ def cmd_demo_limb(args: argparse.Namespace) -> int:
 
     path = write_limb_demo(args.out)
     print(f"wrote {path} (synthetic model, not medical data)")
+    return 0
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    from embryo_viewer import validation as val
+    from embryo_viewer.io.atomic import atomic_write_text
+
+    kinds = ("real", "known") if args.cases == "all" else (args.cases,)
+    cases = [c for kind in kinds for c in val.CASES[kind]()]
+    if args.only:
+        cases = [c for c in cases if any(word in c.name for word in args.only)]
+        if not cases:
+            raise InputError(f"--only {' '.join(args.only)}: no case has that in its name")
+    results = []
+    with _bar(len(cases), "validation") as bar:
+        for case in cases:
+            bar.set_postfix_str(case.name, refresh=True)
+            results.append(val.run_case(case))
+            bar.update()
+    table = val.table_markdown(results)
+    print(table)
+    for r in results:
+        for method, label in r.chosen.items():
+            print(f"{r.case}: {method} chose {label}")
+    if args.json:
+        rows = val.table_rows(results)
+        payload = {"rows": rows, "chosen": {r.case: r.chosen for r in results}}
+        atomic_write_text(args.json, json.dumps(payload, indent=1) + "\n")
+    if args.markdown:
+        atomic_write_text(args.markdown, table + "\n")
+    if args.plot:
+        from embryo_viewer.figures import save_figure, validation_figure
+
+        save_figure(validation_figure(results), args.plot)
     return 0
 
 
@@ -515,6 +567,14 @@ def build_parser() -> argparse.ArgumentParser:
         help="mend the pleats too (triangles of W(1) folded against a neighbour; "
         'slower); the project\'s "mending": {"folds": true} does the same',
     )
+    building.add_argument(
+        "--correction",
+        choices=sorted(CORRECTIONS),
+        default=None,
+        help="the forms of the correction the proposed trajectory may take: auto (the "
+        "criterion chooses among additive, body and arap), or one of them; additive is "
+        'the paper\'s. The project\'s "trajectory": {"correction": ...} does the same',
+    )
     parser = argparse.ArgumentParser(
         prog=PROG,
         description="Medically valid 3D morphing of human-embryo growth (Carnegie stages 13-23).",
@@ -569,7 +629,7 @@ def build_parser() -> argparse.ArgumentParser:
         "t = k/N (binary PLY, the source's faces) and DIR/frames.json.",
     )
     p.add_argument("project", help="project file (*.evp.json)")
-    p.add_argument("--method", choices=["proposed", "linear"], default="proposed")
+    p.add_argument("--method", choices=list(METHODS), default="proposed")
     p.add_argument("--steps", type=int, default=10, help="N: frames at t = k/N (default 10)")
     p.add_argument("--out", required=True, help="output directory")
     p.set_defaults(func=cmd_morph)
@@ -690,6 +750,24 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--out", required=True, help="output directory")
     p.set_defaults(func=cmd_demo_limb)
+
+    p = sub.add_parser(
+        "validate",
+        parents=[common],
+        help="every method on real limb-bud growth and on known trajectories",
+        description="Builds linear, proposed and arap on the real limb-bud stages "
+        "(252 -> 264, 264 -> 288, 252 -> 288) and on known trajectories (rotation, "
+        "twist, bend, a composite, growth; with the same and with another "
+        "connectivity) and prints the table of methods x metrics: monotone ratio, "
+        "distance of W(0.5) from the real middle stage or the truth, overshoot of "
+        "size, flipped triangles, W(1) error, time.",
+    )
+    p.add_argument("--cases", choices=["all", "real", "known"], default="all")
+    p.add_argument("--only", nargs="+", help="only the cases whose name has one of these")
+    p.add_argument("--json", help="write the rows as JSON here")
+    p.add_argument("--markdown", help="write the table as Markdown here")
+    p.add_argument("--plot", help="write a plot of the table here (PNG)")
+    p.set_defaults(func=cmd_validate)
     return parser
 
 

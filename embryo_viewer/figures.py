@@ -33,7 +33,7 @@ __all__ = [
 
 #: one colour per observed edge a, b, c, d, ... (colour-blind safe, Okabe-Ito)
 EDGE_COLOURS = ("#E69F00", "#56B4E9", "#009E73", "#CC79A7", "#D55E00", "#0072B2", "#F0E442")
-METHOD_COLOURS = {"linear": "#D55E00", "proposed": "#0072B2"}
+METHOD_COLOURS = {"linear": "#D55E00", "proposed": "#0072B2", "arap": "#009E73", "truth": "#555555"}
 SKIN = np.array([0.93, 0.80, 0.72])
 
 
@@ -339,4 +339,37 @@ def fig2_figure(distances: dict[int, dict[str, float]]) -> Figure:
     ax.set_title("Fig. 2: geodesic distances between feature points (synthetic models)")
     ax.grid(True, lw=0.3, alpha=0.6)
     ax.legend(loc="upper left", fontsize=9)
+    return fig
+
+
+def validation_figure(results: Sequence[object]) -> Figure:
+    """The validation table as bars: per case, each method's monotone ratio (top) and
+    the distance of W(0.5) from the real middle or the truth (bottom); ``results`` are
+    :class:`~embryo_viewer.validation.CaseResult`."""
+    fig = Figure(figsize=(13, 6.4), layout="constrained")
+    axes = fig.subplots(2, 1, sharex=True)
+    names = [r.case for r in results]  # type: ignore[attr-defined]
+    methods = [
+        m for m in ("linear", "proposed", "arap", "truth") if any(m in r.metrics for r in results)
+    ]  # type: ignore[attr-defined]
+    width = 0.8 / len(methods)
+    x = np.arange(len(names))
+    for j, method in enumerate(methods):
+        for ax, key in zip(axes, ("monotone", "mid_error"), strict=True):
+            vals = [r.metrics.get(method, {}).get(key, np.nan) for r in results]  # type: ignore[attr-defined]
+            ax.bar(
+                x + (j - (len(methods) - 1) / 2) * width,
+                vals,
+                width,
+                label=method,
+                color=METHOD_COLOURS.get(method, "#999999"),
+            )
+    axes[0].set_ylabel("monotone edge ratio")
+    axes[0].set_ylim(0, 1.05)
+    axes[0].legend(ncol=len(methods), loc="lower left", fontsize=8)
+    axes[1].set_ylabel("W(0.5) distance\n(of the diagonal)")
+    axes[1].set_xticks(x, names, rotation=30, ha="right", fontsize=8)
+    for ax in axes:
+        ax.grid(axis="y", alpha=0.3)
+    axes[0].set_title("Validation: real limb-bud growth and known trajectories")
     return fig

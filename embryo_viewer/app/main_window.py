@@ -47,6 +47,26 @@ from embryo_viewer.io.project import Project, load_project, new_project, save_pr
 __all__ = ["MainWindow", "fit_summary"]
 
 
+def trajectory_summary(morph) -> str:  # type: ignore[no-untyped-def]
+    """What the criterion chose for the proposed W(t), piece by piece, for the status bar
+    and the Fit menu's tooltip."""
+    choices = getattr(morph, "choices", None)
+    if choices is None:
+        choice = getattr(morph, "choice", None)
+        choices = {"": choice} if choice is not None else {}
+    parts = [f"{name + ': ' if name else ''}{c.label}" for name, c in choices.items() if c]
+    return "Trajectory chosen by the criterion: " + "; ".join(parts) if parts else ""
+
+
+def trajectory_reasons(morph) -> str:  # type: ignore[no-untyped-def]
+    """Why each piece's trajectory won, one line a piece."""
+    choices = getattr(morph, "choices", None)
+    if choices is None:
+        choice = getattr(morph, "choice", None)
+        choices = {"whole mesh": choice} if choice is not None else {}
+    return "\n".join(f"{name}: {c.reason}" for name, c in choices.items() if c)
+
+
 def fit_summary(fit) -> str:  # type: ignore[no-untyped-def]
     """The chosen order, its RMS and the RMS of all six orders, for the status bar."""
     short = {"affine": "A", "twist": "T", "bend": "B"}
@@ -139,7 +159,7 @@ class MainWindow(QMainWindow):
         self.t_box.setPrefix("t = ")
         self.t_box.valueChanged.connect(self.state.set_t)
         self.method_box = QComboBox()
-        self.method_box.addItems(["proposed", "linear"])
+        self.method_box.addItems(["proposed", "linear", "arap"])
         self.method_box.currentTextChanged.connect(self.state.set_method)
         self.speed_box = QComboBox()
         self.speed_box.addItems(["0.25x", "0.5x", "1x", "2x"])
@@ -147,7 +167,7 @@ class MainWindow(QMainWindow):
         self.colour_box = QComboBox()
         self.colour_box.addItems(["plain", "change rate", "non-monotone edges"])
         self.colour_box.currentTextChanged.connect(lambda _t: self._recolour())
-        self.compare_box = QCheckBox("compare linear | proposed")
+        self.compare_box = QCheckBox("compare with linear")
         self.compare_box.toggled.connect(self._set_compare)
         self.strip_box = QCheckBox("strip t = 0, 0.4, 0.6, 1")
         self.strip_box.setToolTip("Four panes of the morph at t = 0, 0.4, 0.6 and 1 (Fig. 5, 6)")
@@ -624,7 +644,9 @@ class MainWindow(QMainWindow):
             return
         fit = getattr(morphs["proposed"], "fit", None)
         if fit is not None:
-            self.statusBar().showMessage(fit_summary(fit), 15000)
+            chosen = trajectory_summary(morphs["proposed"])
+            self.statusBar().showMessage(f"{fit_summary(fit)}. {chosen}", 15000)
+            self.method_box.setToolTip(trajectory_reasons(morphs["proposed"]))
         pairs = self.state.observed_edges
         if len(pairs) == 0:
             from embryo_viewer.figures import choose_observed_edges
@@ -790,7 +812,7 @@ class MainWindow(QMainWindow):
             return
         pane = self.panes["intermediate"]
         compare = self.compare_box.isChecked()
-        method = "proposed" if compare else self.state.method
+        method = self._shown_method()
         if self.colour_box.currentText() == "change rate":
             pane.update_scalars(self._rates(method))
         pane.update_points(self.state.positions(method))
@@ -798,6 +820,13 @@ class MainWindow(QMainWindow):
             self.panes["source"].update_points(self.state.positions("linear"))
             self.panes["source"].title.setText(f"Linear W(t), t = {self.state.t:.3f}")
         pane.title.setText(f"Intermediate W(t), {method}, t = {self.state.t:.3f}")
+
+    def _shown_method(self) -> str:
+        """The method of the intermediate pane: the method box's, and in compare mode
+        (against linear) proposed when the box says linear."""
+        if self.compare_box.isChecked() and self.state.method == "linear":
+            return "proposed"
+        return self.state.method
 
     def _rates(self, method: str) -> np.ndarray:
         """Per-vertex change rate of the intermediate at the current t (from the core)."""
@@ -814,7 +843,7 @@ class MainWindow(QMainWindow):
         pane = self.panes["intermediate"]
         if not self.state.morphs or self.state.project is None:
             return
-        method = "proposed" if self.compare_box.isChecked() else self.state.method
+        method = self._shown_method()
         if mode == "plain":
             pane.set_colouring(None)
         elif mode == "change rate":

@@ -8,6 +8,7 @@ import numpy as np
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QUndoStack
 
+from embryo_viewer.core.morph import METHODS
 from embryo_viewer.io.project import Project
 
 __all__ = ["TOOLS", "AppState"]
@@ -26,7 +27,7 @@ class AppState(QObject):
         project_changed(): a project was opened (morphs are not built yet).
         morphs_changed(): the morphs were (re)built, or cleared.
         t_changed(float): the time moved.
-        method_changed(str): "proposed" or "linear".
+        method_changed(str): "proposed", "linear" or "arap".
         stale_changed(bool): edits after a fit make it stale.
         landmarks_changed(): landmarks were added, moved, renamed or removed.
         partitions_changed(): labels or partition names changed (an undo step).
@@ -315,7 +316,7 @@ class AppState(QObject):
             self.t_changed.emit(t)
 
     def set_method(self, method: str) -> None:
-        if method not in ("proposed", "linear"):
+        if method not in METHODS:
             raise ValueError(method)
         if method != self.method:
             self.method = method

@@ -12,6 +12,11 @@ is the fitted end deformation. All evaluation is vectorised over points.
 - :class:`Bend`: ``R^-1 ∘ B ∘ R``, ``B`` bends the local y axis onto a circle
   of curvature ``k * t`` in the local x-y plane (the stable curvature form).
 - :class:`Composite`: several of them applied in order with the same ``t``.
+
+The formulas live once, in :mod:`~embryo_viewer.core.basic` (shared with the fit and
+the fast evaluator). Every deformation also has ``invert(points, t)``, the closed-form
+inverse of ``apply(., t)``, for the correction that moves with the body
+(:mod:`~embryo_viewer.core.trajectory`).
 """
 
 from __future__ import annotations
@@ -23,7 +28,8 @@ from typing import Any, Protocol
 import numpy as np
 from scipy.linalg import polar
 
-from embryo_viewer.core.rotations import matrix_to_rotvec, rotvec_to_matrix
+from embryo_viewer.core.basic import bend_xy, bend_xy_inverse, rodrigues, twist_xz
+from embryo_viewer.core.rotations import matrix_to_rotvec
 from embryo_viewer.errors import FitError
 
 __all__ = [
@@ -50,6 +56,10 @@ class Deformation(Protocol):
 
     def apply(self, points: np.ndarray, t: float) -> np.ndarray:
         """Deform ``points`` (n, 3) float64 at time ``t``; returns a new (n, 3) array."""
+        ...
+
+    def invert(self, points: np.ndarray, t: float) -> np.ndarray:
+        """The points (n, 3) that ``apply(., t)`` takes to ``points``."""
         ...
 
     def magnitude(self, scale: float) -> float:
@@ -79,7 +89,7 @@ class Frame:
     @cached_property
     def matrix(self) -> np.ndarray:
         """(3, 3) float64 rotation whose columns are the local axes."""
-        return rotvec_to_matrix(self.rotvec)
+        return rodrigues(self.rotvec)
 
     def to_local(self, points: np.ndarray) -> np.ndarray:
         """World (n, 3) -> local (n, 3)."""
@@ -147,7 +157,12 @@ class PolarAffine:
     def linear_at(self, t: float) -> np.ndarray:
         """(3, 3) float64 ``Q(t) S(t)``."""
         s_t = (1.0 - t) * np.eye(3) + t * self.stretch
-        return rotvec_to_matrix(t * self.rotvec) @ s_t
+        return rodrigues(t * self.rotvec) @ s_t
+
+    @property
+    def principal_stretches(self) -> np.ndarray:
+        """(3,) float64 the eigenvalues of ``S``, ascending."""
+        return np.linalg.eigvalsh(self.stretch)
 
     def apply(self, points: np.ndarray, t: float) -> np.ndarray:
         pts = np.asarray(points, dtype=np.float64)
@@ -159,9 +174,18 @@ class PolarAffine:
         out += offset
         return out
 
+    def invert(self, points: np.ndarray, t: float) -> np.ndarray:
+        pts = np.asarray(points, dtype=np.float64)
+        if t == 0.0:
+            return pts.copy()
+        lin = self.linear_at(t)
+        return np.linalg.solve(lin, (pts - self.centre - t * self.translation).T).T + self.centre
+
     def magnitude(self, scale: float) -> float:
-        # the translation moves the shape without deforming it: not counted
-        return float(np.linalg.norm(self.rotvec) + np.linalg.norm(self.stretch - np.eye(3)))
+        """Rotation angle plus the norm of the log principal stretches (the translation
+        moves the shape without deforming it: not counted)."""
+        logs = np.log(np.maximum(self.principal_stretches, 1e-300))
+        return float(np.linalg.norm(self.rotvec) + np.linalg.norm(logs))
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -197,14 +221,11 @@ class Twist:
         if t == 0.0 or self.theta == 0.0:
             return pts.copy()
         loc = self.frame.to_local(pts)
-        ang = loc[:, 1] * (self.theta * t)
-        c = np.cos(ang)
-        s = np.sin(ang)
-        x = loc[:, 0].copy()
-        z = loc[:, 2]
-        loc[:, 0] = x * c + z * s
-        loc[:, 2] = z * c - x * s
+        loc[:, 0], loc[:, 2] = twist_xz(loc[:, 0], loc[:, 1], loc[:, 2], self.theta * t)
         return self.frame.to_world(loc)
+
+    def invert(self, points: np.ndarray, t: float) -> np.ndarray:
+        return self.apply(points, -t)
 
     def magnitude(self, scale: float) -> float:
         return abs(self.theta) * scale
@@ -246,12 +267,16 @@ class Bend:
         if kt == 0.0:
             return pts.copy()
         loc = self.frame.to_local(pts)
-        x = loc[:, 0].copy()
-        y = loc[:, 1].copy()
-        phi = kt * y
-        half = np.sinc(phi / (2.0 * np.pi))  # numpy's sinc is sin(pi u) / (pi u)
-        loc[:, 0] = x * np.cos(phi) + 0.5 * kt * y * y * half * half
-        loc[:, 1] = y * np.sinc(phi / np.pi) - x * np.sin(phi)
+        loc[:, 0], loc[:, 1] = bend_xy(loc[:, 0], loc[:, 1], kt)
+        return self.frame.to_world(loc)
+
+    def invert(self, points: np.ndarray, t: float) -> np.ndarray:
+        pts = np.asarray(points, dtype=np.float64)
+        kt = self.curvature * t
+        if kt == 0.0:
+            return pts.copy()
+        loc = self.frame.to_local(pts)
+        loc[:, 0], loc[:, 1] = bend_xy_inverse(loc[:, 0], loc[:, 1], kt)
         return self.frame.to_world(loc)
 
     def magnitude(self, scale: float) -> float:
@@ -280,6 +305,16 @@ class Composite:
             return out
         for step in self.steps:
             out = step.apply(out, t)
+        return out
+
+    def invert(self, points: np.ndarray, t: float) -> np.ndarray:
+        """The points (n, 3) that ``apply(., t)`` takes to ``points`` (steps undone in
+        reverse order)."""
+        out = np.array(points, dtype=np.float64, copy=True)
+        if t == 0.0:
+            return out
+        for step in reversed(self.steps):
+            out = step.invert(out, t)
         return out
 
     def magnitude(self, scale: float) -> float:

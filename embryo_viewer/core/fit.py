@@ -30,6 +30,7 @@ import numpy as np
 from scipy.linalg import polar
 from scipy.optimize import least_squares
 
+from embryo_viewer.core.basic import bend_xy, rodrigues, twist_xz
 from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.core.rotations import frame_with_axes, matrix_to_rotvec
 from embryo_viewer.errors import FitError
@@ -58,11 +59,10 @@ NFEV = {"start": 8, "start_best": 30, "joint": 100, "polish": 30}
 #: stages; unbounded fits were seen to trade a strong twist against a strong bend for a small
 #: gain in residual, with a wild path.
 MAX_RATE = 0.8
-#: bounds on the affine stretch S - I: principal stretches between about 0.4 and 2.5 per
-#: fitted step, shears below 0.8. Landmarks that leave a direction unconstrained (all of
-#: them near a plane, say) let an unbounded least-squares fit stretch that direction by 8x
-#: and more, which moves every vertex far from it; growth between stages is never that.
-STRETCH_BOUNDS = {"diagonal": (-0.6, 1.5), "shear": (-0.8, 0.8)}
+#: bounds on the affine's principal stretches (the eigenvalues of S), as principal
+#: stretches: real growth between stages stretches an axis 3-10x; beyond these a
+#: direction the landmarks leave unconstrained would be squashed or blown up.
+STRETCH_RANGE = (0.1, 10.0)
 #: orders whose RMS is within max(TIE_REL * best, TIE_ABS * scale) of the best tie
 TIE_REL = 0.5
 TIE_ABS = 1e-6
@@ -120,12 +120,19 @@ class FitResult:
         fits: the fits of every order tried, in :data:`ORDERS` order.
         scale: RMS radius of the source landmarks (model units).
         landmark_residuals: (k,) float64 distances |W'(1) p_i - p'_i| for the best fit.
+        models: the fit of every sequence fitted (the 6 orders and the shorter ones),
+            the candidates of the trajectory's choice
+            (:func:`~embryo_viewer.core.trajectory.choose_trajectory`).
+        source_landmarks, target_landmarks: (k, 3) the landmark pairs fitted.
     """
 
     best: OrderFit
     fits: tuple[OrderFit, ...]
     scale: float
     landmark_residuals: np.ndarray
+    models: tuple[OrderFit, ...] = ()
+    source_landmarks: np.ndarray | None = None
+    target_landmarks: np.ndarray | None = None
 
     @property
     def order(self) -> tuple[str, ...]:
@@ -198,39 +205,28 @@ def validate_landmarks(
 # points are (B, k, 3), so that a finite-difference Jacobian is one call.
 
 
-#: [k]x from k (3,): the rows of the flattened 3x3 matrix as entries of k, and their signs
-_CROSS_IDX = np.array([0, 2, 1, 2, 0, 0, 1, 0, 0])
-_CROSS_SIGN = np.array([0.0, -1.0, 1.0, 1.0, 0.0, -1.0, -1.0, 1.0, 0.0])
+# affine parameters: translation d (3), rotation vector q (3) of Q, rotation vector u (3)
+# of the stretch's principal axes U, log principal stretches l (3):
+# L = Q S, S = U diag(exp(l)) U^T. Bounds on l are bounds on the principal stretches.
 
 
-def _rodrigues_batch(r: np.ndarray) -> np.ndarray:
-    """(B, 3) rotation vectors -> (B, 3, 3) matrices (exact identity at zero)."""
-    theta = np.sqrt(np.einsum("bi,bi->b", r, r))
-    safe = np.where(theta > 0.0, theta, 1.0)
-    k = r / safe[:, None]
-    s, c = np.sin(theta), np.cos(theta)
-    # R = c I + s [k]x + (1 - c) k k^T
-    cross = ((s[:, None] * k)[:, _CROSS_IDX] * _CROSS_SIGN).reshape(-1, 3, 3)
-    out = (1.0 - c)[:, None, None] * (k[:, :, None] * k[:, None, :]) + cross
-    out += c[:, None, None] * np.eye(3)
-    return out
-
-
-# affine parameters: translation d (3), rotation vector q (3), stretch S - I as
-# (s00, s11, s22, s01, s02, s12) (6); L = rot(q) S
-_SYM = np.array([[0, 3, 4], [3, 1, 5], [4, 5, 2]])
-_PEN_W = np.array([1.0, 1.0, 1.0, 1.0, 1.0, 1.0, np.sqrt(2), np.sqrt(2), np.sqrt(2)])
+def _stretch(p: np.ndarray) -> np.ndarray:
+    """p (B, 12) -> S (B, 3, 3) = U diag(exp(l)) U^T."""
+    u = rodrigues(p[:, 6:9])
+    return (u * np.exp(p[:, 9:12])[:, None, :]) @ u.transpose(0, 2, 1)
 
 
 def _affine_linear(p: np.ndarray) -> np.ndarray:
-    """p (B, 12) -> L (B, 3, 3) = rot(q) (I + sym(s))."""
-    stretch = np.eye(3)[None] + p[:, 6:12][:, _SYM]
-    return _rodrigues_batch(p[:, 3:6]) @ stretch
+    """p (B, 12) -> L (B, 3, 3) = rot(q) S."""
+    return rodrigues(p[:, 3:6]) @ _stretch(p)
 
 
-def _affine_apply(p: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """p (B, 12), x (B, k, 3) -> (B, k, 3), centres (B, 3)."""
-    centre = x.mean(axis=1)
+def _affine_apply(
+    p: np.ndarray, x: np.ndarray, k: int | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """p (B, 12), x (B, n, 3) -> (B, n, 3), centres (B, 3): the centre is the mean of
+    the first ``k`` points (the landmarks; all when None)."""
+    centre = x[:, :k].mean(axis=1)
     lin = _affine_linear(p)
     xc = x - centre[:, None, :]
     out = xc @ lin.transpose(0, 2, 1) + (centre + p[:, :3])[:, None, :]
@@ -238,7 +234,7 @@ def _affine_apply(p: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]
 
 
 def _local(p: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    m = _rodrigues_batch(p[:, 3:6])
+    m = rodrigues(p[:, 3:6])
     return (x - p[:, None, :3]) @ m, m
 
 
@@ -246,57 +242,39 @@ def _world(loc: np.ndarray, m: np.ndarray, p: np.ndarray) -> np.ndarray:
     return loc @ m.transpose(0, 2, 1) + p[:, None, :3]
 
 
-def _twist_apply(p: np.ndarray, x: np.ndarray) -> np.ndarray:
-    loc, m = _local(p, x)
-    ang = loc[..., 1] * p[:, 6:7]
-    c, s = np.cos(ang), np.sin(ang)
-    out = np.stack(
-        [loc[..., 0] * c + loc[..., 2] * s, loc[..., 1], loc[..., 2] * c - loc[..., 0] * s], axis=-1
-    )
+def _twist_local(p: np.ndarray, loc: np.ndarray, m: np.ndarray) -> np.ndarray:
+    out = loc.copy()
+    out[..., 0], out[..., 2] = twist_xz(loc[..., 0], loc[..., 1], loc[..., 2], p[:, 6:7])
     return _world(out, m, p)
-
-
-def _bend_apply(p: np.ndarray, x: np.ndarray) -> np.ndarray:
-    return _bend_local(p, *_local(p, x))
 
 
 def _bend_local(p: np.ndarray, loc: np.ndarray, m: np.ndarray) -> np.ndarray:
-    """The bend of points given in its frame: ``loc`` (B, k, 3), ``m`` (B, 3, 3)."""
-    k = p[:, 6:7]
-    y = loc[..., 1]
-    phi = k * y
-    half = np.sinc(phi / (2.0 * np.pi))
-    out = np.stack(
-        [
-            loc[..., 0] * np.cos(phi) + 0.5 * k * y * y * half * half,
-            y * np.sinc(phi / np.pi) - loc[..., 0] * np.sin(phi),
-            loc[..., 2],
-        ],
-        axis=-1,
-    )
+    """The bend of points given in its frame: ``loc`` (B, n, 3), ``m`` (B, 3, 3)."""
+    out = loc.copy()
+    out[..., 0], out[..., 1] = bend_xy(loc[..., 0], loc[..., 1], p[:, 6:7])
     return _world(out, m, p)
 
 
-def _stage_apply(kind: str, p: np.ndarray, x: np.ndarray) -> np.ndarray:
+def _stage_apply(kind: str, p: np.ndarray, x: np.ndarray, k: int | None = None) -> np.ndarray:
     if kind == "affine":
-        return _affine_apply(p, x)[0]
+        return _affine_apply(p, x, k)[0]
     if kind == "twist":
-        return _twist_apply(p, x)
-    return _bend_apply(p, x)
+        return _twist_local(p, *_local(p, x))
+    return _bend_local(p, *_local(p, x))
 
 
 def _penalty_groups(order: Sequence[str]) -> list[tuple[np.ndarray, np.ndarray]]:
     """Groups of penalised parameters as (indices, weights).
 
-    Affine: the rotation vector, and the stretch S - I (weights so that the
-    group norm is the Frobenius norm); twist: theta; bend: k. The translation
-    is motion, not deformation, and the rigid frames are free.
+    Affine: the rotation vector, and the log principal stretches; twist: theta;
+    bend: k. The translation is motion, not deformation; the rigid frames and the
+    stretch's axes are free.
     """
     groups, i = [], 0
     for kind in order:
         if kind == "affine":
             groups.append((np.arange(i + 3, i + 6), np.ones(3)))
-            groups.append((np.arange(i + 6, i + 12), _PEN_W[3:]))
+            groups.append((np.arange(i + 9, i + 12), np.ones(3)))
         else:
             groups.append((np.array([i + 6]), np.ones(1)))
         i += _NPARAM[kind]
@@ -316,29 +294,42 @@ def _split(order: Sequence[str], params: np.ndarray) -> list[np.ndarray]:
     return out
 
 
-#: a bend must keep its axis outside the landmarks: k x_local <= FOLD_LIMIT for every
-#: landmark entering it (beyond 1 the surface would fold through the axis)
-FOLD_LIMIT = 0.6
+#: a bend keeps every point of the shape (the mesh's sample and the landmarks) within
+#: |k x_local| <= BEND_LIMIT of its axis line, on both sides: the bend's own stretch
+#: along the axis, 1 - k x, stays within [0.4, 1.6] (at k x = 1 the surface would fold
+#: through the axis; far on the other side a bend acts as a large stretch, which is
+#: the affine's to give)
+BEND_LIMIT = 0.6
+#: a bend or a twist sweeps at most this angle (radians) over the shape's extent
+#: along its axis
+MAX_SWEEP = np.pi
 FOLD_WEIGHT = 10.0
 
 
-def _forward_with_folds(
-    order: Sequence[str], params: np.ndarray, x: np.ndarray
+def _limits(
+    order: Sequence[str], params: np.ndarray, x: np.ndarray, k: int
 ) -> tuple[np.ndarray, np.ndarray]:
-    """params (B, n), x (k, 3) -> (B, k, 3) points after all stages at t = 1, and
-    (B, k * n_bends) residuals that grow when a bend's axis comes closer to the
-    landmarks than 1 / (FOLD_LIMIT k)."""
+    """params (B, n), x (k + m, 3) landmarks then shape sample -> (B, k, 3) landmarks
+    after all stages at t = 1, and (B, f) residuals that grow when a bend or a twist
+    leaves its limits over the shape (:data:`BEND_LIMIT`, :data:`MAX_SWEEP`)."""
     cur = np.broadcast_to(x, (len(params), *x.shape))
-    folds = []
+    limits = []
     for kind, p in zip(order, _split(order, params), strict=True):
-        if kind == "bend":  # the fold residual and the bend from one change of frame
-            loc, m = _local(p, cur)
-            folds.append(FOLD_WEIGHT * np.maximum(p[:, 6:7] * loc[..., 0] - FOLD_LIMIT, 0.0))
+        if kind == "affine":
+            cur = _affine_apply(p, cur, k)[0]
+            continue
+        loc, m = _local(p, cur)
+        rate = p[:, 6:7]
+        span = loc[..., 1].max(axis=1, keepdims=True) - loc[..., 1].min(axis=1, keepdims=True)
+        limits.append(FOLD_WEIGHT * np.maximum(np.abs(rate) * span - MAX_SWEEP, 0.0))
+        if kind == "bend":  # the limits and the bend from one change of frame
+            kx = rate * loc[..., 0]
+            limits.append(FOLD_WEIGHT * np.maximum(np.abs(kx) - BEND_LIMIT, 0.0))
             cur = _bend_local(p, loc, m)
         else:
-            cur = _stage_apply(kind, p, cur)
+            cur = _twist_local(p, loc, m)
     empty = np.zeros((len(params), 0))
-    return cur, np.concatenate(folds, axis=1) if folds else empty
+    return cur[:, :k], np.concatenate(limits, axis=1) if limits else empty
 
 
 class _Problem:
@@ -351,16 +342,19 @@ class _Problem:
         y: np.ndarray,
         penalty: float,
         align: bool = False,
+        shape: np.ndarray | None = None,
     ) -> None:
         self.order = tuple(order)
         self.x, self.y = x, y
+        self.k = len(x)
+        self.pts = x if shape is None or len(shape) == 0 else np.concatenate([x, shape])
         self.penalty = penalty
         self.align = align
         self.groups = _penalty_groups(self.order)
         self.n = sum(_NPARAM[k] for k in self.order)
 
     def _landmark_residual(self, params: np.ndarray) -> np.ndarray:
-        z, folds = _forward_with_folds(self.order, params, self.x)  # (B, k, 3), (B, f)
+        z, folds = _limits(self.order, params, self.pts, self.k)  # (B, k, 3), (B, f)
         if self.align:  # residual after the best affine map (for staged inits)
             a = np.concatenate([z, np.ones((*z.shape[:2], 1))], axis=2)
             sol = np.linalg.lstsq(a[0], self.y, rcond=None)[0] if len(a) == 1 else None
@@ -409,16 +403,15 @@ class _Problem:
         return np.vstack([jl, self._penalty_jac(p)])
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        """Twist rate and curvature within +-MAX_RATE (normalised units), the affine stretch
-        within :data:`STRETCH_BOUNDS`; the rest free."""
+        """Twist rate and curvature within +-MAX_RATE (normalised units), the affine's
+        principal stretches within :data:`STRETCH_RANGE`; the rest free."""
         lo, hi = np.full(self.n, -np.inf), np.full(self.n, np.inf)
         i = 0
         for kind in self.order:
             if kind != "affine":
                 lo[i + 6], hi[i + 6] = -MAX_RATE, MAX_RATE
             else:
-                lo[i + 6 : i + 9], hi[i + 6 : i + 9] = STRETCH_BOUNDS["diagonal"]
-                lo[i + 9 : i + 12], hi[i + 9 : i + 12] = STRETCH_BOUNDS["shear"]
+                lo[i + 9 : i + 12], hi[i + 9 : i + 12] = np.log(STRETCH_RANGE)
             i += _NPARAM[kind]
         return lo, hi
 
@@ -458,12 +451,16 @@ def _best_affine(x: np.ndarray, y: np.ndarray, rigid: bool) -> np.ndarray:
         d = np.sign(np.linalg.det(u @ vt)) or 1.0
         lin = (u @ np.diag([1.0, 1.0, d]) @ vt).T
     q, stretch = polar(lin, side="right")
-    sm = stretch - np.eye(3)
-    sym = [sm[0, 0], sm[1, 1], sm[2, 2], sm[0, 1], sm[0, 2], sm[1, 2]]
-    return np.concatenate([cy - cx, matrix_to_rotvec(q), sym])
+    w, u = np.linalg.eigh(stretch)
+    if np.linalg.det(u) < 0:
+        u[:, 0] = -u[:, 0]
+    logs = np.log(np.clip(w, *STRETCH_RANGE))
+    return np.concatenate([cy - cx, matrix_to_rotvec(q), matrix_to_rotvec(u), logs])
 
 
-def _init_nonlinear(kind: str, x: np.ndarray, y: np.ndarray, align: bool) -> np.ndarray:
+def _init_nonlinear(
+    kind: str, x: np.ndarray, y: np.ndarray, align: bool, shape: np.ndarray
+) -> np.ndarray:
     """Best starting parameters for a twist or bend stage from several axes."""
     centre = x.mean(axis=0)
     _, _, axes = np.linalg.svd(x - centre)  # principal directions, rows
@@ -473,7 +470,7 @@ def _init_nonlinear(kind: str, x: np.ndarray, y: np.ndarray, align: bool) -> np.
             frames.append(frame_with_axes(axes[i]))
         else:
             frames.extend(frame_with_axes(axes[i], axes[j]) for j in range(3) if j != i)
-    prob = _Problem((kind,), x, y, PENALTY, align=align)
+    prob = _Problem((kind,), x, y, PENALTY, align=align, shape=shape)
     best, best_cost = None, np.inf
     # a few iterations from every start, then the best start is followed further
     for rv in frames:
@@ -490,6 +487,7 @@ def _staged_init(
     x: np.ndarray,
     y: np.ndarray,
     rigid_affine: bool,
+    shape: np.ndarray,
     cache: dict[tuple, np.ndarray] | None = None,
 ) -> np.ndarray:
     """Parameters for each stage, each fitted on what the previous ones left.
@@ -498,21 +496,22 @@ def _staged_init(
     stages before it (the same input) and the same need for alignment.
     """
     params: list[np.ndarray] = []
-    cur = x
+    k = len(x)
+    cur = np.concatenate([x, shape])
     for pos, kind in enumerate(order):
         if kind == "affine":
-            p = _best_affine(cur, y, rigid=rigid_affine)
+            p = _best_affine(cur[:k], y, rigid=rigid_affine)
         else:
             align = "affine" in order[pos + 1 :]
             key = (tuple(order[: pos + 1]), align, rigid_affine and "affine" in order[:pos])
             if cache is not None and key in cache:
                 p = cache[key]
             else:
-                p = _init_nonlinear(kind, cur, y, align=align)
+                p = _init_nonlinear(kind, cur[:k], y, align=align, shape=cur[k:])
                 if cache is not None:
                     cache[key] = p
         params.append(p)
-        cur = _stage_apply(kind, p[None], cur[None])[0]
+        cur = _stage_apply(kind, p[None], cur[None], k)[0]
     return np.concatenate(params)
 
 
@@ -525,21 +524,15 @@ def _to_world(
     for kind, p in zip(order, _split(order, params[None]), strict=True):
         if kind == "affine":
             nxt, centre = _affine_apply(p, cur)
-            stretch = np.eye(3) + p[0, 6:12][_SYM]
-            if np.linalg.eigvalsh(stretch)[0] <= 0.0:
-                raise FitError(
-                    f"the fitted affine part has det = {np.linalg.det(stretch):.3g} <= 0 (a "
-                    "reflection or a flat map); check that the target landmarks are not "
-                    "mirrored or coplanar"
-                )
+            stretch = _stretch(p)[0]
             steps.append(
                 PolarAffine(mean + scale * centre[0], scale * p[0, :3], p[0, 3:6], stretch)
             )
         elif kind == "twist":
-            nxt = _twist_apply(p, cur)
+            nxt = _stage_apply(kind, p, cur)
             steps.append(Twist(Frame(mean + scale * p[0, :3], p[0, 3:6]), p[0, 6] / scale))
         else:
-            nxt = _bend_apply(p, cur)
+            nxt = _stage_apply(kind, p, cur)
             steps.append(Bend(Frame(mean + scale * p[0, :3], p[0, 3:6]), p[0, 6] / scale))
         cur = nxt
     return Composite(tuple(steps))
@@ -553,23 +546,26 @@ def _fit_model(
     scale: float,
     src: np.ndarray,
     dst: np.ndarray,
+    shape: np.ndarray,
     cache: dict[tuple, np.ndarray] | None = None,
 ) -> OrderFit:
-    """Fit one sequence of 1 to 3 stages (normalised x -> y); report in world units."""
-    prob = _Problem(model, x, y, PENALTY)
+    """Fit one sequence of 1 to 3 stages (normalised x -> y, within the limits over
+    the normalised ``shape`` (m, 3)); report in world units."""
+    prob = _Problem(model, x, y, PENALTY, shape=shape)
     best_p, best_cost = None, np.inf
     # the rigid variant of the affine start leaves more to the twist and the bend;
     # it only makes a difference when the affine stage comes first
     variants = (False, True) if model[0] == "affine" and len(model) > 1 else (False,)
     for rigid in variants:
-        p0 = _staged_init(model, x, y, rigid_affine=rigid, cache=cache)
+        p0 = _staged_init(model, x, y, rigid_affine=rigid, shape=shape, cache=cache)
         p = prob.solve(p0, max_nfev=NFEV["joint"])
         cost = float(np.sum(prob.fun(p) ** 2))
         if cost < best_cost:
             best_p, best_cost = p, cost
     assert best_p is not None
     # polish: a much weaker penalty removes its bias on the residual
-    best_p = _Problem(model, x, y, PENALTY * 1e-3).solve(best_p, max_nfev=NFEV["polish"])
+    polish = _Problem(model, x, y, PENALTY * 1e-3, shape=shape)
+    best_p = polish.solve(best_p, max_nfev=NFEV["polish"])
     try:
         comp = _to_world(model, best_p, x, mean, scale)
     except FitError as exc:
@@ -611,14 +607,19 @@ def _is_subsequence(model: tuple[str, ...], order: tuple[str, ...]) -> bool:
 
 
 def _choose(fits: Sequence[OrderFit], scale: float) -> OrderFit | None:
-    """Lowest RMS; within the tie tolerance, fewest active stages, then least deformation."""
+    """Lowest RMS; within the tie tolerance, least deformation (plus the landmarks'
+    path), then fewest active stages.
+
+    Least deformation first: with principal stretches free up to 10x, a single affine
+    can come within the band by stretching hard (on the bundled 18 -> 23 limb: RMS
+    0.051, deformation 2.8) where a bend with a twist bends (RMS 0.043, 1.9)."""
     valid = [f for f in fits if f.valid]
     if not valid:
         return None
     best_rms = min(f.rms for f in valid)
     tol = max(TIE_REL * best_rms, TIE_ABS * scale)
     tied = [f for f in valid if f.rms <= best_rms + tol]
-    return min(tied, key=lambda f: (len(f.active), f.magnitude, f.rms))
+    return min(tied, key=lambda f: (f.magnitude, len(f.active), f.rms))
 
 
 def _check_orientation(x: np.ndarray, y: np.ndarray) -> None:
@@ -654,16 +655,45 @@ class _Normalised:
     scale: float
     x: np.ndarray
     y: np.ndarray
+    shape: np.ndarray  # (m, 3) the mesh's sample, normalised like x
 
 
-def _normalise(source: np.ndarray, target: np.ndarray, names: Sequence[str] | None) -> _Normalised:
+def _normalise(
+    source: np.ndarray,
+    target: np.ndarray,
+    names: Sequence[str] | None,
+    shape: np.ndarray | None = None,
+) -> _Normalised:
     src, dst = validate_landmarks(source, target, names)
     mean = src.mean(axis=0)
     scale = float(np.sqrt(np.mean(np.sum((src - mean) ** 2, axis=1))))
     x = (src - mean) / scale
     y = (dst - mean) / scale
     _check_orientation(x, y)
-    return _Normalised(src, dst, mean, scale, x, y)
+    pts = np.zeros((0, 3)) if shape is None else np.asarray(shape, dtype=np.float64)
+    pts = pts.reshape(-1, 3)
+    if not np.isfinite(pts).all():
+        raise FitError("the mesh sample given to the fit has non-finite coordinates")
+    return _Normalised(src, dst, mean, scale, x, y, (pts - mean) / scale)
+
+
+def shape_sample(points: np.ndarray, count: int = 64) -> np.ndarray:
+    """(<= count, 3) float64 points of ``points`` (n, 3) that stand for the whole mesh in
+    the fit's limits: the extreme points along 13 axes (both ways), then an even
+    subsample of the rest (deterministic)."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if len(pts) <= count:
+        return pts.copy()
+    dirs = np.array(
+        [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -1, 0], [1, 0, 1], [1, 0, -1],
+         [0, 1, 1], [0, 1, -1], [1, 1, 1], [1, 1, -1], [1, -1, 1], [-1, 1, 1]],
+        dtype=np.float64,
+    )
+    proj = (pts - pts.mean(axis=0)) @ dirs.T
+    picked = np.unique(np.concatenate([proj.argmax(axis=0), proj.argmin(axis=0)]))
+    rest = np.setdiff1d(np.arange(len(pts)), picked)
+    extra = rest[np.linspace(0, len(rest) - 1, max(count - len(picked), 0)).astype(np.int64)]
+    return pts[np.concatenate([picked, extra])]
 
 
 def _fit_models(
@@ -685,7 +715,7 @@ def _fit_models(
             for m, f in model_fits.items()
         ):
             model_fits[model] = _fit_model(
-                model, lm.x, lm.y, lm.mean, lm.scale, lm.src, lm.dst, cache
+                model, lm.x, lm.y, lm.mean, lm.scale, lm.src, lm.dst, lm.shape, cache
             )
         if progress is not None:
             progress(model)
@@ -705,7 +735,10 @@ def _combine(lm: _Normalised, model_fits: dict[tuple[str, ...], OrderFit]) -> Fi
         raise FitError(fits[0].message)
     assert best.deformation is not None
     res = best.deformation.apply(lm.src, 1.0) - lm.dst
-    return FitResult(best, tuple(fits), lm.scale, np.sqrt(np.sum(res * res, axis=1)))
+    models = tuple(f for m, f in sorted(model_fits.items(), key=lambda kv: MODELS.index(kv[0])))
+    return FitResult(
+        best, tuple(fits), lm.scale, np.sqrt(np.sum(res * res, axis=1)), models, lm.src, lm.dst
+    )
 
 
 def fit_landmarks(
@@ -714,6 +747,7 @@ def fit_landmarks(
     names: Sequence[str] | None = None,
     progress: ProgressFn | None = None,
     should_stop: Callable[[], bool] | None = None,
+    shape: np.ndarray | None = None,
 ) -> FitResult:
     """Fit W' to landmark pairs in every order and keep the best.
 
@@ -728,12 +762,14 @@ def fit_landmarks(
         names: k landmark names for error messages.
         progress: called as ``progress(done, total, message)`` after each model.
         should_stop: polled between models; True raises :class:`FitCancelled`.
+        shape: (m, 3) float64 points standing for the mesh (:func:`shape_sample`): a
+            bend's and a twist's limits hold over them too, not only at the landmarks.
 
     Raises:
         FitError: bad landmarks (see :func:`validate_landmarks`) or no order
             with a valid affine part (det <= 0 everywhere).
     """
-    lm = _normalise(source, target, names)
+    lm = _normalise(source, target, names, shape)
     count = [0]
 
     def report(model: tuple[str, ...]) -> None:
@@ -752,14 +788,18 @@ MODEL_GROUPS: tuple[tuple[tuple[str, ...], ...], ...] = tuple(
 
 
 def fit_model_group(
-    source: np.ndarray, target: np.ndarray, names: Sequence[str] | None, group: int
+    source: np.ndarray,
+    target: np.ndarray,
+    names: Sequence[str] | None,
+    group: int,
+    shape: np.ndarray | None = None,
 ) -> dict[tuple[str, ...], OrderFit]:
     """The fits of the models of ``MODEL_GROUPS[group]``, for :func:`combine_model_groups`.
 
     ``fit_landmarks`` split in independent parts (to run on several processes);
     the combined result is the same as ``fit_landmarks``'s.
     """
-    return _fit_models(_normalise(source, target, names), MODEL_GROUPS[group])
+    return _fit_models(_normalise(source, target, names, shape), MODEL_GROUPS[group])
 
 
 def combine_model_groups(

@@ -1,14 +1,17 @@
-"""The morph W(t): the fitted trajectory and the linear baseline (METHOD.md §3).
+"""The morph W(t): the fitted trajectory, the linear baseline and ARAP (METHOD.md §3).
 
 For a vertex ``v`` of the source with target position ``h_v = H(W'(1) v)``::
 
-    proposed:  W(t) v = W'(t) v + t (h_v - W'(1) v)
+    proposed:  W(t) v = W'(t) v + t (h_v - W'(1) v)        (additive correction)
+           or  W(t) v = W'(t)(v + t (W'(1)^-1 h_v - v))    (correction with the body)
     linear:    W(t) v = (1 - t) v + t h_v
+    arap:      as-rigid-as-possible interpolation of V to H (:mod:`arap`)
 
-so ``W(0) = V`` and ``W(1) = H`` for both. All solving happens when the morph
-is built; :meth:`Morph.evaluate` only applies W'(t) (through a
-:class:`~embryo_viewer.core.warp_eval.WarpEvaluator`), cheap enough to follow
-a slider. A Morph keeps work buffers: use one Morph from one thread at a time.
+so ``W(0) = V`` and ``W(1) = H`` for all. The proposed W' and form are chosen by the
+criterion among the fitted sequences and the identity
+(:func:`~embryo_viewer.core.trajectory.choose_trajectory`). All solving happens when
+the morph is built; :meth:`Morph.evaluate` is cheap enough to follow a slider. A
+Morph keeps work buffers: use one Morph from one thread at a time.
 
 When the target shares the source's connectivity, ``h_v = V'_v``; a target
 with its own connectivity (or any project with partitions) goes through
@@ -22,17 +25,25 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from embryo_viewer.core.arap import ArapInterpolator
 from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
-from embryo_viewer.core.fit import FitResult, fit_landmarks
+from embryo_viewer.core.fit import FitResult, fit_landmarks, shape_sample
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.partitioned import PartitionedMorph, PartitionSpec, build_partitioned_morphs
-from embryo_viewer.core.warp_eval import WarpEvaluator
+from embryo_viewer.core.trajectory import (
+    CORRECTIONS,
+    LINEAR,
+    Choice,
+    Trajectory,
+    TrajectoryEvaluator,
+    choose_trajectory,
+)
 from embryo_viewer.errors import InputError
 
 __all__ = ["METHODS", "Morph", "build_morphs", "correspondence"]
 
-METHODS = ("linear", "proposed")
+METHODS = ("linear", "proposed", "arap")
 
 
 def correspondence(source: Mesh, target: Mesh) -> np.ndarray:
@@ -60,8 +71,12 @@ class Morph:
         method: "linear" or "proposed".
         V: (n, 3) float64 source positions.
         H: (n, 3) float64 target position of each source vertex.
-        warp: the fitted W' (proposed only).
+        warp: the W' the proposed W(t) follows (None: the identity, when the
+            criterion chose the linear morph, or for "linear").
         fit: the fitting result (proposed only).
+        form: the correction's form ("additive" or "body", see
+            :mod:`~embryo_viewer.core.trajectory`).
+        choice: how the trajectory was chosen (proposed only; None when given).
     """
 
     method: str
@@ -69,40 +84,49 @@ class Morph:
     H: np.ndarray
     warp: Composite | None = None
     fit: FitResult | None = None
+    form: str = "additive"
+    choice: Choice | None = None
+    faces: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {self.method!r}")
-        if self.method == "proposed":
-            if self.warp is None:
-                raise ValueError("the proposed method needs a fitted warp")
-            residual = self.H - self.warp.apply(self.V, 1.0)
+        if self.method == "proposed" and self.warp is None and self.choice is None:
+            raise ValueError("the proposed method needs a fitted warp or a choice")
+        if self.method == "arap":
+            if self.faces is None:
+                raise ValueError("the arap method needs the triangles")
+            object.__setattr__(self, "trajectory", None)
+            object.__setattr__(self, "_evaluator", None)
+            return
+        if self.method == "linear":
+            traj = LINEAR
+        elif self.choice is not None:
+            traj = self.choice.chosen
+            object.__setattr__(self, "warp", traj.warp)
+            object.__setattr__(self, "form", traj.form)
         else:
-            residual = self.H - self.V
-        residual.setflags(write=False)
-        object.__setattr__(self, "_residual", residual)
-        evaluator = WarpEvaluator(self.warp, self.V) if self.warp is not None else None
-        object.__setattr__(self, "_evaluator", evaluator)
+            traj = Trajectory(self.warp, self.form, "given")
+        object.__setattr__(self, "trajectory", traj)
+        ev = TrajectoryEvaluator(traj, self.V, self.H, self.faces)
+        object.__setattr__(self, "_evaluator", ev)
 
     @property
     def residual(self) -> np.ndarray:
-        """(n, 3) float64 the part moved linearly: ``H - W'(1) V`` (or ``H - V``)."""
-        return self._residual  # type: ignore[attr-defined]
+        """(n, 3) float64 the correction: ``H - W'(1) V`` (additive, or ``H - V``), or
+        ``W'(1)^-1 H - V`` (body); ``H - V`` for arap."""
+        if self.method == "arap":
+            return self.H - self.V
+        return self._evaluator.correction  # type: ignore[attr-defined]
 
     def evaluate(self, t: float) -> np.ndarray:
         """Positions (n, 3) float64 at time ``t`` (exactly V at 0 and H at 1)."""
-        t = float(t)
-        if t == 0.0:
-            return np.array(self.V)
-        if t == 1.0:
-            return np.array(self.H)
-        if self.method == "linear":
-            res = self.residual * t
-            res += self.V
-            return res
-        res = self._evaluator(t)  # type: ignore[attr-defined]
-        res += t * self.residual
-        return res
+        ev = self._evaluator  # type: ignore[attr-defined]
+        if ev is None:  # arap: factorised when first asked for
+            assert self.faces is not None
+            ev = ArapInterpolator(self.V, self.H, self.faces)
+            object.__setattr__(self, "_evaluator", ev)
+        return ev(t)
 
     def evaluate_criterion(
         self,
@@ -126,6 +150,7 @@ def build_morphs(
     progress: Callable[[int, int, str], None] | None = None,
     partitions: PartitionSpec | None = None,
     mend_folds: bool = False,
+    correction: str = "auto",
 ) -> dict[str, Morph | PartitionedMorph]:
     """Build the requested morphs of ``source`` onto ``target``.
 
@@ -133,6 +158,8 @@ def build_morphs(
     and one W'. Otherwise the whole method: per-partition W', harmonic-map
     correspondence, averaging at the junctions (:mod:`partitioned`); there
     ``mend_folds`` mends the pleats too (slower; H = V' has none to mend).
+    ``correction`` ("auto", "additive" or "body") is the form of the correction the
+    proposed trajectory may take (:func:`~embryo_viewer.core.trajectory.choose_trajectory`).
 
     Raises:
         InputError: bad partitions, or landmarks that cannot be fitted (FitError).
@@ -140,8 +167,13 @@ def build_morphs(
     for method in methods:
         if method not in METHODS:
             raise InputError(f"unknown method {method!r}; choose from {', '.join(METHODS)}")
+    if correction not in CORRECTIONS:
+        raise InputError(
+            f"unknown correction {correction!r}; choose from {', '.join(CORRECTIONS)}"
+        )
     if partitions is not None or not source.same_connectivity(target):
-        return dict(
+        inner = [m for m in methods if m != "arap"] or ["linear"]
+        built: dict[str, Morph | PartitionedMorph] = dict(
             build_partitioned_morphs(
                 source,
                 target,
@@ -149,17 +181,35 @@ def build_morphs(
                 landmarks_target,
                 names,
                 partitions,
-                methods,
+                inner,
                 progress,
                 mend_folds,
+                correction,
             )
         )
+        if "arap" in methods:
+            H = next(iter(built.values())).H
+            built["arap"] = Morph("arap", np.array(source.V), H, faces=source.F)
+        return {m: built[m] for m in methods}
     h = correspondence(source, target)
     out: dict[str, Morph | PartitionedMorph] = {}
     for method in methods:
         if method == "linear":
             out[method] = Morph("linear", np.array(source.V), h)
+        elif method == "arap":
+            out[method] = Morph("arap", np.array(source.V), h, faces=source.F)
         else:
-            fit = fit_landmarks(landmarks_source, landmarks_target, names, progress=progress)
-            out[method] = Morph("proposed", np.array(source.V), h, fit.deformation, fit)
+            fit = fit_landmarks(
+                landmarks_source,
+                landmarks_target,
+                names,
+                progress=progress,
+                shape=shape_sample(source.V),
+            )
+            choice = choose_trajectory(
+                source.V, h, source.edges, fit, source.F, CORRECTIONS[correction]
+            )
+            out[method] = Morph(
+                "proposed", np.array(source.V), h, fit=fit, choice=choice, faces=source.F
+            )
     return out

@@ -37,6 +37,7 @@ from embryo_viewer.core.fit import (
     combine_model_groups,
     fit_landmarks,
     fit_model_group,
+    shape_sample,
 )
 from embryo_viewer.core.harmonic import boundary_loop
 from embryo_viewer.core.junctions import match_boundaries
@@ -56,6 +57,25 @@ from embryo_viewer.core.partitions import (
     submesh,
 )
 from embryo_viewer.core.quality import folded_on
+from embryo_viewer.core.trajectory import (
+    CORRECTIONS,
+    LINEAR,
+    SAMPLE_STEPS,
+    Choice,
+    Scored,
+    Trajectory,
+    TrajectoryEvaluator,
+    _with_path,
+    candidates_of,
+    explain,
+    rank,
+    reference_of,
+    report,
+    sample_edges,
+    score,
+    shortlist,
+    with_arap,
+)
 from embryo_viewer.core.warp_eval import WarpEvaluator
 from embryo_viewer.errors import FitError, InputError
 
@@ -196,8 +216,14 @@ class _Piece:
     fit: FitResult | None
     fit_scope: str
     correspondence: Correspondence | None
-    evaluator: WarpEvaluator | None = None
-    residual: np.ndarray | None = None
+    evaluator: TrajectoryEvaluator | None = None
+    choice: Choice | None = None
+    faces: np.ndarray | None = None  # (f, 3) the piece's triangles, in verts' indices
+
+    @property
+    def residual(self) -> np.ndarray | None:
+        """(k, 3) the proposed trajectory's correction (see :mod:`trajectory`)."""
+        return None if self.evaluator is None else self.evaluator.correction
 
 
 class PartitionedMorph:
@@ -215,18 +241,25 @@ class PartitionedMorph:
         self.pieces = pieces
         self.spec = spec
         self.H, self.counts = _junction_mean(len(self.V), pieces, {p.pid: p.H for p in pieces})
-        for p in pieces:
-            if method == "proposed" and p.warp is not None:
-                Vp = self.V[p.verts]
-                p.evaluator = WarpEvaluator(p.warp, Vp)
-                p.residual = p.H - p.warp.apply(Vp, 1.0)
+        if method == "proposed":
+            pieces = [replace(p) for p in pieces]  # the evaluators are this morph's own
+            for p in pieces:
+                traj = p.choice.chosen if p.choice is not None else LINEAR
+                p.evaluator = TrajectoryEvaluator(traj, self.V[p.verts], p.H, p.faces)
+            self.pieces = pieces
         largest = max(pieces, key=lambda p: len(p.verts))
         self.fit = largest.fit if method == "proposed" else None
         self.warp = largest.warp if method == "proposed" else None
+        self.choice = largest.choice if method == "proposed" else None
 
     @property
     def fits(self) -> dict[str, FitResult | None]:
         return {self.spec.name(p.pid): p.fit for p in self.pieces}
+
+    @property
+    def choices(self) -> dict[str, Choice | None]:
+        """Each partition's trajectory choice, by name."""
+        return {self.spec.name(p.pid): p.choice for p in self.pieces}
 
     def evaluate(self, t: float) -> np.ndarray:
         """(n, 3) float64 positions at time t (exactly V at 0, H at 1)."""
@@ -239,10 +272,8 @@ class PartitionedMorph:
             return (1.0 - t) * self.V + t * self.H
         acc = np.zeros_like(self.V)
         for p in self.pieces:
-            assert p.evaluator is not None and p.residual is not None
-            pos = p.evaluator(t)
-            pos += t * p.residual
-            acc[p.verts] += pos
+            assert p.evaluator is not None
+            acc[p.verts] += p.evaluator(t)
         acc /= self.counts[:, None]
         return acc
 
@@ -307,8 +338,12 @@ def build_partitioned_morphs(
     methods: Sequence[str] = ("linear", "proposed"),
     progress: Callable[[int, int, str], None] | None = None,
     mend_folds: bool = False,
+    correction: str = "auto",
 ) -> dict[str, PartitionedMorph]:
     """The morphs of ``source`` onto ``target`` (each with its own connectivity).
+
+    ``correction``: the forms of the correction the proposed trajectory may take
+    (:data:`~embryo_viewer.core.trajectory.CORRECTIONS`).
 
     ``mend_folds``: mend the pleats too (triangles folded against a neighbour at
     t = 1; slower, see :func:`_mend_pieces`).
@@ -356,22 +391,27 @@ def build_partitioned_morphs(
     # the fit over all landmarks (the longest, in its independent model groups) first,
     # then the partitions' own fits
     n_groups = len(MODEL_GROUPS) if need_all else 0
-    tasks = [Task(_fit_job, (fit_model_group, src_lm, dst_lm, labels, g)) for g in range(n_groups)]
+    whole_shape = shape_sample(source.V)
+    tasks = [
+        Task(_fit_job, (fit_model_group, src_lm, dst_lm, labels, g, whole_shape))
+        for g in range(n_groups)
+    ]
     tasks += [
         Task(
             _fit_job,
             (
-                fit_landmarks,
+                _fit_partition,
                 src_lm[inside[pid]],
                 dst_lm[inside[pid]],
                 [labels[i] for i in inside[pid]],
+                shape_sample(source.V[np.unique(source.F[spec.source == pid])]),
             ),
         )
         for pid in own
     ]
     n_fits = len(tasks)
     # the fits, the correspondences, their mending, the mending across junctions
-    total = n_fits + 2 * len(ids) + 1
+    total = n_fits + 2 * len(ids) + 2
     steps = [0]
     of_all: list[FitResult | FitError] = []
 
@@ -478,7 +518,9 @@ def build_partitioned_morphs(
             chosen[pid] = (fitted[own.index(pid)], f"{k} landmarks of the partition")
             continue
         if not isinstance(global_fit, FitResult):
-            global_fit = global_fit or _fit_job(fit_landmarks, src_lm, dst_lm, labels)
+            global_fit = global_fit or _fit_job(
+                _fit_partition, src_lm, dst_lm, labels, whole_shape
+            )
             if not isinstance(global_fit, FitResult):
                 raise global_fit
         if pid in own:  # coplanar or degenerate inside the partition
@@ -516,7 +558,155 @@ def build_partitioned_morphs(
     pieces = _mend_pieces(source, target, spec, pieces, mended, reach, step, mend_folds)
     what = "triangles turned over and pleats" if mend_folds else "triangles turned over"
     step(f"{what} mended across junctions")
+    if "proposed" in methods:
+        pieces = _choose_trajectories(source, spec, pieces, CORRECTIONS[correction])
+    step("trajectories chosen by the criterion")
     return {method: PartitionedMorph(method, source.V, pieces, spec) for method in methods}
+
+
+def _fit_partition(
+    src: np.ndarray, dst: np.ndarray, names: Sequence[str], shape: np.ndarray
+) -> FitResult:
+    """:func:`~embryo_viewer.core.fit.fit_landmarks` with the partition's shape sample."""
+    return fit_landmarks(src, dst, names, shape=shape)
+
+
+def _junction_path(
+    traj: Trajectory,
+    V: np.ndarray,
+    H: np.ndarray,
+    faces: np.ndarray,
+    mine: np.ndarray,
+    ts: np.ndarray,
+) -> np.ndarray:
+    """(len(ts), j, 3) the path of the piece's vertices ``mine`` (j,) under ``traj`` (an
+    ARAP form is solved on the whole piece ``V``, ``H``, ``faces``)."""
+    if traj.form == "arap":
+        ev = TrajectoryEvaluator(traj, V, H, faces)
+        return np.stack([ev(t)[mine] for t in ts])
+    ev = TrajectoryEvaluator(traj, V[mine], H[mine])
+    return np.stack([ev(t) for t in ts])
+
+
+def _shortlist_job(
+    V: np.ndarray,
+    H: np.ndarray,
+    interior: np.ndarray,
+    faces: np.ndarray,
+    fit: FitResult | None,
+    forms: Sequence[str],
+    follow: np.ndarray,
+) -> tuple[list[Scored], list[Scored]]:
+    """One piece's candidates scored on its ``interior`` (e, 2) edges (away from every
+    junction), and the best few of them that turn no more ``faces`` over than the
+    trajectory H was mended for, with the paths of its junction vertices ``follow``
+    (run in a worker process)."""
+    if fit is None:
+        return [], [_with_path(Scored(LINEAR, 0.0, 0.0), V, H, faces, follow)]
+    scored = score(V, H, interior, candidates_of(fit, forms))
+    if "arap" in forms:
+        scored += score(V, H, interior, with_arap(rank(scored)), faces)
+    listed = shortlist(V, H, rank(scored), faces, reference_of(fit), SHORTLIST, follow)
+    return scored, listed
+
+
+#: candidates per piece that the joint choice tries (besides the paper's)
+SHORTLIST = 3
+
+
+def _choose_trajectories(
+    source: Mesh, spec: PartitionSpec, pieces: list[_Piece], forms: Sequence[str]
+) -> list[_Piece]:
+    """Each piece with its trajectory chosen by the criterion on the whole morph.
+
+    An edge away from the junctions moves with its piece alone; an edge at a junction
+    follows the mean of its partitions' trajectories. So each piece's candidates are
+    scored on its own interior edges (in the worker processes), and then the pieces'
+    choices are settled together: from each piece's best, one piece at a time takes
+    the shortlisted candidate that keeps the most edges monotone in all, the junction
+    edges counted with the mean paths.
+    """
+    counts = _junction_mean(source.n_vertices, pieces, {p.pid: p.H for p in pieces})[1]
+    shared = counts > 1
+    jobs, subs = [], []
+    piece_faces = []
+    for p in pieces:
+        sub, verts = submesh(source, spec.source == p.pid)
+        assert np.array_equal(verts, p.verts)
+        e = sub.edges
+        interior = sample_edges(e[~shared[verts][e].any(axis=1)])
+        subs.append(len(e[~shared[verts][e].any(axis=1)]))
+        piece_faces.append(sub.F)
+        jobs.append([source.V[p.verts], p.H, interior, sub.F, p.fit, tuple(forms)])
+    # the junction edges, and the paths of their vertices under each shortlisted
+    # candidate (walked in the jobs)
+    junction = sample_edges(source.edges[shared[source.edges].any(axis=1)])
+    jv, jlocal = np.unique(junction, return_inverse=True)
+    jlocal = jlocal.reshape(-1, 2)
+    slot = np.full(source.n_vertices, -1, dtype=np.int64)
+    slot[jv] = np.arange(len(jv))
+    ts = np.arange(SAMPLE_STEPS + 1) / SAMPLE_STEPS
+    where: list[tuple[np.ndarray, np.ndarray]] = []
+    for p, job in zip(pieces, jobs, strict=True):
+        mine = np.flatnonzero(slot[p.verts] >= 0)
+        where.append((mine, slot[p.verts[mine]]))
+        job.append(mine)
+    results = run_jobs(_shortlist_job, [tuple(j) for j in jobs])
+    paths: list[list[np.ndarray]] = []
+    options: list[list[Scored]] = []
+    for (_, listed), job in zip(results, jobs, strict=True):
+        cands = [c for c in listed if not c.refused]
+        options.append(cands)
+        paths.append([c.path if c.path is not None else _junction_path(
+            c.trajectory, job[0], job[1], job[3], job[-1], ts) for c in cands])
+    jcount = np.maximum(np.bincount(np.concatenate([w[1] for w in where]), minlength=len(jv)), 1)
+    n_junction = int(np.count_nonzero(shared[source.edges].any(axis=1)))
+    jscale = n_junction / max(len(junction), 1)
+
+    def total(assign: list[int]) -> float:
+        acc = np.zeros((len(ts), len(jv), 3))
+        for (_, slots), path, a in zip(where, paths, assign, strict=True):
+            acc[:, slots] += path[a]
+        acc /= jcount[None, :, None]
+        lengths = np.linalg.norm(acc[:, jlocal[:, 0]] - acc[:, jlocal[:, 1]], axis=2)
+        rates = np.zeros_like(lengths[1:])
+        np.divide(lengths[1:] - lengths[:-1], lengths[:-1], out=rates, where=lengths[:-1] > 0)
+        mono = (rates.max(axis=0) <= 1e-6) | (rates.min(axis=0) >= -1e-6)
+        inner = sum(
+            c[a].ratio * n for c, a, n in zip(options, assign, subs, strict=True)
+        )
+        return inner + jscale * float(np.count_nonzero(mono))
+
+    assign = [0] * len(pieces)
+    best = total(assign)
+    for _ in range(2):
+        changed = False
+        for i, cands in enumerate(options):
+            for j in range(len(cands)):
+                if j == assign[i]:
+                    continue
+                trial = assign.copy()
+                trial[i] = j
+                value = total(trial)
+                if value > best + 0.5:
+                    best, assign, changed = value, trial, True
+        if not changed:
+            break
+    out = []
+    for p, (scored, listed), cands, a, faces in zip(
+        pieces, results, options, assign, piece_faces, strict=True
+    ):
+        chosen = cands[a]
+        p = replace(p, faces=faces)
+        if not scored:
+            out.append(replace(p, choice=Choice(LINEAR, (), "no fit: the linear morph")))
+            continue
+        reason = explain(chosen, scored)
+        if a:
+            reason += f" (chosen with the junctions over {cands[0].trajectory.label})"
+        out.append(replace(p, choice=Choice(chosen.trajectory, report(chosen, scored, listed),
+                                            reason)))
+    return out
 
 
 def _mend_pieces(

@@ -32,6 +32,7 @@ from embryo_viewer.core.closest import closest_points
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.morph import METHODS, build_morphs
 from embryo_viewer.core.partitioned import PartitionSpec, check_partitions
+from embryo_viewer.core.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.atomic import atomic_write_text
 from embryo_viewer.io.meshes import read_mesh
@@ -121,6 +122,17 @@ class Project:
     def mend_folds(self, value: bool) -> None:
         self.extra["mending"] = {**self.extra.get("mending", {}), "folds": bool(value)}
 
+    @property
+    def correction(self) -> str:
+        """The forms of the correction the proposed trajectory may take
+        (``"trajectory": {"correction": "auto"}`` in the project file; "additive" is the
+        paper's form, see :data:`~embryo_viewer.core.trajectory.CORRECTIONS`)."""
+        return str(self.extra.get("trajectory", {}).get("correction", "auto"))
+
+    @correction.setter
+    def correction(self, value: str) -> None:
+        self.extra["trajectory"] = {**self.extra.get("trajectory", {}), "correction": value}
+
     def build_morphs(
         self,
         methods: Sequence[str] = METHODS,
@@ -140,6 +152,7 @@ class Project:
             progress=progress,
             partitions=self.partitions,
             mend_folds=self.mend_folds,
+            correction=self.correction,
         )
 
     def side_points(self, side: str) -> tuple[np.ndarray, list[int]]:
@@ -275,6 +288,12 @@ def load_project(path: str | os.PathLike[str]) -> Project:
     mending = data.get("mending", {})
     if not isinstance(mending, dict) or not isinstance(mending.get("folds", False), bool):
         raise ProjectError(f"{p}: 'mending' must be an object like {{\"folds\": true}}")
+    trajectory = data.get("trajectory", {})
+    if not isinstance(trajectory, dict) or trajectory.get("correction", "auto") not in CORRECTIONS:
+        raise ProjectError(
+            f"{p}: 'trajectory' must be an object like {{\"correction\": \"auto\"}} with "
+            f"correction one of {', '.join(CORRECTIONS)}"
+        )
     edges = parse_observed_edges(data.get("observed_edges", []), source, str(p))
     spec = None
     if "partitions" in data:

@@ -87,7 +87,7 @@ def test_evaluate_json_and_table(demo_project_path: Path, capsys: pytest.Capture
     assert main(["evaluate", str(demo_project_path), "--steps", "50", "--json"]) == 0
     out = capsys.readouterr().out
     data = json.loads(out)  # exactly one JSON object
-    assert set(data) == {"linear", "proposed"}
+    assert set(data) == {"linear", "proposed", "arap"}
     for method in data.values():
         for key in (
             "monotone_edge_ratio",
@@ -102,6 +102,13 @@ def test_evaluate_json_and_table(demo_project_path: Path, capsys: pytest.Capture
     # the demo is the paper's situation: the proposed path is far more monotone
     assert data["proposed"]["monotone_edge_ratio"] > data["linear"]["monotone_edge_ratio"] + 0.1
     assert data["linear"]["edges"] == load_project(demo_project_path).source.edges.shape[0]
+    # which trajectory the criterion chose, why, and against which candidates
+    chosen = data["proposed"]["trajectory"]["whole mesh"]
+    assert chosen["candidates"][0]["trajectory"] == chosen["chosen"]
+    assert any(c["trajectory"] == "linear" for c in chosen["candidates"])
+    assert "linear" in chosen["reason"]
+    best = max(c["monotone_ratio"] for c in chosen["candidates"] if "refused" not in c)
+    assert chosen["candidates"][0]["monotone_ratio"] >= best - 0.01
 
 
 def test_evaluate_table(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
@@ -125,8 +132,9 @@ def test_evaluate_table(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     out = capsys.readouterr().out
     assert "monotone_edge_ratio" in out and "chosen" in out
     line = next(ln for ln in out.splitlines() if ln.startswith("monotone_edge_ratio"))
-    linear, proposed = (float(v) for v in line.split()[1:])
-    assert proposed == 1.0 and linear < 1.0
+    linear, proposed, arap = (float(v) for v in line.split()[1:])
+    assert proposed == 1.0 and arap == 1.0 and linear < 1.0
+    assert "trajectory chosen by the criterion:" in out
 
 
 def test_fig3_and_fig4_write_pngs(tmp_path: Path, demo_project_path: Path) -> None:

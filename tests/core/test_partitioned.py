@@ -106,7 +106,7 @@ def test_closed_mesh_morphs_with_junction_averaging() -> None:
         for p in prop.pieces:
             k = np.flatnonzero(p.verts == v)
             if len(k):
-                pos = p.evaluator(t)[k[0]] + t * p.residual[k[0]]
+                pos = p.evaluator(t)[k[0]]
                 positions.append(pos)
         np.testing.assert_allclose(P[v], np.mean(positions, axis=0), atol=1e-12)
     np.testing.assert_array_equal(prop.evaluate(0.0), src.V)

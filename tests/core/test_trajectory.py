@@ -1,0 +1,108 @@
+"""The trajectory of the proposed morph: its forms, and its choice by the criterion."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from embryo_viewer.core.arap import ArapInterpolator
+from embryo_viewer.core.criterion import evaluate_trajectory
+from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.morph import build_morphs
+from embryo_viewer.core.trajectory import (
+    LINEAR,
+    Trajectory,
+    TrajectoryEvaluator,
+    choose_trajectory,
+)
+from embryo_viewer.validation import _body
+
+BODY = _body(3, 0.0)
+ROT = Composite((PolarAffine(np.zeros(3), [0.3, 0.0, 0.0], [0.0, 0.2, 1.2], np.eye(3)),))
+
+
+def _ratio(ev: object, mesh: Mesh = BODY) -> float:
+    return evaluate_trajectory(ev, mesh.edges, 100).monotone_edge_ratio  # type: ignore[arg-type]
+
+
+def _slid(P: np.ndarray, amount: float) -> np.ndarray:
+    """P with every vertex slid along the body's surface (about its axis), as a
+    correspondence onto a remeshed target slides it."""
+    ang = amount * np.sin(3.0 * P[:, 1])
+    c, s = np.cos(ang), np.sin(ang)
+    return np.c_[P[:, 0] * c + P[:, 2] * s, P[:, 1], P[:, 2] * c - P[:, 0] * s]
+
+
+@pytest.mark.parametrize("form", ["additive", "body", "arap"])
+def test_every_form_starts_at_V_and_ends_exactly_at_H(form: str) -> None:
+    H = ROT.apply(_slid(BODY.V, 0.05), 1.0)
+    ev = TrajectoryEvaluator(Trajectory(ROT, form, "rot"), BODY.V, H, BODY.F)
+    np.testing.assert_array_equal(ev(0.0), BODY.V)
+    np.testing.assert_array_equal(ev(1.0), H)
+    # and the path reaches its ends continuously
+    np.testing.assert_allclose(ev(1e-9), BODY.V, atol=1e-6)
+    np.testing.assert_allclose(ev(1.0 - 1e-9), H, atol=1e-6)
+
+
+def test_the_body_form_turns_with_a_rotating_body() -> None:
+    """A rotation onto a target whose correspondence slides along the surface: the
+    additive correction (in world coordinates) does not turn with the body and gives
+    constant edges a sign change; carried by the body it does."""
+    H = ROT.apply(_slid(BODY.V, 0.03), 1.0)
+    additive = _ratio(TrajectoryEvaluator(Trajectory(ROT, "additive"), BODY.V, H))
+    body = _ratio(TrajectoryEvaluator(Trajectory(ROT, "body"), BODY.V, H))
+    linear = _ratio(TrajectoryEvaluator(LINEAR, BODY.V, H))
+    assert body > additive + 0.2
+    assert body > linear + 0.5
+
+
+def test_the_choice_is_never_less_monotone_than_linear() -> None:
+    """A W' that has nothing to do with the motion (a strong twist for a plain
+    stretch) loses to the identity: the chosen W(t) is the linear morph."""
+    H = BODY.V * [1.0, 1.8, 1.0]
+    wild = Composite((Twist(Frame([0.0, 0.0, 0.0], [0.0, 0.0, 0.0]), 1.2),))
+    choice = choose_trajectory(
+        BODY.V, H, BODY.edges, None, BODY.F, candidates=[Trajectory(wild, "additive", "wild")]
+    )
+    assert choice.chosen.is_linear
+    lin = next(c for c in choice.candidates if c.trajectory.is_linear)
+    assert all(c.ratio <= lin.ratio for c in choice.candidates)
+    assert "linear" in choice.reason
+
+
+def test_the_fitted_trajectory_wins_where_it_is_more_monotone() -> None:
+    bend = Composite((Bend(Frame([0.0, -2.0, 0.0], [0.0, 0.0, 0.0]), 0.35),))
+    lm = BODY.V[np.linspace(0, BODY.n_vertices - 1, 16).astype(int)]
+    target = Mesh(bend.apply(BODY.V, 1.0), BODY.F)
+    morphs = build_morphs(BODY, target, lm, bend.apply(lm, 1.0))
+    prop, lin = morphs["proposed"], morphs["linear"]
+    assert prop.choice is not None and not prop.choice.chosen.is_linear
+    assert prop.choice.chosen.warp is not None
+    assert _ratio(prop.evaluate) > _ratio(lin.evaluate) + 0.5
+    # what won, and against what, is reported
+    assert prop.choice.candidates[0].trajectory is prop.choice.chosen
+    assert "linear" in prop.choice.reason
+
+
+def test_arap_keeps_a_rigid_rotation_rigid_on_the_whole_path() -> None:
+    H = ROT.apply(BODY.V, 1.0)
+    arap = ArapInterpolator(BODY.V, H, BODY.F)
+    e = BODY.edges
+    length = np.linalg.norm(BODY.V[e[:, 0]] - BODY.V[e[:, 1]], axis=1)
+    for t in (0.2, 0.5, 0.9):
+        P = arap(t)
+        np.testing.assert_allclose(
+            np.linalg.norm(P[e[:, 0]] - P[e[:, 1]], axis=1), length, rtol=1e-9
+        )
+    np.testing.assert_array_equal(arap(1.0), H)
+    # linear interpolation shrinks the same edges on the way
+    assert _ratio(lambda t: (1 - t) * BODY.V + t * H) < 0.1
+
+
+def test_arap_is_a_method_of_build_morphs() -> None:
+    H = ROT.apply(BODY.V, 1.0)
+    lm = BODY.V[np.linspace(0, BODY.n_vertices - 1, 12).astype(int)]
+    morphs = build_morphs(BODY, Mesh(H, BODY.F), lm, ROT.apply(lm, 1.0), methods=("arap",))
+    assert set(morphs) == {"arap"}
+    assert _ratio(morphs["arap"].evaluate) == 1.0
