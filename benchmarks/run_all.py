@@ -74,6 +74,33 @@ def bench_frames() -> list[str]:
     return rows
 
 
+def bench_arap() -> list[str]:
+    """ARAP interpolation against the proposed W(t) on the same whole-embryo mesh, in
+    the same process: the factorisation once, then one frame."""
+    from embryo_viewer.models.embryo import generate_stage
+
+    rows = [
+        "| faces | ARAP factorisation s | ARAP ms/frame | proposed ms/frame | ratio |",
+        "|---:|---:|---:|---:|---:|",
+    ]
+    warp = true_warp()
+    for faces in (30_000, 40_000):
+        mesh = generate_stage(18, faces=faces).mesh
+        V = mesh.V
+        H = warp.apply(V, 1.0)
+        t0 = time.perf_counter()
+        arap = Morph("arap", V, H, faces=mesh.F)
+        arap.evaluate(0.5)
+        factor = time.perf_counter() - t0
+        prop = Morph("proposed", V, H, warp)
+        ta = best_of(lambda: arap.evaluate(0.37), 10)  # noqa: B023
+        tp = best_of(lambda: prop.evaluate(0.37), 10)  # noqa: B023
+        rows.append(
+            f"| {mesh.n_faces:,} | {factor:.2f} | {ta * 1e3:.1f} | {tp * 1e3:.2f} | {ta / tp:.0f} |"
+        )
+    return rows
+
+
 def bench_fit() -> list[str]:
     P = limb_points(18, seed=4)
     Q = true_warp().apply(P, 1.0) + np.random.default_rng(1).normal(0, 0.01, P.shape)
@@ -232,6 +259,8 @@ def main() -> None:
     print(f"## {datetime.date.today().isoformat()}: {machine()}\n")
     print("### Per-frame evaluation of W(t) (limb warp: affine, twist, bend)\n")
     print("\n".join(bench_frames()))
+    print("\n### ARAP interpolation, per frame\n")
+    print("\n".join(bench_arap()))
     print("\n### Fitting and criterion\n")
     print("\n".join(bench_fit() + bench_criterion()))
     print("\n### Harmonic maps and the whole method\n")

@@ -507,7 +507,9 @@ def _staged_init(
             if cache is not None and key in cache:
                 p = cache[key]
             else:
-                p = _init_nonlinear(kind, cur[:k], y, align=align, shape=cur[k:])
+                # the starts see the landmarks only (the mesh's limits are the joint
+                # refinement's: the starts are many and short)
+                p = _init_nonlinear(kind, cur[:k], y, align=align, shape=cur[k:k])
                 if cache is not None:
                     cache[key] = p
         params.append(p)
@@ -677,7 +679,7 @@ def _normalise(
     return _Normalised(src, dst, mean, scale, x, y, (pts - mean) / scale)
 
 
-def shape_sample(points: np.ndarray, count: int = 64) -> np.ndarray:
+def shape_sample(points: np.ndarray, count: int = 32) -> np.ndarray:
     """(<= count, 3) float64 points of ``points`` (n, 3) that stand for the whole mesh in
     the fit's limits: the extreme points along 13 axes (both ways), then an even
     subsample of the rest (deterministic)."""

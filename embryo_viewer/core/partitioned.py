@@ -596,22 +596,24 @@ def _shortlist_job(
     fit: FitResult | None,
     forms: Sequence[str],
     follow: np.ndarray,
+    allowed: int | None = None,
 ) -> tuple[list[Scored], list[Scored]]:
     """One piece's candidates scored on its ``interior`` (e, 2) edges (away from every
     junction), and the best few of them that turn no more ``faces`` over than the
     trajectory H was mended for, with the paths of its junction vertices ``follow``
-    (run in a worker process)."""
+    (run in a worker process). ``allowed``: the triangles the mending left turned
+    over on the reference's path."""
     if fit is None:
         return [], [_with_path(Scored(LINEAR, 0.0, 0.0), V, H, faces, follow)]
     scored = score(V, H, interior, candidates_of(fit, forms))
     if "arap" in forms:
         scored += score(V, H, interior, with_arap(rank(scored)), faces)
-    listed = shortlist(V, H, rank(scored), faces, reference_of(fit), SHORTLIST, follow)
+    listed = shortlist(V, H, rank(scored), faces, reference_of(fit), SHORTLIST, follow, allowed)
     return scored, listed
 
 
 #: candidates per piece that the joint choice tries (besides the paper's)
-SHORTLIST = 3
+SHORTLIST = 2
 
 
 def _choose_trajectories(
@@ -651,6 +653,7 @@ def _choose_trajectories(
         mine = np.flatnonzero(slot[p.verts] >= 0)
         where.append((mine, slot[p.verts[mine]]))
         job.append(mine)
+        job.append(p.correspondence.turned if p.correspondence is not None else None)
     results = run_jobs(_shortlist_job, [tuple(j) for j in jobs])
     paths: list[list[np.ndarray]] = []
     options: list[list[Scored]] = []
@@ -658,7 +661,7 @@ def _choose_trajectories(
         cands = [c for c in listed if not c.refused]
         options.append(cands)
         paths.append([c.path if c.path is not None else _junction_path(
-            c.trajectory, job[0], job[1], job[3], job[-1], ts) for c in cands])
+            c.trajectory, job[0], job[1], job[3], job[-2], ts) for c in cands])
     jcount = np.maximum(np.bincount(np.concatenate([w[1] for w in where]), minlength=len(jv)), 1)
     n_junction = int(np.count_nonzero(shared[source.edges].any(axis=1)))
     jscale = n_junction / max(len(junction), 1)

@@ -67,8 +67,8 @@ RMS_BAND = 0.5
 #: monotone ratios within this of the best are a tie (decided by the preference)
 MONOTONE_TIE = 0.01
 #: edges and steps of the sample the choice is judged on
-SAMPLE_EDGES = 3000
-SAMPLE_STEPS = 50
+SAMPLE_EDGES = 2000
+SAMPLE_STEPS = 40
 #: steps of the flip check
 FLIP_STEPS = 100
 #: the body form is refused where W'(1)^-1 does not bring H back (relative to the
@@ -325,7 +325,7 @@ def rank(scored: Sequence[Scored]) -> list[Scored]:
 
 
 #: at most this many candidates are checked for flips (each a walk over the piece)
-FLIP_CHECKS = 4
+FLIP_CHECKS = 3
 
 
 class _Recorder:
@@ -363,12 +363,34 @@ def _flips(
     H: np.ndarray,
     faces: np.ndarray,
     follow: np.ndarray | None = None,
+    limit: int | None = None,
 ) -> tuple[int, np.ndarray | None]:
-    """The most triangles ``faces`` turned over at a step of ``traj``'s path, and the
-    path of the vertices ``follow`` (see :class:`_Recorder`)."""
+    """The most triangles ``faces`` turned over at a step of ``traj``'s path (as
+    :func:`~embryo_viewer.core.quality.path_triangles` counts them), and the path of
+    the vertices ``follow`` (see :class:`_Recorder`). The walk stops as soon as more
+    than ``limit`` are turned over (the count is then a lower bound)."""
     rec = _Recorder(TrajectoryEvaluator(traj, V, H, faces), follow)
-    flips = path_triangles(rec, faces, FLIP_STEPS, quality=False)[0]
-    return flips, rec.path()
+    if limit is None:
+        return path_triangles(rec, faces, FLIP_STEPS, quality=False)[0], rec.path()
+    P0 = rec(0.0)
+    ref = _normals(P0, faces)
+    tiny = 1e-24 * float(np.ptp(P0, axis=0).max()) ** 4
+    flipped = np.zeros(len(faces), dtype=bool)
+    worst = 0
+    for k in range(1, FLIP_STEPS + 1):
+        n = _normals(rec(k / FLIP_STEPS), faces)
+        ok = np.einsum("ij,ij->i", n, n) > tiny
+        flipped ^= ok & (np.einsum("ij,ij->i", n, ref) <= 0)
+        ref[ok] = n[ok]
+        worst = max(worst, int(np.count_nonzero(flipped)))
+        if worst > limit:
+            return worst, None
+    return worst, rec.path()
+
+
+def _normals(P: np.ndarray, F: np.ndarray) -> np.ndarray:
+    a = P[F[:, 0]]
+    return np.cross(P[F[:, 1]] - a, P[F[:, 2]] - a)
 
 
 def shortlist(
@@ -379,6 +401,7 @@ def shortlist(
     reference: Trajectory | None,
     keep: int = 1,
     follow: np.ndarray | None = None,
+    allowed: int | None = None,
 ) -> list[Scored]:
     """The candidates that may be taken, best first, then the refused ones.
 
@@ -388,37 +411,48 @@ def shortlist(
     when none does, the first that turns no more over than the linear morph or the
     reference (the linear morph is always one). With ``follow`` (j,) the candidates
     that may be taken carry the path of those vertices (``Scored.path``).
+    ``allowed``: the reference's count when known (the mending reports it), else it
+    is walked.
     """
     linear = next((s for s in ranked if s.trajectory.is_linear), None)
     floor = linear.ratio if linear is not None else 0.0
     fair = [s for s in ranked if s.ratio >= floor]
     if faces is None or len(faces) == 0 or reference is None:
         return [_with_path(s, V, H, faces, follow) for s in fair[:keep]]
-    allowed = _flips(reference, V, H, faces)[0]
+    if allowed is None:
+        allowed = _flips(reference, V, H, faces)[0]
     out: list[Scored] = []
     refused: list[Scored] = []
-    counted: dict[int, tuple[int, np.ndarray | None]] = {}
     for cand in fair[:FLIP_CHECKS]:
-        flips, path = _flips(cand.trajectory, V, H, faces, follow)
-        counted[id(cand)] = (flips, path)
+        if _same(cand.trajectory, reference):  # what H was mended for: known
+            out.append(_with_path(cand, V, H, faces, follow))
+            if len(out) >= keep:
+                break
+            continue
+        flips, path = _flips(cand.trajectory, V, H, faces, follow, limit=allowed)
         if flips <= allowed:
             out.append(replace(cand, path=path))
             if len(out) >= keep:
                 break
         else:
-            refused.append(replace(cand, refused=f"turns {flips} triangles over (> {allowed})"))
+            refused.append(replace(cand, refused=f"turns more than {allowed} triangles over"))
     if out:
         return out + refused
     if linear is None:
         return [_with_path(s, V, H, faces, follow) for s in fair[:1]]
-    if id(linear) not in counted:
-        counted[id(linear)] = _flips(linear.trajectory, V, H, faces, follow)
-    worst = max(allowed, counted[id(linear)][0])
-    for cand in fair:
-        if id(cand) in counted and (counted[id(cand)][0] <= worst or cand is linear):
+    worst = max(allowed, _flips(linear.trajectory, V, H, faces)[0])
+    for cand in fair[:FLIP_CHECKS]:
+        if cand is linear:
+            break
+        flips, path = _flips(cand.trajectory, V, H, faces, follow, limit=worst)
+        if flips <= worst:
             rest = [r for r in refused if r.trajectory is not cand.trajectory]
-            return [replace(cand, path=counted[id(cand)][1]), *rest]
-    return [replace(linear, path=counted[id(linear)][1]), *refused]
+            return [replace(cand, path=path), *rest]
+    return [_with_path(linear, V, H, faces, follow), *refused]
+
+
+def _same(a: Trajectory, b: Trajectory) -> bool:
+    return a.form == b.form and a.label.removesuffix(" body") == b.label.removesuffix(" body")
 
 
 def _with_path(

@@ -81,6 +81,11 @@ class Project:
         landmarks: landmark pairs, snapped to their surfaces.
         observed_edges: (q, 2) int64 source vertex pairs for Fig. 4.
         extra: keys of the file that this version does not use (kept on save).
+        partitions: the partition labels and names, as edited.
+        partition_files: per side, the labels file the partitions were read from and
+            its labels as read; a side whose labels are unchanged is saved as a
+            reference to that file (relative to where the project is saved), an
+            edited side inline.
     """
 
     path: Path | None
@@ -92,6 +97,7 @@ class Project:
     observed_edges: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), dtype=np.int64))
     extra: dict[str, Any] = field(default_factory=dict)
     partitions: PartitionSpec | None = None
+    partition_files: dict[str, tuple[Path, np.ndarray]] = field(default_factory=dict)
 
     @property
     def landmark_names(self) -> list[str]:
@@ -296,16 +302,23 @@ def load_project(path: str | os.PathLike[str]) -> Project:
         )
     edges = parse_observed_edges(data.get("observed_edges", []), source, str(p))
     spec = None
+    files: dict[str, tuple[Path, np.ndarray]] = {}
     if "partitions" in data:
         spec = parse_partitions(data["partitions"], p, source, target)
-    known = {"format", "version", "source", "target", "landmarks", "observed_edges"}
+        for side in ("source", "target"):
+            ref = data["partitions"][side]
+            if isinstance(ref, str):
+                f = Path(ref) if Path(ref).is_absolute() else p.parent / ref
+                files[side] = (f.resolve(), getattr(spec, side).copy())
+    # "partitions" is the project's own: saved from what was edited, never kept as read
+    known = {"format", "version", "source", "target", "landmarks", "observed_edges", "partitions"}
     extra = {k: v for k, v in data.items() if k not in known}
     # keep unknown keys inside the known objects too
     for side in ("source", "target"):
         rest = {k: v for k, v in data[side].items() if k != "mesh"}
         if rest:
             extra.setdefault("_side_extra", {})[side] = rest
-    return Project(p, src_path, dst_path, source, target, landmarks, edges, extra, spec)
+    return Project(p, src_path, dst_path, source, target, landmarks, edges, extra, spec, files)
 
 
 def new_project(
@@ -415,15 +428,21 @@ def project_dict(project: Project, path: Path) -> dict[str, Any]:
         for lm in project.landmarks
     ]
     data["observed_edges"] = [[int(i), int(j)] for i, j in project.observed_edges]
-    if project.partitions is not None and "partitions" not in extra:
+    if project.partitions is not None:
         spec = project.partitions
-        data["partitions"] = {
-            "source": spec.source.tolist(),
-            "target": spec.target.tolist(),
-            "names": {str(k): v for k, v in spec.names.items()},
-        }
+        entry: dict[str, Any] = {}
+        for side in ("source", "target"):
+            labels = np.asarray(getattr(spec, side))
+            read = project.partition_files.get(side)
+            if read is not None and read[0].is_file() and np.array_equal(labels, read[1]):
+                entry[side] = _relative(read[0], path.parent)
+            else:
+                entry[side] = [int(v) for v in labels]
+        entry["names"] = {str(k): v for k, v in spec.names.items()}
+        data["partitions"] = entry
     for k, v in extra.items():
-        data.setdefault(k, v)
+        if k != "partitions":
+            data.setdefault(k, v)
     return data
 
 

@@ -228,3 +228,87 @@ def test_unpaired_landmarks_load_save_and_stay_out_of_the_fit(project_dir: Path)
     again = load_project(path)
     assert again.landmarks[1].target is None and again.landmarks[2].source is None
     np.testing.assert_allclose(again.landmarks[1].source, p.landmarks[1].source)
+
+
+def _repaint(p) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
+    """Move a corner of each side's first partition into its neighbour, as the brush
+    does (the labels edited in place); the new labels of both sides."""
+    from embryo_viewer.core.partitioned import check_partitions
+
+    spec = p.partitions
+    for labels, mesh in ((spec.source, p.source), (spec.target, p.target)):
+        # one face of partition 0 next to another partition joins it
+        e2f = {}
+        for f, tri in enumerate(mesh.F):
+            for a, b in ((0, 1), (1, 2), (2, 0)):
+                e2f.setdefault(tuple(sorted((tri[a], tri[b]))), []).append(f)
+        for faces in e2f.values():
+            if len(faces) == 2 and labels[faces[0]] != labels[faces[1]]:
+                f0, f1 = faces
+                labels[f0] = labels[f1]
+                break
+    spec.names[0] = "head (repainted)"
+    check_partitions(p.source, p.target, spec)
+    return spec.source.copy(), spec.target.copy()
+
+
+def test_painted_partitions_are_saved_as_painted(pair_dir: Path, tmp_path: Path) -> None:
+    p = load_project(pair_dir / "stage19_20.evp.json")
+    src, dst = _repaint(p)
+    save_project(p)
+    back = load_project(pair_dir / "stage19_20.evp.json")
+    assert back.partitions is not None
+    np.testing.assert_array_equal(back.partitions.source, src)
+    np.testing.assert_array_equal(back.partitions.target, dst)
+    assert back.partitions.name(0) == "head (repainted)"
+
+
+def test_save_as_elsewhere_keeps_the_partitions(pair_dir: Path, tmp_path: Path) -> None:
+    p = load_project(pair_dir / "stage19_20.evp.json")
+    before = p.partitions.source.copy(), p.partitions.target.copy()
+    other = tmp_path / "elsewhere" / "deeper"
+    other.mkdir(parents=True)
+    out = save_project(p, other / "copy.evp.json")
+    data = json.loads(out.read_text())
+    # unchanged sides stay references to their files, relative to the new place
+    assert isinstance(data["partitions"]["target"], str)
+    assert (other / data["partitions"]["target"]).resolve() == (
+        pair_dir / "stage20.partitions.txt"
+    ).resolve()
+    back = load_project(out)
+    np.testing.assert_array_equal(back.partitions.source, before[0])
+    np.testing.assert_array_equal(back.partitions.target, before[1])
+    # and painted after the move, saved again: inline, as painted
+    src, _ = _repaint(back)
+    save_project(back)
+    assert isinstance(json.loads(out.read_text())["partitions"]["source"], list)
+    np.testing.assert_array_equal(load_project(out).partitions.source, src)
+
+
+def test_the_trajectory_correction_is_a_project_setting(project_dir: Path, tmp_path: Path) -> None:
+    p = load_project(project_dir / "limb.evp.json")
+    assert p.correction == "auto"
+    p.correction = "additive"
+    out = save_project(p, tmp_path / "saved.evp.json")
+    assert json.loads(out.read_text())["trajectory"] == {"correction": "additive"}
+    assert load_project(out).correction == "additive"
+    data = json.loads(out.read_text())
+    data["trajectory"] = {"correction": "sideways"}
+    out.write_text(json.dumps(data))
+    with pytest.raises(ProjectError, match="correction one of"):
+        load_project(out)
+
+
+def test_the_autosave_of_painted_partitions_loads(
+    pair_dir: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from embryo_viewer.app.autosave import write_autosave
+
+    monkeypatch.setenv("EMBRYO_VIEWER_AUTOSAVE_DIR", str(tmp_path / "cache"))
+    p = load_project(pair_dir / "stage19_20.evp.json")
+    src, dst = _repaint(p)
+    path = write_autosave(p)
+    back = load_project(path)  # the meshes and the unchanged labels file found from there
+    np.testing.assert_array_equal(back.partitions.source, src)
+    np.testing.assert_array_equal(back.partitions.target, dst)
+    assert back.partitions.name(0) == "head (repainted)"
