@@ -314,7 +314,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     from embryo_viewer import validation as val
     from embryo_viewer.io.atomic import atomic_write_text
 
-    kinds = ("real", "known") if args.cases == "all" else (args.cases,)
+    kinds = ("real", "known", "bundled") if args.cases == "all" else (args.cases,)
     cases = [c for kind in kinds for c in val.CASES[kind]()]
     if args.only:
         cases = [c for c in cases if any(word in c.name for word in args.only)]
@@ -758,11 +758,12 @@ def build_parser() -> argparse.ArgumentParser:
         description="Builds linear, proposed and arap on the real limb-bud stages "
         "(252 -> 264, 264 -> 288, 252 -> 288) and on known trajectories (rotation, "
         "twist, bend, a composite, growth; with the same and with another "
-        "connectivity) and prints the table of methods x metrics: monotone ratio, "
+        "connectivity) and on the bundled projects, and prints the table of methods x "
+        "metrics: monotone ratio, "
         "distance of W(0.5) from the real middle stage or the truth, overshoot of "
         "size, flipped triangles, W(1) error, time.",
     )
-    p.add_argument("--cases", choices=["all", "real", "known"], default="all")
+    p.add_argument("--cases", choices=["all", "real", "known", "bundled"], default="all")
     p.add_argument("--only", nargs="+", help="only the cases whose name has one of these")
     p.add_argument("--json", help="write the rows as JSON here")
     p.add_argument("--markdown", help="write the table as Markdown here")

@@ -356,7 +356,8 @@ def validation_figure(results: Sequence[object]) -> Figure:
     x = np.arange(len(names))
     for j, method in enumerate(methods):
         for ax, key in zip(axes, ("monotone", "mid_error"), strict=True):
-            vals = [r.metrics.get(method, {}).get(key, np.nan) for r in results]  # type: ignore[attr-defined]
+            vals = [r.metrics.get(method, {}).get(key) for r in results]  # type: ignore[attr-defined]
+            vals = [np.nan if v is None else v for v in vals]
             ax.bar(
                 x + (j - (len(methods) - 1) / 2) * width,
                 vals,

@@ -7,6 +7,8 @@ Two kinds of case, each a source and a target mesh with landmark pairs:
   252 -> 264 and 264 -> 288 have a real middle stage (258, 276); 252 -> 288 is the
   longest span. Landmarks come from one rule applied to every stage
   (:func:`limb_bud_landmarks`).
+- **Bundled projects**: the synthetic stage pairs and the limb, judged by the
+  criterion and the flips only (nothing to compare their middle with).
 - **Known trajectories**: a limb-like body moved by a known composition of the basic
   deformations, ``T(t)``; the target is ``T(1)`` of the body, with the source's
   connectivity or remeshed (another mesh of the same surface). The truth at every t
@@ -38,6 +40,7 @@ from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.core.locate import closest_points_fast
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.morph import METHODS, build_morphs
+from embryo_viewer.core.partitioned import PartitionSpec
 from embryo_viewer.core.quality import path_triangles
 
 __all__ = [
@@ -69,6 +72,8 @@ class Case:
     landmarks_target: np.ndarray
     middle: Mesh | None = None
     truth: Composite | None = None
+    partitions: PartitionSpec | None = None
+    mend_folds: bool = False
 
 
 @dataclass
@@ -77,7 +82,7 @@ class CaseResult:
 
     case: str
     kind: str
-    metrics: dict[str, dict[str, float]] = field(default_factory=dict)
+    metrics: dict[str, dict[str, float | None]] = field(default_factory=dict)
     chosen: dict[str, str] = field(default_factory=dict)
 
 
@@ -106,34 +111,37 @@ def _around(rel: np.ndarray, u: np.ndarray, w: np.ndarray) -> list[int]:
 def limb_bud_landmarks(mesh: Mesh) -> np.ndarray:
     """17 landmarks (17, 3) on an open limb-bud surface, by one rule for every stage.
 
-    The axis runs from the centre of the boundary loop (where the bud meets the flank)
-    to the tip, the vertex farthest from it. The loop's own principal direction ``u``
-    (signed towards world +y) and ``w = axis x u`` span the cross-sections. Landmarks:
-    the tip; the loop's points farthest out towards +u, +w, -u and -w; and the same
-    four of the cross-sections at 1/4, 1/2 and 3/4 of the axis (away from the loop).
+    The axis is the normal of the boundary loop's plane (where the bud meets the
+    flank), pointing into the bud; the tip is the vertex farthest along it (an early
+    bud is a ridge longer than it is high, so the vertex farthest from the loop is
+    not its tip). The loop's own principal direction ``u`` (signed towards world +y)
+    and ``w = axis x u`` span the cross-sections. Landmarks: the tip; the loop's
+    points farthest out towards +u, +w, -u and -w; and the same four of the
+    cross-sections at 1/4, 1/2 and 3/4 of the axis (away from the loop).
     """
+    from scipy.spatial import cKDTree
+
     V = mesh.V
     loop = _boundary_loop_points(mesh)
     base = loop.mean(axis=0)
-    tip_i = int(np.argmax(np.linalg.norm(V - base, axis=1)))
-    axis = V[tip_i] - base
-    length = float(np.linalg.norm(axis))
-    axis /= length
-    flat = loop - base
-    flat -= np.outer(flat @ axis, axis)
-    u = np.linalg.svd(flat, full_matrices=False)[2][0]
-    u -= (u @ axis) * axis
+    _, _, vt = np.linalg.svd(loop - base, full_matrices=False)
+    axis = vt[2]
+    if np.mean((V - base) @ axis) < 0:
+        axis = -axis
+    along = (V - base) @ axis
+    tip_i = int(np.argmax(along))
+    length = float(along[tip_i])
+    u = vt[0] - (vt[0] @ axis) * axis
     u /= np.linalg.norm(u)
     if u[1] < 0:
         u = -u
     w = np.cross(axis, u)
+    flat = loop - base
+    flat -= np.outer(flat @ axis, axis)
     out = [V[tip_i]]
     out += [loop[i] for i in _around(flat, u, w)]
-    along = (V - base) @ axis
     band = 0.03 * length
     # cross-sections keep away from the loop (it need not be flat)
-    from scipy.spatial import cKDTree
-
     clear = cKDTree(loop).query(V)[0] > 0.1 * length
     for f in (0.25, 0.5, 0.75):
         near = np.flatnonzero((np.abs(along - f * length) < band) & clear)
@@ -310,7 +318,36 @@ def known_cases(level: int = 4, names: Sequence[str] | None = None) -> list[Case
     return out
 
 
-CASES: dict[str, Callable[[], list[Case]]] = {"real": limb_bud_cases, "known": known_cases}
+def bundled_cases() -> list[Case]:
+    """The bundled projects (synthetic stage pairs and the limb): no truth to judge the
+    middle against, the criterion and the flips only."""
+    from embryo_viewer.io.project import load_project
+
+    series = Path(__file__).resolve().parent.parent / "resources" / "embryo"
+    out = []
+    for path in sorted(series.glob("*.evp.json")):
+        p = load_project(path)
+        src, dst = p.landmark_arrays()
+        out.append(
+            Case(
+                path.name.removesuffix(".evp.json"),
+                "bundled",
+                p.source,
+                p.target,
+                src,
+                dst,
+                partitions=p.partitions,
+                mend_folds=p.mend_folds,
+            )
+        )
+    return out
+
+
+CASES: dict[str, Callable[[], list[Case]]] = {
+    "real": limb_bud_cases,
+    "known": known_cases,
+    "bundled": bundled_cases,
+}
 
 
 # --------------------------------------------------------------------------- metrics
@@ -330,7 +367,7 @@ def _size(P: np.ndarray) -> float:
 def path_metrics(
     evaluate: Callable[[float], np.ndarray],
     case: Case,
-) -> dict[str, float]:
+) -> dict[str, float | None]:
     """The metrics of one path ``evaluate(t)`` (n, 3) of the case's source vertices."""
     from embryo_viewer.core.criterion import evaluate_trajectory
 
@@ -340,18 +377,16 @@ def path_metrics(
     lo, hi = min(sizes[0], sizes[-1]), max(sizes[0], sizes[-1])
     over = float(max(sizes.max() - hi, lo - sizes.min(), 0.0) / hi)
     mid = Mesh(evaluate(0.5), src.F)
-    if case.middle is not None:
-        ref = case.middle
-    else:
-        assert case.truth is not None
+    ref = case.middle
+    if ref is None and case.truth is not None:
         ref = Mesh(case.truth.apply(src.V, 0.5), src.F)
-    mid_error = _surface_distance(mid, ref) / ref.bbox_diagonal
+    mid_error = _surface_distance(mid, ref) / ref.bbox_diagonal if ref is not None else None
     end = evaluate(1.0)
     _, d_end = closest_points_fast(case.target.V, case.target.F, end)
     flips = path_triangles(evaluate, src.F, STEPS, quality=False)[0]
     return {
         "monotone": crit.monotone_edge_ratio,
-        "mid_error": float(mid_error),
+        "mid_error": None if mid_error is None else float(mid_error),
         "overshoot": over,
         "flips": float(flips),
         "end_error": float(d_end.max() / case.target.bbox_diagonal),
@@ -372,6 +407,8 @@ def run_case(
         case.landmarks_target,
         methods=methods,
         progress=progress,
+        partitions=case.partitions,
+        mend_folds=case.mend_folds,
     )
     seconds = time.perf_counter() - t0
     out = CaseResult(case.name, case.kind)

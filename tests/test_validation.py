@@ -21,9 +21,11 @@ def test_the_landmark_rule_gives_17_distinct_points_on_every_stage() -> None:
         d = np.linalg.norm(lm[:, None] - lm[None], axis=2)
         d[np.diag_indices(17)] = np.inf
         assert d.min() > 1e-3 * mesh.bbox_diagonal, stage
-        # the tip is the landmark farthest from where the bud meets the flank
-        base = mesh.V[mesh.boundary_vertices].mean(axis=0)
-        assert np.argmax(np.linalg.norm(lm - base, axis=1)) == 0
+        # the tip stands out of the loop's plane further than any other landmark
+        loop = mesh.V[mesh.boundary_vertices]
+        normal = np.linalg.svd(loop - loop.mean(axis=0))[2][2]
+        height = np.abs((lm - loop.mean(axis=0)) @ normal)
+        assert np.argmax(height) == 0
 
 
 def test_known_cases_come_with_the_same_and_with_other_connectivity() -> None:
