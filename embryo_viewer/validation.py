@@ -453,6 +453,9 @@ def table_markdown(results: Sequence[CaseResult]) -> str:
     for row in table_rows(results):
         cells = []
         for c in COLUMNS:
+            if row[c] is None:  # nothing to judge the middle against
+                cells.append("–")
+                continue
             v = float(row[c])  # type: ignore[arg-type]
             cells.append(
                 f"{int(v)}" if c == "flips" else f"{v:.3f}" if c != "end_error" else f"{v:.1e}"

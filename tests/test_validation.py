@@ -88,3 +88,17 @@ def test_the_validate_command_writes_its_table(tmp_path) -> None:  # type: ignor
         assert by[(case, "proposed")]["monotone"] >= by[(case, "linear")]["monotone"]
     assert "| bend | proposed |" in md.read_text()
     assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_case_with_nothing_to_judge_its_middle_against_prints_a_dash() -> None:
+    metrics = {
+        "monotone": 0.5,
+        "mid_error": None,
+        "overshoot": 0.0,
+        "flips": 2.0,
+        "end_error": 0.0,
+        "seconds": 1.0,
+    }
+    r = val.CaseResult("stage13_14", "bundled", {"linear": metrics})
+    assert "| stage13_14 | linear | 0.500 | – | 0.000 | 2 |" in val.table_markdown([r])
+    json.dumps(val.table_rows([r]), allow_nan=False)  # strict JSON

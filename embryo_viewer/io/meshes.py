@@ -10,6 +10,7 @@ coordinates, atomically.
 from __future__ import annotations
 
 import os
+import stat
 import warnings
 from pathlib import Path
 
@@ -62,6 +63,44 @@ def _read_pyvista(path: Path) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(surf.points, dtype=np.float64), faces.astype(np.int64)
 
 
+#: bytes read to find a header's end
+_HEADER_BYTES = 1 << 16
+
+
+def _check_header(p: Path, suffix: str) -> None:
+    """Refuse what the parsers would loop on or read without end: anything but a
+    regular file (a FIFO, a device), a PLY whose header never ends, an OFF without
+    its counts (meshio loops forever on some of these)."""
+    try:
+        info = p.stat()
+    except OSError as exc:
+        raise MeshError(f"{p}: cannot read ({exc.strerror})") from exc
+    if not stat.S_ISREG(info.st_mode):
+        raise MeshError(f"{p}: not a regular file (a pipe or a device?); give a mesh file")
+    if info.st_size == 0:
+        raise MeshError(f"{p}: the file is empty")
+    if suffix not in (".ply", ".off"):
+        return
+    with p.open("rb") as fh:
+        head = fh.read(_HEADER_BYTES)
+    if suffix == ".ply":
+        if not head.startswith(b"ply"):
+            raise MeshError(f"{p}: not a PLY file (it does not start with 'ply')")
+        if b"end_header" not in head:
+            raise MeshError(f"{p}: the PLY header is cut short (no 'end_header')")
+        return
+    words = []
+    for line in head.split(b"\n"):
+        words += line.split(b"#", 1)[0].split()
+        if len(words) >= 4:
+            break
+    if not words or not words[0].upper().endswith(b"OFF"):
+        raise MeshError(f"{p}: not an OFF file (it does not start with 'OFF')")
+    counts = words[1:4] if words[0].upper() == b"OFF" else words[0][:-3].split() + words[1:3]
+    if len(counts) < 3 or not all(c.isdigit() for c in counts[:3]):
+        raise MeshError(f"{p}: the OFF file is cut short (no vertex, face and edge counts)")
+
+
 def read_mesh(path: str | os.PathLike[str]) -> Mesh:
     """Read a triangle mesh from ``path``.
 
@@ -80,6 +119,7 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
             f"{p}: unknown mesh format {suffix or '(no suffix)'!r}; use one of "
             + ", ".join(MESH_SUFFIXES)
         )
+    _check_header(p, suffix)
     try:
         if suffix in (".vtk", ".vtp"):
             V, F = _read_pyvista(p)

@@ -61,7 +61,7 @@ def test_unknown_suffix(tmp_path: Path) -> None:
 
 def test_garbage_file(tmp_path: Path) -> None:
     (tmp_path / "g.ply").write_bytes(b"this is not a ply file\x00\x01")
-    with pytest.raises(MeshError, match="g.ply: cannot read"):
+    with pytest.raises(MeshError, match="g.ply: not a PLY file"):
         read_mesh(tmp_path / "g.ply")
 
 
@@ -84,3 +84,40 @@ def test_empty_mesh(tmp_path: Path) -> None:
     path.write_text("v 0 0 0\nv 1 0 0\n")
     with pytest.raises(MeshError, match="empty mesh"):
         read_mesh(path)
+
+
+@pytest.mark.parametrize(
+    ("name", "content", "match"),
+    [
+        ("cut.off", b"OFF\n", "cut short"),
+        ("cut.ply", b"ply\nformat ascii 1.0\n", "header is cut short"),
+        ("empty.ply", b"", "empty"),
+        ("notply.ply", b"solid x\n", "not a PLY file"),
+    ],
+)
+def test_files_the_parsers_would_hang_on_are_refused_at_once(
+    tmp_path: Path, name: str, content: bytes, match: str
+) -> None:
+    """meshio loops forever on a bare 'OFF' line and on a PLY cut in its header."""
+    import subprocess
+    import sys
+
+    path = tmp_path / name
+    path.write_bytes(content)
+    code = (
+        "import sys\nfrom embryo_viewer.io.meshes import read_mesh\n"
+        "from embryo_viewer.errors import MeshError\n"
+        f"try:\n    read_mesh({str(path)!r})\nexcept MeshError as e:\n    print(e)\n"
+    )
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert match in res.stdout, res.stdout + res.stderr
+    assert str(path) in res.stdout
+
+
+def test_a_fifo_is_refused(tmp_path: Path) -> None:
+    import os
+
+    fifo = tmp_path / "pipe.ply"
+    os.mkfifo(fifo)
+    with pytest.raises(MeshError, match="not a regular file"):
+        read_mesh(fifo)
