@@ -196,11 +196,24 @@ def fig4_figure(
             zorder=6,
         )
     axes[0].set_title("(a) source and observed edges")
-    fit = morphs["proposed"].fit
-    order = " → ".join(fit.order) if fit is not None else ""
     plot_rates(axes[1], rates["linear"], labels, "(b) linear interpolation", ylim)
-    plot_rates(axes[2], rates["proposed"], labels, f"(c) proposed ({order})", ylim)
+    title = f"(c) proposed ({trajectory_title(morphs['proposed'])})"
+    plot_rates(axes[2], rates["proposed"], labels, title, ylim)
     return fig, rates
+
+
+def trajectory_title(morph: object) -> str:
+    """The proposed morph's trajectory in words: "affine → bend → twist, carried by the
+    body" (the largest partition's, for a partitioned morph)."""
+    choice = getattr(morph, "choice", None)
+    if choice is None:
+        fit = getattr(morph, "fit", None)
+        return " → ".join(fit.order) if fit is not None else ""
+    label = choice.label
+    forms = {" body": ", carried by the body", " arap": ", ARAP correction"}
+    tail = next((words for end, words in forms.items() if label.endswith(end)), "")
+    base = label.removesuffix(" body").removesuffix(" arap")
+    return " → ".join(base.split("-")) + tail
 
 
 def fig3_case(angle_deg: float = 90.0) -> tuple[Mesh, Mesh, dict[str, Morph]]:

@@ -507,9 +507,7 @@ def _staged_init(
             if cache is not None and key in cache:
                 p = cache[key]
             else:
-                # the starts see the landmarks only (the mesh's limits are the joint
-                # refinement's: the starts are many and short)
-                p = _init_nonlinear(kind, cur[:k], y, align=align, shape=cur[k:k])
+                p = _init_nonlinear(kind, cur[:k], y, align=align, shape=cur[k:])
                 if cache is not None:
                     cache[key] = p
         params.append(p)

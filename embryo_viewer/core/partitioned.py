@@ -608,7 +608,9 @@ def _shortlist_job(
     scored = score(V, H, interior, candidates_of(fit, forms))
     if "arap" in forms:
         scored += score(V, H, interior, with_arap(rank(scored)), faces)
-    listed = shortlist(V, H, rank(scored), faces, reference_of(fit), SHORTLIST, follow, allowed)
+    listed = shortlist(
+        V, H, rank(scored), faces, reference_of(fit), SHORTLIST, follow, allowed, with_linear=True
+    )
     return scored, listed
 
 

@@ -68,7 +68,7 @@ RMS_BAND = 0.5
 MONOTONE_TIE = 0.01
 #: edges and steps of the sample the choice is judged on
 SAMPLE_EDGES = 2000
-SAMPLE_STEPS = 40
+SAMPLE_STEPS = 50
 #: steps of the flip check
 FLIP_STEPS = 100
 #: the body form is refused where W'(1)^-1 does not bring H back (relative to the
@@ -402,6 +402,7 @@ def shortlist(
     keep: int = 1,
     follow: np.ndarray | None = None,
     allowed: int | None = None,
+    with_linear: bool = False,
 ) -> list[Scored]:
     """The candidates that may be taken, best first, then the refused ones.
 
@@ -412,7 +413,9 @@ def shortlist(
     reference (the linear morph is always one). With ``follow`` (j,) the candidates
     that may be taken carry the path of those vertices (``Scored.path``).
     ``allowed``: the reference's count when known (the mending reports it), else it
-    is walked.
+    is walked. ``with_linear``: the linear morph is one of those that may be taken
+    whenever it turns no more over than the reference (a choice made with the
+    neighbours may need it).
     """
     linear = next((s for s in ranked if s.trajectory.is_linear), None)
     floor = linear.ratio if linear is not None else 0.0
@@ -436,6 +439,14 @@ def shortlist(
                 break
         else:
             refused.append(replace(cand, refused=f"turns more than {allowed} triangles over"))
+    if with_linear and linear is not None and all(c is not linear for c in out):
+        flips, path = _flips(linear.trajectory, V, H, faces, follow, limit=allowed)
+        if flips <= allowed:
+            out.append(replace(linear, path=path))
+    if not out and reference is not None:  # what H was mended for, if fair
+        ref = next((c for c in fair if _same(c.trajectory, reference)), None)
+        if ref is not None:
+            out.append(_with_path(ref, V, H, faces, follow))
     if out:
         return out + refused
     if linear is None:
