@@ -261,23 +261,20 @@ class Bend:
     def __post_init__(self) -> None:
         object.__setattr__(self, "curvature", float(self.curvature))
 
-    def apply(self, points: np.ndarray, t: float) -> np.ndarray:
+    def _in_frame(self, points: np.ndarray, t: float, kernel: Any) -> np.ndarray:
         pts = np.asarray(points, dtype=np.float64)
         kt = self.curvature * t
         if kt == 0.0:
             return pts.copy()
         loc = self.frame.to_local(pts)
-        loc[:, 0], loc[:, 1] = bend_xy(loc[:, 0], loc[:, 1], kt)
+        loc[:, 0], loc[:, 1] = kernel(loc[:, 0], loc[:, 1], kt)
         return self.frame.to_world(loc)
 
+    def apply(self, points: np.ndarray, t: float) -> np.ndarray:
+        return self._in_frame(points, t, bend_xy)
+
     def invert(self, points: np.ndarray, t: float) -> np.ndarray:
-        pts = np.asarray(points, dtype=np.float64)
-        kt = self.curvature * t
-        if kt == 0.0:
-            return pts.copy()
-        loc = self.frame.to_local(pts)
-        loc[:, 0], loc[:, 1] = bend_xy_inverse(loc[:, 0], loc[:, 1], kt)
-        return self.frame.to_world(loc)
+        return self._in_frame(points, t, bend_xy_inverse)
 
     def magnitude(self, scale: float) -> float:
         return abs(self.curvature) * scale
