@@ -154,3 +154,28 @@ def test_fit_summary_and_export_screenshot(window, tmp_path) -> None:  # type: i
             assert abs(img.width() - pane.width()) <= 2
         else:
             assert img.width() > 2 * pane.width()
+
+
+def test_arap_is_a_method_of_the_app_and_of_compare_mode(window) -> None:  # type: ignore[no-untyped-def]
+    window.slider.setValue(400)
+    window.method_box.setCurrentText("arap")
+    arap = window.state.morphs["arap"].evaluate(0.4)
+    np.testing.assert_allclose(window.panes["intermediate"].points(), arap, atol=1e-12)
+    assert "arap" in window.panes["intermediate"].title.text()
+    window.compare_box.setChecked(True)  # arap against linear
+    np.testing.assert_allclose(window.panes["intermediate"].points(), arap, atol=1e-12)
+    np.testing.assert_allclose(
+        window.panes["source"].points(), window.state.morphs["linear"].evaluate(0.4), atol=1e-12
+    )
+    window.compare_box.setChecked(False)
+    window.method_box.setCurrentText("proposed")
+
+
+def test_the_app_says_which_trajectory_won_and_why(window) -> None:  # type: ignore[no-untyped-def]
+    from embryo_viewer.app.main_window import trajectory_summary
+
+    morph = window.state.morphs["proposed"]
+    chosen = morph.choice.label
+    assert chosen in trajectory_summary(morph)
+    tip = window.method_box.toolTip()
+    assert morph.choice.reason in tip and "linear" in tip
