@@ -368,8 +368,14 @@ def _flips(
     """The most triangles ``faces`` turned over at a step of ``traj``'s path (as
     :func:`~embryo_viewer.core.quality.path_triangles` counts them), and the path of
     the vertices ``follow`` (see :class:`_Recorder`). The walk stops as soon as more
-    than ``limit`` are turned over (the count is then a lower bound)."""
-    rec = _Recorder(TrajectoryEvaluator(traj, V, H, faces), follow)
+    than ``limit`` are turned over (the count is then a lower bound). A body form
+    that W'(1)^-1 cannot undo somewhere on the piece (its path would jump at t = 1)
+    counts as turning every triangle over."""
+    ev = TrajectoryEvaluator(traj, V, H, faces)
+    size = float(np.ptp(V, axis=0).max()) if len(V) else 1.0
+    if ev.inverse_error() > INVERSE_TOL * size:  # W'(1)^-1 fails off the sample: a jump
+        return len(faces) + 1, None
+    rec = _Recorder(ev, follow)
     if limit is None:
         return path_triangles(rec, faces, FLIP_STEPS, quality=False)[0], rec.path()
     P0 = rec(0.0)
