@@ -100,12 +100,32 @@ def _landmark_residual_rms(project: Any, morph: Any) -> float:
 # --------------------------------------------------------------------------- commands
 
 
+#: bounds on what the command line accepts (beyond them: a mistake, or days of work)
+MAX_STEPS = 10_000
+SIZE_RANGE = (16, 8192)
+
+
+def _check_steps(steps: int) -> None:
+    if not 1 <= steps <= MAX_STEPS:
+        raise InputError(f"--steps must be between 1 and {MAX_STEPS:,}, got {steps}")
+
+
+def _finite(value: Any) -> Any:
+    """``value`` with every non-finite float as None (JSON has no NaN)."""
+    if isinstance(value, float):
+        return value if np.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite(v) for v in value]
+    return value
+
+
 def cmd_morph(args: argparse.Namespace) -> int:
     from embryo_viewer.io.atomic import atomic_write_text
     from embryo_viewer.io.meshes import write_ply
 
-    if args.steps < 1:
-        raise InputError(f"--steps must be at least 1, got {args.steps}")
+    _check_steps(args.steps)
     project = _load(args.project, args)
     morph = _morphs(project, [args.method])[args.method]
     out = Path(args.out)
@@ -188,14 +208,13 @@ def _choices(morph: Any) -> dict[str, dict[str, Any]]:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    if args.steps < 1:
-        raise InputError(f"--steps must be at least 1, got {args.steps}")
-    if args.eps < 0:
-        raise InputError(f"--eps must be >= 0, got {args.eps}")
+    _check_steps(args.steps)
+    if not (np.isfinite(args.eps) and args.eps >= 0):
+        raise InputError(f"--eps must be a finite number >= 0, got {args.eps}")
     project = _load(args.project, args)
     result = evaluate_project(project, args.steps, args.eps)
     if args.json:
-        print(json.dumps(result))
+        print(json.dumps(_finite(result), allow_nan=False))
         return 0
     keys = [
         "monotone_edge_ratio",
@@ -261,8 +280,7 @@ def _parse_edges(values: Sequence[str], n_vertices: int) -> np.ndarray:
 def cmd_fig4(args: argparse.Namespace) -> int:
     from embryo_viewer.figures import choose_observed_edges, edge_labels, fig4_figure, save_figure
 
-    if args.steps < 1:
-        raise InputError(f"--steps must be at least 1, got {args.steps}")
+    _check_steps(args.steps)
     project = _load(args.project, args)
     morphs = _morphs(project, ["linear", "proposed"])
     if args.edges:
@@ -499,6 +517,9 @@ def cmd_screenshot(args: argparse.Namespace) -> int:
         w, h = (int(v) for v in args.size.lower().split("x"))
     except ValueError as exc:
         raise InputError(f"--size must be WxH (e.g. 1200x500), got {args.size!r}") from exc
+    lo, hi = SIZE_RANGE
+    if not (lo <= w <= hi and lo <= h <= hi):
+        raise InputError(f"--size: width and height must be between {lo} and {hi}, got {w}x{h}")
     project = _load(args.project, args)
     morphs = _morphs(project, ["linear", "proposed"])
     if args.compare:

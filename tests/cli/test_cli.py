@@ -286,3 +286,37 @@ def test_mend_folds_flag_asks_the_build_for_it(
         assert main(["evaluate", str(demo_project_path), "--steps", "4", "--json", *flag]) == 0
     assert asked == [False, True]
     capsys.readouterr()
+
+
+@pytest.mark.parametrize(
+    ("args", "match"),
+    [
+        (["morph", "{p}", "--steps", "1000000000", "--out", "{o}"], "--steps must be between 1"),
+        (["morph", "{p}", "--steps", "0", "--out", "{o}"], "--steps must be between 1"),
+        (["evaluate", "{p}", "--eps", "nan"], "--eps must be a finite number"),
+        (["evaluate", "{p}", "--eps", "inf"], "--eps must be a finite number"),
+        (["screenshot", "{p}", "--size", "0x0", "-o", "{o}/s.png"], "--size: width and height"),
+        (["screenshot", "{p}", "--size", "60000x60000", "-o", "{o}/s.png"], "--size: width"),
+    ],
+)
+def test_out_of_bounds_arguments_are_one_line_errors_with_exit_2(
+    args: list, match: str, demo_project_path: Path, tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    argv = [a.format(p=demo_project_path, o=tmp_path / "out") for a in args]
+    assert main(argv) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1 and match in lines[0]
+    assert not (tmp_path / "out").exists()  # nothing written
+
+
+def test_evaluate_json_is_strict_json() -> None:
+    from embryo_viewer.cli import _finite
+
+    data = {"a": float("nan"), "b": [1.0, float("inf")], "c": {"d": 2}}
+    assert json.loads(json.dumps(_finite(data), allow_nan=False)) == {
+        "a": None,
+        "b": [1.0, None],
+        "c": {"d": 2},
+    }
