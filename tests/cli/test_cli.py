@@ -197,7 +197,7 @@ def test_fig4_chooses_edges_when_none_given(tmp_path: Path, demo_project_path: P
         (["morph", "/nonexistent/p.evp.json", "--out", "x"], "no such project file"),
         (["fig4", "RES", "--edges", "1-x"], "is not of the form I-J"),
         (["fig4", "RES", "--edges", "1-99999999"], "out of range"),
-        (["evaluate", "RES", "--steps", "0"], "--steps must be at least 1"),
+        (["evaluate", "RES", "--steps", "0"], "--steps must be between 1 and"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(
