@@ -123,7 +123,6 @@ class FitResult:
         models: the fit of every sequence fitted (the 6 orders and the shorter ones),
             the candidates of the trajectory's choice
             (:func:`~embryo_viewer.core.trajectory.choose_trajectory`).
-        source_landmarks, target_landmarks: (k, 3) the landmark pairs fitted.
     """
 
     best: OrderFit
@@ -131,8 +130,6 @@ class FitResult:
     scale: float
     landmark_residuals: np.ndarray
     models: tuple[OrderFit, ...] = ()
-    source_landmarks: np.ndarray | None = None
-    target_landmarks: np.ndarray | None = None
 
     @property
     def order(self) -> tuple[str, ...]:
@@ -737,7 +734,7 @@ def _combine(lm: _Normalised, model_fits: dict[tuple[str, ...], OrderFit]) -> Fi
     res = best.deformation.apply(lm.src, 1.0) - lm.dst
     models = tuple(f for m, f in sorted(model_fits.items(), key=lambda kv: MODELS.index(kv[0])))
     return FitResult(
-        best, tuple(fits), lm.scale, np.sqrt(np.sum(res * res, axis=1)), models, lm.src, lm.dst
+        best, tuple(fits), lm.scale, np.sqrt(np.sum(res * res, axis=1)), models
     )
 
 

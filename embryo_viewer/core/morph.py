@@ -22,16 +22,17 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
-from embryo_viewer.core.arap import ArapInterpolator
 from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, fit_landmarks, shape_sample
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.partitioned import PartitionedMorph, PartitionSpec, build_partitioned_morphs
 from embryo_viewer.core.trajectory import (
+    ARAP,
     CORRECTIONS,
     LINEAR,
     Choice,
@@ -68,7 +69,7 @@ class Morph:
     """A morph of the source vertices ``V`` (n, 3) to their targets ``H`` (n, 3).
 
     Attributes:
-        method: "linear" or "proposed".
+        method: "linear", "proposed" or "arap".
         V: (n, 3) float64 source positions.
         H: (n, 3) float64 target position of each source vertex.
         warp: the W' the proposed W(t) follows (None: the identity, when the
@@ -93,14 +94,12 @@ class Morph:
             raise ValueError(f"method must be one of {METHODS}, got {self.method!r}")
         if self.method == "proposed" and self.warp is None and self.choice is None:
             raise ValueError("the proposed method needs a fitted warp or a choice")
-        if self.method == "arap":
-            if self.faces is None:
-                raise ValueError("the arap method needs the triangles")
-            object.__setattr__(self, "trajectory", None)
-            object.__setattr__(self, "_evaluator", None)
-            return
+        if self.method == "arap" and self.faces is None:
+            raise ValueError("the arap method needs the triangles")
         if self.method == "linear":
             traj = LINEAR
+        elif self.method == "arap":
+            traj = ARAP
         elif self.choice is not None:
             traj = self.choice.chosen
             object.__setattr__(self, "warp", traj.warp)
@@ -108,25 +107,21 @@ class Morph:
         else:
             traj = Trajectory(self.warp, self.form, "given")
         object.__setattr__(self, "trajectory", traj)
-        ev = TrajectoryEvaluator(traj, self.V, self.H, self.faces)
-        object.__setattr__(self, "_evaluator", ev)
+
+    @cached_property
+    def _evaluator(self) -> TrajectoryEvaluator:
+        """Built when first asked for (the ARAP form factorises its Laplacian)."""
+        return TrajectoryEvaluator(self.trajectory, self.V, self.H, self.faces)  # type: ignore[attr-defined]
 
     @property
     def residual(self) -> np.ndarray:
-        """(n, 3) float64 the correction: ``H - W'(1) V`` (additive, or ``H - V``), or
-        ``W'(1)^-1 H - V`` (body); ``H - V`` for arap."""
-        if self.method == "arap":
-            return self.H - self.V
-        return self._evaluator.correction  # type: ignore[attr-defined]
+        """(n, 3) float64 the correction: ``H - W'(1) V`` (additive), ``H - V`` (linear,
+        arap), or ``W'(1)^-1 H - V`` (body)."""
+        return self._evaluator.correction
 
     def evaluate(self, t: float) -> np.ndarray:
         """Positions (n, 3) float64 at time ``t`` (exactly V at 0 and H at 1)."""
-        ev = self._evaluator  # type: ignore[attr-defined]
-        if ev is None:  # arap: factorised when first asked for
-            assert self.faces is not None
-            ev = ArapInterpolator(self.V, self.H, self.faces)
-            object.__setattr__(self, "_evaluator", ev)
-        return ev(t)
+        return self._evaluator(t)
 
     def evaluate_criterion(
         self,

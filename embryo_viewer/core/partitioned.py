@@ -29,7 +29,12 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
-from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
+from embryo_viewer.core.criterion import (
+    CriterionResult,
+    edge_rates,
+    evaluate_trajectory,
+    monotone_mask,
+)
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import (
     MODEL_GROUPS,
@@ -63,7 +68,6 @@ from embryo_viewer.core.trajectory import (
     SAMPLE_STEPS,
     Choice,
     Scored,
-    Trajectory,
     TrajectoryEvaluator,
     _with_path,
     candidates_of,
@@ -571,23 +575,6 @@ def _fit_partition(
     return fit_landmarks(src, dst, names, shape=shape)
 
 
-def _junction_path(
-    traj: Trajectory,
-    V: np.ndarray,
-    H: np.ndarray,
-    faces: np.ndarray,
-    mine: np.ndarray,
-    ts: np.ndarray,
-) -> np.ndarray:
-    """(len(ts), j, 3) the path of the piece's vertices ``mine`` (j,) under ``traj`` (an
-    ARAP form is solved on the whole piece ``V``, ``H``, ``faces``)."""
-    if traj.form == "arap":
-        ev = TrajectoryEvaluator(traj, V, H, faces)
-        return np.stack([ev(t)[mine] for t in ts])
-    ev = TrajectoryEvaluator(traj, V[mine], H[mine])
-    return np.stack([ev(t) for t in ts])
-
-
 def _shortlist_job(
     V: np.ndarray,
     H: np.ndarray,
@@ -638,8 +625,9 @@ def _choose_trajectories(
         sub, verts = submesh(source, spec.source == p.pid)
         assert np.array_equal(verts, p.verts)
         e = sub.edges
-        interior = sample_edges(e[~shared[verts][e].any(axis=1)])
-        subs.append(len(e[~shared[verts][e].any(axis=1)]))
+        inner = e[~shared[verts][e].any(axis=1)]
+        interior = sample_edges(inner)
+        subs.append(len(inner))
         piece_faces.append(sub.F)
         jobs.append([source.V[p.verts], p.H, interior, sub.F, p.fit, tuple(forms)])
     # the junction edges, and the paths of their vertices under each shortlisted
@@ -649,7 +637,6 @@ def _choose_trajectories(
     jlocal = jlocal.reshape(-1, 2)
     slot = np.full(source.n_vertices, -1, dtype=np.int64)
     slot[jv] = np.arange(len(jv))
-    ts = np.arange(SAMPLE_STEPS + 1) / SAMPLE_STEPS
     where: list[tuple[np.ndarray, np.ndarray]] = []
     for p, job in zip(pieces, jobs, strict=True):
         mine = np.flatnonzero(slot[p.verts] >= 0)
@@ -659,24 +646,22 @@ def _choose_trajectories(
     results = run_jobs(_shortlist_job, [tuple(j) for j in jobs])
     paths: list[list[np.ndarray]] = []
     options: list[list[Scored]] = []
-    for (_, listed), job in zip(results, jobs, strict=True):
+    for _, listed in results:
         cands = [c for c in listed if not c.refused]
+        assert all(c.path is not None for c in cands)  # walked with their junction vertices
         options.append(cands)
-        paths.append([c.path if c.path is not None else _junction_path(
-            c.trajectory, job[0], job[1], job[3], job[-2], ts) for c in cands])
+        paths.append([c.path for c in cands])
     jcount = np.maximum(np.bincount(np.concatenate([w[1] for w in where]), minlength=len(jv)), 1)
     n_junction = int(np.count_nonzero(shared[source.edges].any(axis=1)))
     jscale = n_junction / max(len(junction), 1)
 
     def total(assign: list[int]) -> float:
-        acc = np.zeros((len(ts), len(jv), 3))
+        acc = np.zeros((SAMPLE_STEPS + 1, len(jv), 3))
         for (_, slots), path, a in zip(where, paths, assign, strict=True):
             acc[:, slots] += path[a]
         acc /= jcount[None, :, None]
         lengths = np.linalg.norm(acc[:, jlocal[:, 0]] - acc[:, jlocal[:, 1]], axis=2)
-        rates = np.zeros_like(lengths[1:])
-        np.divide(lengths[1:] - lengths[:-1], lengths[:-1], out=rates, where=lengths[:-1] > 0)
-        mono = (rates.max(axis=0) <= 1e-6) | (rates.min(axis=0) >= -1e-6)
+        mono = monotone_mask(edge_rates(lengths))
         inner = sum(
             c[a].ratio * n for c, a, n in zip(options, assign, subs, strict=True)
         )

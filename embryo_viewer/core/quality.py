@@ -152,10 +152,13 @@ def path_triangles(
     F: np.ndarray,
     steps: int = 100,
     quality: bool = True,
+    stop_above: int | None = None,
 ) -> tuple[int, float, np.ndarray]:
     """Walk t = k / steps: the most flipped triangles at a step, the smallest triangle
     quality (nan with ``quality=False``, which skips it), and the (m,) bool triangles
-    flipped at t = 1."""
+    flipped at t = 1. With ``stop_above``, the walk ends at the first step where more
+    than that many are flipped (the count is then a lower bound, the rest of the
+    walk's results those of that step)."""
 
     def normals(P: np.ndarray) -> tuple[np.ndarray, float]:
         if quality:
@@ -178,6 +181,8 @@ def path_triangles(
         ref[ok] = n[ok]
         worst = max(worst, int(np.count_nonzero(flipped)))
         qmin = min(qmin, q)
+        if stop_above is not None and worst > stop_above:
+            break
     return worst, qmin, flipped
 
 

@@ -44,6 +44,8 @@ from embryo_viewer.core.quality import path_triangles
 from embryo_viewer.core.warp_eval import WarpEvaluator
 
 __all__ = [
+    "ARAP",
+    "LINEAR",
     "CORRECTIONS",
     "FORMS",
     "Choice",
@@ -92,6 +94,8 @@ class Trajectory:
 
 
 LINEAR = Trajectory(None, "additive", "linear")
+#: the identity W' with the ARAP correction: the ARAP morph itself
+ARAP = Trajectory(None, "arap", "arap")
 
 
 class TrajectoryEvaluator:
@@ -257,7 +261,7 @@ def _form_name(label: str, form: str) -> str:
 def with_arap(ranked: Sequence[Scored]) -> list[Scored]:
     """The ARAP-form candidates worth scoring (each costs a factorisation): the ARAP
     morph itself and the best-ranked fitted W' with the ARAP correction."""
-    out = [Scored(Trajectory(None, "arap", "arap"), 0.0, 0.0)]
+    out = [Scored(ARAP, 0.0, 0.0)]
     fitted = [s for s in ranked if s.trajectory.warp is not None]
     if fitted:
         best = fitted[0]
@@ -347,12 +351,11 @@ class _Recorder:
         if self.follow is None:
             return None
         ts = np.arange(SAMPLE_STEPS + 1) / SAMPLE_STEPS
+        keys = [round(t * 1e9) for t in ts]
         return np.stack(
             [
-                self.frames.get(round(t * 1e9))
-                if round(t * 1e9) in self.frames
-                else self.ev(t)[self.follow]
-                for t in ts
+                self.frames[k] if k in self.frames else self.ev(t)[self.follow]
+                for k, t in zip(keys, ts, strict=True)
             ]
         )
 
@@ -376,27 +379,8 @@ def _flips(
     if ev.inverse_error() > INVERSE_TOL * size:  # W'(1)^-1 fails off the sample: a jump
         return len(faces) + 1, None
     rec = _Recorder(ev, follow)
-    if limit is None:
-        return path_triangles(rec, faces, FLIP_STEPS, quality=False)[0], rec.path()
-    P0 = rec(0.0)
-    ref = _normals(P0, faces)
-    tiny = 1e-24 * float(np.ptp(P0, axis=0).max()) ** 4
-    flipped = np.zeros(len(faces), dtype=bool)
-    worst = 0
-    for k in range(1, FLIP_STEPS + 1):
-        n = _normals(rec(k / FLIP_STEPS), faces)
-        ok = np.einsum("ij,ij->i", n, n) > tiny
-        flipped ^= ok & (np.einsum("ij,ij->i", n, ref) <= 0)
-        ref[ok] = n[ok]
-        worst = max(worst, int(np.count_nonzero(flipped)))
-        if worst > limit:
-            return worst, None
-    return worst, rec.path()
-
-
-def _normals(P: np.ndarray, F: np.ndarray) -> np.ndarray:
-    a = P[F[:, 0]]
-    return np.cross(P[F[:, 1]] - a, P[F[:, 2]] - a)
+    worst = path_triangles(rec, faces, FLIP_STEPS, quality=False, stop_above=limit)[0]
+    return worst, (None if limit is not None and worst > limit else rec.path())
 
 
 def shortlist(
@@ -469,7 +453,9 @@ def shortlist(
 
 
 def _same(a: Trajectory, b: Trajectory) -> bool:
-    return a.form == b.form and a.label.removesuffix(" body") == b.label.removesuffix(" body")
+    """The same fitted sequence in the same form (the reference's W' is the best fit
+    embedded in its order, a candidate's the sequence alone: compared by name)."""
+    return a.form == b.form and a.label == b.label
 
 
 def _with_path(
