@@ -81,22 +81,6 @@ def _morphs(project: Any, methods: Sequence[str]) -> dict[str, Any]:
         return project.build_morphs(methods, progress=_fit_progress(bar))
 
 
-def _landmark_residual_rms(project: Any, morph: Any) -> float:
-    """RMS distance between the source landmarks carried by W(1) and the target landmarks."""
-    from embryo_viewer.core.closest import barycentric, closest_points
-
-    src, dst = project.landmark_arrays()
-    if len(src) == 0:
-        return float("nan")
-    V, F = project.source.V, project.source.F
-    pts, face, _ = closest_points(V, F, src)
-    a, b, c = (V[F[face, i]] for i in range(3))
-    bary = barycentric(pts, a, b, c)
-    end = morph.evaluate(1.0)
-    carried = sum(bary[:, i : i + 1] * end[F[face, i]] for i in range(3))
-    return float(np.sqrt(np.mean(np.sum((carried - dst) ** 2, axis=1))))
-
-
 # --------------------------------------------------------------------------- commands
 
 
@@ -108,17 +92,6 @@ SIZE_RANGE = (16, 8192)
 def _check_steps(steps: int) -> None:
     if not 1 <= steps <= MAX_STEPS:
         raise InputError(f"--steps must be between 1 and {MAX_STEPS:,}, got {steps}")
-
-
-def _finite(value: Any) -> Any:
-    """``value`` with every non-finite float as None (JSON has no NaN)."""
-    if isinstance(value, float):
-        return value if np.isfinite(value) else None
-    if isinstance(value, dict):
-        return {k: _finite(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_finite(v) for v in value]
-    return value
 
 
 def cmd_morph(args: argparse.Namespace) -> int:
@@ -153,58 +126,13 @@ def cmd_morph(args: argparse.Namespace) -> int:
     return 0
 
 
-def quality_report(source: Any, target: Any, morph: Any, steps: int) -> dict[str, Any]:
-    """Where W(1) lies, how it covers the target, and the triangles on the way
-    (:func:`embryo_viewer.core.quality.morph_quality`)."""
-    from dataclasses import asdict
-
-    from embryo_viewer.core.quality import morph_quality
-
-    return asdict(morph_quality(source, target, morph.evaluate, steps))
-
-
 def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str, Any]]:
-    """The numbers of ``embryo-viewer evaluate`` for every method."""
+    """The numbers of ``embryo-viewer evaluate`` for every method (with progress bars)."""
+    from embryo_viewer.report import evaluate_report
+
     morphs = _morphs(project, list(METHODS))
-    result: dict[str, dict[str, Any]] = {}
-    for method, morph in morphs.items():
-        with _bar(steps + 1, f"criterion ({method})") as bar:
-            crit = morph.evaluate_criterion(
-                project.source.edges, steps, eps, progress=lambda k, n: bar.update()
-            )
-        row: dict[str, Any] = dict(crit.summary())
-        row["landmark_residual_rms"] = _landmark_residual_rms(project, morph)
-        row.update(quality_report(project.source, project.target, morph, steps))
-        pieces = getattr(morph, "pieces", None)
-        if pieces is not None:
-            row["partitions"] = {
-                morph.spec.name(p.pid): {
-                    "vertices": len(p.verts),
-                    "fit": p.fit_scope,
-                    "order": "-".join(p.fit.order) if p.fit is not None else None,
-                    "fit_residual_rms": p.fit.residual_rms if p.fit is not None else None,
-                    "folded_in_disk": p.correspondence.folds if p.correspondence else 0,
-                    "landing_turned_over": p.correspondence.turned if p.correspondence else 0,
-                }
-                for p in pieces
-            }
-            row["junction_ears_moved"] = morph.spec.ears_moved
-        if morph.fit is not None:
-            row["order"] = "-".join(morph.fit.order)
-            row["fit_residual_rms"] = morph.fit.residual_rms
-            row["residuals"] = morph.fit.residuals
-        if method == "proposed":
-            row["trajectory"] = _choices(morph)
-        result[method] = row
-    return result
-
-
-def _choices(morph: Any) -> dict[str, dict[str, Any]]:
-    """What the criterion chose for each piece of a proposed morph, and why."""
-    choices = getattr(morph, "choices", None)
-    if choices is None:
-        choices = {"whole mesh": morph.choice}
-    return {name: c.to_dict() for name, c in choices.items() if c is not None}
+    with _bar((steps + 1) * len(morphs), "criterion") as bar:
+        return evaluate_report(project, morphs, steps, eps, lambda k, n: bar.update())
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
@@ -214,7 +142,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     project = _load(args.project, args)
     result = evaluate_project(project, args.steps, args.eps)
     if args.json:
-        print(json.dumps(_finite(result), allow_nan=False))
+        from embryo_viewer.report import finite
+
+        print(json.dumps(finite(result), allow_nan=False))
         return 0
     keys = [
         "monotone_edge_ratio",
@@ -330,35 +260,19 @@ def cmd_demo_limb(args: argparse.Namespace) -> int:
 
 def cmd_validate(args: argparse.Namespace) -> int:
     from embryo_viewer import validation as val
-    from embryo_viewer.io.atomic import atomic_write_text
 
-    kinds = ("real", "known", "bundled") if args.cases == "all" else (args.cases,)
-    cases = [c for kind in kinds for c in val.CASES[kind]()]
-    if args.only:
-        cases = [c for c in cases if any(word in c.name for word in args.only)]
-        if not cases:
-            raise InputError(f"--only {' '.join(args.only)}: no case has that in its name")
+    cases = val.select_cases(args.cases, args.only)
     results = []
     with _bar(len(cases), "validation") as bar:
         for case in cases:
             bar.set_postfix_str(case.name, refresh=True)
             results.append(val.run_case(case))
             bar.update()
-    table = val.table_markdown(results)
-    print(table)
+    print(val.table_markdown(results))
     for r in results:
         for method, label in r.chosen.items():
             print(f"{r.case}: {method} chose {label}")
-    if args.json:
-        rows = val.table_rows(results)
-        payload = {"rows": rows, "chosen": {r.case: r.chosen for r in results}}
-        atomic_write_text(args.json, json.dumps(payload, indent=1) + "\n")
-    if args.markdown:
-        atomic_write_text(args.markdown, table + "\n")
-    if args.plot:
-        from embryo_viewer.figures import save_figure, validation_figure
-
-        save_figure(validation_figure(results), args.plot)
+    val.write_results(results, args.json, args.markdown, args.plot)
     return 0
 
 

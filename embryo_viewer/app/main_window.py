@@ -39,46 +39,13 @@ from embryo_viewer.app.panes import MeshPane
 from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
 from embryo_viewer.app.recent import add_recent, read_recent
 from embryo_viewer.app.state import AppState
+from embryo_viewer.app.summaries import fit_summary, trajectory_reasons, trajectory_summary
 from embryo_viewer.app.worker import ChainWorker, FitWorker
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.chain import Chain, load_chain
 from embryo_viewer.io.project import Project, load_project, new_project, save_project
 
-__all__ = ["MainWindow", "fit_summary"]
-
-
-def trajectory_summary(morph) -> str:  # type: ignore[no-untyped-def]
-    """What the criterion chose for the proposed W(t), piece by piece, for the status bar
-    and the Fit menu's tooltip."""
-    choices = getattr(morph, "choices", None)
-    if choices is None:
-        choice = getattr(morph, "choice", None)
-        choices = {"": choice} if choice is not None else {}
-    parts = [f"{name + ': ' if name else ''}{c.label}" for name, c in choices.items() if c]
-    return "Trajectory chosen by the criterion: " + "; ".join(parts) if parts else ""
-
-
-def trajectory_reasons(morph) -> str:  # type: ignore[no-untyped-def]
-    """Why each piece's trajectory won, one line a piece."""
-    choices = getattr(morph, "choices", None)
-    if choices is None:
-        choice = getattr(morph, "choice", None)
-        choices = {"whole mesh": choice} if choice is not None else {}
-    return "\n".join(f"{name}: {c.reason}" for name, c in choices.items() if c)
-
-
-def fit_summary(fit) -> str:  # type: ignore[no-untyped-def]
-    """The chosen order, its RMS and the RMS of all six orders, for the status bar."""
-    short = {"affine": "A", "twist": "T", "bend": "B"}
-    six = " · ".join(
-        "".join(short[k] for k in name.split("-")) + f" {rms:.3g}"
-        for name, rms in fit.residuals.items()
-        if len(name.split("-")) == 3
-    )
-    return (
-        f"Fitted: order {' → '.join(fit.order)}, landmark RMS {fit.residual_rms:.4g}"
-        f" (the six orders, A affine, T twist, B bend: {six})"
-    )
+__all__ = ["MainWindow"]
 
 
 SLIDER_STEPS = 1000

@@ -114,6 +114,12 @@ class Morph:
         return TrajectoryEvaluator(self.trajectory, self.V, self.H, self.faces)  # type: ignore[attr-defined]
 
     @property
+    def choices(self) -> dict[str, Choice | None]:
+        """The trajectory's choice by piece name, as a partitioned morph gives them
+        ("whole mesh"; empty when the trajectory was given)."""
+        return {"whole mesh": self.choice} if self.choice is not None else {}
+
+    @property
     def residual(self) -> np.ndarray:
         """(n, 3) float64 the correction: ``H - W'(1) V`` (additive), ``H - V`` (linear,
         arap), or ``W'(1)^-1 H - V`` (body)."""

@@ -31,11 +31,17 @@ import numpy as np
 from embryo_viewer.core.closest import closest_points
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.morph import METHODS, build_morphs
-from embryo_viewer.core.partitioned import PartitionSpec, check_partitions
+from embryo_viewer.core.partitioned import PartitionSpec
 from embryo_viewer.core.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.atomic import atomic_write_text
 from embryo_viewer.io.meshes import read_mesh
+from embryo_viewer.io.partitions import (
+    parse_partitions,
+    partition_files,
+    partitions_entry,
+    relative_path,
+)
 
 __all__ = [
     "FORMAT",
@@ -305,11 +311,7 @@ def load_project(path: str | os.PathLike[str]) -> Project:
     files: dict[str, tuple[Path, np.ndarray]] = {}
     if "partitions" in data:
         spec = parse_partitions(data["partitions"], p, source, target)
-        for side in ("source", "target"):
-            ref = data["partitions"][side]
-            if isinstance(ref, str):
-                f = Path(ref) if Path(ref).is_absolute() else p.parent / ref
-                files[side] = (f.resolve(), getattr(spec, side).copy())
+        files = partition_files(data["partitions"], p, spec)
     # "partitions" is the project's own: saved from what was edited, never kept as read
     known = {"format", "version", "source", "target", "landmarks", "observed_edges", "partitions"}
     extra = {k: v for k, v in data.items() if k not in known}
@@ -331,52 +333,6 @@ def new_project(
     """
     src, dst = Path(source_path).resolve(), Path(target_path).resolve()
     return Project(None, src, dst, read_mesh(src), read_mesh(dst))
-
-
-def _labels(value: Any, path: Path, side: str) -> np.ndarray:
-    """One side of 'partitions': an inline list, a .npy file or a text file of integers."""
-    where = f"{path}: partitions.{side}"
-    if isinstance(value, list):
-        if not all(isinstance(v, int) and not isinstance(v, bool) for v in value):
-            raise ProjectError(f"{where} must be a list of integers (one per face)")
-        return np.array(value, dtype=np.int64)
-    if not isinstance(value, str):
-        raise ProjectError(f"{where} must be a list of integers or a file name")
-    f = Path(value) if Path(value).is_absolute() else path.parent / value
-    if not f.exists():
-        raise ProjectError(f"{where}: no such file {f}")
-    try:
-        if f.suffix == ".npy":
-            arr = np.load(f, allow_pickle=False)
-        else:
-            arr = np.loadtxt(f, dtype=np.float64, ndmin=1)
-    except (ValueError, OSError) as exc:
-        raise ProjectError(f"{where}: cannot read {f} ({exc})") from exc
-    arr = np.asarray(arr).ravel()
-    if arr.size and not np.all(np.equal(np.mod(arr, 1), 0)):
-        raise ProjectError(f"{where}: {f} must hold integers (one partition id per face)")
-    return arr.astype(np.int64)
-
-
-def parse_partitions(raw: Any, path: Path, source: Mesh, target: Mesh) -> PartitionSpec:
-    """Validate the "partitions" entry -> PartitionSpec (ProjectError says what and where)."""
-    if not isinstance(raw, dict) or "source" not in raw or "target" not in raw:
-        raise ProjectError(f"{path}: 'partitions' must be an object with 'source' and 'target'")
-    names_raw = raw.get("names", {})
-    if not isinstance(names_raw, dict):
-        raise ProjectError(f"{path}: partitions.names must map ids to names")
-    try:
-        names = {int(k): str(v) for k, v in names_raw.items()}
-    except ValueError as exc:
-        raise ProjectError(f"{path}: partitions.names keys must be integer ids ({exc})") from exc
-    spec = PartitionSpec(
-        _labels(raw["source"], path, "source"), _labels(raw["target"], path, "target"), names
-    )
-    try:
-        check_partitions(source, target, spec, where=str(path))
-    except InputError as exc:
-        raise ProjectError(str(exc)) from exc
-    return spec
 
 
 def parse_observed_edges(raw: Any, source: Mesh, where: str) -> np.ndarray:
@@ -404,20 +360,13 @@ def parse_observed_edges(raw: Any, source: Mesh, where: str) -> np.ndarray:
     return np.array(out, dtype=np.int64).reshape(-1, 2)
 
 
-def _relative(target: Path, base: Path) -> str:
-    try:
-        return os.path.relpath(target.resolve(), base.resolve())
-    except ValueError:  # another drive on Windows
-        return str(target.resolve())
-
-
 def project_dict(project: Project, path: Path) -> dict[str, Any]:
     """The JSON object for ``project`` saved at ``path`` (mesh paths relative to it)."""
     extra = dict(project.extra)
     side_extra = extra.pop("_side_extra", {})
     data: dict[str, Any] = {"format": FORMAT, "version": VERSION}
     for side, mesh_path in (("source", project.source_path), ("target", project.target_path)):
-        data[side] = {"mesh": _relative(mesh_path, path.parent), **side_extra.get(side, {})}
+        data[side] = {"mesh": relative_path(mesh_path, path.parent), **side_extra.get(side, {})}
     data["landmarks"] = [
         {"name": lm.name}
         | {
@@ -429,20 +378,9 @@ def project_dict(project: Project, path: Path) -> dict[str, Any]:
     ]
     data["observed_edges"] = [[int(i), int(j)] for i, j in project.observed_edges]
     if project.partitions is not None:
-        spec = project.partitions
-        entry: dict[str, Any] = {}
-        for side in ("source", "target"):
-            labels = np.asarray(getattr(spec, side))
-            read = project.partition_files.get(side)
-            if read is not None and read[0].is_file() and np.array_equal(labels, read[1]):
-                entry[side] = _relative(read[0], path.parent)
-            else:
-                entry[side] = [int(v) for v in labels]
-        entry["names"] = {str(k): v for k, v in spec.names.items()}
-        data["partitions"] = entry
+        data["partitions"] = partitions_entry(project.partitions, project.partition_files, path)
     for k, v in extra.items():
-        if k != "partitions":
-            data.setdefault(k, v)
+        data.setdefault(k, v)
     return data
 
 

@@ -138,7 +138,7 @@ def test_strip_mode_shows_the_morph_at_four_times(window, qtbot) -> None:  # typ
 def test_fit_summary_and_export_screenshot(window, tmp_path) -> None:  # type: ignore[no-untyped-def]
     from PySide6.QtGui import QImage
 
-    from embryo_viewer.app.main_window import fit_summary
+    from embryo_viewer.app.summaries import fit_summary
 
     fit = window.state.morphs["proposed"].fit
     text = fit_summary(fit)
@@ -172,7 +172,7 @@ def test_arap_is_a_method_of_the_app_and_of_compare_mode(window) -> None:  # typ
 
 
 def test_the_app_says_which_trajectory_won_and_why(window) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import trajectory_summary
+    from embryo_viewer.app.summaries import trajectory_summary
 
     morph = window.state.morphs["proposed"]
     chosen = morph.choice.label

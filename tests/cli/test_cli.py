@@ -312,10 +312,10 @@ def test_out_of_bounds_arguments_are_one_line_errors_with_exit_2(
 
 
 def test_evaluate_json_is_strict_json() -> None:
-    from embryo_viewer.cli import _finite
+    from embryo_viewer.report import finite
 
     data = {"a": float("nan"), "b": [1.0, float("inf")], "c": {"d": 2}}
-    assert json.loads(json.dumps(_finite(data), allow_nan=False)) == {
+    assert json.loads(json.dumps(finite(data), allow_nan=False)) == {
         "a": None,
         "b": [1.0, None],
         "c": {"d": 2},

@@ -16,7 +16,7 @@ from embryo_viewer.core.trajectory import (
     TrajectoryEvaluator,
     choose_trajectory,
 )
-from embryo_viewer.validation import _body
+from embryo_viewer.validation.known import _body
 
 BODY = _body(3, 0.0)
 ROT = Composite((PolarAffine(np.zeros(3), [0.3, 0.0, 0.0], [0.0, 0.2, 1.2], np.eye(3)),))
