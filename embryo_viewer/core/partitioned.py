@@ -643,7 +643,10 @@ def _choose_trajectories(
         where.append((mine, slot[p.verts[mine]]))
         job.append(mine)
         job.append(p.correspondence.turned if p.correspondence is not None else None)
-    results = run_jobs(_shortlist_job, [tuple(j) for j in jobs])
+    # the largest pieces first, so that the last job to finish is a small one
+    by_size = sorted(range(len(jobs)), key=lambda i: -len(piece_faces[i]))
+    ran = run_jobs(_shortlist_job, [tuple(jobs[i]) for i in by_size])
+    results = [ran[by_size.index(i)] for i in range(len(jobs))]
     paths: list[list[np.ndarray]] = []
     options: list[list[Scored]] = []
     for _, listed in results:

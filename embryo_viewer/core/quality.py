@@ -160,12 +160,17 @@ def path_triangles(
     than that many are flipped (the count is then a lower bound, the rest of the
     walk's results those of that step)."""
 
+    corners = np.ascontiguousarray(np.asarray(F, dtype=np.int64).T)  # (3, m)
+
     def normals(P: np.ndarray) -> tuple[np.ndarray, float]:
-        if quality:
-            n, q = _normals(P, F)
-            return n, float(q.min())
-        a, b, c = P[F[:, 0]], P[F[:, 1]], P[F[:, 2]]
-        return np.cross(b - a, c - a), float("nan")
+        """(3, m) the triangles' normals by coordinate (one gather per coordinate and
+        corner: much cheaper than a cross product of gathered (m, 3) rows)."""
+        q = float(_normals(P, F)[1].min()) if quality else float("nan")
+        x, y, z = (np.ascontiguousarray(P[:, i]) for i in range(3))
+        a, b, c = corners
+        ux, uy, uz = x[b] - x[a], y[b] - y[a], z[b] - z[a]
+        vx, vy, vz = x[c] - x[a], y[c] - y[a], z[c] - z[a]
+        return np.stack([uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx]), q
 
     P0 = evaluate(0.0)
     ref, qmin = normals(P0)
@@ -175,10 +180,13 @@ def path_triangles(
     for k in range(1, steps + 1):
         n, q = normals(evaluate(k / steps))
         # a triangle degenerate at this step keeps its last proper normal as reference
-        ok = np.einsum("ij,ij->i", n, n) > tiny
-        turned = ok & (np.einsum("ij,ij->i", n, ref) <= 0)
+        ok = np.einsum("ij,ij->j", n, n) > tiny
+        turned = ok & (np.einsum("ij,ij->j", n, ref) <= 0)
         flipped ^= turned
-        ref[ok] = n[ok]
+        if ok.all():
+            ref = n
+        else:
+            ref[:, ok] = n[:, ok]
         worst = max(worst, int(np.count_nonzero(flipped)))
         qmin = min(qmin, q)
         if stop_above is not None and worst > stop_above:

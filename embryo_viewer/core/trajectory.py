@@ -31,13 +31,13 @@ than the linear morph.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from embryo_viewer.core.arap import ArapInterpolator
-from embryo_viewer.core.criterion import evaluate_trajectory
+from embryo_viewer.core.criterion import edge_rates, monotone_mask
 from embryo_viewer.core.deform import Composite
 from embryo_viewer.core.fit import FitResult, OrderFit, order_name
 from embryo_viewer.core.quality import path_triangles
@@ -135,6 +135,23 @@ class TrajectoryEvaluator:
         back = warp.apply(self.V + self.correction, 1.0) - self.H
         err = np.sqrt(np.einsum("ij,ij->i", back, back))
         return float(err.max()) if err.size else 0.0
+
+    def frames(self, ts: np.ndarray) -> np.ndarray:
+        """(s, n, 3) float64 W(t) at each of ``ts`` (s,): the values of ``self(t)``
+        (to rounding), each stage of W' evaluated for all t at once."""
+        ts = np.asarray(ts, dtype=np.float64).reshape(-1)
+        if self._arap is not None:
+            return np.stack([self(t) for t in ts])
+        step = ts[:, None, None] * self.correction
+        if self._ev is None:
+            out = step + self.V
+        elif self.trajectory.form == "body":
+            out = self._ev.frames(ts, self.V + step)
+        else:
+            out = self._ev.frames(ts) + step
+        out[ts == 0.0] = self.V  # exact ends, as self(t) gives them
+        out[ts == 1.0] = self.H
+        return out
 
     def __call__(self, t: float) -> np.ndarray:
         t = float(t)
@@ -271,10 +288,14 @@ def with_arap(ranked: Sequence[Scored]) -> list[Scored]:
 
 
 def monotone_edges(
-    evaluate: Callable[[float], np.ndarray], edges: np.ndarray, steps: int = SAMPLE_STEPS
+    evaluate: TrajectoryEvaluator, edges: np.ndarray, steps: int = SAMPLE_STEPS
 ) -> np.ndarray:
-    """(e,) bool: the edges (e, 2) of the path ``evaluate(t)`` that keep one sign."""
-    return evaluate_trajectory(evaluate, edges, steps).monotone
+    """(e,) bool: the edges (e, 2) of W(t) whose length keeps one sign of change over
+    t = k / steps (the criterion's rule, :func:`~embryo_viewer.core.criterion.monotone_mask`)."""
+    frames = evaluate.frames(np.arange(steps + 1) / steps)
+    edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+    d = frames[:, edges[:, 0]] - frames[:, edges[:, 1]]
+    return monotone_mask(edge_rates(np.sqrt(np.einsum("sek,sek->se", d, d))))
 
 
 def score(

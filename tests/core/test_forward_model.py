@@ -46,6 +46,20 @@ def test_fit_kernels_apply_and_evaluator_agree(order: tuple[str, ...]) -> None:
         np.testing.assert_allclose(ev(t, POINTS[::-1]), comp.apply(POINTS[::-1], t), atol=1e-12)
 
 
+@pytest.mark.parametrize("order", fitmod.ORDERS)
+def test_the_evaluators_frames_are_its_calls_at_each_t(order: tuple[str, ...]) -> None:
+    """The criterion's batched evaluation (all t at once) gives each t's positions."""
+    comp = fitmod._to_world(order, _params(order), POINTS[:20], np.zeros(3), 1.0)
+    ev = WarpEvaluator(comp, POINTS)
+    ts = np.array([0.0, 0.1, 0.5, 0.93, 1.0])
+    frames = ev.frames(ts)
+    moved = np.stack([POINTS + 0.1 * k for k in range(len(ts))])
+    along = ev.frames(ts, moved)
+    for i, t in enumerate(ts):
+        np.testing.assert_allclose(frames[i], comp.apply(POINTS, t), atol=1e-12)
+        np.testing.assert_allclose(along[i], comp.apply(moved[i], t), atol=1e-12)
+
+
 def test_bend_kernel_is_the_papers_formula_and_exact_at_zero() -> None:
     x, y = POINTS[:, 0], POINTS[:, 1]
     k = 0.4

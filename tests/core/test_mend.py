@@ -47,6 +47,9 @@ def test_path_walk_is_the_quality_walk_all_steps_at_once() -> None:
         assert w == worst
         np.testing.assert_array_equal(f, flipped)
         assert abs(q - qmin) <= 1e-12
+        fast = path_triangles(at, F, K, quality=False)  # the walk without the quality
+        assert fast[0] == worst
+        np.testing.assert_array_equal(fast[2], flipped)
 
 
 def test_path_flipped_counts_turns_not_rotations() -> None:

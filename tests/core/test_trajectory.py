@@ -45,6 +45,20 @@ def test_every_form_starts_at_V_and_ends_exactly_at_H(form: str) -> None:
     np.testing.assert_allclose(ev(1.0 - 1e-9), H, atol=1e-6)
 
 
+@pytest.mark.parametrize("form", ["additive", "body", "arap"])
+def test_frames_are_the_path_at_each_t(form: str) -> None:
+    """The batched evaluation the choice scores with is the path the morph plays."""
+    H = ROT.apply(_slid(BODY.V, 0.05), 1.0)
+    for traj in (Trajectory(ROT, form, "rot"), LINEAR):
+        ev = TrajectoryEvaluator(traj, BODY.V, H, BODY.F)
+        ts = np.linspace(0.0, 1.0, 7)
+        frames = ev.frames(ts)
+        for i, t in enumerate(ts):
+            np.testing.assert_allclose(frames[i], ev(t), atol=1e-12)
+        np.testing.assert_array_equal(frames[0], BODY.V)
+        np.testing.assert_array_equal(frames[-1], H)
+
+
 def test_the_body_form_turns_with_a_rotating_body() -> None:
     """A rotation onto a target whose correspondence slides along the surface: the
     additive correction (in world coordinates) does not turn with the body and gives
