@@ -69,6 +69,8 @@ def _load(path: str, args: argparse.Namespace | None = None):  # type: ignore[no
     from embryo_viewer.io.project import load_project
 
     project = load_project(path)
+    for note in project.source.warnings() + project.target.warnings():
+        print(f"{PROG}: warning: {note}", file=sys.stderr)
     if args is not None and getattr(args, "mend_folds", False):
         project.mend_folds = True
     if args is not None and getattr(args, "correction", None):
@@ -133,6 +135,34 @@ def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str
     morphs = _morphs(project, list(METHODS))
     with _bar((steps + 1) * len(morphs), "criterion") as bar:
         return evaluate_report(project, morphs, steps, eps, lambda k, n: bar.update())
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    """Read a project or a chain (every project of it) as the app would, without
+    fitting: mesh warnings on stderr, one summary line per project on stdout."""
+    from embryo_viewer.io.chain import load_chain
+    from embryo_viewer.io.partitions import check_ready
+
+    if str(args.project).endswith(".evc.json"):
+        chain = load_chain(args.project)
+        paths = list(chain.projects)
+        print(f"{args.project}: a chain of {len(chain.stages)} stages")
+    else:
+        paths = [Path(args.project)]
+    for path in paths:
+        p = _load(str(path))
+        if p.partitions is not None:
+            check_ready(p.source, p.target, p.partitions, p.path)
+        pairs = len(p.landmark_arrays()[0])
+        parts = "no partitions" if p.partitions is None else (
+            f"{len(set(p.partitions.source.tolist()))} partitions"
+        )
+        print(
+            f"{path}: {p.source.n_faces:,} / {p.target.n_faces:,} faces, {pairs} landmark "
+            f"pairs, {parts}: ready to fit" if pairs >= 4 else
+            f"{path}: {pairs} landmark pairs; the fit needs at least 4"
+        )
+    return 0
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
@@ -570,6 +600,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_morph)
 
     p = sub.add_parser(
+        "check",
+        parents=[common],
+        help="read a project or chain and say what is wrong, without fitting",
+        description="Read the meshes, landmarks and partitions of a project (or of every "
+        "project of a chain, and check the chain's stages) as the app would; warnings on "
+        "stderr, exit status 2 on the first error.",
+    )
+    p.add_argument("project", help="project file (*.evp.json) or chain file (*.evc.json)")
+    p.set_defaults(func=cmd_check)
+
+    p = sub.add_parser(
         "evaluate",
         parents=[common, building],
         help="monotone-edge criterion for linear and proposed",
@@ -707,10 +748,47 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: the arguments that name a file written, and those that name a folder written into
+OUTPUT_FILES = ("output", "csv", "json", "markdown", "plot")
+OUTPUT_DIRS = ("out",)
+
+
+def _nearest_existing(path: Path) -> Path:
+    cur = path
+    while not cur.exists() and cur != cur.parent:
+        cur = cur.parent
+    return cur
+
+
+def _check_output(path: Path, folder: bool) -> None:
+    """Refuse, before any work, an output that cannot be written: a folder where a file
+    goes (or the reverse), a place not writable, a name too long."""
+    for part in path.parts:
+        if len(os.fsencode(part)) > 255:
+            raise InputError(f"{path}: a name in the path is longer than 255 bytes")
+    if folder and path.exists() and not path.is_dir():
+        raise InputError(f"{path}: exists and is not a folder")
+    if not folder and path.is_dir():
+        raise InputError(f"{path}: is a folder; give a file name")
+    base = _nearest_existing(path if folder else path.parent)
+    if not base.is_dir():
+        raise InputError(f"{path}: {base} is not a folder")
+    if not os.access(base, os.W_OK | os.X_OK):
+        raise InputError(f"{path}: {base} is not writable")
+
+
+def _check_outputs(args: argparse.Namespace) -> None:
+    for name in OUTPUT_FILES + OUTPUT_DIRS:
+        value = getattr(args, name, None)
+        if isinstance(value, str) and value:
+            _check_output(Path(value), folder=name in OUTPUT_DIRS)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        _check_outputs(args)
         return int(args.func(args))
     except InputError as exc:
         if args.debug:
@@ -726,6 +804,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         except OSError:
             pass
         return 0
+    except OSError as exc:  # writing an output: disk full, permissions, a name too long
+        if args.debug:
+            traceback.print_exc()
+        where = exc.filename if exc.filename else "output"
+        print(f"{PROG}: error: {where}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
     except Exception as exc:  # a bug: say so in one line unless --debug
         if args.debug:
             traceback.print_exc()

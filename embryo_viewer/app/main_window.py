@@ -26,12 +26,6 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from embryo_viewer.app.autosave import (
-    autosave_path,
-    clear_autosave,
-    read_autosave_origin,
-    write_autosave,
-)
 from embryo_viewer.app.chain_ruler import ChainRuler
 from embryo_viewer.app.fig4_dock import Fig4Dock
 from embryo_viewer.app.landmark_dock import LandmarkDock
@@ -40,10 +34,11 @@ from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
 from embryo_viewer.app.recent import add_recent, read_recent
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.summaries import fit_summary, trajectory_reasons, trajectory_summary
-from embryo_viewer.app.worker import ChainWorker, FitWorker
+from embryo_viewer.app.worker import ChainWorker, FitWorker, ProjectLoader
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.chain import Chain, load_chain
-from embryo_viewer.io.project import Project, load_project, new_project, save_project
+from embryo_viewer.io.project import Project, new_project, save_project
+from embryo_viewer.io.recovery import AutosaveSession, Orphan, orphans
 
 __all__ = ["MainWindow"]
 
@@ -73,6 +68,8 @@ class MainWindow(QMainWindow):
         self._cursor_timer.setSingleShot(True)
         self._cursor_timer.setInterval(100)
         self._cursor_timer.timeout.connect(lambda: self.fig4.set_cursor(self.state.t))
+        self.loader: ProjectLoader | None = None
+        self.autosaves = AutosaveSession()  # this window's own, locked while it lives
         self._autosave_timer = QTimer(self)
         self._autosave_timer.setInterval(60_000)
         self._autosave_timer.timeout.connect(self.autosave)
@@ -368,18 +365,39 @@ class MainWindow(QMainWindow):
         return self.open_project(path)
 
     def open_project(self, path: str | os.PathLike[str]) -> bool:
+        """Start reading the project at ``path`` in a worker thread (the window stays
+        live, with a busy indicator); it replaces the current one once read, and its
+        fit starts. False when the user kept the current project's unsaved edits."""
         if not self._may_discard():
             return False
-        try:
-            project = load_project(path)
-        except InputError as exc:
-            QMessageBox.critical(self, "Cannot open the project", str(exc))
-            return False
+        if self.loader is not None and self.loader.isRunning():
+            self.loader.loaded.disconnect()  # the newer request wins
+        self.loader = ProjectLoader(str(path))
+        self.loader.loaded.connect(lambda project, path=path: self._opened(project, path))
+        self.loader.failed.connect(self._open_failed)
+        self.progress.setRange(0, 0)
+        self.progress.show()
+        self.statusBar().showMessage(f"Opening {Path(path).name}…")
+        self.loader.start()
+        return True
+
+    def _opened(self, project: Project, path: str | os.PathLike[str]) -> None:
+        self.progress.hide()
         self._leave_chain()
         self.state.set_project(project)
+        self.setWindowTitle(f"embryo-viewer — {Path(path).name}")
         add_recent(path)
         self.start_fit()
-        return True
+        notes = project.source.warnings() + project.target.warnings()
+        if notes:  # after the fit's own message, so that it stays readable
+            self.statusBar().showMessage(
+                f"{len(notes)} mesh warning(s): " + "; ".join(notes), 20_000
+            )
+
+    def _open_failed(self, message: str) -> None:
+        self.progress.hide()
+        self.statusBar().showMessage("Cannot open the project: " + message)
+        QMessageBox.critical(self, "Cannot open the project", message)
 
     # ------------------------------------------------------------------ chains
     def open_chain(self, path: str | os.PathLike[str]) -> bool:
@@ -510,6 +528,7 @@ class MainWindow(QMainWindow):
             return False
         if answer == QMessageBox.StandardButton.Save:
             return self.save()
+        self.autosaves.clear()  # discarded
         return True
 
     def _dirty(self) -> bool:
@@ -914,6 +933,7 @@ class MainWindow(QMainWindow):
 
     def save_as(self, path: str | os.PathLike[str]) -> bool:
         """Save under a new name (atomic); the project then belongs to that file."""
+        self.state.end_stroke()  # a stroke in progress is saved as painted so far
         p = self.state.project
         if p is None:
             return False
@@ -928,13 +948,14 @@ class MainWindow(QMainWindow):
     def _saved(self, path) -> None:  # type: ignore[no-untyped-def]
         self.state.undo_stack.setClean()
         self.state.dirty_recovered = False
-        clear_autosave()
+        self.autosaves.clear()
         add_recent(path)
         self.setWindowTitle(f"embryo-viewer — {path.name}")
         self.statusBar().showMessage(f"Saved {path}", 5000)
 
     def save(self) -> bool:
         """Save to the project's own file (atomic); Save As when it has none."""
+        self.state.end_stroke()  # a stroke in progress is saved as painted so far
         p = self.state.project
         if p is None:
             return False
@@ -953,37 +974,63 @@ class MainWindow(QMainWindow):
         self.autosave()
 
     def autosave(self) -> None:
-        if self.state.project is not None and not self.state.undo_stack.isClean():
-            try:
-                write_autosave(self.state.project)
-            except OSError as exc:
-                self.statusBar().showMessage(f"Autosave failed: {exc}", 10000)
+        """Write the unsaved edits to this window's autosave
+        (:mod:`~embryo_viewer.io.recovery`)."""
+        if not self._dirty():  # saved, or every edit undone: nothing to recover
+            self.autosaves.clear()
+            return
+        try:
+            self.autosaves.write(self.state.project)
+        except (OSError, InputError) as exc:
+            self.statusBar().showMessage(f"Autosave failed: {exc}", 10000)
 
     def _offer_recovery(self) -> bool:
-        path = autosave_path()
-        if not path.exists():
-            return False
-        origin = read_autosave_origin(path) or "an unsaved project"
-        answer = QMessageBox.question(
-            self,
-            "Recover unsaved work?",
-            f"embryo-viewer did not close cleanly. Recover the unsaved changes to {origin}?",
-            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
-        )
-        if answer != QMessageBox.StandardButton.Yes:
-            clear_autosave()
-            return False
+        """Offer back the unsaved work windows that did not close cleanly left behind,
+        newest first; recover the first one accepted. What cannot be loaded is moved
+        aside (never deleted) and the message says where; what is neither recovered
+        nor declined stays for the next start."""
+        found = orphans(self.autosaves.folder)
+        recovered = False
+        for k, orphan in enumerate(found):
+            if recovered:
+                orphan.release()  # offered at the next start
+                continue
+            answer = QMessageBox.question(
+                self,
+                "Recover unsaved work?",
+                f"A window of embryo-viewer did not close cleanly. Recover {orphan.describe()}?"
+                + (f"\n({len(found) - k - 1} more after this one.)" if k + 1 < len(found) else ""),
+                QMessageBox.StandardButton.Yes
+                | QMessageBox.StandardButton.No
+                | QMessageBox.StandardButton.Cancel,
+            )
+            if answer == QMessageBox.StandardButton.No:
+                orphan.discard()
+            elif answer == QMessageBox.StandardButton.Yes:
+                recovered = self._recover(orphan)
+            else:
+                orphan.release()
+        return recovered
+
+    def _recover(self, orphan: Orphan) -> bool:
         try:
-            project = load_project(path)
+            project = orphan.load()
         except InputError as exc:
-            QMessageBox.critical(self, "Cannot recover", str(exc))
-            clear_autosave()
+            kept = orphan.set_aside()
+            QMessageBox.critical(
+                self, "Cannot recover", f"{exc}\n\nThe autosave is kept at {kept}."
+            )
             return False
-        project.path = Path(origin) if origin != "an unsaved project" else None
-        project.extra.pop("autosave_of", None)
         self.state.set_project(project)
         self.state.landmarks_edited()
         self.state.dirty_recovered = True
+        try:  # this window's autosave holds the work before the old one goes
+            self.autosaves.write(project)
+        except (OSError, InputError) as exc:
+            orphan.release()
+            self.statusBar().showMessage(f"Autosave failed: {exc}", 10000)
+        else:
+            orphan.discard()
         self.start_fit()
         return True
 
@@ -1031,7 +1078,7 @@ class MainWindow(QMainWindow):
             if answer == QMessageBox.StandardButton.Save and not self.save():
                 event.ignore()
                 return
-        clear_autosave()
+        self.autosaves.close()
         self._play.stop()
         self._autosave_timer.stop()
         if getattr(self, "_undo_wired", False):  # a second close has nothing to undo
@@ -1040,6 +1087,9 @@ class MainWindow(QMainWindow):
         if self.worker is not None and self.worker.isRunning():
             self.worker.cancel()
             self.worker.wait(30000)
+        if self.loader is not None and self.loader.isRunning():
+            self.loader.loaded.disconnect()
+            self.loader.wait(60_000)  # reading is bounded by the file sizes
         self._leave_chain()
         for pane in [*self.panes.values(), *self.strip_panes]:
             pane.close()

@@ -127,7 +127,6 @@ class AppState(QObject):
         of the clicked face's label. Labels change live; the whole stroke (press to
         release) becomes one undo step.
         """
-        from embryo_viewer.app.edits import PaintFaces
         from embryo_viewer.core.select import brush_faces, fill_faces
 
         if self.project is None or self.tool not in ("paint", "erase", "fill"):
@@ -151,13 +150,24 @@ class AppState(QObject):
                     spec.names[value] = f"partition {value}"
                 self.partitions_painted.emit(side)
         if kind == "release":
-            before = self._stroke["before"]
+            self.end_stroke()
+
+    def end_stroke(self) -> None:
+        """Make the stroke in progress (if any) its undo step now: a save in the middle
+        of a stroke saves what is painted, and the edit is on the undo stack."""
+        from embryo_viewer.app.edits import PaintFaces
+
+        if self._stroke is None or self.project is None or self.project.partitions is None:
             self._stroke = None
-            changed = np.flatnonzero(before != labels)
-            if changed.size:
-                self.undo_stack.push(
-                    PaintFaces(self, side, changed, before[changed], labels[changed].copy())
-                )
+            return
+        side, before = self._stroke["side"], self._stroke["before"]
+        self._stroke = None
+        labels = getattr(self.project.partitions, side)
+        changed = np.flatnonzero(before != labels)
+        if changed.size:
+            self.undo_stack.push(
+                PaintFaces(self, side, changed, before[changed], labels[changed].copy())
+            )
 
     def add_partition(self, name: str | None = None) -> int:
         from embryo_viewer.app.edits import SetPartitionName

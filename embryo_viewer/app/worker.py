@@ -13,7 +13,7 @@ from embryo_viewer.errors import InputError
 from embryo_viewer.io.chain import Chain
 from embryo_viewer.io.project import Project
 
-__all__ = ["ChainWorker", "FitWorker"]
+__all__ = ["ChainWorker", "FitWorker", "ProjectLoader"]
 
 
 def _failure(exc: Exception) -> str:
@@ -53,6 +53,7 @@ class FitWorker(QThread):
             else PartitionSpec(spec.source.copy(), spec.target.copy(), dict(spec.names))
         )
         self.mend_folds = project.mend_folds
+        self.correction = project.correction
 
     def cancel(self) -> None:
         self._stop = True
@@ -77,6 +78,7 @@ class FitWorker(QThread):
                 progress=self._progress,
                 partitions=self.partitions,
                 mend_folds=self.mend_folds,
+                correction=self.correction,
             )
         except FitCancelled:
             self.cancelled.emit()
@@ -135,3 +137,29 @@ class ChainWorker(QThread):
                 return
             self.pair_ready.emit(k, p, morphs)
         self.progress.emit(total, total, "all pairs")
+
+
+class ProjectLoader(QThread):
+    """Reads a project file (its meshes, landmarks and partitions) off the GUI thread.
+
+    Signals:
+        loaded(object): the :class:`~embryo_viewer.io.project.Project`.
+        failed(str): a one-line message for the user.
+    """
+
+    loaded = Signal(object)
+    failed = Signal(str)
+
+    def __init__(self, path: str) -> None:
+        super().__init__()
+        self.path = path
+
+    def run(self) -> None:
+        from embryo_viewer.io.project import load_project
+
+        try:
+            project = load_project(self.path)
+        except Exception as exc:
+            self.failed.emit(_failure(exc))
+            return
+        self.loaded.emit(project)

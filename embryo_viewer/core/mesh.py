@@ -8,7 +8,7 @@ cached; the arrays are read-only so the cache stays valid.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
@@ -73,6 +73,10 @@ def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:
     return vn / np.where(norm > 0, norm, 1.0)
 
 
+#: coordinates beyond this overflow once squared and summed (lengths, areas, volumes)
+MAX_COORDINATE = 1e100
+
+
 @dataclass(frozen=True)
 class MeshReport:
     """Quality of a mesh: counts of problems that do not stop the program.
@@ -80,6 +84,7 @@ class MeshReport:
     Attributes:
         vertices, faces, edges: sizes.
         degenerate_faces: faces with (near) zero area or repeated vertices.
+        duplicate_faces: faces on the same three vertices as an earlier face.
         non_manifold_edges: edges shared by more than two faces.
         boundary_edges: edges of exactly one face.
         boundary_loops: number of closed boundary loops.
@@ -91,6 +96,7 @@ class MeshReport:
     faces: int
     edges: int
     degenerate_faces: int
+    duplicate_faces: int
     non_manifold_edges: int
     boundary_edges: int
     boundary_loops: int
@@ -102,6 +108,8 @@ class MeshReport:
         out = []
         if self.degenerate_faces:
             out.append(f"{name}: {self.degenerate_faces} degenerate (zero-area) faces")
+        if self.duplicate_faces:
+            out.append(f"{name}: {self.duplicate_faces} duplicate faces (the same 3 vertices)")
         if self.non_manifold_edges:
             out.append(
                 f"{name}: {self.non_manifold_edges} non-manifold edges (shared by > 2 faces)"
@@ -126,6 +134,8 @@ class Mesh:
     V: np.ndarray
     F: np.ndarray
     name: str = "mesh"
+    #: what reading the file changed (polygons split, vertices of no face dropped)
+    notes: tuple[str, ...] = field(default=(), compare=False)
 
     def __post_init__(self) -> None:
         v = np.array(self.V, dtype=np.float64, copy=True)
@@ -146,11 +156,20 @@ class Mesh:
                 f"{self.name}: vertex {bad[0]} has a non-finite coordinate "
                 f"({bad.size} such vertices)"
             )
+        big = np.flatnonzero((np.abs(v) > MAX_COORDINATE).any(axis=1))
+        if big.size:
+            raise MeshError(
+                f"{self.name}: vertex {big[0]} has a coordinate of "
+                f"{float(np.abs(v[big[0]]).max()):.3g}, too large to measure with "
+                f"({big.size} such vertices)"
+            )
         out = np.flatnonzero(((f < 0) | (f >= v.shape[0])).any(axis=1))
         if out.size:
+            row = f[out[0]]
+            bad = int(row[(row < 0) | (row >= v.shape[0])][0])
             raise MeshError(
-                f"{self.name}: face {out[0]} refers to vertex {int(f[out[0]].max())}, but "
-                f"the mesh has {v.shape[0]} vertices ({out.size} faces out of range)"
+                f"{self.name}: face {out[0]} refers to vertex {bad}, but the mesh has "
+                f"vertices 0 to {v.shape[0] - 1} ({out.size} faces out of range)"
             )
         v.setflags(write=False)
         f.setflags(write=False)
@@ -216,6 +235,12 @@ class Mesh:
         uniq, counts = self._edge_counts
         return np.unique(uniq[counts == 1])
 
+    def warnings(self) -> list[str]:
+        """One line per thing to know about this mesh: what reading it changed
+        (:attr:`notes`) and the problems :attr:`report` counts (degenerate, duplicate
+        faces, non-manifold edges). Empty for a clean mesh."""
+        return [*self.notes, *self.report.warnings(self.name)]
+
     @cached_property
     def report(self) -> MeshReport:
         """Counts of degenerate faces, non-manifold and boundary edges, topology."""
@@ -229,6 +254,7 @@ class Mesh:
             faces=self.n_faces,
             edges=len(uniq),
             degenerate_faces=int(np.count_nonzero(repeated | tiny)),
+            duplicate_faces=int(len(f) - len(np.unique(np.sort(f, axis=1), axis=0))),
             non_manifold_edges=int(np.count_nonzero(counts > 2)),
             boundary_edges=len(boundary),
             boundary_loops=_count_loops(boundary),

@@ -1,23 +1,38 @@
 """Atomic saving: write a temporary file beside the target, fsync, rename.
 
 A crash at any moment leaves either the old file or the new one, never a
-half-written file.
+half-written file. Saving through a symbolic link replaces the file it points to
+(the link stays). A temporary file that a killed save left behind
+(``.<name>.<random>.tmp``, untouched for :data:`STALE_TMP` seconds) is removed at the
+next save of the same file.
 """
 
 from __future__ import annotations
 
+import glob
 import os
 import tempfile
+import time
 from pathlib import Path
 
 __all__ = ["atomic_write_bytes", "atomic_write_text"]
 
 
+#: a temporary file of a save older than this (seconds) is a killed save's leftover
+STALE_TMP = 600.0
+
+
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
     """Replace ``path`` with ``data`` atomically (same directory temp file + rename)."""
     target = Path(path)
+    if target.is_symlink():
+        target = target.resolve()
     target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    _remove_stale(target)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    except OSError as exc:
+        raise OSError(exc.errno, exc.strerror, str(target)) from exc
     try:
         os.chmod(tmp, _mode_for(target))
         with os.fdopen(fd, "wb") as fh:
@@ -25,11 +40,13 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, target)
-    except BaseException:
+    except BaseException as exc:
         try:
             os.unlink(tmp)
         except FileNotFoundError:
             pass
+        if isinstance(exc, OSError) and exc.errno is not None:  # named by the file meant
+            raise OSError(exc.errno, exc.strerror, str(target)) from exc
         raise
     try:  # make the rename itself durable
         dir_fd = os.open(target.parent, os.O_RDONLY)
@@ -41,6 +58,16 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
         pass
     finally:
         os.close(dir_fd)
+
+
+def _remove_stale(target: Path) -> None:
+    now = time.time()
+    for tmp in target.parent.glob(f".{glob.escape(target.name)}.*.tmp"):
+        try:
+            if now - tmp.stat().st_mtime > STALE_TMP:
+                tmp.unlink()
+        except OSError:
+            pass  # gone already, or not ours to remove
 
 
 def _mode_for(target: Path) -> int:

@@ -18,7 +18,6 @@ to the chain file. The chain's time ``T`` runs from 0 (the first stage) to
 
 from __future__ import annotations
 
-import json
 import math
 import os
 from dataclasses import dataclass
@@ -26,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from embryo_viewer.errors import ProjectError
+from embryo_viewer.io.jsonfile import read_json_object
 
 __all__ = ["CHAIN_FORMAT", "Chain", "ChainStage", "load_chain"]
 
@@ -99,16 +99,7 @@ def load_chain(path: str | os.PathLike[str]) -> Chain:
             file, or a count of projects that does not match the stages.
     """
     p = Path(path)
-    try:
-        data = json.loads(p.read_text(encoding="utf-8"))
-    except FileNotFoundError as exc:
-        raise ProjectError(f"{p}: no such chain file") from exc
-    except json.JSONDecodeError as exc:
-        raise ProjectError(
-            f"{p}: line {exc.lineno} column {exc.colno}: malformed JSON ({exc.msg})"
-        ) from exc
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ProjectError(f"{p}: cannot read the chain file ({exc})") from exc
+    data = read_json_object(p, "chain file", ProjectError)
     if not isinstance(data, dict) or data.get("format") != CHAIN_FORMAT:
         raise ProjectError(f"{p}: not a chain file ('format' must be {CHAIN_FORMAT!r})")
     version = data.get("version")
@@ -138,14 +129,49 @@ def load_chain(path: str | os.PathLike[str]) -> Chain:
             f"{p}: 'projects' must list one project per consecutive pair of stages "
             f"({len(stages) - 1} for {len(stages)} stages)"
         )
-    projects = []
+    for i in range(1, len(stages)):
+        prev, cur = stages[i - 1].stage, stages[i].stage
+        if cur == prev or cur in [s.stage for s in stages[: i - 1]]:
+            raise ProjectError(f"{p}: stages[{i}]: stage {cur} is listed twice")
+        if cur < prev:
+            raise ProjectError(
+                f"{p}: stages[{i}]: stage {cur} comes after stage {prev}; list the stages "
+                "in increasing order"
+            )
+    projects: list[Path] = []
     for i, name in enumerate(raw_projects):
+        where = f"{p}: projects[{i}] ({stages[i].stage} → {stages[i + 1].stage})"
         if not isinstance(name, str):
             raise ProjectError(f"{p}: projects[{i}] must be a file name")
         f = Path(name) if Path(name).is_absolute() else p.parent / name
         if not f.exists():
-            raise ProjectError(
-                f"{p}: projects[{i}] ({stages[i].stage} → {stages[i + 1].stage}): no such file {f}"
-            )
+            raise ProjectError(f"{where}: no such file {f}")
+        if f.resolve() in [q.resolve() for q in projects]:
+            raise ProjectError(f"{where}: {f.name} is listed twice")
+        _check_pair(f, stages[i], stages[i + 1], where)
         projects.append(f)
     return Chain(p, stages, projects, str(data.get("description", "")))
+
+
+def _check_pair(f: Path, first: ChainStage, second: ChainStage, where: str) -> None:
+    """The project ``f`` must morph ``first`` into ``second``: the stage numbers and mesh
+    files it names (when it names them) are the chain's."""
+    data = read_json_object(f, "project file", ProjectError)
+    for side, stage in (("source", first), ("target", second)):
+        entry = data.get(side)
+        if not isinstance(entry, dict):
+            continue  # loading the project says what is wrong with it
+        number = entry.get("stage")
+        if isinstance(number, int) and not isinstance(number, bool) and number != stage.stage:
+            raise ProjectError(
+                f"{where}: {f.name} has stage {number} as its {side}, the chain stage "
+                f"{stage.stage}"
+            )
+        mesh = entry.get("mesh")
+        if isinstance(mesh, str) and not stage.mesh.is_dir():  # the chain names one
+            own = Path(mesh) if Path(mesh).is_absolute() else f.parent / mesh
+            if own.resolve() != stage.mesh.resolve():
+                raise ProjectError(
+                    f"{where}: {f.name}'s {side} mesh is {own.name}, the chain's stage "
+                    f"{stage.stage} mesh is {stage.mesh.name}"
+                )

@@ -15,6 +15,7 @@ import numpy as np
 
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.atomic import atomic_write_text
+from embryo_viewer.io.jsonfile import read_json_object
 
 __all__ = ["read_markups", "write_markups"]
 
@@ -60,8 +61,8 @@ def write_markups(path: str | os.PathLike[str], points: dict[str, np.ndarray], n
 def read_markups(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
     """Read the control points of every markups node in a ``.mrk.json`` file."""
     p = Path(path)
+    data = read_json_object(p, "Slicer markups file")
     try:
-        data = json.loads(p.read_text(encoding="utf-8"))
         out: dict[str, np.ndarray] = {}
         for node in data["markups"]:
             flip = node.get("coordinateSystem", "LPS") == "RAS"
@@ -71,5 +72,8 @@ def read_markups(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
                     pos[:2] *= -1.0
                 out[cp.get("label") or cp.get("id")] = pos
         return out
-    except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise InputError(f"{p}: not a readable Slicer markups file ({exc})") from exc
+    except (ValueError, KeyError, TypeError) as exc:
+        raise InputError(
+            f"{p}: not a Slicer markups file (no markups with control point positions: "
+            f"{type(exc).__name__})"
+        ) from exc

@@ -9,9 +9,13 @@ coordinates, atomically.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import stat
+import sys
 import warnings
+from collections.abc import Iterator
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -34,33 +38,71 @@ def _fan(cells: np.ndarray) -> np.ndarray:
     return np.stack(tris, axis=1).reshape(-1, 3)
 
 
-def _read_meshio(path: Path) -> tuple[np.ndarray, np.ndarray]:
+@contextlib.contextmanager
+def _quiet() -> Iterator[None]:
+    """Silence what the parsers print (meshio to stdout, VTK to stderr, from C++ too):
+    a failure is reported as one line by :func:`read_mesh`, not as their noise."""
+    import tempfile
+
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = []
+    try:
+        sink = tempfile.TemporaryFile()
+        for fd in (1, 2):
+            saved.append((fd, os.dup(fd)))
+            os.dup2(sink.fileno(), fd)
+    except OSError:  # no real descriptors (an embedded interpreter): leave them
+        for fd, old in saved:
+            os.dup2(old, fd)
+            os.close(old)
+        saved = []
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            yield
+    finally:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        for fd, old in saved:
+            os.dup2(old, fd)
+            os.close(old)
+        if saved:
+            sink.close()
+
+
+def _read_meshio(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
+    """Points, triangles, and how many polygons of more than 3 sides were split."""
     import meshio
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
+    with _quiet():
         m = meshio.read(str(path))
-    faces = []
+    faces, split = [], 0
     for block in m.cells:
         data = np.asarray(block.data)
         if block.type in ("triangle", "quad") or block.type.startswith("polygon"):
             faces.append(_fan(data.astype(np.int64)))
+            if data.ndim == 2 and data.shape[1] > 3:
+                split += len(data)
     if not faces:
-        return np.asarray(m.points, dtype=np.float64), np.zeros((0, 3), dtype=np.int64)
-    return np.asarray(m.points, dtype=np.float64), np.concatenate(faces)
+        return np.asarray(m.points, dtype=np.float64), np.zeros((0, 3), dtype=np.int64), 0
+    return np.asarray(m.points, dtype=np.float64), np.concatenate(faces), split
 
 
-def _read_pyvista(path: Path) -> tuple[np.ndarray, np.ndarray]:
+def _read_pyvista(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
     import pyvista as pv
 
-    data = pv.read(str(path))
-    surf = data.extract_surface(algorithm=None) if not isinstance(data, pv.PolyData) else data
-    surf = surf.triangulate()
+    with _quiet():
+        data = pv.read(str(path))
+        surf = data.extract_surface(algorithm=None) if not isinstance(data, pv.PolyData) else data
+        offsets = pv.convert_array(surf.GetPolys().GetOffsetsArray())
+        split = int(np.count_nonzero(np.diff(offsets) > 3)) if offsets is not None else 0
+        surf = surf.triangulate()
     if surf.n_cells == 0 or surf.n_points == 0:
-        return np.asarray(surf.points, dtype=np.float64), np.zeros((0, 3), dtype=np.int64)
+        return np.asarray(surf.points, dtype=np.float64), np.zeros((0, 3), dtype=np.int64), 0
     faces = np.asarray(surf.faces).reshape(-1, 4)
     faces = faces[faces[:, 0] == 3][:, 1:]
-    return np.asarray(surf.points, dtype=np.float64), faces.astype(np.int64)
+    return np.asarray(surf.points, dtype=np.float64), faces.astype(np.int64), split
 
 
 #: bytes read to find a header's end
@@ -122,9 +164,9 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
     _check_header(p, suffix)
     try:
         if suffix in (".vtk", ".vtp"):
-            V, F = _read_pyvista(p)
+            V, F, split = _read_pyvista(p)
         else:
-            V, F = _read_meshio(p)
+            V, F, split = _read_meshio(p)
     except MeshError:
         raise
     except SystemExit as exc:  # meshio exits on some unreadable files
@@ -134,7 +176,23 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
     except Exception as exc:  # any parser failure is a bad file for the user
         detail = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise MeshError(f"{p}: cannot read the mesh ({detail})") from exc
-    return Mesh(V, F, name=str(p))
+    notes = []
+    if split:
+        notes.append(f"{p}: {split} polygons of more than 3 sides split into triangles")
+    mesh = Mesh(V, F, name=str(p))  # checks the indices before they are used below
+    used = np.zeros(mesh.n_vertices, dtype=bool)
+    used[mesh.F.ravel()] = True
+    if not used.all():
+        # a vertex of no face has no place on the other surface (no correspondence):
+        # dropped, the faces renumbered
+        first = int(np.flatnonzero(~used)[0])
+        notes.append(
+            f"{p}: {int(np.count_nonzero(~used))} vertices belong to no face (vertex "
+            f"{first} is the first); dropped"
+        )
+        index = np.cumsum(used) - 1
+        mesh = Mesh(mesh.V[used], index[mesh.F], name=str(p))
+    return replace(mesh, notes=tuple(notes))
 
 
 def ply_bytes(V: np.ndarray, F: np.ndarray) -> bytes:

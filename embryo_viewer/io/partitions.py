@@ -17,8 +17,18 @@ import numpy as np
 from embryo_viewer.core.mesh import Mesh
 from embryo_viewer.core.partitioned import PartitionSpec, check_partitions
 from embryo_viewer.errors import InputError, ProjectError
+from embryo_viewer.io.jsonfile import check_regular
 
-__all__ = ["parse_partitions", "partition_files", "partitions_entry", "relative_path"]
+#: the files a side's labels may be read from (text: one integer per line or per field)
+LABEL_SUFFIXES = (".txt", ".csv", ".npy")
+
+__all__ = [
+    "check_ready",
+    "parse_partitions",
+    "partition_files",
+    "partitions_entry",
+    "relative_path",
+]
 
 
 def _labels(value: Any, path: Path, side: str) -> np.ndarray:
@@ -31,23 +41,58 @@ def _labels(value: Any, path: Path, side: str) -> np.ndarray:
     if not isinstance(value, str):
         raise ProjectError(f"{where} must be a list of integers or a file name")
     f = Path(value) if Path(value).is_absolute() else path.parent / value
-    if not f.exists():
-        raise ProjectError(f"{where}: no such file {f}")
+    if f.suffix.lower() not in LABEL_SUFFIXES:
+        raise ProjectError(
+            f"{where}: {f.name} is not a labels file (use one of {', '.join(LABEL_SUFFIXES)})"
+        )
     try:
-        if f.suffix == ".npy":
+        check_regular(f, "labels file", ProjectError)
+    except ProjectError as exc:
+        raise ProjectError(f"{where}: {exc}") from exc
+    if f.suffix.lower() == ".npy":
+        try:
             arr = np.load(f, allow_pickle=False)
-        else:
-            arr = np.loadtxt(f, dtype=np.float64, ndmin=1)
-    except (ValueError, OSError) as exc:
-        raise ProjectError(f"{where}: cannot read {f} ({exc})") from exc
+        except (ValueError, OSError, EOFError) as exc:
+            raise ProjectError(f"{where}: {f} is not a numpy array file of labels") from exc
+    else:
+        arr = _text_labels(f, where)
     arr = np.asarray(arr).ravel()
     if arr.size and not np.all(np.equal(np.mod(arr, 1), 0)):
         raise ProjectError(f"{where}: {f} must hold integers (one partition id per face)")
     return arr.astype(np.int64)
 
 
+def _text_labels(f: Path, where: str) -> np.ndarray:
+    """Integers separated by white space or commas; '#' starts a comment. The error
+    names the line, never what it holds."""
+    try:
+        text = f.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ProjectError(f"{where}: {f} is not a text file of labels") from exc
+    except OSError as exc:
+        raise ProjectError(f"{where}: cannot read {f} ({exc.strerror})") from exc
+    values: list[int] = []
+    for k, line in enumerate(text.splitlines(), start=1):
+        for token in line.split("#", 1)[0].replace(",", " ").split():
+            try:
+                number = float(token)
+            except ValueError:
+                number = float("nan")
+            if not number.is_integer():
+                raise ProjectError(
+                    f"{where}: {f} line {k}: not an integer label (one partition id per face)"
+                )
+            values.append(int(number))
+    return np.array(values, dtype=np.int64)
+
+
 def parse_partitions(raw: Any, path: Path, source: Mesh, target: Mesh) -> PartitionSpec:
-    """Validate the "partitions" entry -> PartitionSpec (ProjectError says what and where)."""
+    """Validate the "partitions" entry -> PartitionSpec (ProjectError says what and where).
+
+    Only what makes the labels unusable is refused: not one integer label per face, or
+    a label below -1 (-1 is a face the eraser left unassigned). Partitions still being
+    painted (a face unassigned, a partition on one side only, one that is not yet a
+    disk) load as saved; the build refuses them (:func:`check_ready`)."""
     if not isinstance(raw, dict) or "source" not in raw or "target" not in raw:
         raise ProjectError(f"{path}: 'partitions' must be an object with 'source' and 'target'")
     names_raw = raw.get("names", {})
@@ -60,11 +105,28 @@ def parse_partitions(raw: Any, path: Path, source: Mesh, target: Mesh) -> Partit
     spec = PartitionSpec(
         _labels(raw["source"], path, "source"), _labels(raw["target"], path, "target"), names
     )
+    for side, mesh, labels in (("source", source, spec.source), ("target", target, spec.target)):
+        if labels.shape != (mesh.n_faces,):
+            raise ProjectError(
+                f"{path}: the {side} partitions have {labels.size} labels but the {side} "
+                f"mesh has {mesh.n_faces} faces"
+            )
+        bad = np.flatnonzero(labels < -1)
+        if bad.size:
+            raise ProjectError(
+                f"{path}: partitions.{side}: face {int(bad[0])} has label {int(labels[bad[0]])}"
+                " (a partition id >= 0, or -1 for none)"
+            )
+    return spec
+
+
+def check_ready(source: Mesh, target: Mesh, spec: PartitionSpec, path: Path | None) -> None:
+    """Raise ProjectError, naming the project file, unless the partitions can be morphed
+    (:func:`~embryo_viewer.core.partitioned.check_partitions`)."""
     try:
-        check_partitions(source, target, spec, where=str(path))
+        check_partitions(source, target, spec, where=str(path) if path else "")
     except InputError as exc:
         raise ProjectError(str(exc)) from exc
-    return spec
 
 
 def partition_files(

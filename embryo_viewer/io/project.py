@@ -35,8 +35,10 @@ from embryo_viewer.core.partitioned import PartitionSpec
 from embryo_viewer.core.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.atomic import atomic_write_text
+from embryo_viewer.io.jsonfile import read_json_object
 from embryo_viewer.io.meshes import read_mesh
 from embryo_viewer.io.partitions import (
+    check_ready,
     parse_partitions,
     partition_files,
     partitions_entry,
@@ -153,6 +155,8 @@ class Project:
         """The project's morphs (:func:`~embryo_viewer.core.morph.build_morphs` on its
         meshes, paired landmarks and partitions, mending pleats if
         :attr:`mend_folds`), by method."""
+        if self.partitions is not None:
+            check_ready(self.source, self.target, self.partitions, self.path)
         src, dst = self.landmark_arrays()
         return build_morphs(
             self.source,
@@ -215,21 +219,7 @@ def snap_landmarks(
 
 
 def _read_json(path: Path) -> dict[str, Any]:
-    if not path.exists():
-        raise ProjectError(f"{path}: no such project file")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ProjectError(f"{path}: cannot read the project file ({exc})") from exc
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise ProjectError(
-            f"{path}: line {exc.lineno} column {exc.colno}: malformed JSON ({exc.msg})"
-        ) from exc
-    if not isinstance(data, dict):
-        raise ProjectError(f"{path}: a project file must hold a JSON object")
-    return data
+    return read_json_object(path, "project file", ProjectError)
 
 
 def _mesh_entry(data: dict[str, Any], side: str, path: Path) -> Path:

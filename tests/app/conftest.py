@@ -22,12 +22,25 @@ def _autosave_dir(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def
     monkeypatch.setenv("EMBRYO_VIEWER_CONFIG_DIR", str(tmp_path / "config"))
 
 
+#: the message boxes the app showed during the current test: (kind, text)
+SHOWN: list[tuple[str, str]] = []
+
+
 @pytest.fixture(autouse=True)
 def _no_modal_questions(monkeypatch) -> None:  # type: ignore[no-untyped-def]
     """Closing a window with edits asks a question; tests answer Discard unless they say else."""
     from PySide6.QtWidgets import QMessageBox
 
+    SHOWN.clear()
     monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Discard)
+    # a message box would wait for a click that never comes: shown ones are recorded
+    for kind in ("warning", "critical", "information"):
+        monkeypatch.setattr(
+            QMessageBox,
+            kind,
+            lambda *a, _kind=kind, **k: SHOWN.append((_kind, str(a[2]) if len(a) > 2 else ""))
+            or QMessageBox.StandardButton.Ok,
+        )
 
 
 DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb" / "limb.evp.json"

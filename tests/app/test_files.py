@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 from PySide6.QtWidgets import QMessageBox
 
-from embryo_viewer.app.autosave import autosave_path
 from embryo_viewer.io.project import load_project
 
 DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb"
@@ -28,7 +27,11 @@ def _window(qtbot, path):  # type: ignore[no-untyped-def]
     w = MainWindow(path)
     qtbot.addWidget(w)
     w.show()
-    qtbot.waitUntil(lambda: bool(w.state.morphs) or w.worker is None, timeout=60_000)
+    qtbot.waitUntil(
+        lambda: w.state.project is not None
+        and (bool(w.state.morphs) or w.worker is None or w.worker.isFinished()),
+        timeout=60_000,
+    )
     return w
 
 
@@ -41,29 +44,38 @@ def _add_pair(w) -> None:  # type: ignore[no-untyped-def]
 def test_save_and_reopen(qtbot, project: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     w = _window(qtbot, project)
     _add_pair(w)
-    assert autosave_path().exists()  # edits are autosaved
+    assert w.autosaves.path.exists()  # edits are autosaved
     assert w.save()
-    assert not autosave_path().exists()
+    assert not w.autosaves.path.exists()
     w.close()
     again = load_project(project)
     assert len(again.landmarks) == 19
     np.testing.assert_allclose(again.landmarks[-1].source, again.source.V[33], atol=1e-12)
 
 
-def test_recovery_after_a_crash(qtbot, project: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+def test_undoing_every_edit_leaves_nothing_to_recover(qtbot, project: Path) -> None:  # type: ignore[no-untyped-def]
     w = _window(qtbot, project)
     _add_pair(w)
-    assert autosave_path().exists()
-    # as after a crash: the autosave is still there when the app starts again
-    monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Yes)
-    w2 = _window(qtbot, project)
-    assert len(w2.state.project.landmarks) == 19
-    assert w2.state.project.path == project.resolve()
-    # closing asks about the unsaved changes; discard them
-    monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Discard)
-    w2.close()
-    assert not autosave_path().exists()
-    assert len(load_project(project).landmarks) == 18
+    assert w.autosaves.path.exists()
+    w.state.undo_stack.undo()
+    assert not w.autosaves.path.exists()
+    w.close()
+
+
+def test_saving_in_the_middle_of_a_brush_stroke(qtbot, project: Path) -> None:  # type: ignore[no-untyped-def]
+    w = _window(qtbot, project)
+    s = w.state
+    pid = s.add_partition("stroke")
+    s.set_tool("paint")
+    mesh = s.project.source
+    s.current_partition = pid
+    s.stroke("press", "source", mesh.V[mesh.F[10]].mean(axis=0), 10)
+    assert w.save()  # the stroke so far becomes an undo step and is saved
+    s.stroke("move", "source", mesh.V[mesh.F[40]].mean(axis=0), 40)
+    s.stroke("release", "source", mesh.V[mesh.F[40]].mean(axis=0), 40)
+    back = load_project(project)
+    assert back.partitions is not None and back.partitions.source[10] == pid
+    assert w.state.undo_stack.isClean()
     w.close()
 
 

@@ -72,8 +72,10 @@ def test_bad_project_gives_a_dialog_not_a_crash(qtbot, tmp_path, monkeypatch) ->
     bad.write_text('{"format": "nope"}')
     w = MainWindow()
     qtbot.addWidget(w)
-    assert not w.open_project(bad)
-    assert seen and "'format' is 'nope'" in seen[0]
+    assert w.open_project(bad)  # read in a worker thread: the window stays live
+    qtbot.waitUntil(lambda: bool(seen), timeout=30_000)
+    assert "'format' is 'nope'" in seen[0] and "bad.evp.json" in seen[0]
+    assert w.state.project is None
     w.close()
 
 

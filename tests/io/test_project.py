@@ -182,31 +182,52 @@ def test_partitions_from_npy_and_inline(pair_dir: Path) -> None:
     ("change", "match"),
     [
         (lambda lab: lab[:-1], "target partitions have .* labels but the target mesh has"),
+        (lambda lab: np.where(np.arange(len(lab)) == 7, -3, lab), "face 7 has label -3"),
+    ],
+)
+def test_unusable_partitions_are_named(pair_dir: Path, change, match: str) -> None:  # type: ignore[no-untyped-def]
+    f = pair_dir / "stage20.partitions.txt"
+    lab = np.loadtxt(f, dtype=np.int64)
+    f.write_text("\n".join(map(str, change(lab))) + "\n")
+    with pytest.raises(ProjectError, match=f"stage19_20.evp.json.*{match}"):
+        load_project(pair_dir / "stage19_20.evp.json")
+
+
+def _not_a_disk(lab: np.ndarray) -> np.ndarray:
+    # give the right upper limb's faces to the dorsal trunk, except a ring of them: the
+    # trunk then surrounds an island and has 2 boundary loops, or the limb is cut in two
+    lab = lab.copy()
+    lab[lab == 4] = 1
+    lab[np.flatnonzero(lab == 1)[:3]] = 4
+    return lab
+
+
+@pytest.mark.parametrize(
+    ("change", "match"),
+    [
         (
             lambda lab: np.where(np.arange(len(lab)) < 5, 9, lab),
             "partition '9' is on the target only",
         ),
         (lambda lab: np.where(lab == 0, 6, lab), "partition 'head' is on the source only"),
+        (lambda lab: np.where(np.arange(len(lab)) == 5, -1, lab), "face 5 is the first"),
+        (_not_a_disk, "partition '.*' on target is not a disk"),
     ],
 )
-def test_bad_partitions_are_named(pair_dir: Path, change, match: str) -> None:  # type: ignore[no-untyped-def]
+def test_partitions_being_painted_load_and_the_build_names_what_is_missing(
+    pair_dir: Path, tmp_path: Path, change, match: str  # type: ignore[no-untyped-def]
+) -> None:
+    """Work in progress (a partition on one side only, faces erased, not yet a disk) is
+    saved and loads as painted; morphing it says what is missing, naming the file."""
     f = pair_dir / "stage20.partitions.txt"
-    lab = np.loadtxt(f, dtype=np.int64)
-    f.write_text("\n".join(map(str, change(lab))) + "\n")
-    with pytest.raises(ProjectError, match=match):
-        load_project(pair_dir / "stage19_20.evp.json")
-
-
-def test_partition_not_a_disk_is_named(pair_dir: Path) -> None:
-    f = pair_dir / "stage20.partitions.txt"
-    lab = np.loadtxt(f, dtype=np.int64)
-    # give the right upper limb's faces to the dorsal trunk, except a ring of them: the
-    # trunk then surrounds an island and has 2 boundary loops, or the limb is cut in two
-    lab[lab == 4] = 1
-    lab[np.flatnonzero(lab == 1)[:3]] = 4
+    lab = change(np.loadtxt(f, dtype=np.int64))
     f.write_text("\n".join(map(str, lab)) + "\n")
-    with pytest.raises(ProjectError, match="partition '.*' on target is not a disk"):
-        load_project(pair_dir / "stage19_20.evp.json")
+    p = load_project(pair_dir / "stage19_20.evp.json")
+    np.testing.assert_array_equal(p.partitions.target, lab)
+    out = save_project(p, tmp_path / "again.evp.json")
+    np.testing.assert_array_equal(load_project(out).partitions.target, lab)
+    with pytest.raises(ProjectError, match=f"again.evp.json: .*{match}"):  # saved there
+        p.build_morphs()
 
 
 def test_unpaired_landmarks_load_save_and_stay_out_of_the_fit(project_dir: Path) -> None:
@@ -302,12 +323,12 @@ def test_the_trajectory_correction_is_a_project_setting(project_dir: Path, tmp_p
 def test_the_autosave_of_painted_partitions_loads(
     pair_dir: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    from embryo_viewer.app.autosave import write_autosave
+    from embryo_viewer.io.recovery import AutosaveSession
 
-    monkeypatch.setenv("EMBRYO_VIEWER_AUTOSAVE_DIR", str(tmp_path / "cache"))
     p = load_project(pair_dir / "stage19_20.evp.json")
     src, dst = _repaint(p)
-    path = write_autosave(p)
+    session = AutosaveSession(tmp_path / "cache")
+    path = session.write(p)
     back = load_project(path)  # the meshes and the unchanged labels file found from there
     np.testing.assert_array_equal(back.partitions.source, src)
     np.testing.assert_array_equal(back.partitions.target, dst)
