@@ -451,19 +451,97 @@ def cmd_open(args: argparse.Namespace) -> int:
     return _start_app(path)
 
 
+def _size(text: str) -> tuple[int, int]:
+    """``WxH`` -> (w, h), each within :data:`SIZE_RANGE`."""
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError as exc:
+        raise InputError(f"--size must be WxH (e.g. 1200x500), got {text!r}") from exc
+    lo, hi = SIZE_RANGE
+    if not (lo <= w <= hi and lo <= h <= hi):
+        raise InputError(f"--size: width and height must be between {lo} and {hi}, got {w}x{h}")
+    return w, h
+
+
+def _ascii(text: str) -> str:
+    """The overlay's text in the characters every font has."""
+    return text.replace("→", "->").replace("≈ ", "~").replace("·", ",")
+
+
+def cmd_video(args: argparse.Namespace) -> int:
+    import signal
+
+    # asked to stop (the app's Cancel): unwind, so that the unfinished file is removed
+    old = signal.signal(signal.SIGTERM, lambda *_: sys.exit(128 + signal.SIGTERM))
+    try:
+        return _video(args)
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
+def _video(args: argparse.Namespace) -> int:
+    from embryo_viewer.io.chain import load_chain
+    from embryo_viewer.video import VIDEO_SUFFIXES, Clip, write_video
+
+    size = _size(args.size)
+    if Path(args.output).suffix.lower() not in VIDEO_SUFFIXES:
+        raise InputError(f"-o: a video is .mp4 or .gif, got {args.output!r}")
+    if not (1 <= args.fps <= 120):
+        raise InputError(f"--fps must be between 1 and 120, got {args.fps}")
+    if not (0.1 <= args.seconds <= 600):
+        raise InputError(f"--seconds must be between 0.1 and 600, got {args.seconds:g}")
+    if Path(args.output).suffix.lower() == ".mp4" and (size[0] % 2 or size[1] % 2):
+        raise InputError(f"--size: an mp4 needs an even width and height, got {args.size}")
+    methods = ["linear", "proposed"] if args.compare else [args.method]
+    if str(args.project).endswith(".evc.json"):
+        chain = load_chain(args.project)
+        paths = list(chain.projects)
+
+        def label(T: float) -> str:
+            return _ascii(chain.label(T))
+    else:
+        paths = [Path(args.project)]
+
+        def label(T: float) -> str:
+            return f"t = {T:.2f}"
+
+    faces, positions = [], []
+    view = (1.0, 0.15, 0.1)  # a closed embryo from its side
+    for k, path in enumerate(paths):
+        project = _load(str(path), args)
+        if project.source.report.boundary_loops:  # an open limb, as the screenshots show it
+            view = (0.2, 0.3, 1.0)
+        if len(paths) > 1:
+            print(f"pair {k + 1} of {len(paths)}: {path.name}", file=sys.stderr)
+        morphs = _morphs(project, methods)
+        faces.append(project.source.F)
+        positions.append(lambda m, t, morphs=morphs: morphs[m].evaluate(t))
+    def lines(done: int, total: int) -> None:  # for the app, which runs this command
+        print(f"progress {done} {total}", flush=True)
+
+    with _bar(round(args.fps * args.seconds), "frames") as bar:
+        n = write_video(
+            Clip(faces, positions, label),
+            args.output,
+            fps=args.fps,
+            seconds=args.seconds,
+            size=size,
+            methods=methods,
+            true_size=args.true_size,
+            view=view,
+            progress=lines if args.progress_lines else lambda d, t: bar.update(d - bar.n),
+        )
+    print(f"wrote {args.output} ({n} frames, {size[0]}x{size[1]}, {args.fps} per second)")
+    return 0
+
+
 def cmd_screenshot(args: argparse.Namespace) -> int:
     from embryo_viewer.core.mesh import Mesh
     from embryo_viewer.render import render_strip
 
     if not 0.0 <= args.t <= 1.0:
         raise InputError(f"--t must be within [0, 1], got {args.t}")
-    try:
-        w, h = (int(v) for v in args.size.lower().split("x"))
-    except ValueError as exc:
-        raise InputError(f"--size must be WxH (e.g. 1200x500), got {args.size!r}") from exc
-    lo, hi = SIZE_RANGE
-    if not (lo <= w <= hi and lo <= h <= hi):
-        raise InputError(f"--size: width and height must be between {lo} and {hi}, got {w}x{h}")
+    w, h = _size(args.size)
     project = _load(args.project, args)
     morphs = _morphs(project, ["linear", "proposed"])
     if args.compare:
@@ -585,6 +663,29 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--pane", choices=["all", "source", "intermediate", "target"], default="all")
     p.add_argument("--compare", action="store_true", help="linear and proposed side by side")
     p.set_defaults(func=cmd_screenshot)
+
+    p = sub.add_parser(
+        "video",
+        parents=[common, building],
+        help="a video of the morph or of a chain (mp4 or gif)",
+        description="Render the morph of a project (t from 0 to 1) or a chain (every pair "
+        "in turn) to an mp4 (H.264) or a GIF, with the stage, age and crown-rump length "
+        "(chains) or t overlaid. The same frames on every run.",
+    )
+    p.add_argument("project", help="project file (*.evp.json) or chain file (*.evc.json)")
+    p.add_argument("-o", "--output", default="morph.mp4", help="out.mp4 or out.gif")
+    p.add_argument("--fps", type=int, default=25, help="frames per second (default 25)")
+    p.add_argument("--seconds", type=float, default=6.0, help="length (default 6)")
+    p.add_argument("--size", default="960x540", help="WxH in pixels (default 960x540)")
+    p.add_argument("--method", choices=list(METHODS), default="proposed")
+    p.add_argument("--compare", action="store_true", help="linear and proposed side by side")
+    p.add_argument(
+        "--true-size",
+        action="store_true",
+        help="one camera for the whole video: the embryo grows in the frame",
+    )
+    p.add_argument("--progress-lines", action="store_true", help=argparse.SUPPRESS)
+    p.set_defaults(func=cmd_video)
 
     p = sub.add_parser(
         "morph",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 from pathlib import Path
 
@@ -34,10 +35,12 @@ from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
 from embryo_viewer.app.recent import add_recent, read_recent
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.summaries import fit_summary, trajectory_reasons, trajectory_summary
+from embryo_viewer.app.video_export import VideoExport
 from embryo_viewer.app.worker import ChainWorker, FitWorker, ProjectLoader
 from embryo_viewer.errors import InputError
+from embryo_viewer.io.atomic import atomic_write_text
 from embryo_viewer.io.chain import Chain, load_chain
-from embryo_viewer.io.project import Project, new_project, save_project
+from embryo_viewer.io.project import Project, new_project, project_dict, save_project
 from embryo_viewer.io.recovery import AutosaveSession, Orphan, orphans
 
 __all__ = ["MainWindow"]
@@ -69,6 +72,8 @@ class MainWindow(QMainWindow):
         self._cursor_timer.setInterval(100)
         self._cursor_timer.timeout.connect(lambda: self.fig4.set_cursor(self.state.t))
         self.loader: ProjectLoader | None = None
+        self.video: VideoExport | None = None
+        self._video_copy: Path | None = None  # the project as edited, for the video command
         self.autosaves = AutosaveSession()  # this window's own, locked while it lives
         self._autosave_timer = QTimer(self)
         self._autosave_timer.setInterval(60_000)
@@ -196,6 +201,7 @@ class MainWindow(QMainWindow):
             ("&Save project", QKeySequence.StandardKey.Save, self.save),
             ("Save project &as…", QKeySequence.StandardKey.SaveAs, self._save_as_dialog),
             ("Export &screenshot…", None, self._screenshot_dialog),
+            ("Export &video…", None, self._video_dialog),
             ("&Quit", QKeySequence.StandardKey.Quit, self.close),
         ):
             act = QAction(text, self)
@@ -370,6 +376,9 @@ class MainWindow(QMainWindow):
         fit starts. False when the user kept the current project's unsaved edits."""
         if not self._may_discard():
             return False
+        if self.video is not None:
+            self.video.cancel()
+            self.video.wait()
         if self.loader is not None and self.loader.isRunning():
             self.loader.loaded.disconnect()  # the newer request wins
         self.loader = ProjectLoader(str(path))
@@ -603,6 +612,8 @@ class MainWindow(QMainWindow):
         self.worker.start()
 
     def cancel_fit(self) -> None:
+        if self.video is not None:
+            self.video.cancel()
         if self.worker is not None:
             self.worker.cancel()
         if self.chain_worker is not None:
@@ -1051,6 +1062,80 @@ class MainWindow(QMainWindow):
         if path:
             self.export_screenshot(path, what)
 
+    def _video_dialog(self) -> None:
+        if self.state.project is None and self.chain is None:
+            return
+        path, _ = QFileDialog.getSaveFileName(
+            self, "Export video", "", "Video (*.mp4 *.gif)"
+        )
+        if path:
+            self.export_video(path)
+
+    def export_video(self, path: str | os.PathLike[str], options: list[str] | None = None) -> bool:
+        """Write a video of the chain, or of the project as it is now (its unsaved edits
+        too: a copy of it is written beside this window's autosave), to ``path`` in a
+        child process, with progress and cancel. ``options``: more of the video
+        command's options (default: the method shown, and compare mode)."""
+        from embryo_viewer.app.video_export import VideoExport
+
+        if self.video is not None:
+            self.statusBar().showMessage("A video is being written already", 5000)
+            return False
+        if self.chain is not None:
+            source = str(self.chain.path)
+        elif self.state.project is not None:
+            # not *.evp.json: never taken for an autosave to recover
+            copy = self.autosaves.folder / f"video-{self.autosaves.id}.project.json"
+            self._video_copy = copy
+            data = project_dict(self.state.project, copy)
+            try:
+                atomic_write_text(copy, json.dumps(data) + "\n")
+            except OSError as exc:
+                QMessageBox.critical(self, "Cannot export the video", str(exc))
+                return False
+            source = str(copy)
+        else:
+            return False
+        if options is None:
+            options = ["--compare"] if self.compare_box.isChecked() else [
+                "--method", self.state.method
+            ]
+        self.video = VideoExport(source, str(path), options)
+        self.video.progress.connect(self._on_video_progress)
+        self.video.finished_ok.connect(self._video_done)
+        self.video.failed.connect(self._video_failed)
+        self.progress.setRange(0, 0)
+        self.progress.show()
+        self.cancel_button.show()
+        self.statusBar().showMessage(f"Writing the video {Path(path).name}: fitting…")
+        self.video.start()
+        return True
+
+    def _on_video_progress(self, done: int, total: int) -> None:
+        self.progress.setRange(0, total)
+        self.progress.setValue(done)
+        self.statusBar().showMessage(f"Writing the video: frame {done} of {total}")
+
+    def _video_finished(self) -> None:
+        self.progress.hide()
+        self.cancel_button.hide()
+        self.video = None
+        if self._video_copy is not None:
+            self._video_copy.unlink(missing_ok=True)
+            self._video_copy = None
+
+    def _video_done(self, path: str) -> None:
+        self._video_finished()
+        self.statusBar().showMessage(f"Wrote {path}", 10_000)
+
+    def _video_failed(self, message: str) -> None:
+        self._video_finished()
+        if message == "cancelled":
+            self.statusBar().showMessage("Video cancelled", 5000)
+            return
+        self.statusBar().showMessage("The video failed: " + message)
+        QMessageBox.warning(self, "The video failed", message)
+
     def export_screenshot(self, path: str | os.PathLike[str], what: str = "all panes") -> None:
         """Save the panes shown ("all panes"), one pane, or the whole window as a PNG."""
         if what == "whole window":
@@ -1087,6 +1172,9 @@ class MainWindow(QMainWindow):
         if self.worker is not None and self.worker.isRunning():
             self.worker.cancel()
             self.worker.wait(30000)
+        if self.video is not None:
+            self.video.cancel()
+            self.video.wait()
         if self.loader is not None and self.loader.isRunning():
             self.loader.loaded.disconnect()
             self.loader.wait(60_000)  # reading is bounded by the file sizes

@@ -130,6 +130,7 @@ def _check_header(p: Path, suffix: str) -> None:
             raise MeshError(f"{p}: not a PLY file (it does not start with 'ply')")
         if b"end_header" not in head:
             raise MeshError(f"{p}: the PLY header is cut short (no 'end_header')")
+        _check_ply_counts(p, head, info.st_size)
         return
     words = []
     for line in head.split(b"\n"):
@@ -141,6 +142,43 @@ def _check_header(p: Path, suffix: str) -> None:
     counts = words[1:4] if words[0].upper() == b"OFF" else words[0][:-3].split() + words[1:3]
     if len(counts) < 3 or not all(c.isdigit() for c in counts[:3]):
         raise MeshError(f"{p}: the OFF file is cut short (no vertex, face and edge counts)")
+    n_v, n_f = int(counts[0]), int(counts[1])
+    if 2 * (n_v + n_f) > info.st_size:  # each takes a line of at least 2 bytes
+        raise MeshError(
+            f"{p}: the OFF file announces {n_v:,} vertices and {n_f:,} faces but holds "
+            f"{info.st_size:,} bytes"
+        )
+
+
+#: bytes of a PLY scalar property by type name
+_PLY_SIZES = {
+    "char": 1, "uchar": 1, "int8": 1, "uint8": 1, "short": 2, "ushort": 2, "int16": 2,
+    "uint16": 2, "int": 4, "uint": 4, "int32": 4, "uint32": 4, "float": 4, "float32": 4,
+    "double": 8, "float64": 8,
+}
+
+
+def _check_ply_counts(p: Path, head: bytes, size: int) -> None:
+    """Refuse a PLY whose header announces more than the file can hold (the parser
+    would try to allocate it): each element takes at least its fixed-size properties
+    in a binary file, at least 2 bytes (a value and a line end) in an ASCII one."""
+    header = head.split(b"end_header", 1)[0].decode("ascii", "replace").splitlines()
+    binary = any(line.startswith("format binary") for line in header)
+    need = 0
+    count, row = 0, 0
+    for line in [*header, "element end 0"]:
+        words = line.split()
+        if words[:1] == ["element"] and len(words) >= 3:
+            need += count * (max(row, 1) if binary else 2)
+            count = int(words[2]) if words[2].isdigit() else 0
+            row = 0
+        elif words[:1] == ["property"] and len(words) >= 3:
+            row += 1 if words[1] == "list" else _PLY_SIZES.get(words[1], 1)
+    if need > size:
+        raise MeshError(
+            f"{p}: the PLY header announces at least {need:,} bytes of data but the file "
+            f"holds {size:,}"
+        )
 
 
 def read_mesh(path: str | os.PathLike[str]) -> Mesh:

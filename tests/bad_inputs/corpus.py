@@ -79,6 +79,12 @@ MESHES: dict[str, tuple[str, bytes | str]] = {
     "OFF with points only": ("m.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"),
     "OFF cut in its body": ("m.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n"),
     "OFF with a negative index": ("m.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -1\n"),
+    "PLY announcing 10^12 vertices": (
+        "m.ply",
+        b"ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\n"
+        b"property float x\nproperty float y\nproperty float z\nend_header\n" + bytes(12),
+    ),
+    "OFF announcing 10^9 faces": ("m.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n"),
     "garbage VTK": ("m.vtk", "# vtk DataFile Version 2.0\nnonsense\nASCII\n"),
     "unknown mesh suffix": ("m.xyz", "0 0 0\n"),
 }

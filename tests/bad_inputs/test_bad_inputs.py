@@ -86,3 +86,21 @@ def test_a_full_disk_is_exit_2_with_the_path(tmp_path: Path, capfd, monkeypatch)
     assert code == 2
     assert len(err) == 1 and "No space left on device" in err[0] and str(out) in err[0]
     assert not list(out.glob("*.tmp")) and not list(out.glob(".*.tmp"))
+
+
+def test_an_output_folder_without_write_permission(tmp_path: Path, capfd, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """Checked before any work (the tests may run as root, for whom every folder is
+    writable: the permission is what ``os.access`` says)."""
+    import os
+
+    from tests.bad_inputs.corpus import demo
+
+    project = demo(tmp_path)
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    real = os.access
+    monkeypatch.setattr(os, "access", lambda p, mode: False if Path(p) == locked else real(p, mode))
+    code = main(["fig4", str(project), "-o", str(locked / "fig4.png")])
+    err = capfd.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and f"{locked} is not writable" in err[0]
+    assert list(locked.iterdir()) == []

@@ -121,3 +121,35 @@ def test_a_fifo_is_refused(tmp_path: Path) -> None:
     os.mkfifo(fifo)
     with pytest.raises(MeshError, match="not a regular file"):
         read_mesh(fifo)
+
+
+def test_what_reading_changes_is_said_and_problems_are_warned(tmp_path: Path) -> None:
+    """Vertices of no face are dropped (they have no correspondence), polygons split,
+    duplicate and degenerate faces warned about; each note names the file."""
+    path = tmp_path / "m.obj"
+    path.write_text(
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\nv 2 0 0\n"
+        "f 1 2 3 4\nf 1 2 3\nf 1 2 3\nf 2 6 2\n"
+    )
+    mesh = read_mesh(path)
+    assert mesh.n_vertices == 5  # vertex 4 dropped
+    assert mesh.n_faces == 5  # the quad as two triangles
+    notes = mesh.warnings()
+    assert any("1 vertices belong to no face (vertex 4" in n for n in notes)
+    assert any("1 polygons of more than 3 sides split" in n for n in notes)
+    assert any("duplicate faces" in n for n in notes)
+    assert any("degenerate" in n for n in notes)
+    assert all(str(path) in n for n in notes)
+    # the faces are renumbered onto the vertices kept
+    assert mesh.F.max() == 4 and np.allclose(mesh.V[4], [2, 0, 0])
+
+
+def test_overflowing_coordinates_and_negative_indices_are_named(tmp_path: Path) -> None:
+    big = tmp_path / "big.off"
+    big.write_text("OFF\n3 1 0\n0 0 0\n1e200 0 0\n0 1 0\n3 0 1 2\n")
+    with pytest.raises(MeshError, match=r"big.off: vertex 1 has a coordinate of 1e\+200"):
+        read_mesh(big)
+    neg = tmp_path / "neg.off"
+    neg.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -1\n")
+    with pytest.raises(MeshError, match=r"neg.off: face 0 refers to vertex -1"):
+        read_mesh(neg)

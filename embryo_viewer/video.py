@@ -1,0 +1,170 @@
+"""Videos of a morph or of a chain of stages: mp4 (H.264) or GIF.
+
+Frames are rendered off-screen with pyvista (one plotter, the surface's points and
+normals updated in place each frame, one sample per pixel: the same pixels every
+run) and encoded with imageio (imageio-ffmpeg's own ffmpeg for mp4, pillow for GIF).
+The file is written beside its final name and renamed into place at the end, so an
+interrupted export never leaves a partial video.
+
+The camera holds for a whole pair; with ``true_size`` it holds for the whole video,
+so that a chain's embryo grows in the frame instead of being re-framed at each
+stage. An overlay says the stage (or t), the age and the crown-rump length.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from embryo_viewer.core.mesh import vertex_normals
+from embryo_viewer.errors import InputError
+from embryo_viewer.render import SKIN_RGB
+
+__all__ = ["Clip", "VIDEO_SUFFIXES", "write_video"]
+
+VIDEO_SUFFIXES = (".mp4", ".gif")
+
+
+@dataclass(frozen=True)
+class Clip:
+    """What a video shows: for each pair, its source faces (f, 3) and a function of t
+    giving the positions (n, 3) by method; and the overlay text at chain time T."""
+
+    faces: Sequence[np.ndarray]
+    positions: Sequence[Callable[[str, float], np.ndarray]]
+    label: Callable[[float], str]
+
+    @property
+    def span(self) -> float:
+        return float(len(self.faces))
+
+    def locate(self, T: float) -> tuple[int, float]:
+        k = min(int(np.floor(T)), len(self.faces) - 1)
+        return k, float(T - k)
+
+
+def _bounds(points: Sequence[np.ndarray]) -> np.ndarray:
+    """(6,) xmin, xmax, ymin, ymax, zmin, zmax over all of ``points``."""
+    lo = np.min([p.min(axis=0) for p in points], axis=0)
+    hi = np.max([p.max(axis=0) for p in points], axis=0)
+    return np.array([lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]])
+
+
+def write_video(
+    clip: Clip,
+    path: str | os.PathLike[str],
+    fps: int = 25,
+    seconds: float = 4.0,
+    size: tuple[int, int] = (960, 540),
+    methods: Sequence[str] = ("proposed",),
+    true_size: bool = False,
+    view: tuple[float, float, float] = (1.0, 0.15, 0.1),
+    progress: Callable[[int, int], None] | None = None,
+) -> int:
+    """Render ``clip`` over ``seconds`` at ``fps`` to ``path`` (.mp4 or .gif), one pane
+    per method side by side; returns the number of frames.
+
+    Raises:
+        InputError: an unknown suffix, or a size the encoder cannot take.
+    """
+    import imageio.v2 as imageio
+    import pyvista as pv
+
+    out = Path(path)
+    suffix = out.suffix.lower()
+    if suffix not in VIDEO_SUFFIXES:
+        raise InputError(f"{out}: a video is .mp4 or .gif, got {suffix or 'no suffix'!r}")
+    w, h = size
+    if suffix == ".mp4" and (w % 2 or h % 2):
+        raise InputError(f"--size: an mp4 needs an even width and height, got {w}x{h}")
+    n = max(2, round(fps * seconds))
+    times = [clip.span * i / (n - 1) for i in range(n)]
+    # the camera's frame: per pair, or (true size) over the whole video
+    sample = {k: [] for k in range(len(clip.faces))}
+    for T in np.linspace(0.0, clip.span, 4 * len(clip.faces) + 1):
+        k, t = clip.locate(T)
+        sample[k] += [clip.positions[k](m, t) for m in methods]
+    frames = {k: _bounds(v) for k, v in sample.items()}
+    whole = _bounds([b.reshape(3, 2).T for b in frames.values()])
+
+    pl = pv.Plotter(
+        off_screen=True,
+        window_size=(w, h),
+        shape=(1, len(methods)),
+        border=False,
+        lighting="light kit",
+    )
+    pl.ren_win.SetMultiSamples(0)
+    pl.set_background("white")
+    polys, texts = [], []
+    for j, method in enumerate(methods):
+        pl.subplot(0, j)
+        poly = pv.PolyData(
+            clip.positions[0](method, 0.0),
+            np.column_stack([np.full(len(clip.faces[0]), 3), clip.faces[0]]).ravel(),
+        )
+        poly.point_data["Normals"] = vertex_normals(poly.points, clip.faces[0])
+        poly.point_data.active_normals_name = "Normals"
+        actor = pl.add_mesh(poly, color=SKIN_RGB, specular=0.15, smooth_shading=False)
+        actor.prop.interpolation = "gouraud"  # with the normals kept up to date below
+        texts.append(pl.add_text("", position="upper_edge", font_size=11, color="black"))
+        polys.append(poly)
+    pl.add_text(
+        "synthetic models - not medical data", position="lower_left", font_size=8, color="dimgray"
+    )
+
+    def frame_camera(bounds: np.ndarray) -> None:
+        for j in range(len(methods)):
+            pl.subplot(0, j)
+            pl.view_vector(view, viewup=(0.0, 1.0, 0.0))
+            pl.reset_camera(bounds=bounds)
+            pl.camera.zoom(0.9)
+
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{out.name}.", suffix=suffix, dir=out.parent)
+    os.close(fd)
+    tmp = Path(tmp_name)
+    shown = -1
+    try:
+        if suffix == ".mp4":
+            writer = imageio.get_writer(
+                tmp,
+                format="FFMPEG",
+                fps=fps,
+                codec="libx264",
+                macro_block_size=2,
+                pixelformat="yuv420p",
+                ffmpeg_log_level="error",
+                quality=7,
+            )
+        else:
+            writer = imageio.get_writer(tmp, format="GIF", duration=1000.0 / fps, loop=0)
+        with writer:
+            for i, T in enumerate(times):
+                k, t = clip.locate(T)
+                tris = clip.faces[k]
+                for j, method in enumerate(methods):
+                    P = clip.positions[k](method, t)
+                    polys[j].points = P
+                    if k != shown:  # a new pair: its own connectivity
+                        polys[j].faces = np.column_stack([np.full(len(tris), 3), tris]).ravel()
+                    polys[j].point_data["Normals"] = vertex_normals(P, tris)
+                    polys[j].point_data.active_normals_name = "Normals"
+                    title = clip.label(T) if len(methods) == 1 else f"{method}, {clip.label(T)}"
+                    texts[j].set_text("upper_edge", title)
+                if k != shown:  # and its frame (or the whole video's)
+                    frame_camera(whole if true_size else frames[k])
+                    shown = k
+                pl.render()
+                writer.append_data(pl.screenshot(return_img=True)[..., :3])
+                if progress is not None:
+                    progress(i + 1, n)
+        os.replace(tmp, out)
+    finally:
+        pl.close()
+        tmp.unlink(missing_ok=True)
+    return n

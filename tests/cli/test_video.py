@@ -1,0 +1,78 @@
+"""`embryo-viewer video`: a GIF of the limb, an mp4 of a chain; decoded and checked."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from embryo_viewer.cli import main
+
+ROOT = Path(__file__).resolve().parents[2]
+DEMO = ROOT / "resources" / "demo" / "limb" / "limb.evp.json"
+SERIES = ROOT / "resources" / "embryo"
+
+
+def _frames(path: Path) -> list[np.ndarray]:
+    import imageio.v2 as imageio
+
+    return [np.asarray(f)[..., :3] for f in imageio.mimread(path, memtest=False)]
+
+
+def test_a_gif_of_the_limb_has_its_frames_and_is_the_same_every_run(tmp_path: Path) -> None:
+    a, b = tmp_path / "a.gif", tmp_path / "b.gif"
+    for out in (a, b):
+        argv = ["video", str(DEMO), "-o", str(out), "--fps", "6", "--seconds", "1"]
+        assert main([*argv, "--size", "160x120"]) == 0
+    frames = _frames(a)
+    assert len(frames) == 6
+    assert frames[0].shape == (120, 160, 3)
+    assert all(np.array_equal(x, y) for x, y in zip(frames, _frames(b), strict=True))
+    assert not np.array_equal(frames[0], frames[-1])  # the limb moves
+    assert frames[2].std() > 5  # not blank
+    assert not list(tmp_path.glob(".*"))  # no temporary file left
+
+
+def test_an_mp4_of_a_chain_of_two_stages(tmp_path: Path) -> None:
+    import imageio.v2 as imageio
+
+    for name in (
+        "stage13.ply",
+        "stage14.ply",
+        "stage13_14.evp.json",
+        "stage13.partitions.txt",
+        "stage14.partitions.txt",
+    ):
+        shutil.copy(SERIES / name, tmp_path / name)
+    chain = json.loads((SERIES / "chain_13_23.evc.json").read_text())
+    chain["stages"], chain["projects"] = chain["stages"][:2], chain["projects"][:1]
+    path = tmp_path / "two.evc.json"
+    path.write_text(json.dumps(chain))
+    out = tmp_path / "two.mp4"
+    argv = ["video", str(path), "-o", str(out), "--fps", "5", "--seconds", "2", "--true-size"]
+    assert main([*argv, "--size", "320x240"]) == 0
+    reader = imageio.get_reader(out, format="FFMPEG")
+    frames = [np.asarray(f) for f in reader]
+    reader.close()
+    assert len(frames) == 10
+    assert frames[0].shape == (240, 320, 3)
+
+
+@pytest.mark.parametrize(
+    ("extra", "match"),
+    [
+        (["-o", "x.avi"], "a video is .mp4 or .gif"),
+        (["-o", "x.mp4", "--size", "321x240"], "even width and height"),
+        (["-o", "x.gif", "--fps", "0"], "--fps must be between 1 and 120"),
+        (["-o", "x.gif", "--seconds", "1e9"], "--seconds must be between"),
+    ],
+)
+def test_bad_video_arguments(tmp_path: Path, capfd, extra: list[str], match: str) -> None:  # type: ignore[no-untyped-def]
+    argv = ["video", str(DEMO), *[str(tmp_path / a) if a.startswith("x.") else a for a in extra]]
+    assert main(argv) == 2
+    err = capfd.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and match in err[0]
+    assert not list(tmp_path.iterdir())
