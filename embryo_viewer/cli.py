@@ -465,7 +465,7 @@ def _size(text: str) -> tuple[int, int]:
 
 def _ascii(text: str) -> str:
     """The overlay's text in the characters every font has."""
-    return text.replace("→", "->").replace("≈ ", "~").replace("·", ",")
+    return text.replace("→", "->").replace("≈ ", "~").replace(" · ", ", ")
 
 
 def cmd_video(args: argparse.Namespace) -> int:
@@ -493,6 +493,7 @@ def _video(args: argparse.Namespace) -> int:
     if Path(args.output).suffix.lower() == ".mp4" and (size[0] % 2 or size[1] % 2):
         raise InputError(f"--size: an mp4 needs an even width and height, got {args.size}")
     methods = ["linear", "proposed"] if args.compare else [args.method]
+    chain = None
     if str(args.project).endswith(".evc.json"):
         chain = load_chain(args.project)
         paths = list(chain.projects)
@@ -505,7 +506,7 @@ def _video(args: argparse.Namespace) -> int:
         def label(T: float) -> str:
             return f"t = {T:.2f}"
 
-    faces, positions = [], []
+    faces, morphs_of, extents = [], [], []
     view = (1.0, 0.15, 0.1)  # a closed embryo from its side
     for k, path in enumerate(paths):
         project = _load(str(path), args)
@@ -513,9 +514,24 @@ def _video(args: argparse.Namespace) -> int:
             view = (0.2, 0.3, 1.0)
         if len(paths) > 1:
             print(f"pair {k + 1} of {len(paths)}: {path.name}", file=sys.stderr)
-        morphs = _morphs(project, methods)
+        morphs_of.append(_morphs(project, methods))
         faces.append(project.source.F)
-        positions.append(lambda m, t, morphs=morphs: morphs[m].evaluate(t))
+        extents.append(float(np.ptp(project.source.V, axis=0).max()))
+        if k == len(paths) - 1:
+            extents.append(float(np.ptp(project.target.V, axis=0).max()))
+    # true size: each stage scaled to its crown-rump length (its greatest extent, in mm),
+    # the scale interpolated along each pair like the age and the length in the label
+    mm = [1.0] * len(extents)
+    if args.true_size and chain is not None and all(st.crl_mm for st in chain.stages):
+        mm = [float(st.crl_mm) / e for st, e in zip(chain.stages, extents, strict=True)]
+
+    def at(k: int) -> Callable[[str, float], np.ndarray]:
+        def positions(method: str, t: float) -> np.ndarray:
+            return morphs_of[k][method].evaluate(t) * ((1.0 - t) * mm[k] + t * mm[k + 1])
+
+        return positions
+
+    positions = [at(k) for k in range(len(paths))]
     def lines(done: int, total: int) -> None:  # for the app, which runs this command
         print(f"progress {done} {total}", flush=True)
 

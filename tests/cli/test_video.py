@@ -59,6 +59,9 @@ def test_an_mp4_of_a_chain_of_two_stages(tmp_path: Path) -> None:
     reader.close()
     assert len(frames) == 10
     assert frames[0].shape == (240, 320, 3)
+    # true size: the embryo grows in the frame with its crown-rump length, 5 -> 6 mm
+    area = [int(np.count_nonzero(f.min(axis=2) < 200)) for f in (frames[0], frames[-1])]
+    assert area[1] > 1.25 * area[0]
 
 
 @pytest.mark.parametrize(
