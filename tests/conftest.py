@@ -31,3 +31,24 @@ def limb_landmarks(n: int = 18, seed: int = 0) -> np.ndarray:
 def limb_cloud(n: int = 400, seed: int = 1) -> np.ndarray:
     rng = np.random.default_rng(seed)
     return np.column_stack([rng.normal(0, 0.3, n), rng.uniform(0, 4, n), rng.normal(0, 0.3, n)])
+
+
+#: the files of the bundled stage pair 19 -> 20, whose partitions are read from files
+PAIR_FILES = (
+    "stage19.ply",
+    "stage20.ply",
+    "stage19_20.evp.json",
+    "stage20.partitions.txt",
+    "stage19_20.source-partitions.txt",
+)
+SERIES = Path(__file__).resolve().parents[1] / "resources" / "embryo"
+
+
+def copy_pair(folder: Path) -> Path:
+    """Copy the stage pair 19 -> 20 into ``folder``; returns its project file."""
+    import shutil
+
+    folder.mkdir(parents=True, exist_ok=True)
+    for name in PAIR_FILES:
+        shutil.copy(SERIES / name, folder / name)
+    return folder / "stage19_20.evp.json"

@@ -16,26 +16,16 @@ from PySide6.QtWidgets import QMessageBox
 from embryo_viewer.io.project import load_project, save_project
 from embryo_viewer.io.recovery import AutosaveSession, orphans
 from tests.app.edit_kinds import EDITS, snapshot
+from tests.conftest import copy_pair
 
 ROOT = Path(__file__).resolve().parents[2]
-SERIES = ROOT / "resources" / "embryo"
 DEMO = ROOT / "resources" / "demo" / "limb"
 
 
 @pytest.fixture
 def pair(tmp_path: Path) -> Path:
     """A bundled stage pair whose partitions are read from labels files."""
-    folder = tmp_path / "pair"
-    folder.mkdir()
-    for name in (
-        "stage19.ply",
-        "stage20.ply",
-        "stage19_20.evp.json",
-        "stage20.partitions.txt",
-        "stage19_20.source-partitions.txt",
-    ):
-        shutil.copy(SERIES / name, folder / name)
-    return folder / "stage19_20.evp.json"
+    return copy_pair(tmp_path / "pair")
 
 
 @pytest.fixture

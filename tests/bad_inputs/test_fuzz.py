@@ -124,20 +124,21 @@ def test_mesh_readers(suffix: str) -> None:
         shutil.rmtree(folder)
 
 
-def test_project_reader() -> None:
+def _fuzz_json(files: list[Path], seed_file: Path, name: str, load) -> None:  # type: ignore[no-untyped-def]
+    """Fuzz ``load`` on mutations of the JSON ``seed_file``, beside copies of ``files``."""
     folder = Path(tempfile.mkdtemp())
-    for f in DEMO.iterdir():
+    for f in files:
         shutil.copy(f, folder / f.name)
-    seed = json.dumps(json.loads((DEMO / "limb.evp.json").read_text())).encode()
+    seed = json.dumps(json.loads(seed_file.read_text())).encode()
 
     @FUZZ
     @given(data=mutated(seed))
     def fuzz(data: bytes) -> None:
-        path = folder / "fuzz.evp.json"
+        path = folder / name
         path.write_bytes(data)
         try:
             with time_limit():
-                load_project(path)
+                load(path)
         except InputError as exc:
             assert "\n" not in str(exc)
 
@@ -145,26 +146,12 @@ def test_project_reader() -> None:
         fuzz()
     finally:
         shutil.rmtree(folder)
+
+
+def test_project_reader() -> None:
+    _fuzz_json(list(DEMO.iterdir()), DEMO / "limb.evp.json", "fuzz.evp.json", load_project)
 
 
 def test_chain_reader() -> None:
-    folder = Path(tempfile.mkdtemp())
-    for f in SERIES.glob("*.evp.json"):
-        shutil.copy(f, folder / f.name)
-    seed = json.dumps(json.loads((SERIES / "chain_13_23.evc.json").read_text())).encode()
-
-    @FUZZ
-    @given(data=mutated(seed))
-    def fuzz(data: bytes) -> None:
-        path = folder / "fuzz.evc.json"
-        path.write_bytes(data)
-        try:
-            with time_limit():
-                load_chain(path)
-        except InputError as exc:
-            assert "\n" not in str(exc)
-
-    try:
-        fuzz()
-    finally:
-        shutil.rmtree(folder)
+    chain = SERIES / "chain_13_23.evc.json"
+    _fuzz_json(list(SERIES.glob("*.evp.json")), chain, "fuzz.evc.json", load_chain)

@@ -13,6 +13,7 @@ import pytest
 from embryo_viewer.errors import ProjectError
 from embryo_viewer.io import atomic
 from embryo_viewer.io.project import load_project, save_project
+from tests.conftest import copy_pair
 
 
 @pytest.fixture
@@ -144,19 +145,11 @@ def test_save_is_atomic(project_dir: Path, monkeypatch: pytest.MonkeyPatch) -> N
     assert not [f for f in os.listdir(project_dir) if f.endswith(".tmp")]  # no leftovers
 
 
-SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 
 
 @pytest.fixture
 def pair_dir(tmp_path: Path) -> Path:
-    for name in (
-        "stage19.ply",
-        "stage20.ply",
-        "stage19_20.evp.json",
-        "stage20.partitions.txt",
-        "stage19_20.source-partitions.txt",
-    ):
-        shutil.copy(SERIES / name, tmp_path / name)
+    copy_pair(tmp_path)
     return tmp_path
 
 
