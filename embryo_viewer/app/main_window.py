@@ -376,11 +376,10 @@ class MainWindow(QMainWindow):
         fit starts. False when the user kept the current project's unsaved edits."""
         if not self._may_discard():
             return False
-        if self.video is not None:
-            self.video.cancel()
-            self.video.wait()
         if self.loader is not None and self.loader.isRunning():
             self.loader.loaded.disconnect()  # the newer request wins
+            self.loader.failed.disconnect()
+            self.loader.wait()  # (reading is bounded by the file sizes)
         self.loader = ProjectLoader(str(path))
         self.loader.loaded.connect(lambda project, path=path: self._opened(project, path))
         self.loader.failed.connect(self._open_failed)
@@ -1065,9 +1064,7 @@ class MainWindow(QMainWindow):
     def _video_dialog(self) -> None:
         if self.state.project is None and self.chain is None:
             return
-        path, _ = QFileDialog.getSaveFileName(
-            self, "Export video", "", "Video (*.mp4 *.gif)"
-        )
+        path, _ = QFileDialog.getSaveFileName(self, "Export video", "", "Video (*.mp4 *.gif)")
         if path:
             self.export_video(path)
 
@@ -1076,8 +1073,6 @@ class MainWindow(QMainWindow):
         too: a copy of it is written beside this window's autosave), to ``path`` in a
         child process, with progress and cancel. ``options``: more of the video
         command's options (default: the method shown, and compare mode)."""
-        from embryo_viewer.app.video_export import VideoExport
-
         if self.video is not None:
             self.statusBar().showMessage("A video is being written already", 5000)
             return False
@@ -1097,9 +1092,8 @@ class MainWindow(QMainWindow):
         else:
             return False
         if options is None:
-            options = ["--compare"] if self.compare_box.isChecked() else [
-                "--method", self.state.method
-            ]
+            compare = self.compare_box.isChecked()
+            options = ["--compare"] if compare else ["--method", self.state.method]
         self.video = VideoExport(source, str(path), options)
         self.video.progress.connect(self._on_video_progress)
         self.video.finished_ok.connect(self._video_done)
