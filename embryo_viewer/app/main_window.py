@@ -119,6 +119,12 @@ class MainWindow(QMainWindow):
         self.slider.setSingleStep(5)
         self.slider.setPageStep(100)
         self.slider.valueChanged.connect(self._on_slider)
+        self.slider.sliderReleased.connect(self._apply_slider)  # the last dragged value
+        self._slider_value: int | None = None
+        self._slider_timer = QTimer(self)  # coalesces the values of a drag
+        self._slider_timer.setSingleShot(True)
+        self._slider_timer.setInterval(0)
+        self._slider_timer.timeout.connect(self._apply_slider)
         self.ruler = ChainRuler(self.slider)
         self.ruler.hide()
         self.t_box = QDoubleSpinBox()
@@ -783,6 +789,21 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ timeline
     def _on_slider(self, value: int) -> None:
+        """A new slider value. While the slider is dragged the values coalesce: the
+        latest is shown once the window has drawn the one before (none queue up behind
+        a slow render); a click, a key or a program moves the view at once."""
+        self._slider_value = value
+        if self.slider.isSliderDown():
+            if not self._slider_timer.isActive():
+                self._slider_timer.start()
+            return
+        self._apply_slider()
+
+    def _apply_slider(self) -> None:
+        value = self._slider_value
+        if value is None:
+            return
+        self._slider_value = None
         if self.chain is not None:
             self.set_chain_time(value / SLIDER_STEPS)
         else:

@@ -181,3 +181,24 @@ def test_the_app_says_which_trajectory_won_and_why(window) -> None:  # type: ign
     assert chosen in trajectory_summary(morph)
     tip = window.method_box.toolTip()
     assert morph.choice.reason in tip and "linear" in tip
+
+
+def test_a_dragged_slider_shows_only_its_latest_value(window, qtbot, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """The values of a drag coalesce: 50 moves before the window draws again are one
+    update, at the last value; releasing the slider shows where it was let go."""
+    pane = window.panes["intermediate"]
+    shown: list[np.ndarray] = []
+    real = pane.update_points
+    monkeypatch.setattr(pane, "update_points", lambda P: shown.append(P) or real(P))
+    window.slider.setSliderDown(True)
+    for k in range(50):
+        window.slider.setValue(100 + 10 * k)
+    assert shown == []  # nothing drawn while the moves come in
+    qtbot.waitUntil(lambda: len(shown) == 1, timeout=5000)
+    qtbot.wait(50)
+    assert len(shown) == 1 and window.state.t == pytest.approx(0.59)
+    np.testing.assert_allclose(shown[0], window.state.morphs["proposed"].evaluate(0.59))
+    window.slider.setValue(700)
+    window.slider.setSliderDown(False)  # released: shown at once
+    window.slider.sliderReleased.emit()
+    assert window.state.t == pytest.approx(0.7)
