@@ -1,10 +1,10 @@
 """Reading and writing meshes: PLY, OBJ, STL, OFF, VTK, VTP.
 
 ``read_mesh`` returns a validated :class:`~embryo_viewer.core.mesh.Mesh`
-(polygons fan-triangulated). PLY, OBJ, STL and OFF are read with meshio (pure
-Python, so a malformed file gives an error rather than a crash); VTK and VTP
-with pyvista. ``write_ply`` writes binary little-endian PLY with float64
-coordinates, atomically.
+(polygons fan-triangulated). PLY, OBJ and STL are read with meshio (pure
+Python, so a malformed file gives an error rather than a crash), OFF by
+:func:`_read_off`, VTK and VTP with pyvista. ``write_ply`` writes binary
+little-endian PLY with float64 coordinates, atomically.
 """
 
 from __future__ import annotations
@@ -89,6 +89,53 @@ def _read_meshio(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
     return np.asarray(m.points, dtype=np.float64), np.concatenate(faces), split
 
 
+def _read_off(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
+    """Points, triangles and the polygons split, of an OFF file (also COFF, NOFF: the
+    columns after x y z ignored; faces of any size, their colours ignored). Read here
+    rather than by meshio, which refuses faces of mixed sizes and loops on some cut
+    files. Raises MeshError naming the line."""
+    tokens: list[tuple[int, list[str]]] = []  # (line number, words), comments dropped
+    with path.open("rb") as fh:
+        text = fh.read().decode("ascii", "replace")
+    for k, line in enumerate(text.splitlines(), start=1):
+        words = line.split("#", 1)[0].split()
+        if words:
+            tokens.append((k, words))
+    first = tokens[0][1]
+    counts = first[1:] if len(first) > 1 else (tokens[1][1] if len(tokens) > 1 else [])
+    body = tokens[1:] if len(first) > 1 else tokens[2:]
+    try:
+        n_v, n_f = int(counts[0]), int(counts[1])
+    except (IndexError, ValueError) as exc:
+        raise MeshError(f"{path}: the OFF file has no vertex and face counts") from exc
+    if len(body) < n_v + n_f:
+        raise MeshError(
+            f"{path}: the OFF file announces {n_v} vertices and {n_f} faces but has "
+            f"{len(body)} lines of them"
+        )
+    V = np.empty((n_v, 3))
+    for i, (k, words) in enumerate(body[:n_v]):
+        try:
+            V[i] = [float(w) for w in words[:3]]
+        except ValueError as exc:
+            raise MeshError(f"{path}: line {k}: vertex {i} is not 3 numbers") from exc
+        if len(words) < 3:
+            raise MeshError(f"{path}: line {k}: vertex {i} is not 3 numbers")
+    tris, split = [], 0
+    for j, (k, words) in enumerate(body[n_v : n_v + n_f]):
+        try:
+            size = int(words[0])
+            face = [int(w) for w in words[1 : 1 + size]]
+        except ValueError as exc:
+            raise MeshError(f"{path}: line {k}: face {j} is not a list of vertex indices") from exc
+        if size < 3 or len(face) != size:
+            raise MeshError(f"{path}: line {k}: face {j} does not have {size} >= 3 indices")
+        split += size > 3
+        tris += [(face[0], face[i], face[i + 1]) for i in range(1, size - 1)]
+    F = np.array(tris, dtype=np.int64).reshape(-1, 3)
+    return V, F, split
+
+
 def _read_pyvista(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
     import pyvista as pv
 
@@ -139,7 +186,7 @@ def _check_header(p: Path, suffix: str) -> None:
             break
     if not words or not words[0].upper().endswith(b"OFF"):
         raise MeshError(f"{p}: not an OFF file (it does not start with 'OFF')")
-    counts = words[1:4] if words[0].upper() == b"OFF" else words[0][:-3].split() + words[1:3]
+    counts = words[1:4]  # after the keyword (OFF, COFF, NOFF, STOFF...), on any line
     if len(counts) < 3 or not all(c.isdigit() for c in counts[:3]):
         raise MeshError(f"{p}: the OFF file is cut short (no vertex, face and edge counts)")
     n_v, n_f = int(counts[0]), int(counts[1])
@@ -203,6 +250,8 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
     try:
         if suffix in (".vtk", ".vtp"):
             V, F, split = _read_pyvista(p)
+        elif suffix == ".off":
+            V, F, split = _read_off(p)
         else:
             V, F, split = _read_meshio(p)
     except MeshError:

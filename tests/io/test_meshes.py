@@ -153,3 +153,21 @@ def test_overflowing_coordinates_and_negative_indices_are_named(tmp_path: Path) 
     neg.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -1\n")
     with pytest.raises(MeshError, match=r"neg.off: face 0 refers to vertex -1"):
         read_mesh(neg)
+
+
+def test_an_off_file_mixing_triangles_and_quads_reads(tmp_path: Path) -> None:
+    """Legal OFF (meshio refuses it): faces of several sizes, colours after a face, a
+    comment, the counts on the header line, extra vertex columns (COFF)."""
+    path = tmp_path / "mixed.off"
+    path.write_text(
+        "COFF 5 2 0  # counts on the first line\n"
+        "0 0 0 255 0 0 255\n1 0 0 255 0 0 255\n1 1 0 9 9 9 9\n0 1 0 1 1 1 1\n2 0 0 1 1 1 1\n"
+        "4 0 1 2 3 255 0 0\n3 1 4 2\n"
+    )
+    mesh = read_mesh(path)
+    assert mesh.n_vertices == 5 and mesh.n_faces == 3
+    assert any("1 polygons of more than 3 sides split" in n for n in mesh.warnings())
+    bad = tmp_path / "bad.off"
+    bad.write_text("OFF\n3 1 0\n0 0 0\n1 0 x\n0 1 0\n3 0 1 2\n")
+    with pytest.raises(MeshError, match=r"bad.off: line 4: vertex 1 is not 3 numbers"):
+        read_mesh(bad)
