@@ -89,29 +89,33 @@ def _read_meshio(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
     return np.asarray(m.points, dtype=np.float64), np.concatenate(faces), split
 
 
-def _read_off(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
-    """Points, triangles and the polygons split, of an OFF file (also COFF, NOFF: the
-    columns after x y z ignored; faces of any size, their colours ignored). Read here
-    rather than by meshio, which refuses faces of mixed sizes and loops on some cut
-    files. Raises MeshError naming the line."""
-    tokens: list[tuple[int, list[str]]] = []  # (line number, words), comments dropped
+def _read_off(path: Path, size: int) -> tuple[np.ndarray, np.ndarray, int]:
+    """Points, triangles and the polygons split, of an OFF file of ``size`` bytes (also
+    COFF, NOFF: the columns after x y z ignored; faces of any size, their colours
+    ignored). Read here rather than by meshio, which refuses faces of mixed sizes and
+    loops on some cut files. Raises MeshError naming the line."""
+    lines: list[tuple[int, list[str]]] = []  # (line number, words), comments dropped
     with path.open("rb") as fh:
         text = fh.read().decode("ascii", "replace")
     for k, line in enumerate(text.splitlines(), start=1):
         words = line.split("#", 1)[0].split()
         if words:
-            tokens.append((k, words))
-    first = tokens[0][1]
-    counts = first[1:] if len(first) > 1 else (tokens[1][1] if len(tokens) > 1 else [])
-    body = tokens[1:] if len(first) > 1 else tokens[2:]
-    try:
-        n_v, n_f = int(counts[0]), int(counts[1])
-    except (IndexError, ValueError) as exc:
-        raise MeshError(f"{path}: the OFF file has no vertex and face counts") from exc
-    if len(body) < n_v + n_f:
+            lines.append((k, words))
+    if not lines or not lines[0][1][0].upper().endswith("OFF"):
+        raise MeshError(f"{path}: not an OFF file (it does not start with 'OFF')")
+    # the counts follow the keyword (OFF, COFF, NOFF...), on its line or the next ones
+    counts, start = lines[0][1][1:], 1
+    while len(counts) < 3 and start < len(lines):
+        counts += lines[start][1]
+        start += 1
+    if len(counts) < 3 or not all(c.isdigit() for c in counts[:3]):
+        raise MeshError(f"{path}: the OFF file is cut short (no vertex, face and edge counts)")
+    n_v, n_f = int(counts[0]), int(counts[1])
+    body = lines[start:]
+    if 2 * (n_v + n_f) > size or len(body) < n_v + n_f:  # a line is at least 2 bytes
         raise MeshError(
-            f"{path}: the OFF file announces {n_v} vertices and {n_f} faces but has "
-            f"{len(body)} lines of them"
+            f"{path}: the OFF file announces {n_v:,} vertices and {n_f:,} faces but holds "
+            f"{len(body):,} lines of them"
         )
     V = np.empty((n_v, 3))
     for i, (k, words) in enumerate(body[:n_v]):
@@ -124,14 +128,14 @@ def _read_off(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
     tris, split = [], 0
     for j, (k, words) in enumerate(body[n_v : n_v + n_f]):
         try:
-            size = int(words[0])
-            face = [int(w) for w in words[1 : 1 + size]]
+            size_j = int(words[0])
+            face = [int(w) for w in words[1 : 1 + size_j]]
         except ValueError as exc:
             raise MeshError(f"{path}: line {k}: face {j} is not a list of vertex indices") from exc
-        if size < 3 or len(face) != size:
-            raise MeshError(f"{path}: line {k}: face {j} does not have {size} >= 3 indices")
-        split += size > 3
-        tris += [(face[0], face[i], face[i + 1]) for i in range(1, size - 1)]
+        if size_j < 3 or len(face) != size_j:
+            raise MeshError(f"{path}: line {k}: face {j} does not have {size_j} >= 3 indices")
+        split += size_j > 3
+        tris += [(face[0], face[i], face[i + 1]) for i in range(1, size_j - 1)]
     F = np.array(tris, dtype=np.int64).reshape(-1, 3)
     return V, F, split
 
@@ -156,10 +160,10 @@ def _read_pyvista(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
 _HEADER_BYTES = 1 << 16
 
 
-def _check_header(p: Path, suffix: str) -> None:
+def _check_header(p: Path, suffix: str) -> int:
     """Refuse what the parsers would loop on or read without end: anything but a
-    regular file (a FIFO, a device), a PLY whose header never ends, an OFF without
-    its counts (meshio loops forever on some of these)."""
+    regular file (a FIFO, a device), a PLY whose header never ends or announces more
+    than the file holds (meshio loops forever on some of these). Returns the size."""
     try:
         info = p.stat()
     except OSError as exc:
@@ -168,33 +172,16 @@ def _check_header(p: Path, suffix: str) -> None:
         raise MeshError(f"{p}: not a regular file (a pipe or a device?); give a mesh file")
     if info.st_size == 0:
         raise MeshError(f"{p}: the file is empty")
-    if suffix not in (".ply", ".off"):
-        return
+    if suffix != ".ply":
+        return info.st_size
     with p.open("rb") as fh:
         head = fh.read(_HEADER_BYTES)
-    if suffix == ".ply":
-        if not head.startswith(b"ply"):
-            raise MeshError(f"{p}: not a PLY file (it does not start with 'ply')")
-        if b"end_header" not in head:
-            raise MeshError(f"{p}: the PLY header is cut short (no 'end_header')")
-        _check_ply_counts(p, head, info.st_size)
-        return
-    words = []
-    for line in head.split(b"\n"):
-        words += line.split(b"#", 1)[0].split()
-        if len(words) >= 4:
-            break
-    if not words or not words[0].upper().endswith(b"OFF"):
-        raise MeshError(f"{p}: not an OFF file (it does not start with 'OFF')")
-    counts = words[1:4]  # after the keyword (OFF, COFF, NOFF, STOFF...), on any line
-    if len(counts) < 3 or not all(c.isdigit() for c in counts[:3]):
-        raise MeshError(f"{p}: the OFF file is cut short (no vertex, face and edge counts)")
-    n_v, n_f = int(counts[0]), int(counts[1])
-    if 2 * (n_v + n_f) > info.st_size:  # each takes a line of at least 2 bytes
-        raise MeshError(
-            f"{p}: the OFF file announces {n_v:,} vertices and {n_f:,} faces but holds "
-            f"{info.st_size:,} bytes"
-        )
+    if not head.startswith(b"ply"):
+        raise MeshError(f"{p}: not a PLY file (it does not start with 'ply')")
+    if b"end_header" not in head:
+        raise MeshError(f"{p}: the PLY header is cut short (no 'end_header')")
+    _check_ply_counts(p, head, info.st_size)
+    return info.st_size
 
 
 #: bytes of a PLY scalar property by type name
@@ -246,12 +233,12 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
             f"{p}: unknown mesh format {suffix or '(no suffix)'!r}; use one of "
             + ", ".join(MESH_SUFFIXES)
         )
-    _check_header(p, suffix)
+    size = _check_header(p, suffix)
     try:
         if suffix in (".vtk", ".vtp"):
             V, F, split = _read_pyvista(p)
         elif suffix == ".off":
-            V, F, split = _read_off(p)
+            V, F, split = _read_off(p, size)
         else:
             V, F, split = _read_meshio(p)
     except MeshError:
