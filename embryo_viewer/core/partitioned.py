@@ -88,6 +88,7 @@ __all__ = [
     "PartitionStatus",
     "PartitionedMorph",
     "build_partitioned_morphs",
+    "check_label_counts",
     "check_partitions",
     "landmark_partitions",
     "partition_status",
@@ -119,12 +120,8 @@ class PartitionSpec:
         return self.names.get(pid, str(pid))
 
 
-def check_partitions(source: Mesh, target: Mesh, spec: PartitionSpec, where: str = "") -> None:
-    """Raise a clear InputError unless the partitions are usable.
-
-    Checks: one label per face on each side, the same ids on both sides, and
-    every partition a topological disk on both sides.
-    """
+def check_label_counts(source: Mesh, target: Mesh, spec: PartitionSpec, where: str = "") -> None:
+    """Raise a clear InputError unless each side has one label per face."""
     pre = f"{where}: " if where else ""
     for side, mesh, labels in (("source", source, spec.source), ("target", target, spec.target)):
         if labels.shape != (mesh.n_faces,):
@@ -132,6 +129,16 @@ def check_partitions(source: Mesh, target: Mesh, spec: PartitionSpec, where: str
                 f"{pre}the {side} partitions have {labels.size} labels but the "
                 f"{side} mesh has {mesh.n_faces} faces"
             )
+
+
+def check_partitions(source: Mesh, target: Mesh, spec: PartitionSpec, where: str = "") -> None:
+    """Raise a clear InputError unless the partitions are usable.
+
+    Checks: one label per face on each side, the same ids on both sides, and
+    every partition a topological disk on both sides.
+    """
+    pre = f"{where}: " if where else ""
+    check_label_counts(source, target, spec, where)
     for side, labels in (("source", spec.source), ("target", spec.target)):
         bad = np.flatnonzero(labels < 0)
         if bad.size:

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitioned import PartitionSpec, check_partitions
+from embryo_viewer.core.partitioned import PartitionSpec, check_label_counts, check_partitions
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.jsonfile import check_regular
 
@@ -105,12 +105,11 @@ def parse_partitions(raw: Any, path: Path, source: Mesh, target: Mesh) -> Partit
     spec = PartitionSpec(
         _labels(raw["source"], path, "source"), _labels(raw["target"], path, "target"), names
     )
-    for side, mesh, labels in (("source", source, spec.source), ("target", target, spec.target)):
-        if labels.shape != (mesh.n_faces,):
-            raise ProjectError(
-                f"{path}: the {side} partitions have {labels.size} labels but the {side} "
-                f"mesh has {mesh.n_faces} faces"
-            )
+    try:
+        check_label_counts(source, target, spec, where=str(path))
+    except InputError as exc:
+        raise ProjectError(str(exc)) from exc
+    for side, labels in (("source", spec.source), ("target", spec.target)):
         bad = np.flatnonzero(labels < -1)
         if bad.size:
             raise ProjectError(
