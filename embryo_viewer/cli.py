@@ -137,18 +137,24 @@ def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str
         return evaluate_report(project, morphs, steps, eps, lambda k, n: bar.update())
 
 
+def _projects_of(path: str) -> tuple[Any, list[Path]]:
+    """A chain file's chain and projects, or (None, [the project file])."""
+    from embryo_viewer.io.chain import load_chain
+
+    if str(path).endswith(".evc.json"):
+        chain = load_chain(path)
+        return chain, list(chain.projects)
+    return None, [Path(path)]
+
+
 def cmd_check(args: argparse.Namespace) -> int:
     """Read a project or a chain (every project of it) as the app would, without
     fitting: mesh warnings on stderr, one summary line per project on stdout."""
-    from embryo_viewer.io.chain import load_chain
     from embryo_viewer.io.partitions import check_ready
 
-    if str(args.project).endswith(".evc.json"):
-        chain = load_chain(args.project)
-        paths = list(chain.projects)
+    chain, paths = _projects_of(args.project)
+    if chain is not None:
         print(f"{args.project}: a chain of {len(chain.stages)} stages")
-    else:
-        paths = [Path(args.project)]
     for path in paths:
         p = _load(str(path))
         if p.partitions is not None:
@@ -463,11 +469,6 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
-def _ascii(text: str) -> str:
-    """The overlay's text in the characters every font has."""
-    return text.replace("→", "->").replace("≈ ", "~").replace(" · ", ", ")
-
-
 def cmd_video(args: argparse.Namespace) -> int:
     import signal
 
@@ -480,64 +481,30 @@ def cmd_video(args: argparse.Namespace) -> int:
 
 
 def _video(args: argparse.Namespace) -> int:
-    from embryo_viewer.io.chain import load_chain
-    from embryo_viewer.video import VIDEO_SUFFIXES, Clip, write_video
+    from embryo_viewer.video import check_video_output, clip_of, write_video
 
     size = _size(args.size)
-    if Path(args.output).suffix.lower() not in VIDEO_SUFFIXES:
-        raise InputError(f"-o: a video is .mp4 or .gif, got {args.output!r}")
+    check_video_output(args.output, size)
     if not (1 <= args.fps <= 120):
         raise InputError(f"--fps must be between 1 and 120, got {args.fps}")
     if not (0.1 <= args.seconds <= 600):
         raise InputError(f"--seconds must be between 0.1 and 600, got {args.seconds:g}")
-    if Path(args.output).suffix.lower() == ".mp4" and (size[0] % 2 or size[1] % 2):
-        raise InputError(f"--size: an mp4 needs an even width and height, got {args.size}")
     methods = ["linear", "proposed"] if args.compare else [args.method]
-    chain = None
-    if str(args.project).endswith(".evc.json"):
-        chain = load_chain(args.project)
-        paths = list(chain.projects)
-
-        def label(T: float) -> str:
-            return _ascii(chain.label(T))
-    else:
-        paths = [Path(args.project)]
-
-        def label(T: float) -> str:
-            return f"t = {T:.2f}"
-
-    faces, morphs_of, extents = [], [], []
-    view = (1.0, 0.15, 0.1)  # a closed embryo from its side
+    chain, paths = _projects_of(args.project)
+    pairs = []
     for k, path in enumerate(paths):
         project = _load(str(path), args)
-        if project.source.report.boundary_loops:  # an open limb, as the screenshots show it
-            view = (0.2, 0.3, 1.0)
         if len(paths) > 1:
             print(f"pair {k + 1} of {len(paths)}: {path.name}", file=sys.stderr)
-        morphs_of.append(_morphs(project, methods))
-        faces.append(project.source.F)
-        extents.append(float(np.ptp(project.source.V, axis=0).max()))
-        if k == len(paths) - 1:
-            extents.append(float(np.ptp(project.target.V, axis=0).max()))
-    # true size: each stage scaled to its crown-rump length (its greatest extent, in mm),
-    # the scale interpolated along each pair like the age and the length in the label
-    mm = [1.0] * len(extents)
-    if args.true_size and chain is not None and all(st.crl_mm for st in chain.stages):
-        mm = [float(st.crl_mm) / e for st, e in zip(chain.stages, extents, strict=True)]
+        pairs.append((project, _morphs(project, methods)))
+    clip, view = clip_of(pairs, chain, args.true_size)
 
-    def at(k: int) -> Callable[[str, float], np.ndarray]:
-        def positions(method: str, t: float) -> np.ndarray:
-            return morphs_of[k][method].evaluate(t) * ((1.0 - t) * mm[k] + t * mm[k + 1])
-
-        return positions
-
-    positions = [at(k) for k in range(len(paths))]
     def lines(done: int, total: int) -> None:  # for the app, which runs this command
         print(f"progress {done} {total}", flush=True)
 
     with _bar(round(args.fps * args.seconds), "frames") as bar:
         n = write_video(
-            Clip(faces, positions, label),
+            clip,
             args.output,
             fps=args.fps,
             seconds=args.seconds,
@@ -870,35 +837,14 @@ OUTPUT_FILES = ("output", "csv", "json", "markdown", "plot")
 OUTPUT_DIRS = ("out",)
 
 
-def _nearest_existing(path: Path) -> Path:
-    cur = path
-    while not cur.exists() and cur != cur.parent:
-        cur = cur.parent
-    return cur
-
-
-def _check_output(path: Path, folder: bool) -> None:
-    """Refuse, before any work, an output that cannot be written: a folder where a file
-    goes (or the reverse), a place not writable, a name too long."""
-    for part in path.parts:
-        if len(os.fsencode(part)) > 255:
-            raise InputError(f"{path}: a name in the path is longer than 255 bytes")
-    if folder and path.exists() and not path.is_dir():
-        raise InputError(f"{path}: exists and is not a folder")
-    if not folder and path.is_dir():
-        raise InputError(f"{path}: is a folder; give a file name")
-    base = _nearest_existing(path if folder else path.parent)
-    if not base.is_dir():
-        raise InputError(f"{path}: {base} is not a folder")
-    if not os.access(base, os.W_OK | os.X_OK):
-        raise InputError(f"{path}: {base} is not writable")
-
-
 def _check_outputs(args: argparse.Namespace) -> None:
+    """Every output the command names can be written (checked before any work)."""
+    from embryo_viewer.io.outputs import check_output
+
     for name in OUTPUT_FILES + OUTPUT_DIRS:
         value = getattr(args, name, None)
         if isinstance(value, str) and value:
-            _check_output(Path(value), folder=name in OUTPUT_DIRS)
+            check_output(Path(value), folder=name in OUTPUT_DIRS)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -18,6 +18,7 @@ import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -25,9 +26,25 @@ from embryo_viewer.core.mesh import vertex_normals
 from embryo_viewer.errors import InputError
 from embryo_viewer.render import SKIN_RGB
 
-__all__ = ["Clip", "VIDEO_SUFFIXES", "write_video"]
+if TYPE_CHECKING:
+    from embryo_viewer.io.chain import Chain
+    from embryo_viewer.io.project import Project
+
+__all__ = ["Clip", "VIDEO_SUFFIXES", "check_video_output", "clip_of", "write_video"]
 
 VIDEO_SUFFIXES = (".mp4", ".gif")
+
+
+def check_video_output(path: str | os.PathLike[str], size: tuple[int, int]) -> None:
+    """Raise InputError unless a video of ``size`` (w, h) pixels can be encoded to
+    ``path``: an .mp4 or a .gif, an mp4 of an even width and height."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in VIDEO_SUFFIXES:
+        raise InputError(f"{path}: a video is .mp4 or .gif, got {suffix or 'no suffix'!r}")
+    if suffix == ".mp4" and (size[0] % 2 or size[1] % 2):
+        raise InputError(
+            f"--size: an mp4 needs an even width and height, got {size[0]}x{size[1]}"
+        )
 
 
 @dataclass(frozen=True)
@@ -48,6 +65,49 @@ class Clip:
         return k, float(T - k)
 
 
+#: the direction the camera looks from: a closed embryo from its side, an open limb as
+#: the screenshots show it
+SIDE_VIEW = (1.0, 0.15, 0.1)
+LIMB_VIEW = (0.2, 0.3, 1.0)
+
+
+def clip_of(
+    pairs: Sequence[tuple[Project, dict[str, Any]]],
+    chain: Chain | None = None,
+    true_size: bool = False,
+) -> tuple[Clip, tuple[float, float, float]]:
+    """The clip of one project's morphs, or of a chain's pairs in turn (each a project
+    and its morphs by method), and the direction to look from.
+
+    With ``true_size`` and a chain whose stages give their crown-rump lengths, each
+    stage is scaled so that its greatest extent is its CRL in mm, the scale
+    interpolated along each pair as the label's age and length are.
+    """
+    extents = [float(np.ptp(p.source.V, axis=0).max()) for p, _ in pairs]
+    extents.append(float(np.ptp(pairs[-1][0].target.V, axis=0).max()))
+    mm = [1.0] * len(extents)
+    if true_size and chain is not None and all(st.crl_mm for st in chain.stages):
+        mm = [float(st.crl_mm) / e for st, e in zip(chain.stages, extents, strict=True)]
+
+    def at(k: int) -> Callable[[str, float], np.ndarray]:
+        morphs = pairs[k][1]
+
+        def positions(method: str, t: float) -> np.ndarray:
+            return morphs[method].evaluate(t) * ((1.0 - t) * mm[k] + t * mm[k + 1])
+
+        return positions
+
+    def label(T: float) -> str:
+        if chain is None:
+            return f"t = {T:.2f}"
+        # in the characters every font has
+        return chain.label(T).replace("→", "->").replace("≈ ", "~").replace(" · ", ", ")
+
+    open_mesh = any(p.source.report.boundary_loops for p, _ in pairs)
+    clip = Clip([p.source.F for p, _ in pairs], [at(k) for k in range(len(pairs))], label)
+    return clip, LIMB_VIEW if open_mesh else SIDE_VIEW
+
+
 def _bounds(points: Sequence[np.ndarray]) -> np.ndarray:
     """(6,) xmin, xmax, ymin, ymax, zmin, zmax over all of ``points``."""
     lo = np.min([p.min(axis=0) for p in points], axis=0)
@@ -63,7 +123,7 @@ def write_video(
     size: tuple[int, int] = (960, 540),
     methods: Sequence[str] = ("proposed",),
     true_size: bool = False,
-    view: tuple[float, float, float] = (1.0, 0.15, 0.1),
+    view: tuple[float, float, float] = SIDE_VIEW,
     progress: Callable[[int, int], None] | None = None,
 ) -> int:
     """Render ``clip`` over ``seconds`` at ``fps`` to ``path`` (.mp4 or .gif), one pane
@@ -75,13 +135,10 @@ def write_video(
     import imageio.v2 as imageio
     import pyvista as pv
 
+    check_video_output(path, size)
     out = Path(path)
     suffix = out.suffix.lower()
-    if suffix not in VIDEO_SUFFIXES:
-        raise InputError(f"{out}: a video is .mp4 or .gif, got {suffix or 'no suffix'!r}")
     w, h = size
-    if suffix == ".mp4" and (w % 2 or h % 2):
-        raise InputError(f"--size: an mp4 needs an even width and height, got {w}x{h}")
     n = max(2, round(fps * seconds))
     times = [clip.span * i / (n - 1) for i in range(n)]
     # the camera's frame: per pair, or (true size) over the whole video
