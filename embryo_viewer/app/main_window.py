@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 
@@ -38,9 +37,8 @@ from embryo_viewer.app.summaries import fit_summary, trajectory_reasons, traject
 from embryo_viewer.app.video_export import VideoExport
 from embryo_viewer.app.worker import ChainWorker, FitWorker, ProjectLoader
 from embryo_viewer.errors import InputError
-from embryo_viewer.io.atomic import atomic_write_text
 from embryo_viewer.io.chain import Chain, load_chain
-from embryo_viewer.io.project import Project, new_project, project_dict, save_project
+from embryo_viewer.io.project import Project, new_project, save_project
 from embryo_viewer.io.recovery import AutosaveSession, Orphan, orphans
 
 __all__ = ["MainWindow"]
@@ -73,7 +71,6 @@ class MainWindow(QMainWindow):
         self._cursor_timer.timeout.connect(lambda: self.fig4.set_cursor(self.state.t))
         self.loader: ProjectLoader | None = None
         self.video: VideoExport | None = None
-        self._video_copy: Path | None = None  # the project as edited, for the video command
         self.autosaves = AutosaveSession()  # this window's own, locked while it lives
         self._autosave_timer = QTimer(self)
         self._autosave_timer.setInterval(60_000)
@@ -1097,25 +1094,21 @@ class MainWindow(QMainWindow):
         if self.video is not None:
             self.statusBar().showMessage("A video is being written already", 5000)
             return False
+        source: str | Project | None = self.state.project
         if self.chain is not None:
             source = str(self.chain.path)
-        elif self.state.project is not None:
-            # not *.evp.json: never taken for an autosave to recover
-            copy = self.autosaves.folder / f"video-{self.autosaves.id}.project.json"
-            self._video_copy = copy
-            data = project_dict(self.state.project, copy)
-            try:
-                atomic_write_text(copy, json.dumps(data) + "\n")
-            except OSError as exc:
-                QMessageBox.critical(self, "Cannot export the video", str(exc))
-                return False
-            source = str(copy)
-        else:
+        if source is None:
             return False
         if options is None:
             compare = self.compare_box.isChecked()
             options = ["--compare"] if compare else ["--method", self.state.method]
-        self.video = VideoExport(source, str(path), options)
+        # not *.evp.json: never taken for an autosave to recover
+        copy = self.autosaves.folder / f"video-{self.autosaves.id}.project.json"
+        try:
+            self.video = VideoExport(source, str(path), options, copy_to=copy)
+        except OSError as exc:
+            QMessageBox.critical(self, "Cannot export the video", str(exc))
+            return False
         self.video.progress.connect(self._on_video_progress)
         self.video.finished_ok.connect(self._video_done)
         self.video.failed.connect(self._video_failed)
@@ -1135,9 +1128,6 @@ class MainWindow(QMainWindow):
         self.progress.hide()
         self.cancel_button.hide()
         self.video = None
-        if self._video_copy is not None:
-            self._video_copy.unlink(missing_ok=True)
-            self._video_copy = None
 
     def _video_done(self, path: str) -> None:
         self._video_finished()

@@ -7,10 +7,15 @@ frame on its stdout (``progress k n``) and can be cancelled by ending it.
 
 from __future__ import annotations
 
+import json
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from PySide6.QtCore import QObject, QProcess, QTimer, Signal
+
+from embryo_viewer.io.atomic import atomic_write_text
+from embryo_viewer.io.project import Project, project_dict
 
 __all__ = ["VideoExport"]
 
@@ -28,9 +33,23 @@ class VideoExport(QObject):
     finished_ok = Signal(str)
     failed = Signal(str)
 
-    def __init__(self, source: str, output: str, options: Sequence[str] = ()) -> None:
+    def __init__(
+        self,
+        source: str | Project,
+        output: str,
+        options: Sequence[str] = (),
+        copy_to: Path | None = None,
+    ) -> None:
+        """``source``: a project or chain file, or a project as edited, which is first
+        written to ``copy_to`` (removed once the command ends; raises OSError when it
+        cannot be written)."""
         super().__init__()
         self.output = output
+        self._copy: Path | None = None
+        if not isinstance(source, str):
+            assert copy_to is not None
+            atomic_write_text(copy_to, json.dumps(project_dict(source, copy_to)) + "\n")
+            self._copy, source = copy_to, str(copy_to)
         self.process = QProcess(self)
         self.process.setProgram(sys.executable)
         self.process.setArguments(
@@ -63,6 +82,8 @@ class VideoExport(QObject):
                 self.progress.emit(int(line[1]), int(line[2]))
 
     def _finished(self, code: int, _status: object) -> None:
+        if self._copy is not None:
+            self._copy.unlink(missing_ok=True)
         if self._cancelled:
             self.failed.emit("cancelled")
         elif code == 0:
