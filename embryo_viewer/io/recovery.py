@@ -50,6 +50,11 @@ def autosave_folder() -> Path:
     return Path(cache) / "embryo-viewer"
 
 
+def _lock_of(autosave: Path) -> Path:
+    """The lock file of an autosave: ``<id>.lock`` beside ``<id>.evp.json``."""
+    return autosave.with_name(autosave.name.removesuffix(SUFFIX) + ".lock")
+
+
 def _try_lock(path: Path) -> IO[str] | None:
     """The open lock file ``path``, locked exclusively; None when another process
     holds it."""
@@ -72,7 +77,7 @@ class AutosaveSession:
         self.folder = Path(folder) if folder is not None else autosave_folder()
         self.id = f"{os.getpid()}-{secrets.token_hex(4)}"
         self.path = self.folder / f"{self.id}{SUFFIX}"
-        self._lock_path = self.folder / f"{self.id}.lock"
+        self._lock_path = _lock_of(self.path)
         self._lock = _try_lock(self._lock_path)
 
     def write(self, project: Project) -> Path:
@@ -112,7 +117,7 @@ class Orphan:
 
     @property
     def _lock_path(self) -> Path:
-        return self.path.with_name(self.path.name.removesuffix(SUFFIX) + ".lock")
+        return _lock_of(self.path)
 
     def describe(self) -> str:
         """'the changes to <file> (autosaved 14:03, 15 Dec)'."""
@@ -182,7 +187,7 @@ def orphans(folder: Path | None = None) -> list[Orphan]:
     for path in base.glob(f"*{SUFFIX}"):
         if not path.is_file():
             continue
-        lock = _try_lock(path.with_name(path.name.removesuffix(SUFFIX) + ".lock"))
+        lock = _try_lock(_lock_of(path))
         if lock is None:  # a running window's
             continue
         try:
