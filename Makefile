@@ -7,7 +7,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: run test lint system-deps benchmarks docs-figures clean
+.PHONY: run test lint system-deps benchmarks docs-figures caches clean
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -26,6 +26,12 @@ lint: $(STAMP)
 
 test: $(STAMP) system-deps lint
 	$(BIN)/python -m pytest
+
+# the saved builds shipped beside the bundled projects (needed after a change to core/)
+caches: $(STAMP)
+	$(BIN)/embryo-viewer precompute resources/demo/limb/limb.evp.json
+	$(BIN)/embryo-viewer precompute resources/embryo/limb_18_23.evp.json
+	$(BIN)/embryo-viewer precompute resources/embryo/chain_13_23.evc.json
 
 benchmarks: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py

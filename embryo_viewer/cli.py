@@ -78,9 +78,19 @@ def _load(path: str, args: argparse.Namespace | None = None):  # type: ignore[no
     return project
 
 
-def _morphs(project: Any, methods: Sequence[str]) -> dict[str, Any]:
+def _morphs(
+    project: Any, methods: Sequence[str], args: argparse.Namespace | None = None
+) -> dict[str, Any]:
+    """The morphs of ``project``: from its cache when nothing changed since it was
+    built (unless ``--no-cache``), else built with a progress bar and saved."""
+    from embryo_viewer.io.morph_cache import cached_morphs
+
+    use_cache = not getattr(args, "no_cache", False)
     with _bar(15, "fitting W'") as bar:
-        return project.build_morphs(methods, progress=_fit_progress(bar))
+        built = cached_morphs(project, methods, _fit_progress(bar), use_cache=use_cache)
+    if built.note:
+        print(f"{PROG}: note: {built.note}", file=sys.stderr)
+    return built.morphs
 
 
 # --------------------------------------------------------------------------- commands
@@ -102,7 +112,7 @@ def cmd_morph(args: argparse.Namespace) -> int:
 
     _check_steps(args.steps)
     project = _load(args.project, args)
-    morph = _morphs(project, [args.method])[args.method]
+    morph = _morphs(project, [args.method], args)[args.method]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     names = []
@@ -128,11 +138,13 @@ def cmd_morph(args: argparse.Namespace) -> int:
     return 0
 
 
-def evaluate_project(project: Any, steps: int, eps: float) -> dict[str, dict[str, Any]]:
+def evaluate_project(
+    project: Any, steps: int, eps: float, args: argparse.Namespace | None = None
+) -> dict[str, dict[str, Any]]:
     """The numbers of ``embryo-viewer evaluate`` for every method (with progress bars)."""
     from embryo_viewer.report import evaluate_report
 
-    morphs = _morphs(project, list(METHODS))
+    morphs = _morphs(project, list(METHODS), args)
     with _bar((steps + 1) * len(morphs), "criterion") as bar:
         return evaluate_report(project, morphs, steps, eps, lambda k, n: bar.update())
 
@@ -176,7 +188,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if not (np.isfinite(args.eps) and args.eps >= 0):
         raise InputError(f"--eps must be a finite number >= 0, got {args.eps}")
     project = _load(args.project, args)
-    result = evaluate_project(project, args.steps, args.eps)
+    result = evaluate_project(project, args.steps, args.eps, args)
     if args.json:
         from embryo_viewer.report import finite
 
@@ -248,7 +260,7 @@ def cmd_fig4(args: argparse.Namespace) -> int:
 
     _check_steps(args.steps)
     project = _load(args.project, args)
-    morphs = _morphs(project, ["linear", "proposed"])
+    morphs = _morphs(project, ["linear", "proposed"], args)
     if args.edges:
         pairs = _parse_edges(args.edges, project.source.n_vertices)
     elif len(project.observed_edges):
@@ -393,7 +405,7 @@ def _render_frames(args: argparse.Namespace, times: Sequence[float], methods: Se
     from embryo_viewer.render import render_strip
 
     project = _load(args.project, args)
-    morphs = _morphs(project, list(methods))
+    morphs = _morphs(project, list(methods), args)
     meshes, labels = [], []
     for method in methods:
         for t in times:
@@ -496,7 +508,7 @@ def _video(args: argparse.Namespace) -> int:
         project = _load(str(path), args)
         if len(paths) > 1:
             print(f"pair {k + 1} of {len(paths)}: {path.name}", file=sys.stderr)
-        pairs.append((project, _morphs(project, methods)))
+        pairs.append((project, _morphs(project, methods, args)))
     clip, view = clip_of(pairs, chain, args.true_size)
 
     def lines(done: int, total: int) -> None:  # for the app, which runs this command
@@ -518,6 +530,33 @@ def _video(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_precompute(args: argparse.Namespace) -> int:
+    """Build and save the morphs of a project, or of every pair of a chain, so that the
+    app and the other commands open them without fitting."""
+    import time
+
+    from embryo_viewer.io.morph_cache import morph_key, read_cache, write_cache
+
+    _, paths = _projects_of(args.project)
+    for k, path in enumerate(paths):
+        project = _load(str(path))
+        where = f"{path} ({k + 1} of {len(paths)})" if len(paths) > 1 else str(path)
+        key = morph_key(project)
+        if not args.force:
+            morphs, found, note = read_cache(project, key, ())
+            if morphs is not None:
+                print(f"{where}: up to date ({found})")
+                continue
+            if note:
+                print(f"{PROG}: note: {note}", file=sys.stderr)
+        start = time.perf_counter()
+        with _bar(15, f"fitting {path.name}") as bar:
+            built = project.build_morphs(progress=_fit_progress(bar))
+        written = write_cache(project, built, key)
+        print(f"{where}: built in {time.perf_counter() - start:.1f} s, saved to {written}")
+    return 0
+
+
 def cmd_screenshot(args: argparse.Namespace) -> int:
     from embryo_viewer.core.mesh import Mesh
     from embryo_viewer.render import render_strip
@@ -526,7 +565,7 @@ def cmd_screenshot(args: argparse.Namespace) -> int:
         raise InputError(f"--t must be within [0, 1], got {args.t}")
     w, h = _size(args.size)
     project = _load(args.project, args)
-    morphs = _morphs(project, ["linear", "proposed"])
+    morphs = _morphs(project, ["linear", "proposed"], args)
     if args.compare:
         meshes = [
             Mesh(morphs[m].evaluate(args.t), project.source.F) for m in ("linear", "proposed")
@@ -564,13 +603,13 @@ def cmd_default(args: argparse.Namespace) -> int:
     demo = bundled_demo()
     out = Path(args.out)
     print(
-        f"embryo-viewer {__version__}: the desktop app is not available in this version;\n"
-        f"evaluating the bundled demo {demo} (synthetic model, not medical data)\n"
+        f"embryo-viewer {__version__}: a command-line tour of the bundled demo {demo}\n"
+        "(a synthetic model, not medical data); the app itself: embryo-viewer open\n"
     )
     eval_args = argparse.Namespace(project=str(demo), steps=100, eps=1e-6, json=False)
     cmd_evaluate(eval_args)
     project = _load(str(demo))
-    morphs = _morphs(project, ["linear", "proposed"])
+    morphs = _morphs(project, ["linear", "proposed"], args)
     out.mkdir(parents=True, exist_ok=True)
     save_figure(fig3_figure(), out / "fig3.png")
     fig, _ = fig4_figure(project.source, morphs, project.observed_edges)
@@ -600,6 +639,12 @@ def build_parser() -> argparse.ArgumentParser:
         help="the forms of the correction the proposed trajectory may take: auto (the "
         "criterion chooses among additive, body and arap), or one of them; additive is "
         'the paper\'s. The project\'s "trajectory": {"correction": ...} does the same',
+    )
+    building.add_argument(
+        "--no-cache",
+        action="store_true",
+        help="fit again even when the project's saved build (PROJECT.morphs.npz) is up "
+        "to date, and do not save one",
     )
     parser = argparse.ArgumentParser(
         prog=PROG,
@@ -682,6 +727,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--steps", type=int, default=10, help="N: frames at t = k/N (default 10)")
     p.add_argument("--out", required=True, help="output directory")
     p.set_defaults(func=cmd_morph)
+
+    p = sub.add_parser(
+        "precompute",
+        parents=[common],
+        help="fit and save the morphs of a project or chain, for instant opening",
+        description="Build the morphs of PROJECT (or of every pair of a chain) and save "
+        "them beside it as NAME.morphs.npz (or in the user cache folder when that folder "
+        "cannot be written); the app and the commands then read them instead of fitting, "
+        "as long as nothing they depend on has changed. Up-to-date caches are kept.",
+    )
+    p.add_argument("project", help="project file (*.evp.json) or chain file (*.evc.json)")
+    p.add_argument("--force", action="store_true", help="rebuild even the up-to-date ones")
+    p.set_defaults(func=cmd_precompute)
 
     p = sub.add_parser(
         "check",

@@ -11,6 +11,16 @@ ROOT = Path(__file__).resolve().parent.parent
 DEMO = ROOT / "resources" / "demo" / "limb" / "limb.evp.json"
 
 
+@pytest.fixture(autouse=True)
+def _morph_caches(
+    tmp_path_factory: pytest.TempPathFactory, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Morph caches are written to a folder of the test's own, never into resources/
+    (the shipped caches beside the bundled projects are still read)."""
+    folder = tmp_path_factory.mktemp("morph-cache")
+    monkeypatch.setenv("EMBRYO_VIEWER_CACHE_DIR", str(folder))
+
+
 @pytest.fixture
 def demo_project_path() -> Path:
     return DEMO

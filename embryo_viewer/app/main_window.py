@@ -57,6 +57,7 @@ class MainWindow(QMainWindow):
         self.resize(1500, 900)
         self.state = AppState()
         self.worker: FitWorker | None = None
+        self._cache_note = ""
         self._build_panes()
         self._build_timeline()
         self._build_docks_and_status()
@@ -116,12 +117,19 @@ class MainWindow(QMainWindow):
         self.slider.setSingleStep(5)
         self.slider.setPageStep(100)
         self.slider.valueChanged.connect(self._on_slider)
-        self.slider.sliderReleased.connect(self._apply_slider)  # the last dragged value
+        self.slider.sliderPressed.connect(self._drag_started)
+        self.slider.sliderReleased.connect(self._drag_ended)
         self._slider_value: int | None = None
         self._slider_timer = QTimer(self)  # coalesces the values of a drag
         self._slider_timer.setSingleShot(True)
         self._slider_timer.setInterval(0)
         self._slider_timer.timeout.connect(self._apply_slider)
+        # while the slider is dragged the numbers (t box, titles, stage label) follow a few
+        # times a second: each repaint of the window costs as much as the pane's render
+        self._labels_timer = QTimer(self)
+        self._labels_timer.setSingleShot(True)
+        self._labels_timer.setInterval(200)
+        self._labels_timer.timeout.connect(self._refresh_labels)
         self.ruler = ChainRuler(self.slider)
         self.ruler.hide()
         self.t_box = QDoubleSpinBox()
@@ -437,6 +445,7 @@ class MainWindow(QMainWindow):
         self.chain_worker.progress.connect(self._on_chain_progress)
         self.chain_worker.pair_ready.connect(self._on_pair_ready)
         self.chain_worker.failed.connect(self._on_fit_failed)
+        self.chain_worker.note.connect(self._on_cache_note)
         self.chain_worker.finished.connect(self._fit_done)
         self.progress.setRange(0, len(chain.projects))
         self.progress.show()
@@ -603,8 +612,9 @@ class MainWindow(QMainWindow):
             return
         self.worker = FitWorker(self.state.project)
         self.worker.progress.connect(self._on_progress)
-        self.worker.finished_ok.connect(self.state.set_morphs)
+        self.worker.finished_ok.connect(self._on_fitted)
         self.worker.failed.connect(self._on_fit_failed)
+        self.worker.note.connect(self._on_cache_note)
         self.worker.cancelled.connect(self._on_fit_cancelled)
         self.worker.finished.connect(self._fit_done)
         self.progress.setRange(0, 0)
@@ -612,6 +622,10 @@ class MainWindow(QMainWindow):
         self.cancel_button.show()
         self.statusBar().showMessage("Fitting W' in all 6 orders and building the morph…")
         self.worker.start()
+
+    def _on_fitted(self, morphs: dict) -> None:
+        assert self.worker is not None
+        self.state.set_morphs(morphs, self.worker.proxy)
 
     def cancel_fit(self) -> None:
         if self.video is not None:
@@ -630,6 +644,12 @@ class MainWindow(QMainWindow):
         QMessageBox.warning(self, "The fit failed", message)
         self.statusBar().showMessage("The fit failed: " + message)
 
+    def _on_cache_note(self, message: str) -> None:
+        """A saved build that could not be used (or a new one not saved): said in the
+        status bar with the fit's summary."""
+        self._cache_note = message
+        self.statusBar().showMessage(message, 15000)
+
     def _on_fit_cancelled(self) -> None:
         self.statusBar().showMessage("Fit cancelled")
 
@@ -641,10 +661,19 @@ class MainWindow(QMainWindow):
         morphs = self.state.morphs
         if not morphs:
             return
+        if self.state.proxy is not None:
+            stand_in = self.state.proxy[0]
+            self.panes["intermediate"].set_proxy(
+                self.state.proxy_positions(self._shown_method()), stand_in.faces
+            )
         fit = getattr(morphs["proposed"], "fit", None)
         if fit is not None:
             chosen = trajectory_summary(morphs["proposed"])
-            self.statusBar().showMessage(f"{fit_summary(fit)}. {chosen}", 15000)
+            worker = self.worker
+            origin = " (the saved build)" if worker is not None and worker.cached else ""
+            note, self._cache_note = self._cache_note, ""
+            message = f"{fit_summary(fit)}{origin}. {chosen}" + (f" — {note}" if note else "")
+            self.statusBar().showMessage(message, 15000)
             self.method_box.setToolTip(trajectory_reasons(morphs["proposed"]))
         pairs = self.state.observed_edges
         if len(pairs) == 0:
@@ -796,6 +825,26 @@ class MainWindow(QMainWindow):
             return
         self._apply_slider()
 
+    def _drag_started(self) -> None:
+        """A large mesh is dragged as its stand-in (plain colours, one method shown)."""
+        pane = self.panes["intermediate"]
+        if (
+            self.state.proxy is not None
+            and self.colour_box.currentText() == "plain"
+            and not self.compare_box.isChecked()
+        ):
+            pane.update_proxy_points(self.state.proxy_positions(self._shown_method()))
+            pane.show_proxy(True)
+
+    def _drag_ended(self) -> None:
+        """The last dragged value, on the whole mesh, with its numbers."""
+        self._apply_slider()
+        pane = self.panes["intermediate"]
+        if pane.proxy_shown:
+            pane.show_proxy(False)
+            self._refresh_intermediate()
+        self._refresh_labels()
+
     def _apply_slider(self) -> None:
         value = self._slider_value
         if value is None:
@@ -810,30 +859,45 @@ class MainWindow(QMainWindow):
         self.slider.blockSignals(True)
         self.slider.setValue(round((self.chain_time() if self.chain else t) * SLIDER_STEPS))
         self.slider.blockSignals(False)
-        if self.chain is not None:
-            self.stage_label.setText(self.chain.label(self.chain_time()))
-        self.t_box.blockSignals(True)
-        self.t_box.setValue(t)
-        self.t_box.blockSignals(False)
-        self._refresh_intermediate()
+        self._refresh_intermediate()  # with the labels, unless the slider is dragged
+        if self.slider.isSliderDown() and not self._labels_timer.isActive():
+            self._labels_timer.start()
         # the plot's cursor follows at most 10 times a second: repainting the plot costs more
         # than the 3D pane and would halve the pane's rate while the slider moves
         if not self._cursor_timer.isActive():
             self._cursor_timer.start()
 
+    def _refresh_labels(self) -> None:
+        """The numbers shown for t: the t box, the panes' titles, the stage label."""
+        t = self.state.t
+        if self.chain is not None:
+            self.stage_label.setText(self.chain.label(self.chain_time()))
+        self.t_box.blockSignals(True)
+        self.t_box.setValue(t)
+        self.t_box.blockSignals(False)
+        if not self.state.morphs:
+            return
+        if self.compare_box.isChecked():
+            self.panes["source"].title.setText(f"Linear W(t), t = {t:.3f}")
+        method = self._shown_method()
+        self.panes["intermediate"].title.setText(f"Intermediate W(t), {method}, t = {t:.3f}")
+
     def _refresh_intermediate(self) -> None:
+        """The intermediate pane (and in compare mode the linear one) at the current t."""
         if not self.state.morphs:
             return
         pane = self.panes["intermediate"]
-        compare = self.compare_box.isChecked()
         method = self._shown_method()
+        if pane.proxy_shown:
+            pane.update_proxy_points(self.state.proxy_positions(method))
+            return
         if self.colour_box.currentText() == "change rate":
             pane.update_scalars(self._rates(method))
         pane.update_points(self.state.positions(method))
-        if compare:
+        if self.compare_box.isChecked():
             self.panes["source"].update_points(self.state.positions("linear"))
-            self.panes["source"].title.setText(f"Linear W(t), t = {self.state.t:.3f}")
-        pane.title.setText(f"Intermediate W(t), {method}, t = {self.state.t:.3f}")
+        if not self.slider.isSliderDown():
+            self._refresh_labels()
 
     def _shown_method(self) -> str:
         """The method of the intermediate pane: the method box's, and in compare mode

@@ -2,7 +2,9 @@
 
 The intermediate pane's actor is created once; moving the slider writes the
 new positions into its points in place and recomputes the vertex normals
-(vectorised), then renders. No geometry is computed here beyond normals.
+(vectorised, by the core), then renders. The mesh is Gouraud-shaded with those
+normals: no VTK normals filter runs in the pipeline (pyvista's ``smooth_shading``
+would recompute them on every move). No geometry is computed here.
 
 Tools (landmarks, partition brush, observed edges) get the pane's left-button
 events through :meth:`MeshPane.set_mouse_handler`: a press on the surface
@@ -21,12 +23,14 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 from pyvistaqt import QtInteractor
 
-from embryo_viewer.core.mesh import vertex_normals
+from embryo_viewer.core.mesh import VertexNormals
 from embryo_viewer.figures import EDGE_COLOURS
 
 __all__ = ["MeshPane", "MouseHandler"]
 
 SKIN = (0.93, 0.80, 0.72)
+#: smooth shading from the mesh's own "Normals" (kept up to date by update_points)
+SHADING = {"smooth_shading": False, "interpolation": "gouraud"}
 
 #: handler(kind, point (3,), face) with kind "press", "move" or "release"
 MouseHandler = Callable[[str, np.ndarray, int], None]
@@ -88,6 +92,10 @@ class MeshPane(QWidget):
         layout.addWidget(self.plotter.interactor, 1)
         self.mesh: pv.PolyData | None = None
         self._F: np.ndarray | None = None
+        self._normals: VertexNormals | None = None
+        self._proxy: pv.PolyData | None = None
+        self._proxy_normals: VertexNormals | None = None
+        self.proxy_shown = False
         self._edge_pairs = np.zeros((0, 2), dtype=np.int64)
         self._edge_lines: pv.PolyData | None = None
         self._edges_follow = True
@@ -99,13 +107,16 @@ class MeshPane(QWidget):
 
     def set_mesh(self, V: np.ndarray, F: np.ndarray, reset_camera: bool = True) -> None:
         """Show a new mesh (replaces the previous one)."""
-        for name in ("mesh", "observed_edges"):
+        for name in ("mesh", "observed_edges", "proxy"):
             self.plotter.remove_actor(name, render=False)
+        self._proxy, self._proxy_normals, self.proxy_shown = None, None, False
         self._F = np.asarray(F, dtype=np.int64)
         self.mesh = pv.PolyData(
             np.array(V, dtype=np.float64), np.column_stack([np.full(len(F), 3), F]).ravel()
         )
-        self.mesh.point_data["Normals"] = vertex_normals(self.mesh.points, self._F)
+        self._normals = VertexNormals(self._F, self.mesh.n_points)
+        self.mesh.point_data["Normals"] = self._normals(np.asarray(self.mesh.points))
+        self.mesh.point_data.active_normals_name = "Normals"
         self._face_rgb = None
         self._add_plain()
         self._edge_pairs = np.zeros((0, 2), dtype=np.int64)
@@ -136,7 +147,7 @@ class MeshPane(QWidget):
                 scalars="colour",
                 cmap=cmap,
                 clim=clim,
-                smooth_shading=True,
+                **SHADING,
                 name="mesh",
                 scalar_bar_args={
                     "title": title,
@@ -158,16 +169,14 @@ class MeshPane(QWidget):
         """The mesh in skin colour, or in its face colours when they are set."""
         assert self.mesh is not None
         if self._face_rgb is None:
-            self.plotter.add_mesh(
-                self.mesh, color=SKIN, smooth_shading=True, specular=0.15, name="mesh"
-            )
+            self.plotter.add_mesh(self.mesh, color=SKIN, specular=0.15, name="mesh", **SHADING)
         else:
             self.mesh.cell_data["face_rgb"] = self._face_rgb
             self.plotter.add_mesh(
                 self.mesh,
                 scalars="face_rgb",
                 rgb=True,
-                smooth_shading=True,
+                **SHADING,
                 specular=0.1,
                 name="mesh",
                 show_scalar_bar=False,
@@ -200,14 +209,51 @@ class MeshPane(QWidget):
 
     def update_points(self, P: np.ndarray) -> None:
         """Move the shown mesh to positions ``P`` (n, 3) in place."""
-        if self.mesh is None or self._F is None:
+        if self.mesh is None or self._normals is None:
             return
         self.mesh.points[:] = P
-        self.mesh.point_data["Normals"][:] = vertex_normals(self.mesh.points, self._F)
+        self.mesh.point_data["Normals"][:] = self._normals(np.asarray(P, dtype=np.float64))
         self.mesh.Modified()
         if self._edge_lines is not None and self._edges_follow:
             self._edge_lines.points[:] = self._edge_points(np.asarray(P))
             self._edge_lines.Modified()
+        self.plotter.render()
+
+    def set_proxy(self, V: np.ndarray, F: np.ndarray) -> None:
+        """A coarse stand-in (V (k, 3), F (f, 3)) of the mesh, shown instead of it by
+        :meth:`show_proxy` while the slider is dragged (its actor made once, hidden)."""
+        self.plotter.remove_actor("proxy", render=False)
+        F = np.asarray(F, dtype=np.int64)
+        self._proxy = pv.PolyData(
+            np.array(V, dtype=np.float64), np.column_stack([np.full(len(F), 3), F]).ravel()
+        )
+        self._proxy_normals = VertexNormals(F, self._proxy.n_points)
+        self._proxy.point_data["Normals"] = self._proxy_normals(np.asarray(self._proxy.points))
+        self._proxy.point_data.active_normals_name = "Normals"
+        actor = self.plotter.add_mesh(
+            self._proxy, color=SKIN, specular=0.15, name="proxy", **SHADING
+        )
+        actor.SetVisibility(False)
+        self.proxy_shown = False
+
+    def show_proxy(self, on: bool) -> None:
+        """Show the stand-in (and hide the mesh and its observed edges), or the mesh."""
+        if self._proxy is None or on == self.proxy_shown:
+            return
+        self.proxy_shown = on
+        for name, visible in (("proxy", on), ("mesh", not on), ("observed_edges", not on)):
+            actor = self.plotter.actors.get(name)
+            if actor is not None:
+                actor.SetVisibility(visible)
+        self.plotter.render()
+
+    def update_proxy_points(self, P: np.ndarray) -> None:
+        """Move the stand-in to ``P`` (k, 3) in place and render."""
+        if self._proxy is None or self._proxy_normals is None:
+            return
+        self._proxy.points[:] = P
+        self._proxy.point_data["Normals"][:] = self._proxy_normals(np.asarray(P, dtype=np.float64))
+        self._proxy.Modified()
         self.plotter.render()
 
     def points(self) -> np.ndarray | None:

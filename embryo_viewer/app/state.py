@@ -55,6 +55,8 @@ class AppState(QObject):
         super().__init__()
         self.project: Project | None = None
         self.morphs: dict[str, Any] = {}
+        #: (Proxy, {method: morph of its vertices}) for a source above PROXY_ABOVE faces
+        self.proxy: Any = None
         self.t = 0.0
         self.method = "proposed"
         self.stale = False
@@ -302,6 +304,7 @@ class AppState(QObject):
     def set_project(self, project: Project) -> None:
         self.project = project
         self.morphs = {}
+        self.proxy = None
         self.undo_stack.clear()
         self.pending_source = None
         self._stroke = None
@@ -312,8 +315,11 @@ class AppState(QObject):
         self.project_changed.emit()
         self.morphs_changed.emit()
 
-    def set_morphs(self, morphs: dict[str, Any]) -> None:
+    def set_morphs(self, morphs: dict[str, Any], proxy: Any = None) -> None:
+        """The built morphs by method; ``proxy``: a coarse stand-in of the source and
+        its morphs, ``(Proxy, {method: morph})``, for dragging a large mesh (None)."""
         self.morphs = morphs
+        self.proxy = proxy
         self.landmarks_changed.emit()  # residuals are new
         self.stale = False
         self.stale_changed.emit(False)
@@ -331,6 +337,12 @@ class AppState(QObject):
         if method != self.method:
             self.method = method
             self.method_changed.emit(method)
+
+    def proxy_positions(self, method: str | None = None) -> np.ndarray | None:
+        """(k, 3) the stand-in's positions at the current t (None without one)."""
+        if self.proxy is None:
+            return None
+        return self.proxy[1][method or self.method].evaluate(self.t)
 
     def positions(self, method: str | None = None, t: float | None = None) -> np.ndarray | None:
         """(n, 3) intermediate positions from the core (None before the morphs are built)."""

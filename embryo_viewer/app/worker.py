@@ -8,12 +8,17 @@ from typing import Any
 from PySide6.QtCore import QThread, Signal
 
 from embryo_viewer.core.fit import FitCancelled
-from embryo_viewer.core.partitioned import PartitionSpec
+from embryo_viewer.core.proxy import Proxy, cluster_proxy
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.chain import Chain
+from embryo_viewer.io.morph_cache import cached_morphs
 from embryo_viewer.io.project import Project
 
-__all__ = ["ChainWorker", "FitWorker", "ProjectLoader"]
+__all__ = ["PROXY_ABOVE", "PROXY_FACES", "ChainWorker", "FitWorker", "ProjectLoader"]
+
+#: a source with more triangles than this is dragged as a stand-in of PROXY_FACES
+PROXY_ABOVE = 200_000
+PROXY_FACES = 40_000
 
 
 def _failure(exc: Exception) -> str:
@@ -25,35 +30,37 @@ def _failure(exc: Exception) -> str:
 
 
 class FitWorker(QThread):
-    """Fits W' (all orders, every partition) and builds both morphs.
+    """Builds the morphs (every method) of a snapshot of the project, or reads them
+    from its cache (:mod:`~embryo_viewer.io.morph_cache`) when nothing changed.
 
     Signals:
         progress(int, int, str): done, total, what.
-        finished_ok(dict): the morphs {"linear": ..., "proposed": ...}.
+        finished_ok(dict): the morphs {"linear": ..., "proposed": ..., "arap": ...}.
+        note(str): a line for the status bar (a cache that could not be used or saved).
         failed(str): a one-line message for the user.
         cancelled(): the user cancelled.
+
+    Attributes:
+        cached: after ``finished_ok``, whether the morphs came from a cache.
+        proxy: after ``finished_ok``, for a source of more than :data:`PROXY_ABOVE`
+            faces, ``(Proxy, {method: morph})`` a stand-in of about
+            :data:`PROXY_FACES` triangles to drag the slider with (else None).
     """
 
     progress = Signal(int, int, str)
     finished_ok = Signal(dict)
+    note = Signal(str)
     failed = Signal(str)
     cancelled = Signal()
 
-    def __init__(self, project: Project) -> None:
+    def __init__(self, project: Project, use_cache: bool = True) -> None:
         super().__init__()
-        self.project = project
-        self._stop = False
         # a snapshot: the user may go on editing while the fit runs
-        self.landmarks = project.landmark_arrays()
-        self.names = list(project.paired_names)
-        spec = project.partitions
-        self.partitions = (
-            None
-            if spec is None
-            else PartitionSpec(spec.source.copy(), spec.target.copy(), dict(spec.names))
-        )
-        self.mend_folds = project.mend_folds
-        self.correction = project.correction
+        self.project = project.snapshot()
+        self.use_cache = use_cache
+        self.cached = False
+        self.proxy: tuple[Proxy, dict[str, Any]] | None = None
+        self._stop = False
 
     def cancel(self) -> None:
         self._stop = True
@@ -64,22 +71,8 @@ class FitWorker(QThread):
         self.progress.emit(done, total, what)
 
     def run(self) -> None:
-        from embryo_viewer.core.morph import build_morphs
-
-        p = self.project
-        src, dst = self.landmarks
         try:
-            morphs: dict[str, Any] = build_morphs(
-                p.source,
-                p.target,
-                src,
-                dst,
-                self.names,
-                progress=self._progress,
-                partitions=self.partitions,
-                mend_folds=self.mend_folds,
-                correction=self.correction,
-            )
+            built = cached_morphs(self.project, progress=self._progress, use_cache=self.use_cache)
         except FitCancelled:
             self.cancelled.emit()
             return
@@ -89,7 +82,20 @@ class FitWorker(QThread):
         if self._stop:
             self.cancelled.emit()
             return
-        self.finished_ok.emit(morphs)
+        self.cached = built.cached
+        source = self.project.source
+        if source.n_faces > PROXY_ABOVE:
+            stand_in = cluster_proxy(source.V, source.F, PROXY_FACES)
+            self.proxy = (
+                stand_in,
+                {
+                    m: morph.restricted(stand_in.keep, stand_in.faces)
+                    for m, morph in built.morphs.items()
+                },
+            )
+        if built.note:
+            self.note.emit(built.note)
+        self.finished_ok.emit(built.morphs)
 
 
 class ChainWorker(QThread):
@@ -98,16 +104,22 @@ class ChainWorker(QThread):
     Signals:
         progress(int, int, str): pairs done, total, what.
         pair_ready(int, object, dict): pair index, its Project and its morphs.
+        note(str): a line for the status bar (a pair's cache not used or not saved).
         failed(str): a one-line message (the pairs before it stay usable).
+
+    Attributes:
+        cached: the pairs whose morphs came from their caches.
     """
 
     progress = Signal(int, int, str)
     pair_ready = Signal(int, object, dict)
+    note = Signal(str)
     failed = Signal(str)
 
     def __init__(self, chain: Chain) -> None:
         super().__init__()
         self.chain = chain
+        self.cached: set[int] = set()
         self._stop = False
 
     def cancel(self) -> None:
@@ -129,13 +141,17 @@ class ChainWorker(QThread):
             self.progress.emit(k, total, what)
             try:
                 p = load_project(path)
-                morphs = p.build_morphs(progress=self._check_stop)
+                built = cached_morphs(p, progress=self._check_stop)
             except FitCancelled:
                 return
             except Exception as exc:
                 self.failed.emit(f"{what}: {_failure(exc)}")
                 return
-            self.pair_ready.emit(k, p, morphs)
+            if built.cached:
+                self.cached.add(k)
+            if built.note:
+                self.note.emit(f"{what}: {built.note}")
+            self.pair_ready.emit(k, p, built.morphs)
         self.progress.emit(total, total, "all pairs")
 
 

@@ -15,7 +15,14 @@ import numpy as np
 
 from embryo_viewer.errors import MeshError
 
-__all__ = ["Mesh", "MeshReport", "unique_edges", "vertex_normals", "vertices_around"]
+__all__ = [
+    "Mesh",
+    "MeshReport",
+    "VertexNormals",
+    "unique_edges",
+    "vertex_normals",
+    "vertices_around",
+]
 
 
 def unique_edges(faces: np.ndarray) -> np.ndarray:
@@ -54,6 +61,38 @@ def edge_adjacency(edges: np.ndarray, n: int):  # type: ignore[no-untyped-def]
     return coo_matrix(
         (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n)
     ).tocsr()
+
+
+class VertexNormals:
+    """Area-weighted unit vertex normals of a fixed triangulation, for meshes that move.
+
+    ``VertexNormals(F, n)(V)`` is :func:`vertex_normals` of (V, F); the vertex-face
+    incidence is built once (a sparse (n, m) matrix), so each call is a cross product
+    and one sparse product (about half the time of the one-off function).
+    """
+
+    def __init__(self, F: np.ndarray, n: int) -> None:
+        from scipy.sparse import csr_matrix
+
+        self.F = np.asarray(F, dtype=np.int64)
+        m = len(self.F)
+        self._incidence = csr_matrix(
+            (np.ones(3 * m), (self.F.T.ravel(), np.tile(np.arange(m), 3))), shape=(n, m)
+        )
+
+    def __call__(self, V: np.ndarray) -> np.ndarray:
+        """(n, 3) float64 unit normals (zero where a vertex has no area around it)."""
+        F = self.F
+        a = V[F[:, 0]]
+        e1 = V[F[:, 1]] - a
+        e2 = V[F[:, 2]] - a
+        fn = np.empty((len(F), 3))
+        fn[:, 0] = e1[:, 1] * e2[:, 2] - e1[:, 2] * e2[:, 1]
+        fn[:, 1] = e1[:, 2] * e2[:, 0] - e1[:, 0] * e2[:, 2]
+        fn[:, 2] = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
+        vn = self._incidence @ fn
+        norm = np.sqrt(np.einsum("ij,ij->i", vn, vn))[:, None]
+        return vn / np.where(norm > 0, norm, 1.0)
 
 
 def vertex_normals(V: np.ndarray, F: np.ndarray) -> np.ndarray:

@@ -21,7 +21,7 @@ with its own connectivity (or any project with partitions) goes through
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 import numpy as np
@@ -128,6 +128,13 @@ class Morph:
     def evaluate(self, t: float) -> np.ndarray:
         """Positions (n, 3) float64 at time ``t`` (exactly V at 0 and H at 1)."""
         return self._evaluator(t)
+
+    def restricted(self, keep: np.ndarray, faces: np.ndarray) -> Morph:
+        """This morph of the vertices ``keep`` (k,) only, with triangles ``faces`` (f, 3)
+        in their indices (a stand-in, :mod:`~embryo_viewer.core.proxy`): the same
+        positions as ``evaluate(t)[keep]``, except for the ARAP form, which is solved on
+        ``faces``."""
+        return replace(self, V=self.V[keep], H=self.H[keep], faces=faces)
 
     def evaluate_criterion(
         self,

@@ -86,6 +86,7 @@ from embryo_viewer.errors import FitError, InputError
 __all__ = [
     "PartitionSpec",
     "PartitionStatus",
+    "Piece",
     "PartitionedMorph",
     "build_partitioned_morphs",
     "check_label_counts",
@@ -219,7 +220,12 @@ def auto_split(mesh: Mesh, seed: np.ndarray) -> np.ndarray:
 
 
 @dataclass
-class _Piece:
+class Piece:
+    """One partition's part of a morph: its source vertices ``verts`` (k,) int64, their
+    targets ``H`` (k, 3) float64, the fit its W' (``warp``) comes from and which
+    landmarks it used (``fit_scope``), its correspondence, its trajectory's choice, and
+    its triangles ``faces`` (f, 3) int64 in the indices of ``verts``."""
+
     pid: int
     verts: np.ndarray  # source vertex indices of this partition
     H: np.ndarray  # (k, 3) target positions
@@ -246,7 +252,7 @@ class PartitionedMorph:
         fit: the fit of the largest partition (for reports); ``fits`` holds all.
     """
 
-    def __init__(self, method: str, V: np.ndarray, pieces: list[_Piece], spec: PartitionSpec):
+    def __init__(self, method: str, V: np.ndarray, pieces: list[Piece], spec: PartitionSpec):
         self.method = method
         self.V = np.asarray(V, dtype=np.float64)
         self.pieces = pieces
@@ -297,6 +303,28 @@ class PartitionedMorph:
         progress: Callable[[int, int], None] | None = None,
     ) -> CriterionResult:
         return evaluate_trajectory(self.evaluate, edges, steps, eps, observed, progress)
+
+    def restricted(self, keep: np.ndarray, faces: np.ndarray) -> PartitionedMorph:
+        """This morph of the source vertices ``keep`` (k,) only, with triangles ``faces``
+        (f, 3) in their indices (a stand-in, :mod:`~embryo_viewer.core.proxy`): the
+        same positions as ``evaluate(t)[keep]``, except where a piece takes the ARAP
+        form, solved on ``faces``. Its ``spec`` stays the whole mesh's (for the names)."""
+        keep = np.asarray(keep, dtype=np.int64)
+        local = np.full(len(self.V), -1, dtype=np.int64)
+        local[keep] = np.arange(len(keep))
+        pieces = []
+        for p in self.pieces:
+            mine = local[p.verts]
+            inside = mine >= 0
+            if not inside.any():
+                continue
+            position = np.full(len(keep), -1, dtype=np.int64)
+            position[mine[inside]] = np.arange(int(inside.sum()))
+            own = faces[(position[faces] >= 0).all(axis=1)]
+            pieces.append(
+                replace(p, verts=mine[inside], H=p.H[inside], faces=position[own], evaluator=None)
+            )
+        return PartitionedMorph(self.method, self.V[keep], pieces, self.spec)
 
 
 def _fit_job(fit: Callable[..., Any], *args: Any) -> Any:
@@ -552,7 +580,7 @@ def build_partitioned_morphs(
         **dict(zip(late, results, strict=True)),
     }
     pieces = [
-        _Piece(
+        Piece(
             pid,
             done[pid][0],
             done[pid][1].H,
@@ -613,8 +641,8 @@ SHORTLIST = 2
 
 
 def _choose_trajectories(
-    source: Mesh, spec: PartitionSpec, pieces: list[_Piece], forms: Sequence[str]
-) -> list[_Piece]:
+    source: Mesh, spec: PartitionSpec, pieces: list[Piece], forms: Sequence[str]
+) -> list[Piece]:
     """Each piece with its trajectory chosen by the criterion on the whole morph.
 
     An edge away from the junctions moves with its piece alone; an edge at a junction
@@ -713,12 +741,12 @@ def _mend_pieces(
     source: Mesh,
     target: Mesh,
     spec: PartitionSpec,
-    pieces: list[_Piece],
+    pieces: list[Piece],
     mended: dict[int, tuple[np.ndarray, np.ndarray]],
     reach: float,
     step: Callable[[str], None],
     mend_folds: bool = False,
-) -> list[_Piece]:
+) -> list[Piece]:
     """The pieces with H mended where the proposed path turns a triangle over, or
     ends it degenerate, and where it leaves target vertices uncovered
     (:mod:`~embryo_viewer.core.mend`); with ``mend_folds``, where W(1) folds a
@@ -817,7 +845,7 @@ def _mend_job(
 
 
 def _junction_mean(
-    n: int, pieces: list[_Piece], H: dict[int, np.ndarray]
+    n: int, pieces: list[Piece], H: dict[int, np.ndarray]
 ) -> tuple[np.ndarray, np.ndarray]:
     """(n, 3) H of every one of the n source vertices, a junction vertex's the mean of
     its partitions' (``H``: each piece's, by partition id); and (n,) how many
@@ -849,7 +877,7 @@ def _mend_across(
     source: Mesh,
     target: Mesh,
     labels: np.ndarray,
-    pieces: list[_Piece],
+    pieces: list[Piece],
     H: dict[int, np.ndarray],
     left: np.ndarray,
     mend_folds: bool = False,

@@ -19,10 +19,11 @@ save. Saving is atomic.
 
 from __future__ import annotations
 
+import copy
 import json
 import os
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -169,6 +170,29 @@ class Project:
             partitions=self.partitions,
             mend_folds=self.mend_folds,
             correction=self.correction,
+        )
+
+    def snapshot(self) -> Project:
+        """A copy to build from while this one goes on being edited: its own
+        landmarks, partitions, settings and observed edges (the meshes, never edited,
+        are shared)."""
+        spec = self.partitions
+        return replace(
+            self,
+            landmarks=[
+                Landmark(
+                    lm.name,
+                    None if lm.source is None else np.array(lm.source),
+                    None if lm.target is None else np.array(lm.target),
+                )
+                for lm in self.landmarks
+            ],
+            observed_edges=np.array(self.observed_edges),
+            extra=copy.deepcopy(self.extra),
+            partitions=None
+            if spec is None
+            else PartitionSpec(spec.source.copy(), spec.target.copy(), dict(spec.names)),
+            partition_files=dict(self.partition_files),
         )
 
     def side_points(self, side: str) -> tuple[np.ndarray, list[int]]:

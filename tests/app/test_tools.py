@@ -152,7 +152,7 @@ def test_the_mend_pleats_switch_is_undoable_and_reaches_the_fit(window) -> None:
     assert not action.isChecked() and not state.project.mend_folds
     action.trigger()  # Fit > Mend pleats too
     assert state.project.mend_folds and state.stale
-    assert FitWorker(state.project).mend_folds  # the fit's snapshot asks for it
+    assert FitWorker(state.project).project.mend_folds  # the fit's snapshot asks for it
     state.undo_stack.undo()
     assert not state.project.mend_folds and not action.isChecked()
     state.undo_stack.redo()

@@ -266,6 +266,8 @@ def test_console_script_and_module(tmp_path: Path) -> None:
 def test_bundled_demo_regenerates_identically(tmp_path: Path, demo_project_path: Path) -> None:
     assert main(["demo-limb", "--out", str(tmp_path)]) == 0
     for f in demo_project_path.parent.iterdir():
+        if f.name.endswith(".morphs.npz"):  # the saved build: `make caches`, not the generator
+            continue
         assert (tmp_path / f.name).read_bytes() == f.read_bytes(), f.name
 
 
@@ -283,7 +285,8 @@ def test_mend_folds_flag_asks_the_build_for_it(
 
     monkeypatch.setattr(project_module, "build_morphs", spy)
     for flag in ([], ["--mend-folds"]):
-        assert main(["evaluate", str(demo_project_path), "--steps", "4", "--json", *flag]) == 0
+        args = ["evaluate", str(demo_project_path), "--steps", "4", "--json", "--no-cache"]
+        assert main([*args, *flag]) == 0
     assert asked == [False, True]
     capsys.readouterr()
 
@@ -320,3 +323,67 @@ def test_evaluate_json_is_strict_json() -> None:
         "b": [1.0, None],
         "c": {"d": 2},
     }
+
+
+def _demo_without_cache(folder: Path, demo: Path) -> Path:
+    folder.mkdir()
+    for name in ("limb.evp.json", "source.ply", "target.ply"):
+        shutil.copy(demo.parent / name, folder / name)
+    return folder / "limb.evp.json"
+
+
+def test_precompute_saves_the_build_and_keeps_an_up_to_date_one(
+    tmp_path: Path,
+    demo_project_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture,
+) -> None:
+    monkeypatch.delenv("EMBRYO_VIEWER_CACHE_DIR")
+    project = _demo_without_cache(tmp_path / "demo", demo_project_path)
+    cache = project.with_name("limb.morphs.npz")
+    assert main(["precompute", str(project)]) == 0
+    assert "built in" in capsys.readouterr().out and cache.exists()
+    stamp = cache.stat().st_mtime_ns
+    assert main(["precompute", str(project)]) == 0
+    assert "up to date" in capsys.readouterr().out and cache.stat().st_mtime_ns == stamp
+    assert main(["precompute", str(project), "--force"]) == 0
+    assert "built in" in capsys.readouterr().out
+    # the other commands read it: no note, the same numbers as a fit without the cache
+    assert main(["evaluate", str(project), "--steps", "4", "--json"]) == 0
+    out = capsys.readouterr()
+    assert "note" not in out.err
+    assert main(["evaluate", str(project), "--steps", "4", "--json", "--no-cache"]) == 0
+    assert json.loads(capsys.readouterr().out) == json.loads(out.out)
+
+
+def test_a_corrupt_cache_is_a_note_and_the_command_goes_on(
+    tmp_path: Path,
+    demo_project_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture,
+) -> None:
+    monkeypatch.delenv("EMBRYO_VIEWER_CACHE_DIR")
+    project = _demo_without_cache(tmp_path / "demo", demo_project_path)
+    cache = project.with_name("limb.morphs.npz")
+    cache.write_bytes(b"PK\x03\x04 cut short")
+    assert main(["evaluate", str(project), "--steps", "4", "--json"]) == 0
+    err = capsys.readouterr().err
+    assert "note:" in err and "limb.morphs.npz: unreadable" in err and "Traceback" not in err
+    assert main(["precompute", str(project)]) == 0  # the rebuilt one is up to date
+    assert "up to date" in capsys.readouterr().out
+
+
+def test_no_cache_writes_nothing(
+    tmp_path: Path,
+    demo_project_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture,
+) -> None:
+    monkeypatch.delenv("EMBRYO_VIEWER_CACHE_DIR")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    project = _demo_without_cache(tmp_path / "demo", demo_project_path)
+    assert main(["evaluate", str(project), "--steps", "4", "--json", "--no-cache"]) == 0
+    assert sorted(p.name for p in project.parent.iterdir()) == [
+        "limb.evp.json", "source.ply", "target.ply"
+    ]
+    assert not (tmp_path / "xdg").exists()

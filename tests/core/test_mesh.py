@@ -113,3 +113,14 @@ def test_boundary_vertices_and_rings_around() -> None:
     np.testing.assert_array_equal(
         np.flatnonzero(vertices_around(ring, marked, 2)), [0, 1, 2, 4, 5, 6]
     )
+
+
+def test_vertex_normals_of_a_fixed_triangulation_are_the_one_off_normals() -> None:
+    from embryo_viewer.core.mesh import VertexNormals, vertex_normals
+
+    rng = np.random.default_rng(3)
+    V, F = tetrahedron()
+    normals = VertexNormals(F, len(V))
+    for _ in range(5):
+        W = V + rng.normal(0, 0.1, V.shape)
+        np.testing.assert_allclose(normals(W), vertex_normals(W, F), atol=1e-14)

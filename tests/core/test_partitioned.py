@@ -185,7 +185,7 @@ def test_a_junction_vertex_is_mended_across_the_junction_alike_in_both_partition
     from embryo_viewer.core.deform import Composite
     from embryo_viewer.core.harmonic import boundary_loop
     from embryo_viewer.core.mend import PATH_STEPS, mend_on_surface, triangles_to_mend
-    from embryo_viewer.core.partitioned import _mend_across, _Piece
+    from embryo_viewer.core.partitioned import Piece, _mend_across
     from embryo_viewer.core.partitions import submesh
     from tests.core.test_select import _grid
 
@@ -200,7 +200,7 @@ def test_a_junction_vertex_is_mended_across_the_junction_alike_in_both_partition
     pieces, H = [], {}
     for pid in (0, 1):
         sub, verts = submesh(source, labels == pid)
-        pieces.append(_Piece(pid, verts, H_all[verts], Composite(()), None, "", None))
+        pieces.append(Piece(pid, verts, H_all[verts], Composite(()), None, "", None))
         H[pid] = H_all[verts]
         # a partition on its own keeps its junction vertices, and cannot mend this
         _, still = mend_on_surface(sub, boundary_loop(sub.F), H[pid], target, frames[:, verts])

@@ -23,7 +23,8 @@ def test_same_parameters_same_mesh() -> None:
 
 def test_regeneration_reproduces_the_bundled_series(tmp_path: Path) -> None:
     assert main(["demo", "--out", str(tmp_path)]) == 0
-    bundled = sorted(p.name for p in SERIES.iterdir())
+    # (the saved builds beside the projects come from `make caches`, not the generator)
+    bundled = sorted(p.name for p in SERIES.iterdir() if not p.name.endswith(".morphs.npz"))
     assert sorted(p.name for p in tmp_path.iterdir()) == bundled
     for name in bundled:
         assert (tmp_path / name).read_bytes() == (SERIES / name).read_bytes(), name

@@ -1,0 +1,387 @@
+"""A built morph as plain data: JSON-ready values and named arrays, and back.
+
+What the build settles, and what evaluating, the criterion and the reports need,
+is kept: per piece the targets ``H``, the fits (every order and sequence, with their
+residuals), the correspondence's counts and the trajectory's choice with its scored
+candidates; for the whole mesh the partition labels the morph used (the project's,
+with the junction ears given across). What a morph rebuilds cheaply from its
+meshes is not kept: the pieces' vertices and triangles, the evaluators, ``H`` of a
+target with the source's connectivity. The disk maps of the correspondences
+(``source_uv``, ``target_uv``) are not kept either: nothing downstream of the build
+reads them, and they would double the record; a morph from a record has them as
+(0, 2) arrays.
+
+The floats go through JSON as Python writes them (shortest repr, exact on reading
+back) and the arrays as they are, so a morph from its record evaluates
+bit-identically to the one built. A record that does not fit its meshes raises
+:class:`RecordError` (it is never half used).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from embryo_viewer.core.correspond import Correspondence
+from embryo_viewer.core.deform import Composite, deformation_from_dict
+from embryo_viewer.core.fit import FitResult, OrderFit
+from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.morph import METHODS, Morph
+from embryo_viewer.core.partitioned import PartitionedMorph, PartitionSpec, Piece
+from embryo_viewer.core.partitions import submesh
+from embryo_viewer.core.trajectory import FORMS, Choice, Scored, Trajectory
+
+__all__ = ["RECORD_VERSION", "RecordError", "morphs_from_record", "record_of"]
+
+#: the layout of a record; a record of another version is not read
+RECORD_VERSION = 1
+
+
+class RecordError(ValueError):
+    """A record that cannot be a morph of the given meshes (the message says why)."""
+
+
+# ------------------------------------------------------------------ to plain data
+
+
+def _order_fit(f: OrderFit) -> dict[str, Any]:
+    return {
+        "order": list(f.order),
+        "deformation": None if f.deformation is None else f.deformation.to_dict(),
+        "rms": float(f.rms),
+        "magnitude": float(f.magnitude),
+        "valid": bool(f.valid),
+        "message": f.message,
+        "active": list(f.active),
+    }
+
+
+def _fit(r: FitResult) -> dict[str, Any]:
+    return {
+        "best": _order_fit(r.best),
+        "fits": [_order_fit(f) for f in r.fits],
+        "models": [_order_fit(f) for f in r.models],
+        "scale": float(r.scale),
+        "landmark_residuals": [float(x) for x in np.asarray(r.landmark_residuals).ravel()],
+    }
+
+
+def _trajectory(t: Trajectory) -> dict[str, Any]:
+    return {
+        "warp": None if t.warp is None else t.warp.to_dict(),
+        "form": t.form,
+        "label": t.label,
+    }
+
+
+def _choice(c: Choice) -> dict[str, Any]:
+    return {
+        "chosen": _trajectory(c.chosen),
+        "reason": c.reason,
+        "candidates": [
+            {
+                "trajectory": _trajectory(s.trajectory),
+                "rms": float(s.rms),
+                "magnitude": float(s.magnitude),
+                "count": int(s.count),
+                "judged": int(s.judged),
+                "refused": s.refused,
+            }
+            for s in c.candidates
+        ],
+    }
+
+
+def _correspondence(c: Correspondence) -> dict[str, Any]:
+    return {
+        "smoothing": float(c.smoothing),
+        "landmark_error_uv": float(c.landmark_error_uv),
+        "folds": int(c.folds),
+        "turned": int(c.turned),
+        "spread_rounds": [int(x) for x in c.spread_rounds],
+    }
+
+
+def record_of(
+    morphs: dict[str, Morph | PartitionedMorph],
+) -> tuple[dict[str, Any], dict[str, np.ndarray]] | None:
+    """The record of a build (the dict :func:`~embryo_viewer.core.morph.build_morphs`
+    returned): JSON-ready values and named arrays. None when the build has no
+    proposed morph (nothing was fitted or chosen to keep)."""
+    proposed = morphs.get("proposed")
+    if proposed is None:
+        return None
+    if isinstance(proposed, Morph):
+        assert proposed.fit is not None and proposed.choice is not None
+        meta = {
+            "version": RECORD_VERSION,
+            "kind": "whole",
+            "fit": _fit(proposed.fit),
+            "choice": _choice(proposed.choice),
+        }
+        return meta, {}
+    fits: list[FitResult] = []
+    index: dict[int, int] = {}
+    pieces = []
+    spec = proposed.spec
+    arrays: dict[str, np.ndarray] = {
+        "spec_source": np.asarray(spec.source, dtype=np.int64),
+        "spec_target": np.asarray(spec.target, dtype=np.int64),
+    }
+    for i, p in enumerate(proposed.pieces):
+        if p.fit is not None and id(p.fit) not in index:
+            index[id(p.fit)] = len(fits)
+            fits.append(p.fit)
+        arrays[f"H{i}"] = np.asarray(p.H, dtype=np.float64)
+        pieces.append(
+            {
+                "pid": int(p.pid),
+                "fit": None if p.fit is None else index[id(p.fit)],
+                "fit_scope": p.fit_scope,
+                "warp": None if p.warp is None else p.warp.to_dict(),
+                "correspondence": (
+                    None if p.correspondence is None else _correspondence(p.correspondence)
+                ),
+                "choice": None if p.choice is None else _choice(p.choice),
+            }
+        )
+    meta = {
+        "version": RECORD_VERSION,
+        "kind": "partitioned",
+        "names": [[int(k), v] for k, v in sorted(spec.names.items())],
+        "ears_moved": int(spec.ears_moved),
+        "fits": [_fit(f) for f in fits],
+        "pieces": pieces,
+    }
+    return meta, arrays
+
+
+# ------------------------------------------------------------------ back
+
+
+def _number(value: Any, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise RecordError(f"{what} is not a number")
+    return float(value)
+
+
+def _count(value: Any, what: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise RecordError(f"{what} is not a count")
+    return value
+
+
+def _text(value: Any, what: str) -> str:
+    if not isinstance(value, str):
+        raise RecordError(f"{what} is not text")
+    return value
+
+
+def _warp(value: Any, what: str) -> Composite | None:
+    if value is None:
+        return None
+    try:
+        warp = deformation_from_dict(value)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise RecordError(f"{what}: not a deformation ({exc})") from None
+    if not isinstance(warp, Composite):
+        raise RecordError(f"{what}: not a sequence of deformations")
+    for step in warp.steps:
+        if not all(math.isfinite(x) for x in _floats(step.to_dict())):
+            raise RecordError(f"{what}: a parameter is not finite")
+    return warp
+
+
+def _floats(value: Any) -> list[float]:
+    """Every number in a deformation's dict."""
+    if isinstance(value, dict):
+        return [x for v in value.values() for x in _floats(v)]
+    if isinstance(value, list):
+        return [x for v in value for x in _floats(v)]
+    return [float(value)] if isinstance(value, (int, float)) else []
+
+
+def _order_fit_of(d: Any, what: str) -> OrderFit:
+    if not isinstance(d, dict):
+        raise RecordError(f"{what} is not a fit")
+    try:
+        return OrderFit(
+            tuple(_text(k, what) for k in d["order"]),
+            _warp(d["deformation"], what),
+            _number(d["rms"], what),
+            _number(d["magnitude"], what),
+            bool(d["valid"]),
+            _text(d["message"], what),
+            tuple(_text(k, what) for k in d["active"]),
+        )
+    except (KeyError, TypeError) as exc:
+        raise RecordError(f"{what}: {exc}") from None
+
+
+def _fit_of(d: Any, what: str) -> FitResult:
+    if not isinstance(d, dict):
+        raise RecordError(f"{what} is not a fit")
+    try:
+        best = _order_fit_of(d["best"], what)
+        if best.deformation is None:
+            raise RecordError(f"{what}: the chosen order has no deformation")
+        return FitResult(
+            best,
+            tuple(_order_fit_of(f, what) for f in d["fits"]),
+            _number(d["scale"], what),
+            np.array([_number(x, what) for x in d["landmark_residuals"]], dtype=np.float64),
+            tuple(_order_fit_of(f, what) for f in d["models"]),
+        )
+    except (KeyError, TypeError) as exc:
+        raise RecordError(f"{what}: {exc}") from None
+
+
+def _trajectory_of(d: Any, what: str) -> Trajectory:
+    if not isinstance(d, dict) or d.get("form") not in FORMS:
+        raise RecordError(f"{what} is not a trajectory")
+    return Trajectory(_warp(d.get("warp"), what), d["form"], _text(d.get("label"), what))
+
+
+def _choice_of(d: Any, what: str) -> Choice:
+    if not isinstance(d, dict) or not isinstance(d.get("candidates"), list):
+        raise RecordError(f"{what} is not a choice")
+    try:
+        candidates = tuple(
+            Scored(
+                _trajectory_of(c["trajectory"], what),
+                _number(c["rms"], what),
+                _number(c["magnitude"], what),
+                _count(c["count"], what),
+                _count(c["judged"], what),
+                _text(c["refused"], what),
+            )
+            for c in d["candidates"]
+        )
+        return Choice(_trajectory_of(d["chosen"], what), candidates, _text(d["reason"], what))
+    except (KeyError, TypeError) as exc:
+        raise RecordError(f"{what}: {exc}") from None
+
+
+def _correspondence_of(d: Any, H: np.ndarray, what: str) -> Correspondence:
+    if not isinstance(d, dict):
+        raise RecordError(f"{what} is not a correspondence")
+    try:
+        rounds = tuple(_count(x, what) for x in d["spread_rounds"])
+        if len(rounds) != 2:
+            raise RecordError(f"{what}: two spread rounds expected")
+        empty = np.zeros((0, 2))
+        return Correspondence(
+            H,
+            empty,
+            empty,
+            _number(d["smoothing"], what),
+            _number(d["landmark_error_uv"], what),
+            _count(d["folds"], what),
+            _count(d["turned"], what),
+            rounds,  # type: ignore[arg-type]
+        )
+    except (KeyError, TypeError) as exc:
+        raise RecordError(f"{what}: {exc}") from None
+
+
+def _array(
+    arrays: dict[str, np.ndarray], name: str, dtype: Any, shape: tuple[int, ...]
+) -> np.ndarray:
+    a = arrays.get(name)
+    if a is None:
+        raise RecordError(f"array {name!r} is missing")
+    if a.dtype != dtype or a.shape != shape:
+        raise RecordError(f"array {name!r} is {a.dtype} {a.shape}, not {np.dtype(dtype)} {shape}")
+    if a.dtype.kind == "f" and not np.isfinite(a).all():
+        raise RecordError(f"array {name!r} has a non-finite value")
+    return a
+
+
+def morphs_from_record(
+    meta: dict[str, Any],
+    arrays: dict[str, np.ndarray],
+    source: Mesh,
+    target: Mesh,
+    methods: Sequence[str] = METHODS,
+) -> dict[str, Morph | PartitionedMorph]:
+    """The morphs ``methods`` of the build recorded in ``meta`` and ``arrays``
+    (:func:`record_of`), of ``source`` onto ``target``.
+
+    Raises:
+        RecordError: the record is of another version, or does not fit the meshes.
+    """
+    if not isinstance(meta, dict) or meta.get("version") != RECORD_VERSION:
+        raise RecordError("a record of another version")
+    for method in methods:
+        if method not in METHODS:
+            raise RecordError(f"unknown method {method!r}")
+    V = np.array(source.V)
+    if meta.get("kind") == "whole":
+        if not source.same_connectivity(target):
+            raise RecordError("a record of one piece for meshes of their own connectivity")
+        fit = _fit_of(meta.get("fit"), "the fit")
+        choice = _choice_of(meta.get("choice"), "the choice")
+        h = np.array(target.V)
+        whole: dict[str, Morph | PartitionedMorph] = {
+            "linear": Morph("linear", V, h),
+            "proposed": Morph("proposed", V, h, fit=fit, choice=choice, faces=source.F),
+            "arap": Morph("arap", V, h, faces=source.F),
+        }
+        return {m: whole[m] for m in methods}
+    if meta.get("kind") != "partitioned":
+        raise RecordError("a record of an unknown kind")
+    labels = _array(arrays, "spec_source", np.int64, (source.n_faces,))
+    raw_pieces, raw_fits = meta.get("pieces"), meta.get("fits")
+    if not isinstance(raw_pieces, list) or not isinstance(raw_fits, list) or not raw_pieces:
+        raise RecordError("no pieces")
+    fits = [_fit_of(f, f"fit {i}") for i, f in enumerate(raw_fits)]
+    pids = sorted(int(x) for x in np.unique(labels))
+    if [d.get("pid") if isinstance(d, dict) else None for d in raw_pieces] != pids:
+        raise RecordError("the pieces are not the partitions of the labels")
+    target_labels = _array(arrays, "spec_target", np.int64, (target.n_faces,))
+    raw_names = meta.get("names")
+    if not isinstance(raw_names, list) or not all(
+        isinstance(n, list) and len(n) == 2 and isinstance(n[0], int) for n in raw_names
+    ):
+        raise RecordError("the partitions' names are not a list of [id, name]")
+    names = {int(k): _text(v, f"the name of partition {k}") for k, v in raw_names}
+    spec = PartitionSpec(labels, target_labels, names, _count(meta.get("ears_moved"), "ears moved"))
+    pieces = []
+    for i, d in enumerate(raw_pieces):
+        what = f"piece {i}"
+        sub, verts = submesh(source, labels == d["pid"])
+        H = _array(arrays, f"H{i}", np.float64, (len(verts), 3))
+        k = d.get("fit")
+        if k is not None and (
+            isinstance(k, bool) or not isinstance(k, int) or not 0 <= k < len(fits)
+        ):
+            raise RecordError(f"{what}: no such fit {k!r}")
+        corr = d.get("correspondence")
+        choice = d.get("choice")
+        if choice is None:
+            raise RecordError(f"{what} has no trajectory's choice")
+        pieces.append(
+            Piece(
+                d["pid"],
+                verts,
+                H,
+                _warp(d.get("warp"), what),
+                None if k is None else fits[k],
+                _text(d.get("fit_scope"), what),
+                None if corr is None else _correspondence_of(corr, H, what),
+                choice=_choice_of(choice, what),
+                faces=sub.F,
+            )
+        )
+    built: dict[str, Morph | PartitionedMorph] = {
+        m: PartitionedMorph(m, V, pieces, spec) for m in ("linear", "proposed") if m in methods
+    }
+    if "arap" in methods:
+        H_all = (
+            next(iter(built.values())).H if built else PartitionedMorph("linear", V, pieces, spec).H
+        )
+        built["arap"] = Morph("arap", V, H_all, faces=source.F)
+    return {m: built[m] for m in methods}

@@ -1,0 +1,317 @@
+"""Built morphs saved, so that a project opens without fitting again.
+
+A build (:meth:`~embryo_viewer.io.project.Project.build_morphs`) is saved as a
+compressed ``.npz`` of its record (:mod:`~embryo_viewer.core.morph_record`): one
+``meta`` entry (UTF-8 JSON: the format, its version, the key, the record) and the
+record's arrays. No pickle: the file is read with ``allow_pickle=False``.
+
+The **key** is a SHA-256 of everything the build depends on: the meshes (vertices
+and triangles), the paired landmarks and their names, the partitions (labels and
+names), the mending and correction settings, the record's layout, and the code of
+:mod:`embryo_viewer.core` (its syntax trees without docstrings, so that editing a
+comment keeps the caches and editing the method does not). A cache is used only
+when its key is the key of the project as it is now; one that is stale (the project
+changed since), truncated, corrupt, of another version or not a morph cache at all
+is ignored with a one-line note, and the morph is built again.
+
+**Where:** ``<project>.morphs.npz`` beside the project file
+(``stage13_14.evp.json`` → ``stage13_14.morphs.npz``), or, for a project not yet
+saved or in a folder that cannot be written, ``<key>.npz`` in the user cache folder
+(``$XDG_CACHE_HOME/embryo-viewer/morphs``, else ``~/.cache/embryo-viewer/morphs``).
+With ``$EMBRYO_VIEWER_CACHE_DIR`` set, caches are written there instead (and read
+from there as well as beside the project).
+"""
+
+from __future__ import annotations
+
+import ast
+import hashlib
+import io
+import json
+import os
+import zipfile
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import embryo_viewer.core as core_package
+from embryo_viewer.core.morph import METHODS
+from embryo_viewer.core.morph_record import (
+    RECORD_VERSION,
+    RecordError,
+    morphs_from_record,
+    record_of,
+)
+from embryo_viewer.io.atomic import atomic_write_bytes
+from embryo_viewer.io.project import Project
+
+__all__ = [
+    "CACHE_FORMAT",
+    "CACHE_VERSION",
+    "Built",
+    "cache_folder",
+    "cached_morphs",
+    "code_digest",
+    "morph_key",
+    "read_cache",
+    "write_cache",
+]
+
+CACHE_FORMAT = "embryo-viewer-morphs"
+#: the file's layout (the record inside has its own version)
+CACHE_VERSION = 1
+#: the largest cache read, bytes (compressed and each array uncompressed)
+MAX_BYTES = 1 << 31
+SUFFIX = ".morphs.npz"
+
+
+# ------------------------------------------------------------------ the key
+
+
+def _without_docstrings(tree: ast.AST) -> ast.AST:
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.body
+            if (
+                body
+                and isinstance(body[0], ast.Expr)
+                and isinstance(body[0].value, ast.Constant)
+                and isinstance(body[0].value.value, str)
+            ):
+                node.body = body[1:] or [ast.Pass()]
+    return tree
+
+
+@lru_cache(maxsize=1)
+def code_digest() -> str:
+    """SHA-256 (hex) of the code that builds morphs: every module of
+    :mod:`embryo_viewer.core`, as syntax trees without docstrings or comments."""
+    root = Path(core_package.__file__).parent
+    h = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        tree = _without_docstrings(ast.parse(path.read_bytes(), filename=str(path)))
+        h.update(path.relative_to(root).as_posix().encode())
+        h.update(ast.dump(tree, annotate_fields=False).encode())
+    return h.hexdigest()
+
+
+def _add_array(h: Any, a: np.ndarray) -> None:
+    a = np.ascontiguousarray(a)
+    h.update(f"{a.dtype.str}{a.shape}".encode())
+    h.update(a.tobytes())
+
+
+def morph_key(project: Project) -> str:
+    """SHA-256 (hex) of what the build of ``project``'s morphs depends on, as it is now."""
+    h = hashlib.sha256()
+    h.update(f"{CACHE_FORMAT}/{CACHE_VERSION}/{RECORD_VERSION}/{code_digest()}".encode())
+    for mesh in (project.source, project.target):
+        _add_array(h, mesh.V)
+        _add_array(h, mesh.F)
+    src, dst = project.landmark_arrays()
+    _add_array(h, src)
+    _add_array(h, dst)
+    spec = project.partitions
+    settings: dict[str, Any] = {
+        "names": project.paired_names,
+        "mend_folds": project.mend_folds,
+        "correction": project.correction,
+        "partitions": None if spec is None else sorted(spec.names.items()),
+    }
+    h.update(json.dumps(settings, sort_keys=True).encode())
+    if spec is not None:
+        _add_array(h, np.asarray(spec.source, dtype=np.int64))
+        _add_array(h, np.asarray(spec.target, dtype=np.int64))
+    return h.hexdigest()
+
+
+# ------------------------------------------------------------------ where
+
+
+def cache_folder() -> Path:
+    """The folder of caches that are not beside their project (created when written)."""
+    base = os.environ.get("EMBRYO_VIEWER_CACHE_DIR")
+    if base:
+        return Path(base)
+    cache = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(cache) / "embryo-viewer" / "morphs"
+
+
+def beside(project_path: Path) -> Path:
+    """``stage13_14.evp.json`` → ``stage13_14.morphs.npz`` (any other name: + suffix)."""
+    name = project_path.name
+    for ext in (".evp.json", ".json"):
+        if name.endswith(ext):
+            name = name[: -len(ext)]
+            break
+    return project_path.with_name(name + SUFFIX)
+
+
+def _places(project: Project, key: str) -> list[Path]:
+    """Where a cache of ``project`` may be, in the order they are read."""
+    out = [beside(project.path)] if project.path is not None else []
+    return [*out, cache_folder() / f"{key}.npz"]
+
+
+def _write_place(project: Project, key: str) -> Path:
+    if os.environ.get("EMBRYO_VIEWER_CACHE_DIR") or project.path is None:
+        return cache_folder() / f"{key}.npz"
+    folder = project.path.parent
+    if os.access(folder, os.W_OK):
+        return beside(project.path)
+    return cache_folder() / f"{key}.npz"
+
+
+# ------------------------------------------------------------------ reading and writing
+
+
+class CacheUnusable(Exception):
+    """A cache file that cannot be used (the message, one line, says why)."""
+
+
+def _entries(path: Path) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    """The ``meta`` and the arrays of a cache file (checked to be one of ours)."""
+    try:
+        if not path.is_file():
+            raise CacheUnusable(f"{path}: not a regular file")
+        if path.stat().st_size > MAX_BYTES:
+            raise CacheUnusable(f"{path}: larger than {MAX_BYTES >> 20} MB")
+        with zipfile.ZipFile(path) as zf:
+            for info in zf.infolist():
+                if info.file_size > MAX_BYTES:
+                    raise CacheUnusable(f"{path}: an entry larger than {MAX_BYTES >> 20} MB")
+        with np.load(path, allow_pickle=False) as npz:
+            if "meta" not in npz.files:
+                raise CacheUnusable(f"{path}: not a morph cache (no meta entry)")
+            raw = npz["meta"]
+            if raw.dtype != np.uint8 or raw.ndim != 1:
+                raise CacheUnusable(f"{path}: not a morph cache (its meta is not text)")
+            meta = json.loads(raw.tobytes().decode("utf-8"))
+            if not isinstance(meta, dict) or meta.get("format") != CACHE_FORMAT:
+                raise CacheUnusable(f"{path}: not a morph cache")
+            if meta.get("version") != CACHE_VERSION:
+                raise CacheUnusable(
+                    f"{path}: a morph cache of version {meta.get('version')!r}, this version "
+                    f"reads {CACHE_VERSION}"
+                )
+            names = meta.get("arrays")
+            if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+                raise CacheUnusable(f"{path}: its list of arrays is malformed")
+            missing = sorted(set(names) - set(npz.files))
+            if missing:
+                raise CacheUnusable(f"{path}: the array {missing[0]!r} is missing")
+            return meta, {n: npz[n] for n in names}
+    except CacheUnusable:
+        raise
+    except (OSError, EOFError, ValueError, KeyError, zipfile.BadZipFile, MemoryError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        raise CacheUnusable(f"{path}: unreadable ({reason or type(exc).__name__})") from None
+
+
+def read_cache(
+    project: Project, key: str | None = None, methods: Sequence[str] = METHODS
+) -> tuple[dict[str, Any] | None, Path | None, str]:
+    """The morphs ``methods`` of ``project`` from a cache whose key is the project's.
+
+    Returns (morphs, the file read, "") on a hit; (None, None, note) on a miss, the
+    note a line on why a cache found was not used ("" when there was none).
+    """
+    key = key or morph_key(project)
+    notes = []
+    for path in _places(project, key):
+        if not path.exists():
+            continue
+        try:
+            meta, arrays = _entries(path)
+            if meta.get("key") != key:
+                raise CacheUnusable(f"{path}: out of date (the project changed since it was built)")
+            try:
+                morphs = morphs_from_record(
+                    meta.get("record"), arrays, project.source, project.target, methods
+                )
+            except RecordError as exc:
+                raise CacheUnusable(f"{path}: not a morph of this project ({exc})") from None
+        except CacheUnusable as exc:
+            notes.append(str(exc))
+            continue
+        return morphs, path, ""
+    return None, None, "; ".join(notes)
+
+
+def write_cache(project: Project, morphs: dict[str, Any], key: str | None = None) -> Path | None:
+    """Save the build ``morphs`` of ``project``; the file written (None: a build
+    without a proposed morph, which is not kept).
+
+    Raises:
+        OSError: the file could not be written (named).
+    """
+    record = record_of(morphs)
+    if record is None:
+        return None
+    key = key or morph_key(project)
+    meta, arrays = record
+    head = {
+        "format": CACHE_FORMAT,
+        "version": CACHE_VERSION,
+        "key": key,
+        "arrays": sorted(arrays),
+        "record": meta,
+    }
+    text = json.dumps(head, separators=(",", ":")).encode("utf-8")
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, meta=np.frombuffer(text, dtype=np.uint8), **arrays)
+    path = _write_place(project, key)
+    atomic_write_bytes(path, buffer.getvalue())
+    return path
+
+
+# ------------------------------------------------------------------ the one call
+
+
+@dataclass(frozen=True)
+class Built:
+    """Morphs by method, and where they come from.
+
+    Attributes:
+        morphs: by method.
+        cached: True when read from a cache, False when built now.
+        path: the cache read or written (None: none written).
+        note: one line for the user ('' when all went as expected): why a cache
+            found was not used, or why the new one could not be saved.
+    """
+
+    morphs: dict[str, Any]
+    cached: bool
+    path: Path | None
+    note: str = ""
+
+
+def cached_morphs(
+    project: Project,
+    methods: Sequence[str] = METHODS,
+    progress: Callable[[int, int, str], None] | None = None,
+    use_cache: bool = True,
+) -> Built:
+    """The morphs ``methods`` of ``project``: from its cache when the key matches,
+    else built (``progress`` as for the build) and saved for next time.
+
+    Raises:
+        InputError: what the build raises (a failed build is not cached).
+    """
+    if not use_cache:
+        return Built(project.build_morphs(methods, progress=progress), False, None)
+    key = morph_key(project)
+    morphs, path, note = read_cache(project, key, methods)
+    if morphs is not None:
+        return Built(morphs, True, path)
+    built = project.build_morphs(methods, progress=progress)
+    try:
+        written = write_cache(project, built, key)
+    except OSError as exc:
+        failed = f"the morphs could not be saved for next time ({exc})"
+        return Built(built, False, None, f"{note}; {failed}" if note else failed)
+    return Built(built, False, written, note)
