@@ -4,7 +4,8 @@
 
 For each size (40,000 and 1,000,000 faces) a same-connectivity project (an
 ellipsoid bent and stretched onto its target) is written to a temporary folder and
-opened in the app; its morphs are built once and read from the cache on later runs.
+opened in the app; its morphs are built once and read from their saved build on
+later runs (the folder is the same on every run).
 Then, in the same process and alternately:
 
 - **app**: the slider is held down and moved to 200 values in a row, each followed by
@@ -57,6 +58,11 @@ def ellipsoid(faces: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def write_project(folder: Path, faces: int) -> Path:
+    """The project of ``faces`` triangles in ``folder`` (files rewritten only when
+    missing, so that a saved build stays valid)."""
+    path = folder / "bench.evp.json"
+    if path.exists():
+        return path
     V, F = ellipsoid(faces)
     warp = Composite(
         (
@@ -77,7 +83,6 @@ def write_project(folder: Path, faces: int) -> Path:
             {"name": f"p{i}", "source": V[i].tolist(), "target": T[i].tolist()} for i in picks
         ],
     }
-    path = folder / "bench.evp.json"
     path.write_text(json.dumps(project))
     return path
 
@@ -143,7 +148,9 @@ def main() -> None:
     app = QApplication(sys.argv[:1])
     sizes = [int(a) for a in sys.argv[1:]] or [40_000, 1_000_000]
     for faces in sizes:
-        folder = Path(tempfile.mkdtemp(prefix=f"pane-bench-{faces}-"))
+        # the same folder on every run, so that the morphs saved beside it are read again
+        folder = Path(tempfile.gettempdir()) / f"embryo-viewer-pane-bench-{faces}"
+        folder.mkdir(exist_ok=True)
         w = MainWindow(write_project(folder, faces))
         w.resize(1500, 900)
         w.show()

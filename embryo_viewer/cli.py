@@ -433,8 +433,9 @@ def cmd_fig6(args: argparse.Namespace) -> int:
 
 
 def default_project() -> Path:
-    """The project the app opens by default: the bundled stage 18 -> 23 upper limb."""
-    return bundled_series() / "limb_18_23.evp.json"
+    """What the app opens by default: the bundled chain of stages 13 -> 23 (its pairs
+    read from their saved builds, scrubbable at once)."""
+    return bundled_series() / "chain_13_23.evc.json"
 
 
 def _start_app(project: Path) -> int:
@@ -458,7 +459,7 @@ def _start_app(project: Path) -> int:
 
 
 def cmd_app(args: argparse.Namespace) -> int:
-    """No command: the main job, the app on the bundled demo."""
+    """No command: the main job, the app on the bundled chain 13 -> 23."""
     return _start_app(default_project())
 
 
@@ -654,7 +655,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     parser.set_defaults(func=cmd_app)
     sub = parser.add_subparsers(
-        title="commands (none: open the app on the bundled demo)", metavar="COMMAND"
+        title="commands (none: open the app on the bundled chain of stages 13 to 23)",
+        metavar="COMMAND",
     )
 
     p = sub.add_parser(

@@ -86,8 +86,10 @@ def clip_of(
     extents = [float(np.ptp(p.source.V, axis=0).max()) for p, _ in pairs]
     extents.append(float(np.ptp(pairs[-1][0].target.V, axis=0).max()))
     mm = [1.0] * len(extents)
-    if true_size and chain is not None and all(st.crl_mm for st in chain.stages):
-        mm = [float(st.crl_mm) / e for st, e in zip(chain.stages, extents, strict=True)]
+    if true_size and chain is not None:
+        scales = chain.mm_per_unit(list(extents))
+        if all(s is not None for s in scales):
+            mm = [float(s) for s in scales]  # type: ignore[arg-type]
 
     def at(k: int) -> Callable[[str, float], np.ndarray]:
         morphs = pairs[k][1]
@@ -100,8 +102,7 @@ def clip_of(
     def label(T: float) -> str:
         if chain is None:
             return f"t = {T:.2f}"
-        # in the characters every font has
-        return chain.label(T).replace("→", "->").replace("≈ ", "~").replace(" · ", ", ")
+        return chain.plain_label(T)
 
     open_mesh = any(p.source.report.boundary_loops for p, _ in pairs)
     clip = Clip([p.source.F for p, _ in pairs], [at(k) for k in range(len(pairs))], label)

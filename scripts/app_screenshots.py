@@ -1,6 +1,7 @@
 """Screenshots of the app for docs/user-guide.md (run under a display, e.g. xvfb-run).
 
 xvfb-run -s "-screen 0 1600x1000x24 -noreset" .venv/bin/python scripts/app_screenshots.py
+(``--true-size``: only the true-size pictures)
 """
 
 from __future__ import annotations
@@ -84,6 +85,10 @@ def _paint(w: MainWindow) -> None:
 
 def main() -> None:
     app = QApplication(sys.argv[:1])
+    if sys.argv[1:] == ["--true-size"]:  # only the true-size pictures
+        true_size(app)
+        QTimer.singleShot(0, app.quit)
+        return
     for name, project, t, method, colour, compare in SHOTS:
         w = _window(app, project)
         w.method_box.setCurrentText(method)
@@ -116,7 +121,34 @@ def main() -> None:
     w.slider.setValue(1400)
     _shot(app, w, "app_chain.png")
     w.close()
+    true_size(app)
     QTimer.singleShot(0, app.quit)
+
+
+def true_size(app: QApplication) -> None:
+    """The chain at true size: the window at stage 18.5, and the intermediate pane at five
+    times side by side."""
+    w = _window(app, "resources/embryo/chain_13_23.evc.json", lambda w: len(w.chain_pairs) == 10)
+    w.true_size_action.setChecked(True)
+    w.slider.setValue(5500)
+    _shot(app, w, "app_true_size.png")
+    pictures = []
+    for T in (0.0, 2.5, 5.0, 7.5, 10.0):
+        w.set_chain_time(T)
+        _settle(app)
+        pictures.append(w.panes["intermediate"].grab())
+    from PySide6.QtGui import QPainter, QPixmap
+
+    strip = QPixmap(sum(p.width() for p in pictures), pictures[0].height())
+    painter = QPainter(strip)
+    x = 0
+    for p in pictures:
+        painter.drawPixmap(x, 0, p)
+        x += p.width()
+    painter.end()
+    strip.save(str(OUT / "app_true_size_strip.png"))
+    print("wrote", OUT / "app_true_size_strip.png")
+    w.close()
 
 
 if __name__ == "__main__":

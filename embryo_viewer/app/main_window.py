@@ -81,6 +81,8 @@ class MainWindow(QMainWindow):
         self.chain_pairs: dict[int, tuple[Project, dict]] = {}
         self.chain_index = -1
         self.chain_worker: ChainWorker | None = None
+        #: each stage's greatest extent (model units), known once one of its pairs is read
+        self._stage_extents: list[float | None] = []
         if not self._offer_recovery() and project_path is not None:
             self.open_path(project_path)
 
@@ -129,7 +131,7 @@ class MainWindow(QMainWindow):
         self._labels_timer = QTimer(self)
         self._labels_timer.setSingleShot(True)
         self._labels_timer.setInterval(200)
-        self._labels_timer.timeout.connect(self._refresh_labels)
+        self._labels_timer.timeout.connect(self._drag_tick)
         self.ruler = ChainRuler(self.slider)
         self.ruler.hide()
         self.t_box = QDoubleSpinBox()
@@ -231,6 +233,15 @@ class MainWindow(QMainWindow):
         self.link_action = QAction("&Link cameras", self, checkable=True, checked=True)
         self.link_action.toggled.connect(self._set_linked)
         view.addAction(self.link_action)
+        self.true_size_action = QAction("&True size (chain)", self, checkable=True)
+        self.true_size_action.setShortcut("T")
+        self.true_size_action.setToolTip(
+            "One camera for the whole chain: the embryo grows in it, each stage at its "
+            "crown-rump length, with a millimetre scale bar"
+        )
+        self.true_size_action.setEnabled(False)
+        self.true_size_action.toggled.connect(self._set_true_size)
+        view.addAction(self.true_size_action)
         edit = self.menuBar().addMenu("&Edit")
         undo = self.state.undo_stack.createUndoAction(self, "&Undo")
         undo.setShortcut(QKeySequence.StandardKey.Undo)
@@ -372,7 +383,7 @@ class MainWindow(QMainWindow):
             cam.view_angle = 30.0
             cam.position = tuple(centre + view * (1.9 * radius))
             pane.plotter.renderer.ResetCameraClippingRange()
-            pane.plotter.render()
+            pane.request_render()
 
     # ------------------------------------------------------------------ project
     def open_path(self, path: str | os.PathLike[str]) -> bool:
@@ -433,6 +444,8 @@ class MainWindow(QMainWindow):
         self.chain = chain
         self.chain_pairs = {}
         self.chain_index = -1
+        self._stage_extents = [None] * len(chain.stages)
+        self.true_size_action.setEnabled(True)
         self.slider.blockSignals(True)
         self.slider.setRange(0, round(chain.span * SLIDER_STEPS))
         self.slider.setValue(0)
@@ -461,6 +474,8 @@ class MainWindow(QMainWindow):
         if self.chain is not None:
             self.chain = None
             self.chain_pairs = {}
+            self.true_size_action.setChecked(False)  # (back to per-pane framing)
+            self.true_size_action.setEnabled(False)
             self.ruler.hide()
             self.slider.blockSignals(True)
             self.slider.setRange(0, SLIDER_STEPS)
@@ -476,8 +491,12 @@ class MainWindow(QMainWindow):
 
     def _on_pair_ready(self, k: int, project: Project, morphs: dict) -> None:
         self.chain_pairs[k] = (project, morphs)
+        self._stage_extents[k] = float(np.ptp(project.source.V, axis=0).max())
+        self._stage_extents[k + 1] = float(np.ptp(project.target.V, axis=0).max())
         if self.chain_index < 0 or k == self.chain_index:
             self._show_pair(k)
+        elif self._true_size():
+            self._true_size_camera()  # the chain's frame grows with the pairs read
         self._on_t(self.state.t)
 
     def _show_pair(self, k: int) -> None:
@@ -491,6 +510,61 @@ class MainWindow(QMainWindow):
         self._keep_camera = False
 
     _keep_camera = False
+
+    # ------------------------------------------------------------------ true size
+    def _true_size(self) -> bool:
+        """The chain shown at true size (View → True size)."""
+        return self.chain is not None and self.true_size_action.isChecked()
+
+    def _scales(self) -> tuple[float, float, float]:
+        """Source, intermediate and target panes' scales, mm per model unit under true
+        size (1 otherwise): the pair's stages' and, in between, as the label's CRL."""
+        if not self._true_size() or self.chain_index < 0:
+            return 1.0, 1.0, 1.0
+        assert self.chain is not None
+        mm = self.chain.mm_per_unit(self._stage_extents)
+        k, t = self.chain_index, self.state.t
+        a, b = mm[k], mm[k + 1]
+        if a is None or b is None:
+            return 1.0, 1.0, 1.0
+        return a, (1.0 - t) * a + t * b, b
+
+    def _true_size_camera(self) -> None:
+        """Every pane looks at the whole chain (every pair read, at true size) along the
+        current direction: one camera that no stage boundary moves."""
+        assert self.chain is not None
+        mm = self.chain.mm_per_unit(self._stage_extents)
+        boxes = []
+        for k, (p, _) in self.chain_pairs.items():
+            for mesh, scale in ((p.source, mm[k]), (p.target, mm[k + 1])):
+                if scale is not None:
+                    boxes.append(mesh.V.min(axis=0) * scale)
+                    boxes.append(mesh.V.max(axis=0) * scale)
+        if not boxes:
+            return
+        lo, hi = np.min(boxes, axis=0), np.max(boxes, axis=0)
+        bounds = (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
+        for pane in self.panes.values():
+            pane.plotter.reset_camera(bounds=bounds, render=False)
+            pane.request_render()
+
+    def _set_true_size(self, on: bool) -> None:
+        self.panes["intermediate"].show_scale_bar("mm" if on and self.chain else None)
+        self._apply_scales()
+        if on and self.chain is not None:
+            self._true_size_camera()
+        else:
+            for pane in self.panes.values():
+                pane.set_caption(None)
+            self.reset_view()
+        self._show_landmarks()
+        self._refresh_labels()
+
+    def _apply_scales(self) -> None:
+        a, mid, b = self._scales()
+        self.panes["source"].set_scale(mid if self.compare_box.isChecked() else a)
+        self.panes["intermediate"].set_scale(mid)
+        self.panes["target"].set_scale(b)
 
     def chain_time(self) -> float:
         """The chain's time T in [0, number of pairs] (the pair shown plus its t)."""
@@ -591,7 +665,10 @@ class MainWindow(QMainWindow):
         else:
             self.stage_label.setText("")
         self._refresh_strip(new_mesh=True)
-        if self._keep_camera:  # the next pair of a chain: same view direction, re-framed
+        self._apply_scales()
+        if self._true_size():
+            self._true_size_camera()
+        elif self._keep_camera:  # the next pair of a chain: same view direction, re-framed
             cam = self.panes["source"].plotter.camera
             view = np.array(cam.position) - np.array(cam.focal_point)
             self.reset_view(view=view / np.linalg.norm(view), up=np.array(cam.up))
@@ -610,7 +687,8 @@ class MainWindow(QMainWindow):
                 "Use Place landmarks: click the source, then the target."
             )
             return
-        self.worker = FitWorker(self.state.project)
+        saved = self.state.undo_stack.isClean() and not self.state.dirty_recovered
+        self.worker = FitWorker(self.state.project, saved=saved)
         self.worker.progress.connect(self._on_progress)
         self.worker.finished_ok.connect(self._on_fitted)
         self.worker.failed.connect(self._on_fit_failed)
@@ -792,7 +870,7 @@ class MainWindow(QMainWindow):
 
     def _show_landmarks(self) -> None:
         """Each side shows the landmarks it has, coloured by landmark (a pair shares its
-        colour), the selected ones larger."""
+        colour), the selected ones larger; none at true size."""
         p = self.state.project
         if p is None:
             return
@@ -805,7 +883,8 @@ class MainWindow(QMainWindow):
                 pts = np.vstack([pts, self.state.pending_source[None]])
                 idx = [*idx, len(p.landmarks)]
                 names = [*names, "(new)"]
-            if side == "source" and self.compare_box.isChecked():
+            # (true size: a picture of growth; the labels would not follow the scale)
+            if (side == "source" and self.compare_box.isChecked()) or self._true_size():
                 pts, idx, names = np.zeros((0, 3)), [], []
             self.panes[side].show_landmarks(pts, names, idx, self.state.selected)
 
@@ -844,6 +923,7 @@ class MainWindow(QMainWindow):
             pane.show_proxy(False)
             self._refresh_intermediate()
         self._refresh_labels()
+        self.fig4.set_cursor(self.state.t)
 
     def _apply_slider(self) -> None:
         value = self._slider_value
@@ -860,18 +940,26 @@ class MainWindow(QMainWindow):
         self.slider.setValue(round((self.chain_time() if self.chain else t) * SLIDER_STEPS))
         self.slider.blockSignals(False)
         self._refresh_intermediate()  # with the labels, unless the slider is dragged
-        if self.slider.isSliderDown() and not self._labels_timer.isActive():
-            self._labels_timer.start()
-        # the plot's cursor follows at most 10 times a second: repainting the plot costs more
-        # than the 3D pane and would halve the pane's rate while the slider moves
-        if not self._cursor_timer.isActive():
+        if self.slider.isSliderDown():
+            if not self._labels_timer.isActive():
+                self._labels_timer.start()
+        # the plot's cursor follows at most 10 times a second (5 while dragging): even
+        # blitted, a repaint of the plot costs a good part of a pane's render
+        elif not self._cursor_timer.isActive():
             self._cursor_timer.start()
+
+    def _drag_tick(self) -> None:
+        """While the slider is dragged: the numbers and the plot's cursor, 5 times a second."""
+        self._refresh_labels()
+        self.fig4.set_cursor(self.state.t)
 
     def _refresh_labels(self) -> None:
         """The numbers shown for t: the t box, the panes' titles, the stage label."""
         t = self.state.t
         if self.chain is not None:
             self.stage_label.setText(self.chain.label(self.chain_time()))
+            if self._true_size():
+                self.panes["intermediate"].set_caption(self.chain.plain_label(self.chain_time()))
         self.t_box.blockSignals(True)
         self.t_box.setValue(t)
         self.t_box.blockSignals(False)
@@ -888,6 +976,8 @@ class MainWindow(QMainWindow):
             return
         pane = self.panes["intermediate"]
         method = self._shown_method()
+        if self._true_size():
+            self._apply_scales()
         if pane.proxy_shown:
             pane.update_proxy_points(self.state.proxy_positions(method))
             return
@@ -1213,6 +1303,8 @@ class MainWindow(QMainWindow):
             widget = self.views.currentWidget()
         else:
             widget = self.panes[what]
+        for pane in [*self.panes.values(), *self.strip_panes]:
+            pane.flush()  # what is waiting to be drawn is in the picture
         if not widget.grab().save(str(Path(path))):
             QMessageBox.critical(self, "Cannot save the screenshot", f"{path}: not written")
 

@@ -19,7 +19,7 @@ from collections.abc import Callable
 import numpy as np
 import pyvista as pv
 import vtk
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 from pyvistaqt import QtInteractor
 
@@ -29,6 +29,8 @@ from embryo_viewer.figures import EDGE_COLOURS
 __all__ = ["MeshPane", "MouseHandler"]
 
 SKIN = (0.93, 0.80, 0.72)
+#: the vtkCornerAnnotation slot of a caption centred at the top
+UPPER_EDGE = 7
 #: smooth shading from the mesh's own "Normals" (kept up to date by update_points)
 SHADING = {"smooth_shading": False, "interpolation": "gouraud"}
 
@@ -75,6 +77,74 @@ class _ToolStyle(vtk.vtkInteractorStyleTrackballCamera):
         self.handler("release", *hit)
 
 
+def nice_length(at_most: float) -> float:
+    """The largest 1, 2 or 5 times a power of ten that is at most ``at_most`` (> 0)."""
+    power = 10.0 ** np.floor(np.log10(at_most))
+    for step in (5.0, 2.0, 1.0):
+        if step * power <= at_most * (1 + 1e-12):
+            return float(step * power)
+    return float(power)
+
+
+class _ScaleBar:
+    """A bar of a round length in the bottom-left corner of a renderer, with its length
+    in ``unit``; it follows the camera (measured in the focal plane)."""
+
+    def __init__(self, renderer: vtk.vtkRenderer, unit: str) -> None:
+        self.renderer, self.unit = renderer, unit
+        self.points = vtk.vtkPoints()
+        self.points.SetNumberOfPoints(4)
+        lines = vtk.vtkCellArray()
+        for a, b in ((0, 1), (0, 2), (1, 3)):  # the bar and its two end ticks
+            lines.InsertNextCell(2)
+            lines.InsertCellPoint(a)
+            lines.InsertCellPoint(b)
+        poly = vtk.vtkPolyData()
+        poly.SetPoints(self.points)
+        poly.SetLines(lines)
+        mapper = vtk.vtkPolyDataMapper2D()
+        mapper.SetInputData(poly)
+        self.bar = vtk.vtkActor2D()
+        self.bar.SetMapper(mapper)
+        self.bar.GetProperty().SetColor(0.0, 0.0, 0.0)
+        self.bar.GetProperty().SetLineWidth(3)
+        self.text = vtk.vtkTextActor()
+        self.text.GetTextProperty().SetColor(0.0, 0.0, 0.0)
+        self.text.GetTextProperty().SetFontSize(14)
+        self.poly = poly
+        self.label = ""
+        renderer.AddViewProp(self.bar)
+        renderer.AddViewProp(self.text)
+        self._observer = renderer.AddObserver("StartEvent", self._update)
+
+    def units_per_pixel(self) -> float:
+        """World units per pixel in the camera's focal plane."""
+        cam = self.renderer.GetActiveCamera()
+        h = max(self.renderer.GetSize()[1], 1)
+        if cam.GetParallelProjection():
+            return 2.0 * cam.GetParallelScale() / h
+        return 2.0 * cam.GetDistance() * np.tan(np.radians(cam.GetViewAngle()) / 2.0) / h
+
+    def _update(self, *_: object) -> None:
+        per_px = self.units_per_pixel()
+        w = self.renderer.GetSize()[0]
+        length = nice_length(max(0.3 * w, 20) * per_px)
+        px = length / per_px
+        x0, y0 = 16.0, 18.0
+        for i, (x, y) in enumerate(((x0, y0), (x0 + px, y0), (x0, y0 + 6), (x0 + px, y0 + 6))):
+            self.points.SetPoint(i, x, y, 0.0)
+        self.points.Modified()
+        self.poly.Modified()
+        self.text.SetInput(f"{length:g} {self.unit}")
+        self.text.SetPosition(x0, y0 + 8)
+        self.label = f"{length:g} {self.unit}"
+
+    def remove(self) -> None:
+        self.renderer.RemoveObserver(self._observer)
+        self.renderer.RemoveViewProp(self.bar)
+        self.renderer.RemoveViewProp(self.text)
+
+
 class MeshPane(QWidget):
     """A titled VTK view of one mesh."""
 
@@ -96,6 +166,12 @@ class MeshPane(QWidget):
         self._proxy: pv.PolyData | None = None
         self._proxy_normals: VertexNormals | None = None
         self.proxy_shown = False
+        self.scale = 1.0
+        self.scale_bar: _ScaleBar | None = None
+        self._render_timer = QTimer(self)
+        self._render_timer.setSingleShot(True)
+        self._render_timer.setInterval(0)
+        self._render_timer.timeout.connect(self.render_now)
         self._edge_pairs = np.zeros((0, 2), dtype=np.int64)
         self._edge_lines: pv.PolyData | None = None
         self._edges_follow = True
@@ -124,7 +200,7 @@ class MeshPane(QWidget):
         if reset_camera:
             self.plotter.view_vector((1.0, 0.15, 0.1), viewup=(0.0, 1.0, 0.0))
             self.plotter.reset_camera()
-        self.plotter.render()
+        self.request_render()
 
     def set_colouring(
         self,
@@ -163,7 +239,7 @@ class MeshPane(QWidget):
                     "color": "black",
                 },
             )
-        self.plotter.render()
+        self.request_render()
 
     def _add_plain(self) -> None:
         """The mesh in skin colour, or in its face colours when they are set."""
@@ -190,14 +266,14 @@ class MeshPane(QWidget):
             self._face_rgb[:] = rgb  # a brush stroke: update in place
             self.mesh.cell_data["face_rgb"][:] = rgb
             self.mesh.Modified()
-            self.plotter.render()
+            self.request_render()
             return
         self._face_rgb = None if rgb is None else np.array(rgb, dtype=np.uint8)
         self.plotter.remove_actor("mesh", render=False)
         if self._face_rgb is None and "face_rgb" in self.mesh.cell_data:
             del self.mesh.cell_data["face_rgb"]
         self._add_plain()
-        self.plotter.render()
+        self.request_render()
 
     def face_colours(self) -> np.ndarray | None:
         """The face colours shown (m, 3) uint8, or None."""
@@ -217,7 +293,7 @@ class MeshPane(QWidget):
         if self._edge_lines is not None and self._edges_follow:
             self._edge_lines.points[:] = self._edge_points(np.asarray(P))
             self._edge_lines.Modified()
-        self.plotter.render()
+        self.render_now()
 
     def set_proxy(self, V: np.ndarray, F: np.ndarray) -> None:
         """A coarse stand-in (V (k, 3), F (f, 3)) of the mesh, shown instead of it by
@@ -245,7 +321,7 @@ class MeshPane(QWidget):
             actor = self.plotter.actors.get(name)
             if actor is not None:
                 actor.SetVisibility(visible)
-        self.plotter.render()
+        self.request_render()
 
     def update_proxy_points(self, P: np.ndarray) -> None:
         """Move the stand-in to ``P`` (k, 3) in place and render."""
@@ -254,7 +330,66 @@ class MeshPane(QWidget):
         self._proxy.points[:] = P
         self._proxy.point_data["Normals"][:] = self._proxy_normals(np.asarray(P, dtype=np.float64))
         self._proxy.Modified()
+        self.render_now()
+
+    def set_scale(self, scale: float) -> None:
+        """Draw everything ``scale`` times its size about the origin (true size: model
+        units to mm); the data, the picks and :meth:`points` stay in model units."""
+        self.scale = float(scale)
+        self._apply_scale()
+
+    def request_render(self) -> None:
+        """Render once the current event is handled: the changes of one step (a new
+        pair's mesh, landmarks, partitions, edges, camera) are drawn together."""
+        if not self._render_timer.isActive():
+            self._render_timer.start()
+
+    def render_now(self) -> None:
+        """Draw now (and drop a render that was waiting)."""
+        self._render_timer.stop()
+        self._apply_scale()  # actors added since are drawn at the same scale
         self.plotter.render()
+
+    def flush(self) -> None:
+        """Draw what is waiting to be drawn, if anything."""
+        if self._render_timer.isActive():
+            self.render_now()
+
+    def _apply_scale(self) -> None:
+        for actor in self.plotter.actors.values():
+            if hasattr(actor, "SetScale"):
+                actor.SetScale(self.scale, self.scale, self.scale)
+
+    def show_scale_bar(self, unit: str | None) -> None:
+        """A scale bar in ``unit`` (world units shown, e.g. mm under true size), or none."""
+        if self.scale_bar is not None:
+            self.scale_bar.remove()
+            self.scale_bar = None
+        if unit is not None:
+            self.scale_bar = _ScaleBar(self.plotter.renderer, unit)
+        self.request_render()
+
+    def set_caption(self, text: str | None) -> None:
+        """A line of text at the top of the pane (None: none)."""
+        actor = self.plotter.actors.get("caption")
+        if text is None:
+            if actor is not None:
+                self.plotter.remove_actor("caption", render=False)
+                self.request_render()
+            return
+        if actor is None:
+            actor = self.plotter.add_text(
+                text, position="upper_edge", font_size=10, color="black", name="caption"
+            )
+            actor.SetMaximumFontSize(13)
+        else:
+            actor.SetText(UPPER_EDGE, text)
+        self.request_render()
+
+    def caption(self) -> str:
+        """The caption shown ('' when none)."""
+        actor = self.plotter.actors.get("caption")
+        return "" if actor is None else str(actor.GetText(UPPER_EDGE))
 
     def points(self) -> np.ndarray | None:
         return None if self.mesh is None else np.array(self.mesh.points)
@@ -275,7 +410,7 @@ class MeshPane(QWidget):
         self._edge_lines = None
         self._edge_pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
         if self.mesh is None or len(self._edge_pairs) == 0:
-            self.plotter.render()
+            self.request_render()
             return
         self._edges_follow = P is None
         pts = self._edge_points(np.asarray(self.mesh.points if P is None else P))
@@ -295,7 +430,7 @@ class MeshPane(QWidget):
             name="observed_edges",
             show_scalar_bar=False,
         )
-        self.plotter.render()
+        self.request_render()
 
     def edges_shown(self) -> np.ndarray:
         """The vertex pairs (q, 2) highlighted now."""
@@ -357,7 +492,7 @@ class MeshPane(QWidget):
                     name="selected_labels",
                     always_visible=True,
                 )
-        self.plotter.render()
+        self.request_render()
 
     def landmarks_shown(self) -> list[int]:
         """The ids of the landmarks shown."""
@@ -368,6 +503,7 @@ class MeshPane(QWidget):
         actor = self.plotter.actors.get("mesh")
         if actor is None:
             return None
+        self.flush()
         self._picker.InitializePickList()
         self._picker.AddPickList(actor)
         self._picker.PickFromListOn()
@@ -376,7 +512,7 @@ class MeshPane(QWidget):
         face = int(self._picker.GetCellId())
         if face < 0:
             return None
-        return np.array(self._picker.GetPickPosition(), dtype=np.float64), face
+        return np.array(self._picker.GetPickPosition(), dtype=np.float64) / self.scale, face
 
     def set_mouse_handler(self, handler: MouseHandler | None) -> None:
         """Send left-button strokes on the surface to ``handler`` (None: camera only)."""
@@ -393,5 +529,6 @@ class MeshPane(QWidget):
         iren.style = self._tool_style
 
     def close(self) -> bool:  # QtInteractor must be closed explicitly (VTK teardown)
+        self._render_timer.stop()
         self.plotter.close()
         return super().close()

@@ -53,11 +53,12 @@ class FitWorker(QThread):
     failed = Signal(str)
     cancelled = Signal()
 
-    def __init__(self, project: Project, use_cache: bool = True) -> None:
+    def __init__(self, project: Project, use_cache: bool = True, saved: bool = True) -> None:
         super().__init__()
         # a snapshot: the user may go on editing while the fit runs
         self.project = project.snapshot()
         self.use_cache = use_cache
+        self.saved = saved  # as its file says: its build may be saved beside it
         self.cached = False
         self.proxy: tuple[Proxy, dict[str, Any]] | None = None
         self._stop = False
@@ -72,7 +73,9 @@ class FitWorker(QThread):
 
     def run(self) -> None:
         try:
-            built = cached_morphs(self.project, progress=self._progress, use_cache=self.use_cache)
+            built = cached_morphs(
+                self.project, progress=self._progress, use_cache=self.use_cache, saved=self.saved
+            )
         except FitCancelled:
             self.cancelled.emit()
             return
@@ -134,13 +137,14 @@ class ChainWorker(QThread):
 
         c = self.chain
         total = len(c.projects)
+        meshes: dict = {}  # a stage's mesh, read once for both its pairs
         for k, path in enumerate(c.projects):
             if self._stop:
                 return
             what = f"stages {c.stages[k].stage} → {c.stages[k + 1].stage}"
             self.progress.emit(k, total, what)
             try:
-                p = load_project(path)
+                p = load_project(path, meshes)
                 built = cached_morphs(p, progress=self._check_stop)
             except FitCancelled:
                 return

@@ -1,12 +1,16 @@
 """Closest points on a triangle mesh (landmark snapping).
 
 Exact point-triangle distance (Ericson, Real-Time Collision Detection §5.1.5),
-vectorised over all faces for each query point.
+vectorised over the faces that can hold the closest point of each query: a face
+whose bounding sphere (about its centroid) is farther than the nearest vertex cannot,
+so only the faces of the spheres within that distance are measured (found with a
+k-d tree of the centroids). The result is the one of measuring every face.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 __all__ = ["barycentric", "closest_points"]
 
@@ -79,15 +83,32 @@ def closest_points(
         distance: (k,) float64 distances from the query points.
     """
     pts = np.atleast_2d(np.asarray(points, dtype=np.float64))
+    V = np.asarray(V, dtype=np.float64)
     a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
     closest = np.empty_like(pts)
     face = np.empty(len(pts), dtype=np.int64)
     dist = np.empty(len(pts))
-    for i, p in enumerate(pts):  # loop over the few query points; vectorised over faces
-        q = _closest_on_triangles(p, a, b, c)
+    if len(pts) == 0:
+        return closest, face, dist
+    centroid = (a + b + c) / 3.0
+    radius = np.sqrt(
+        np.max([np.einsum("ij,ij->i", x - centroid, x - centroid) for x in (a, b, c)], axis=0)
+    )
+    used = np.unique(F)
+    nearest_vertex, _ = cKDTree(V[used]).query(pts)
+    tree = cKDTree(centroid)
+    reach = float(radius.max())
+    # a margin for the rounding of the bound (a point on a vertex is on all its faces:
+    # every one of them must be measured for the lowest index to win the tie)
+    margin = 1e-9 * float(np.linalg.norm(np.ptp(V[used], axis=0))) + 1e-300
+    for i, p in enumerate(pts):  # the few query points; vectorised over the faces near each
+        bound = nearest_vertex[i] + margin
+        near = np.array(tree.query_ball_point(p, bound + reach + margin), dtype=np.int64)
+        near = np.sort(near[np.linalg.norm(centroid[near] - p, axis=1) - radius[near] <= bound])
+        q = _closest_on_triangles(p, a[near], b[near], c[near])
         d2 = np.einsum("ij,ij->i", q - p, q - p)
         j = int(np.argmin(d2))
-        closest[i], face[i], dist[i] = q[j], j, np.sqrt(d2[j])
+        closest[i], face[i], dist[i] = q[j], near[j], np.sqrt(d2[j])
     return closest, face, dist
 
 

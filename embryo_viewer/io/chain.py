@@ -82,6 +82,22 @@ class Chain:
             parts.append(f"CRL ≈ {a.crl_mm + t * (b.crl_mm - a.crl_mm):.1f} mm")
         return " · ".join(parts)
 
+    def plain_label(self, T: float) -> str:
+        """:meth:`label` in the characters every font has (for text drawn in a 3D view
+        or a video, whose fonts lack arrows and ≈)."""
+        return self.label(T).replace("→", "->").replace("≈ ", "~").replace(" · ", ", ")
+
+    def mm_per_unit(self, extents: list[float | None]) -> list[float | None]:
+        """For true size: each stage's scale, in mm per model unit, that makes its greatest
+        extent (``extents[k]``, model units; None where not known yet) its crown-rump
+        length. None for a stage without either. Along a pair the scale goes linearly
+        from one stage's to the next, as the label's length does."""
+        out: list[float | None] = []
+        for stage, extent in zip(self.stages, extents, strict=True):
+            ok = stage.crl_mm is not None and extent is not None and extent > 0
+            out.append(float(stage.crl_mm) / float(extent) if ok else None)  # type: ignore[arg-type]
+        return out
+
 
 def _number(value: Any, where: str) -> float | None:
     if value is None:

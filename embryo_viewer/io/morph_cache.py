@@ -14,12 +14,14 @@ when its key is the key of the project as it is now; one that is stale (the proj
 changed since), truncated, corrupt, of another version or not a morph cache at all
 is ignored with a one-line note, and the morph is built again.
 
-**Where:** ``<project>.morphs.npz`` beside the project file
-(``stage13_14.evp.json`` → ``stage13_14.morphs.npz``), or, for a project not yet
-saved or in a folder that cannot be written, ``<key>.npz`` in the user cache folder
-(``$XDG_CACHE_HOME/embryo-viewer/morphs``, else ``~/.cache/embryo-viewer/morphs``).
-With ``$EMBRYO_VIEWER_CACHE_DIR`` set, caches are written there instead (and read
-from there as well as beside the project).
+**Where:** the build of a project as saved goes to ``<project>.morphs.npz`` beside
+the project file (``stage13_14.evp.json`` → ``stage13_14.morphs.npz``); the build of
+a project with unsaved edits, not yet saved, or in a folder that cannot be written
+goes to ``<key>.npz`` in the user cache folder (``$XDG_CACHE_HOME/embryo-viewer/morphs``,
+else ``~/.cache/embryo-viewer/morphs``; the :data:`KEEP` most recent are kept), so
+that trying an edit never overwrites the saved project's build and undoing it finds
+that build again. With ``$EMBRYO_VIEWER_CACHE_DIR`` set, every build is written
+there instead. Builds are read from beside the project, then from the folder.
 """
 
 from __future__ import annotations
@@ -67,6 +69,8 @@ CACHE_VERSION = 1
 #: the largest cache read, bytes (compressed and each array uncompressed)
 MAX_BYTES = 1 << 31
 SUFFIX = ".morphs.npz"
+#: builds kept in the user cache folder (the oldest go first)
+KEEP = 64
 
 
 # ------------------------------------------------------------------ the key
@@ -157,13 +161,24 @@ def _places(project: Project, key: str) -> list[Path]:
     return [*out, cache_folder() / f"{key}.npz"]
 
 
-def _write_place(project: Project, key: str) -> Path:
-    if os.environ.get("EMBRYO_VIEWER_CACHE_DIR") or project.path is None:
+def _write_place(project: Project, key: str, saved: bool) -> Path:
+    if os.environ.get("EMBRYO_VIEWER_CACHE_DIR") or project.path is None or not saved:
         return cache_folder() / f"{key}.npz"
     folder = project.path.parent
     if os.access(folder, os.W_OK):
         return beside(project.path)
     return cache_folder() / f"{key}.npz"
+
+
+def _prune(folder: Path, keep: int | None = None) -> None:
+    """Remove all but the ``keep`` (:data:`KEEP`) most recent builds of ``folder``."""
+    keep = KEEP if keep is None else keep
+    try:
+        found = sorted(folder.glob("*.npz"), key=lambda p: p.stat().st_mtime_ns, reverse=True)
+        for old in found[keep:]:
+            old.unlink()
+    except OSError:
+        pass  # another process pruning, or a folder we cannot list: no matter
 
 
 # ------------------------------------------------------------------ reading and writing
@@ -242,9 +257,12 @@ def read_cache(
     return None, None, "; ".join(notes)
 
 
-def write_cache(project: Project, morphs: dict[str, Any], key: str | None = None) -> Path | None:
+def write_cache(
+    project: Project, morphs: dict[str, Any], key: str | None = None, saved: bool = True
+) -> Path | None:
     """Save the build ``morphs`` of ``project``; the file written (None: a build
-    without a proposed morph, which is not kept).
+    without a proposed morph, which is not kept). ``saved``: the project is as its
+    file says (no unsaved edits), so its build may go beside it.
 
     Raises:
         OSError: the file could not be written (named).
@@ -264,8 +282,10 @@ def write_cache(project: Project, morphs: dict[str, Any], key: str | None = None
     text = json.dumps(head, separators=(",", ":")).encode("utf-8")
     buffer = io.BytesIO()
     np.savez_compressed(buffer, meta=np.frombuffer(text, dtype=np.uint8), **arrays)
-    path = _write_place(project, key)
+    path = _write_place(project, key, saved)
     atomic_write_bytes(path, buffer.getvalue())
+    if path.parent == cache_folder():
+        _prune(path.parent)
     return path
 
 
@@ -295,9 +315,11 @@ def cached_morphs(
     methods: Sequence[str] = METHODS,
     progress: Callable[[int, int, str], None] | None = None,
     use_cache: bool = True,
+    saved: bool = True,
 ) -> Built:
     """The morphs ``methods`` of ``project``: from its cache when the key matches,
-    else built (``progress`` as for the build) and saved for next time.
+    else built (``progress`` as for the build) and saved for next time (beside the
+    project only when it is ``saved``: as its file says).
 
     Raises:
         InputError: what the build raises (a failed build is not cached).
@@ -310,7 +332,7 @@ def cached_morphs(
         return Built(morphs, True, path)
     built = project.build_morphs(methods, progress=progress)
     try:
-        written = write_cache(project, built, key)
+        written = write_cache(project, built, key, saved)
     except OSError as exc:
         failed = f"the morphs could not be saved for next time ({exc})"
         return Built(built, False, None, f"{note}; {failed}" if note else failed)

@@ -71,6 +71,11 @@ def _text_labels(f: Path, where: str) -> np.ndarray:
         raise ProjectError(f"{where}: {f} is not a text file of labels") from exc
     except OSError as exc:
         raise ProjectError(f"{where}: cannot read {f} ({exc.strerror})") from exc
+    if "#" not in text:  # the usual file: one integer per face, read at once
+        try:
+            return np.array(text.replace(",", " ").split(), dtype=np.int64)
+        except (ValueError, OverflowError):
+            pass  # read again below, to name the line
     values: list[int] = []
     for k, line in enumerate(text.splitlines(), start=1):
         for token in line.split("#", 1)[0].replace(",", " ").split():

@@ -254,8 +254,27 @@ def _mesh_entry(data: dict[str, Any], side: str, path: Path) -> Path:
     return mesh_path if mesh_path.is_absolute() else (path.parent / mesh_path)
 
 
-def load_project(path: str | os.PathLike[str]) -> Project:
+def _read_mesh_once(path: Path, meshes: dict[tuple[Path, int, int], Mesh] | None) -> Mesh:
+    if meshes is None:
+        return read_mesh(path)
+    try:
+        info = path.stat()
+        key = (path.resolve(), info.st_size, info.st_mtime_ns)
+    except OSError:
+        return read_mesh(path)  # (names the file)
+    if key not in meshes:
+        meshes[key] = read_mesh(path)
+    return meshes[key]
+
+
+def load_project(
+    path: str | os.PathLike[str], meshes: dict[tuple[Path, int, int], Mesh] | None = None
+) -> Project:
     """Read, validate and load a project file and its meshes.
+
+    ``meshes``: meshes already read, by (resolved path, size, modification time), shared
+    with the projects read before (a chain's stage is one pair's target and the next
+    one's source); the meshes this call reads are added.
 
     Raises:
         ProjectError: wrong format, newer version, malformed file or entries.
@@ -276,8 +295,8 @@ def load_project(path: str | os.PathLike[str]) -> Project:
         )
     src_path = _mesh_entry(data, "source", p)
     dst_path = _mesh_entry(data, "target", p)
-    source = read_mesh(src_path)
-    target = read_mesh(dst_path)
+    source = _read_mesh_once(src_path, meshes)
+    target = _read_mesh_once(dst_path, meshes)
 
     raw = data.get("landmarks", [])
     if not isinstance(raw, list):

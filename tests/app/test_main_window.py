@@ -202,3 +202,53 @@ def test_a_dragged_slider_shows_only_its_latest_value(window, qtbot, monkeypatch
     window.slider.setSliderDown(False)  # released: shown at once
     window.slider.sliderReleased.emit()
     assert window.state.t == pytest.approx(0.7)
+
+
+def test_the_numbers_follow_a_drag_and_are_exact_when_it_ends(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """While the slider is dragged the t box and titles follow a few times a second;
+    the pane follows every drawn value; released, everything says where it stopped."""
+    window.slider.setSliderDown(True)
+    window.slider.setValue(420)
+    qtbot.waitUntil(lambda: window.state.t == pytest.approx(0.42), timeout=5000)
+    qtbot.waitUntil(lambda: window.t_box.value() == pytest.approx(0.42), timeout=5000)
+    window.slider.setValue(430)
+    window.slider.setSliderDown(False)  # emits sliderReleased
+    assert window.state.t == pytest.approx(0.43) and window.t_box.value() == pytest.approx(0.43)
+    assert "t = 0.430" in window.panes["intermediate"].title.text()
+    steps = next(iter(window.fig4.rates.values())).shape[0]
+    for line in window.fig4._cursors:  # the plot's cursor too
+        assert line.get_xdata()[0] == pytest.approx(0.43 * steps)
+
+
+def test_a_large_mesh_is_dragged_as_its_stand_in(qtbot, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """Above PROXY_ABOVE faces the intermediate pane shows a stand-in while the slider
+    is down (its points the morph at its vertices), the whole mesh once released."""
+    import embryo_viewer.app.worker as worker
+    from embryo_viewer.app.main_window import MainWindow
+    from tests.app.conftest import DEMO
+
+    monkeypatch.setattr(worker, "PROXY_ABOVE", 1000)
+    monkeypatch.setattr(worker, "PROXY_FACES", 1500)
+    w = MainWindow(DEMO)
+    qtbot.addWidget(w)
+    w.show()
+    try:
+        qtbot.waitUntil(lambda: bool(w.state.morphs), timeout=60_000)
+        stand_in, morphs = w.state.proxy
+        assert 700 < len(stand_in.faces) < 3000
+        pane = w.panes["intermediate"]
+        w.slider.setSliderDown(True)
+        assert pane.proxy_shown
+        w.slider.setValue(370)
+        qtbot.waitUntil(lambda: w.state.t == pytest.approx(0.37), timeout=5000)
+        np.testing.assert_allclose(
+            np.asarray(pane._proxy.points),
+            w.state.morphs["proposed"].evaluate(0.37)[stand_in.keep],
+            atol=1e-12,
+        )
+        assert not pane.plotter.actors["mesh"].GetVisibility()
+        w.slider.setSliderDown(False)
+        assert not pane.proxy_shown and pane.plotter.actors["mesh"].GetVisibility()
+        np.testing.assert_allclose(pane.points(), w.state.morphs["proposed"].evaluate(0.37))
+    finally:
+        w.close()

@@ -325,21 +325,22 @@ def test_evaluate_json_is_strict_json() -> None:
     }
 
 
-def _demo_without_cache(folder: Path, demo: Path) -> Path:
+@pytest.fixture
+def uncached_demo(tmp_path: Path, demo_project_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """A copy of the demo without its saved build, whose builds go beside it."""
+    monkeypatch.delenv("EMBRYO_VIEWER_CACHE_DIR")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    folder = tmp_path / "demo"
     folder.mkdir()
     for name in ("limb.evp.json", "source.ply", "target.ply"):
-        shutil.copy(demo.parent / name, folder / name)
+        shutil.copy(demo_project_path.parent / name, folder / name)
     return folder / "limb.evp.json"
 
 
 def test_precompute_saves_the_build_and_keeps_an_up_to_date_one(
-    tmp_path: Path,
-    demo_project_path: Path,
-    monkeypatch: pytest.MonkeyPatch,
-    capsys: pytest.CaptureFixture,
+    uncached_demo: Path, capsys: pytest.CaptureFixture
 ) -> None:
-    monkeypatch.delenv("EMBRYO_VIEWER_CACHE_DIR")
-    project = _demo_without_cache(tmp_path / "demo", demo_project_path)
+    project = uncached_demo
     cache = project.with_name("limb.morphs.npz")
     assert main(["precompute", str(project)]) == 0
     assert "built in" in capsys.readouterr().out and cache.exists()
@@ -357,13 +358,9 @@ def test_precompute_saves_the_build_and_keeps_an_up_to_date_one(
 
 
 def test_a_corrupt_cache_is_a_note_and_the_command_goes_on(
-    tmp_path: Path,
-    demo_project_path: Path,
-    monkeypatch: pytest.MonkeyPatch,
-    capsys: pytest.CaptureFixture,
+    uncached_demo: Path, capsys: pytest.CaptureFixture
 ) -> None:
-    monkeypatch.delenv("EMBRYO_VIEWER_CACHE_DIR")
-    project = _demo_without_cache(tmp_path / "demo", demo_project_path)
+    project = uncached_demo
     cache = project.with_name("limb.morphs.npz")
     cache.write_bytes(b"PK\x03\x04 cut short")
     assert main(["evaluate", str(project), "--steps", "4", "--json"]) == 0
@@ -373,17 +370,12 @@ def test_a_corrupt_cache_is_a_note_and_the_command_goes_on(
     assert "up to date" in capsys.readouterr().out
 
 
-def test_no_cache_writes_nothing(
-    tmp_path: Path,
-    demo_project_path: Path,
-    monkeypatch: pytest.MonkeyPatch,
-    capsys: pytest.CaptureFixture,
-) -> None:
-    monkeypatch.delenv("EMBRYO_VIEWER_CACHE_DIR")
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
-    project = _demo_without_cache(tmp_path / "demo", demo_project_path)
+def test_no_cache_writes_nothing(uncached_demo: Path, tmp_path: Path) -> None:
+    project = uncached_demo
     assert main(["evaluate", str(project), "--steps", "4", "--json", "--no-cache"]) == 0
     assert sorted(p.name for p in project.parent.iterdir()) == [
-        "limb.evp.json", "source.ply", "target.ply"
+        "limb.evp.json",
+        "source.ply",
+        "target.ply",
     ]
     assert not (tmp_path / "xdg").exists()

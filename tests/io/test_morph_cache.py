@@ -326,3 +326,36 @@ def test_editing_one_pair_of_a_chain_misses_that_pair_only() -> None:
     _moved_landmark(projects[3])
     hits = [read_cache(p, methods=())[0] is not None for p in projects]
     assert hits == [k != 3 for k in range(len(projects))]
+
+
+def test_the_build_of_an_unsaved_edit_never_replaces_the_saved_projects(
+    beside_project: Path,
+) -> None:
+    """Trying an edit in the app: its build goes to the user folder, the one beside the
+    project stays the saved project's, and going back to the saved state finds it."""
+    saved_build = beside(beside_project)
+    before = saved_build.read_bytes()
+    project = load_project(beside_project)
+    _moved_landmark(project)
+    built = cached_morphs(project, saved=False)
+    assert not built.cached and built.path.parent == morph_cache.cache_folder()
+    assert saved_build.read_bytes() == before
+    assert cached_morphs(project, saved=False).cached  # the edit's build, found again
+    assert cached_morphs(load_project(beside_project)).path == saved_build
+
+
+def test_the_user_folder_keeps_the_most_recent_builds(
+    beside_project: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import os
+
+    monkeypatch.setattr(morph_cache, "KEEP", 2)
+    folder = morph_cache.cache_folder()
+    folder.mkdir(parents=True)
+    for i in range(4):
+        (folder / f"old{i}.npz").write_bytes(b"x")
+        os.utime(folder / f"old{i}.npz", ns=(i * 10**9, i * 10**9))
+    project = load_project(beside_project)
+    project.path = None
+    built = cached_morphs(project)
+    assert sorted(p.name for p in folder.glob("*.npz")) == sorted([built.path.name, "old3.npz"])
