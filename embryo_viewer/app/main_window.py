@@ -959,7 +959,9 @@ class MainWindow(QMainWindow):
         if self.chain is not None:
             self.stage_label.setText(self.chain.label(self.chain_time()))
             if self._true_size():
-                self.panes["intermediate"].set_caption(self.chain.plain_label(self.chain_time()))
+                # the stage on one line, age and length on the next (narrow panes)
+                label = self.chain.plain_label(self.chain_time()).replace(", ", "\n", 1)
+                self.panes["intermediate"].set_caption(label)
         self.t_box.blockSignals(True)
         self.t_box.setValue(t)
         self.t_box.blockSignals(False)

@@ -250,6 +250,10 @@ def read_cache(
                 )
             except RecordError as exc:
                 raise CacheUnusable(f"{path}: not a morph of this project ({exc})") from None
+            except Exception as exc:  # a record made to break the reader: still not used
+                raise CacheUnusable(
+                    f"{path}: not a morph of this project ({type(exc).__name__}: {exc})"
+                ) from None
         except CacheUnusable as exc:
             notes.append(str(exc))
             continue

@@ -62,7 +62,7 @@ def test_true_size_holds_the_camera_across_every_stage_boundary(chain_window, qt
         # pixels move by the two stages' triangulations, nothing more)
         assert area < 0.03 and shift < 1.5 and shared > 0.93, (k, area, shift, shared)
     assert len(cameras) == 1  # one camera for the whole chain
-    assert pane.caption() == w.chain.plain_label(w.chain_time())
+    assert pane.caption().replace("\n", ", ") == w.chain.plain_label(w.chain_time())
 
 
 def test_per_pane_framing_reframes_at_a_boundary(chain_window, qtbot) -> None:  # type: ignore[no-untyped-def]

@@ -359,3 +359,15 @@ def test_the_user_folder_keeps_the_most_recent_builds(
     project.path = None
     built = cached_morphs(project)
     assert sorted(p.name for p in folder.glob("*.npz")) == sorted([built.path.name, "old3.npz"])
+
+
+def _pieces_shuffled(meta, arrays) -> None:  # type: ignore[no-untyped-def]
+    meta["record"]["pieces"][0]["choice"]["candidates"] = "not a list"
+    meta["record"]["pieces"][1]["pid"] = "one"
+
+
+def test_a_record_made_to_break_the_reader_is_refused_not_raised(tmp_path: Path) -> None:
+    project = load_project(_shipped_pair(tmp_path / "pair"))
+    _rewrite(tmp_path / "pair" / "stage19_20.morphs.npz", _pieces_shuffled)
+    morphs, _, note = read_cache(project)
+    assert morphs is None and "not a morph of this project" in note
