@@ -77,6 +77,26 @@ class _ToolStyle(vtk.vtkInteractorStyleTrackballCamera):
         self.handler("release", *hit)
 
 
+def _shaded_surface(V: np.ndarray, F: np.ndarray) -> tuple[pv.PolyData, VertexNormals]:
+    """The surface (V (n, 3), F (m, 3) int64) to show, with its "Normals" for the
+    shading, and the normals' evaluator to keep them up to date as it moves."""
+    mesh = pv.PolyData(
+        np.array(V, dtype=np.float64), np.column_stack([np.full(len(F), 3), F]).ravel()
+    )
+    normals = VertexNormals(F, mesh.n_points)
+    mesh.point_data["Normals"] = normals(np.asarray(mesh.points))
+    mesh.point_data.active_normals_name = "Normals"
+    return mesh, normals
+
+
+def _move(mesh: pv.PolyData, normals: VertexNormals, P: np.ndarray) -> None:
+    """``mesh``'s points to ``P`` (n, 3) and its normals with them, in place (no new VTK
+    object: the slider's path)."""
+    mesh.points[:] = P
+    mesh.point_data["Normals"][:] = normals(np.asarray(P, dtype=np.float64))
+    mesh.Modified()
+
+
 def nice_length(at_most: float) -> float:
     """The largest 1, 2 or 5 times a power of ten that is at most ``at_most`` (> 0)."""
     power = 10.0 ** np.floor(np.log10(at_most))
@@ -187,12 +207,7 @@ class MeshPane(QWidget):
             self.plotter.remove_actor(name, render=False)
         self._proxy, self._proxy_normals, self.proxy_shown = None, None, False
         self._F = np.asarray(F, dtype=np.int64)
-        self.mesh = pv.PolyData(
-            np.array(V, dtype=np.float64), np.column_stack([np.full(len(F), 3), F]).ravel()
-        )
-        self._normals = VertexNormals(self._F, self.mesh.n_points)
-        self.mesh.point_data["Normals"] = self._normals(np.asarray(self.mesh.points))
-        self.mesh.point_data.active_normals_name = "Normals"
+        self.mesh, self._normals = _shaded_surface(V, self._F)
         self._face_rgb = None
         self._add_plain()
         self._edge_pairs = np.zeros((0, 2), dtype=np.int64)
@@ -287,9 +302,7 @@ class MeshPane(QWidget):
         """Move the shown mesh to positions ``P`` (n, 3) in place."""
         if self.mesh is None or self._normals is None:
             return
-        self.mesh.points[:] = P
-        self.mesh.point_data["Normals"][:] = self._normals(np.asarray(P, dtype=np.float64))
-        self.mesh.Modified()
+        _move(self.mesh, self._normals, P)
         if self._edge_lines is not None and self._edges_follow:
             self._edge_lines.points[:] = self._edge_points(np.asarray(P))
             self._edge_lines.Modified()
@@ -299,13 +312,7 @@ class MeshPane(QWidget):
         """A coarse stand-in (V (k, 3), F (f, 3)) of the mesh, shown instead of it by
         :meth:`show_proxy` while the slider is dragged (its actor made once, hidden)."""
         self.plotter.remove_actor("proxy", render=False)
-        F = np.asarray(F, dtype=np.int64)
-        self._proxy = pv.PolyData(
-            np.array(V, dtype=np.float64), np.column_stack([np.full(len(F), 3), F]).ravel()
-        )
-        self._proxy_normals = VertexNormals(F, self._proxy.n_points)
-        self._proxy.point_data["Normals"] = self._proxy_normals(np.asarray(self._proxy.points))
-        self._proxy.point_data.active_normals_name = "Normals"
+        self._proxy, self._proxy_normals = _shaded_surface(V, np.asarray(F, dtype=np.int64))
         actor = self.plotter.add_mesh(
             self._proxy, color=SKIN, specular=0.15, name="proxy", **SHADING
         )
@@ -327,9 +334,7 @@ class MeshPane(QWidget):
         """Move the stand-in to ``P`` (k, 3) in place and render."""
         if self._proxy is None or self._proxy_normals is None:
             return
-        self._proxy.points[:] = P
-        self._proxy.point_data["Normals"][:] = self._proxy_normals(np.asarray(P, dtype=np.float64))
-        self._proxy.Modified()
+        _move(self._proxy, self._proxy_normals, P)
         self.render_now()
 
     def set_scale(self, scale: float) -> None:
