@@ -37,8 +37,8 @@ def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None
     morph = p.build_morphs(("proposed",))["proposed"]
     q = morph_quality(p.source, p.target, morph.evaluate)
     assert q.max_distance_to_target < 1e-6
-    assert q.hausdorff_target_to_result < 0.01  # was 2.9% with plain harmonic maps
-    # the pleats mended: a tenth or less of what the disk maps leave (0-3 today)
+    assert q.hausdorff_target_to_result < 0.01  # W(1) covers the target within 1%
+    # the pleats mended: a tenth or less of what the disk maps leave
     assert p.mend_folds
     assert q.folded_faces <= FOLDS_BEFORE_MENDING[pair] // 10
     assert q.flipped_faces == 0
@@ -46,7 +46,7 @@ def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None
     assert [p.correspondence.turned for p in morph.pieces] == [0] * len(morph.pieces)
     assert q.min_triangle_quality > 1e-3
     assert morph.spec.ears_moved > 0
-    # the landmarks carried by W(1) end near their targets (0.4% of the diagonal today)
+    # the landmarks carried by W(1) end near their targets
     V, F = p.source.V, p.source.F
     pts, face, _ = closest_points(V, F, src)
     bary = barycentric(pts, *(V[F[face, i]] for i in range(3)))
@@ -60,12 +60,12 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
     morph = p.build_morphs(("proposed",))["proposed"]
     q = morph_quality(p.source, p.target, morph.evaluate)
     assert q.max_distance_to_target < 1e-6
-    # 0.5% today, within the goal of 1%: a corner refused alone is dragged with its
-    # rings around (1.1% without, 1.5% before target vertices were reached for)
+    # the thin fingertips covered within 1% of the diagonal (target vertices beyond a
+    # source edge are reached for, a corner refused alone dragged with its rings)
     assert q.hausdorff_target_to_result < 0.01
     assert q.min_triangle_quality > 1e-3
-    assert q.flipped_faces == 0  # 1 before the search for places
-    assert q.folded_faces <= 20  # 106 before the pleats were mended (14 today)
+    assert q.flipped_faces == 0
+    assert q.folded_faces <= 20  # the pleats mended (the disk maps leave about 100)
 
 
 @pytest.mark.parametrize(
@@ -75,8 +75,7 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
 def test_every_other_bundled_morph_lands_covers_and_turns_no_triangle_over(name: str) -> None:
     """The rest of the bundled projects (the pairs above are tested in more detail):
     W(1) on the target, covering it within 1%, and no triangle turned over or
-    degenerate on the way (21 -> 22 and the limb had one and two before the search
-    for places)."""
+    degenerate on the way (but one on the limb's thin digit)."""
     p = load_project(SERIES / f"{name}.evp.json")
     morph = p.build_morphs(("proposed",))["proposed"]
     q = morph_quality(p.source, p.target, morph.evaluate)
