@@ -31,6 +31,7 @@ import hashlib
 import io
 import json
 import os
+import re
 import zipfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -171,10 +172,12 @@ def _write_place(project: Project, key: str, saved: bool) -> Path:
 
 
 def _prune(folder: Path, keep: int | None = None) -> None:
-    """Remove all but the ``keep`` (:data:`KEEP`) most recent builds of ``folder``."""
+    """Remove all but the ``keep`` (:data:`KEEP`) most recent builds of ``folder`` (files
+    named by a key; nothing else in the folder is touched)."""
     keep = KEEP if keep is None else keep
     try:
-        found = sorted(folder.glob("*.npz"), key=lambda p: p.stat().st_mtime_ns, reverse=True)
+        ours = [p for p in folder.glob("*.npz") if re.fullmatch(r"[0-9a-f]{64}\.npz", p.name)]
+        found = sorted(ours, key=lambda p: p.stat().st_mtime_ns, reverse=True)
         for old in found[keep:]:
             old.unlink()
     except OSError:
@@ -222,7 +225,15 @@ def _entries(path: Path) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
             return meta, {n: npz[n] for n in names}
     except CacheUnusable:
         raise
-    except (OSError, EOFError, ValueError, KeyError, zipfile.BadZipFile, MemoryError) as exc:
+    except (
+        OSError,
+        EOFError,
+        ValueError,
+        KeyError,
+        zipfile.BadZipFile,
+        MemoryError,
+        RecursionError,
+    ) as exc:
         reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
         raise CacheUnusable(f"{path}: unreadable ({reason or type(exc).__name__})") from None
 

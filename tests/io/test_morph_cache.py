@@ -352,13 +352,16 @@ def test_the_user_folder_keeps_the_most_recent_builds(
     monkeypatch.setattr(morph_cache, "KEEP", 2)
     folder = morph_cache.cache_folder()
     folder.mkdir(parents=True)
-    for i in range(4):
-        (folder / f"old{i}.npz").write_bytes(b"x")
-        os.utime(folder / f"old{i}.npz", ns=(i * 10**9, i * 10**9))
+    old = [f"{i:064x}.npz" for i in range(4)]
+    for i, name in enumerate(old):
+        (folder / name).write_bytes(b"x")
+        os.utime(folder / name, ns=(i * 10**9, i * 10**9))
+    (folder / "mine.npz").write_bytes(b"someone else's file")
     project = load_project(beside_project)
     project.path = None
     built = cached_morphs(project)
-    assert sorted(p.name for p in folder.glob("*.npz")) == sorted([built.path.name, "old3.npz"])
+    kept = sorted(p.name for p in folder.glob("*.npz"))
+    assert kept == sorted([built.path.name, old[3], "mine.npz"])
 
 
 def _pieces_shuffled(meta, arrays) -> None:  # type: ignore[no-untyped-def]
