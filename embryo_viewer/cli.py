@@ -27,6 +27,8 @@ from embryo_viewer.core.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError
 
 PROG = "embryo-viewer"
+#: the help of a command's argument that takes a project or a chain
+PROJECT_OR_CHAIN = "project file (*.evp.json) or chain file (*.evc.json)"
 
 
 def bundled_demo() -> Path:
@@ -666,7 +668,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Open PROJECT (*.evp.json) or a chain of stage projects (*.evc.json, "
         "one timeline across the stages) in the desktop app.",
     )
-    p.add_argument("project", help="project file (*.evp.json) or chain file (*.evc.json)")
+    p.add_argument("project", help=PROJECT_OR_CHAIN)
     p.set_defaults(func=cmd_open)
 
     p = sub.add_parser(
@@ -702,7 +704,7 @@ def build_parser() -> argparse.ArgumentParser:
         "in turn) to an mp4 (H.264) or a GIF, with the stage, age and crown-rump length "
         "(chains) or t overlaid. The same frames on every run.",
     )
-    p.add_argument("project", help="project file (*.evp.json) or chain file (*.evc.json)")
+    p.add_argument("project", help=PROJECT_OR_CHAIN)
     p.add_argument("-o", "--output", default="morph.mp4", help="out.mp4 or out.gif")
     p.add_argument("--fps", type=int, default=25, help="frames per second (default 25)")
     p.add_argument("--seconds", type=float, default=6.0, help="length (default 6)")
@@ -739,7 +741,7 @@ def build_parser() -> argparse.ArgumentParser:
         "cannot be written); the app and the commands then read them instead of fitting, "
         "as long as nothing they depend on has changed. Up-to-date caches are kept.",
     )
-    p.add_argument("project", help="project file (*.evp.json) or chain file (*.evc.json)")
+    p.add_argument("project", help=PROJECT_OR_CHAIN)
     p.add_argument("--force", action="store_true", help="rebuild even the up-to-date ones")
     p.set_defaults(func=cmd_precompute)
 
@@ -751,7 +753,7 @@ def build_parser() -> argparse.ArgumentParser:
         "project of a chain, and check the chain's stages) as the app would; warnings on "
         "stderr, exit status 2 on the first error.",
     )
-    p.add_argument("project", help="project file (*.evp.json) or chain file (*.evc.json)")
+    p.add_argument("project", help=PROJECT_OR_CHAIN)
     p.set_defaults(func=cmd_check)
 
     p = sub.add_parser(

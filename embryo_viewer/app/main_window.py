@@ -34,6 +34,7 @@ from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
 from embryo_viewer.app.recent import add_recent, read_recent
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.summaries import fit_summary, trajectory_reasons, trajectory_summary
+from embryo_viewer.app.true_size import TrueSize
 from embryo_viewer.app.video_export import VideoExport
 from embryo_viewer.app.worker import ChainWorker, FitWorker, ProjectLoader
 from embryo_viewer.errors import InputError
@@ -53,6 +54,7 @@ class MainWindow(QMainWindow):
 
     def __init__(self, project_path: str | os.PathLike[str] | None = None) -> None:
         super().__init__()
+        self.true_size = TrueSize(self)  # View → True size, for chains
         self.setWindowTitle("embryo-viewer")
         self.resize(1500, 900)
         self.state = AppState()
@@ -82,7 +84,6 @@ class MainWindow(QMainWindow):
         self.chain_index = -1
         self.chain_worker: ChainWorker | None = None
         #: each stage's greatest extent (model units), known once one of its pairs is read
-        self._stage_extents: list[float | None] = []
         if not self._offer_recovery() and project_path is not None:
             self.open_path(project_path)
 
@@ -240,7 +241,7 @@ class MainWindow(QMainWindow):
             "crown-rump length, with a millimetre scale bar"
         )
         self.true_size_action.setEnabled(False)
-        self.true_size_action.toggled.connect(self._set_true_size)
+        self.true_size_action.toggled.connect(self.true_size.toggled)
         view.addAction(self.true_size_action)
         edit = self.menuBar().addMenu("&Edit")
         undo = self.state.undo_stack.createUndoAction(self, "&Undo")
@@ -444,8 +445,7 @@ class MainWindow(QMainWindow):
         self.chain = chain
         self.chain_pairs = {}
         self.chain_index = -1
-        self._stage_extents = [None] * len(chain.stages)
-        self.true_size_action.setEnabled(True)
+        self.true_size.start(chain)
         self.slider.blockSignals(True)
         self.slider.setRange(0, round(chain.span * SLIDER_STEPS))
         self.slider.setValue(0)
@@ -460,9 +460,7 @@ class MainWindow(QMainWindow):
         self.chain_worker.failed.connect(self._on_fit_failed)
         self.chain_worker.note.connect(self._on_cache_note)
         self.chain_worker.finished.connect(self._fit_done)
-        self.progress.setRange(0, len(chain.projects))
-        self.progress.show()
-        self.cancel_button.show()
+        self._show_busy(len(chain.projects))
         self.chain_worker.start()
         return True
 
@@ -491,12 +489,11 @@ class MainWindow(QMainWindow):
 
     def _on_pair_ready(self, k: int, project: Project, morphs: dict) -> None:
         self.chain_pairs[k] = (project, morphs)
-        self._stage_extents[k] = float(np.ptp(project.source.V, axis=0).max())
-        self._stage_extents[k + 1] = float(np.ptp(project.target.V, axis=0).max())
+        self.true_size.pair_read(k, project)
         if self.chain_index < 0 or k == self.chain_index:
             self._show_pair(k)
-        elif self._true_size():
-            self._true_size_camera()  # the chain's frame grows with the pairs read
+        elif self.true_size.on:
+            self.true_size.frame()  # the chain's frame grows with the pairs read
         self._on_t(self.state.t)
 
     def _show_pair(self, k: int) -> None:
@@ -510,61 +507,6 @@ class MainWindow(QMainWindow):
         self._keep_camera = False
 
     _keep_camera = False
-
-    # ------------------------------------------------------------------ true size
-    def _true_size(self) -> bool:
-        """The chain shown at true size (View → True size)."""
-        return self.chain is not None and self.true_size_action.isChecked()
-
-    def _scales(self) -> tuple[float, float, float]:
-        """Source, intermediate and target panes' scales, mm per model unit under true
-        size (1 otherwise): the pair's stages' and, in between, as the label's CRL."""
-        if not self._true_size() or self.chain_index < 0:
-            return 1.0, 1.0, 1.0
-        assert self.chain is not None
-        mm = self.chain.mm_per_unit(self._stage_extents)
-        k, t = self.chain_index, self.state.t
-        a, b = mm[k], mm[k + 1]
-        if a is None or b is None:
-            return 1.0, 1.0, 1.0
-        return a, (1.0 - t) * a + t * b, b
-
-    def _true_size_camera(self) -> None:
-        """Every pane looks at the whole chain (every pair read, at true size) along the
-        current direction: one camera that no stage boundary moves."""
-        assert self.chain is not None
-        mm = self.chain.mm_per_unit(self._stage_extents)
-        boxes = []
-        for k, (p, _) in self.chain_pairs.items():
-            for mesh, scale in ((p.source, mm[k]), (p.target, mm[k + 1])):
-                if scale is not None:
-                    boxes.append(mesh.V.min(axis=0) * scale)
-                    boxes.append(mesh.V.max(axis=0) * scale)
-        if not boxes:
-            return
-        lo, hi = np.min(boxes, axis=0), np.max(boxes, axis=0)
-        bounds = (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
-        for pane in self.panes.values():
-            pane.plotter.reset_camera(bounds=bounds, render=False)
-            pane.request_render()
-
-    def _set_true_size(self, on: bool) -> None:
-        self.panes["intermediate"].show_scale_bar("mm" if on and self.chain else None)
-        self._apply_scales()
-        if on and self.chain is not None:
-            self._true_size_camera()
-        else:
-            for pane in self.panes.values():
-                pane.set_caption(None)
-            self.reset_view()
-        self._show_landmarks()
-        self._refresh_labels()
-
-    def _apply_scales(self) -> None:
-        a, mid, b = self._scales()
-        self.panes["source"].set_scale(mid if self.compare_box.isChecked() else a)
-        self.panes["intermediate"].set_scale(mid)
-        self.panes["target"].set_scale(b)
 
     def chain_time(self) -> float:
         """The chain's time T in [0, number of pairs] (the pair shown plus its t)."""
@@ -665,9 +607,9 @@ class MainWindow(QMainWindow):
         else:
             self.stage_label.setText("")
         self._refresh_strip(new_mesh=True)
-        self._apply_scales()
-        if self._true_size():
-            self._true_size_camera()
+        self.true_size.apply()
+        if self.true_size.on:
+            self.true_size.frame()
         elif self._keep_camera:  # the next pair of a chain: same view direction, re-framed
             cam = self.panes["source"].plotter.camera
             view = np.array(cam.position) - np.array(cam.focal_point)
@@ -695,9 +637,7 @@ class MainWindow(QMainWindow):
         self.worker.note.connect(self._on_cache_note)
         self.worker.cancelled.connect(self._on_fit_cancelled)
         self.worker.finished.connect(self._fit_done)
-        self.progress.setRange(0, 0)
-        self.progress.show()
-        self.cancel_button.show()
+        self._show_busy(0)
         self.statusBar().showMessage("Fitting W' in all 6 orders and building the morph…")
         self.worker.start()
 
@@ -730,6 +670,12 @@ class MainWindow(QMainWindow):
 
     def _on_fit_cancelled(self) -> None:
         self.statusBar().showMessage("Fit cancelled")
+
+    def _show_busy(self, total: int) -> None:
+        """The progress bar (``total`` steps; 0: busy, without steps) and *Cancel*."""
+        self.progress.setRange(0, total)
+        self.progress.show()
+        self.cancel_button.show()
 
     def _fit_done(self) -> None:
         self.progress.hide()
@@ -884,7 +830,7 @@ class MainWindow(QMainWindow):
                 idx = [*idx, len(p.landmarks)]
                 names = [*names, "(new)"]
             # (true size: a picture of growth; the labels would not follow the scale)
-            if (side == "source" and self.compare_box.isChecked()) or self._true_size():
+            if (side == "source" and self.compare_box.isChecked()) or self.true_size.on:
                 pts, idx, names = np.zeros((0, 3)), [], []
             self.panes[side].show_landmarks(pts, names, idx, self.state.selected)
 
@@ -958,7 +904,7 @@ class MainWindow(QMainWindow):
         t = self.state.t
         if self.chain is not None:
             self.stage_label.setText(self.chain.label(self.chain_time()))
-            if self._true_size():
+            if self.true_size.on:
                 # the stage on one line, age and length on the next (narrow panes)
                 label = self.chain.plain_label(self.chain_time()).replace(", ", "\n", 1)
                 self.panes["intermediate"].set_caption(label)
@@ -978,8 +924,8 @@ class MainWindow(QMainWindow):
             return
         pane = self.panes["intermediate"]
         method = self._shown_method()
-        if self._true_size():
-            self._apply_scales()
+        if self.true_size.on:
+            self.true_size.apply()
         if pane.proxy_shown:
             pane.update_proxy_points(self.state.proxy_positions(method))
             return
@@ -1268,9 +1214,7 @@ class MainWindow(QMainWindow):
         self.video.progress.connect(self._on_video_progress)
         self.video.finished_ok.connect(self._video_done)
         self.video.failed.connect(self._video_failed)
-        self.progress.setRange(0, 0)
-        self.progress.show()
-        self.cancel_button.show()
+        self._show_busy(0)
         self.statusBar().showMessage(f"Writing the video {Path(path).name}: fitting…")
         self.video.start()
         return True

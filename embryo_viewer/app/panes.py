@@ -7,14 +7,10 @@ normals: no VTK normals filter runs in the pipeline (pyvista's ``smooth_shading`
 would recompute them on every move). No geometry is computed here.
 
 Tools (landmarks, partition brush, observed edges) get the pane's left-button
-events through :meth:`MeshPane.set_mouse_handler`: a press on the surface
-starts a stroke (``handler("press", point, face)``, then ``"move"`` and
-``"release"``); a press on the background still rotates the camera.
+events through :meth:`MeshPane.set_mouse_handler` (:mod:`~embryo_viewer.app.tool_style`).
 """
 
 from __future__ import annotations
-
-from collections.abc import Callable
 
 import numpy as np
 import pyvista as pv
@@ -23,6 +19,8 @@ from PySide6.QtCore import Qt, QTimer
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 from pyvistaqt import QtInteractor
 
+from embryo_viewer.app.scale_bar import ScaleBar
+from embryo_viewer.app.tool_style import MouseHandler, ToolStyle
 from embryo_viewer.core.mesh import VertexNormals
 from embryo_viewer.figures import EDGE_COLOURS
 
@@ -33,49 +31,6 @@ SKIN = (0.93, 0.80, 0.72)
 UPPER_EDGE = 7
 #: smooth shading from the mesh's own "Normals" (kept up to date by update_points)
 SHADING = {"smooth_shading": False, "interpolation": "gouraud"}
-
-#: handler(kind, point (3,), face) with kind "press", "move" or "release"
-MouseHandler = Callable[[str, np.ndarray, int], None]
-
-
-class _ToolStyle(vtk.vtkInteractorStyleTrackballCamera):
-    """Trackball camera, except that a left drag that starts on the mesh goes to a tool."""
-
-    def __init__(self, pane: MeshPane, handler: MouseHandler) -> None:
-        super().__init__()
-        self.pane, self.handler = pane, handler
-        self.stroke = False
-        self.last: tuple[np.ndarray, int] | None = None
-        self.AddObserver("LeftButtonPressEvent", self._press)
-        self.AddObserver("MouseMoveEvent", self._move)
-        self.AddObserver("LeftButtonReleaseEvent", self._release)
-
-    def _press(self, _obj: object, _event: str) -> None:
-        hit = self.pane.pick(*self.GetInteractor().GetEventPosition())
-        if hit is None:
-            self.OnLeftButtonDown()
-            return
-        self.stroke, self.last = True, hit
-        self.handler("press", *hit)
-
-    def _move(self, _obj: object, _event: str) -> None:
-        if not self.stroke:
-            self.OnMouseMove()
-            return
-        hit = self.pane.pick(*self.GetInteractor().GetEventPosition())
-        if hit is not None:
-            self.last = hit
-            self.handler("move", *hit)
-
-    def _release(self, _obj: object, _event: str) -> None:
-        if not self.stroke:
-            self.OnLeftButtonUp()
-            return
-        self.stroke = False
-        hit = self.pane.pick(*self.GetInteractor().GetEventPosition()) or self.last
-        assert hit is not None
-        self.handler("release", *hit)
-
 
 def _shaded_surface(V: np.ndarray, F: np.ndarray) -> tuple[pv.PolyData, VertexNormals]:
     """The surface (V (n, 3), F (m, 3) int64) to show, with its "Normals" for the
@@ -95,74 +50,6 @@ def _move(mesh: pv.PolyData, normals: VertexNormals, P: np.ndarray) -> None:
     mesh.points[:] = P
     mesh.point_data["Normals"][:] = normals(np.asarray(P, dtype=np.float64))
     mesh.Modified()
-
-
-def nice_length(at_most: float) -> float:
-    """The largest 1, 2 or 5 times a power of ten that is at most ``at_most`` (> 0)."""
-    power = 10.0 ** np.floor(np.log10(at_most))
-    for step in (5.0, 2.0, 1.0):
-        if step * power <= at_most * (1 + 1e-12):
-            return float(step * power)
-    return float(power)
-
-
-class _ScaleBar:
-    """A bar of a round length in the bottom-left corner of a renderer, with its length
-    in ``unit``; it follows the camera (measured in the focal plane)."""
-
-    def __init__(self, renderer: vtk.vtkRenderer, unit: str) -> None:
-        self.renderer, self.unit = renderer, unit
-        self.points = vtk.vtkPoints()
-        self.points.SetNumberOfPoints(4)
-        lines = vtk.vtkCellArray()
-        for a, b in ((0, 1), (0, 2), (1, 3)):  # the bar and its two end ticks
-            lines.InsertNextCell(2)
-            lines.InsertCellPoint(a)
-            lines.InsertCellPoint(b)
-        poly = vtk.vtkPolyData()
-        poly.SetPoints(self.points)
-        poly.SetLines(lines)
-        mapper = vtk.vtkPolyDataMapper2D()
-        mapper.SetInputData(poly)
-        self.bar = vtk.vtkActor2D()
-        self.bar.SetMapper(mapper)
-        self.bar.GetProperty().SetColor(0.0, 0.0, 0.0)
-        self.bar.GetProperty().SetLineWidth(3)
-        self.text = vtk.vtkTextActor()
-        self.text.GetTextProperty().SetColor(0.0, 0.0, 0.0)
-        self.text.GetTextProperty().SetFontSize(14)
-        self.poly = poly
-        self.label = ""
-        renderer.AddViewProp(self.bar)
-        renderer.AddViewProp(self.text)
-        self._observer = renderer.AddObserver("StartEvent", self._update)
-
-    def units_per_pixel(self) -> float:
-        """World units per pixel in the camera's focal plane."""
-        cam = self.renderer.GetActiveCamera()
-        h = max(self.renderer.GetSize()[1], 1)
-        if cam.GetParallelProjection():
-            return 2.0 * cam.GetParallelScale() / h
-        return 2.0 * cam.GetDistance() * np.tan(np.radians(cam.GetViewAngle()) / 2.0) / h
-
-    def _update(self, *_: object) -> None:
-        per_px = self.units_per_pixel()
-        w = self.renderer.GetSize()[0]
-        length = nice_length(max(0.3 * w, 20) * per_px)
-        px = length / per_px
-        x0, y0 = 16.0, 18.0
-        for i, (x, y) in enumerate(((x0, y0), (x0 + px, y0), (x0, y0 + 6), (x0 + px, y0 + 6))):
-            self.points.SetPoint(i, x, y, 0.0)
-        self.points.Modified()
-        self.poly.Modified()
-        self.text.SetInput(f"{length:g} {self.unit}")
-        self.text.SetPosition(x0, y0 + 8)
-        self.label = f"{length:g} {self.unit}"
-
-    def remove(self) -> None:
-        self.renderer.RemoveObserver(self._observer)
-        self.renderer.RemoveViewProp(self.bar)
-        self.renderer.RemoveViewProp(self.text)
 
 
 class MeshPane(QWidget):
@@ -187,7 +74,7 @@ class MeshPane(QWidget):
         self._proxy_normals: VertexNormals | None = None
         self.proxy_shown = False
         self.scale = 1.0
-        self.scale_bar: _ScaleBar | None = None
+        self.scale_bar: ScaleBar | None = None
         self._render_timer = QTimer(self)
         self._render_timer.setSingleShot(True)
         self._render_timer.setInterval(0)
@@ -196,7 +83,7 @@ class MeshPane(QWidget):
         self._edge_lines: pv.PolyData | None = None
         self._edges_follow = True
         self._face_rgb: np.ndarray | None = None
-        self._tool_style: _ToolStyle | None = None
+        self._tool_style: ToolStyle | None = None
         self._default_style = None
         self._picker = vtk.vtkCellPicker()
         self._picker.SetTolerance(0.0005)
@@ -371,7 +258,7 @@ class MeshPane(QWidget):
             self.scale_bar.remove()
             self.scale_bar = None
         if unit is not None:
-            self.scale_bar = _ScaleBar(self.plotter.renderer, unit)
+            self.scale_bar = ScaleBar(self.plotter.renderer, unit)
         self.request_render()
 
     def set_caption(self, text: str | None) -> None:
@@ -528,7 +415,7 @@ class MeshPane(QWidget):
             iren.style = self._default_style
             return
         if self._tool_style is None:
-            self._tool_style = _ToolStyle(self, handler)
+            self._tool_style = ToolStyle(self, handler)
         self._tool_style.handler = handler
         # through pyvista's setter: pyvista restores its own style after each click
         iren.style = self._tool_style

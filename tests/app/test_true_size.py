@@ -84,7 +84,7 @@ def test_the_embryo_grows_at_true_size(chain_window, qtbot) -> None:  # type: ig
     large, _ = _at(w, qtbot, float(len(w.chain.projects)))
     assert large.sum() > 10 * small.sum()
     w.set_chain_time(4.5)
-    mm = w.chain.mm_per_unit(w._stage_extents)
+    mm = w.chain.mm_per_unit(w.true_size.extents)
     assert w.panes["source"].scale == pytest.approx(mm[4])
     assert w.panes["target"].scale == pytest.approx(mm[5])
     assert w.panes["intermediate"].scale == pytest.approx(0.5 * (mm[4] + mm[5]))
@@ -94,7 +94,7 @@ def test_the_embryo_grows_at_true_size(chain_window, qtbot) -> None:  # type: ig
 
 
 def test_the_scale_bar_is_a_round_length_that_follows_the_zoom(chain_window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.panes import nice_length
+    from embryo_viewer.app.scale_bar import nice_length
 
     assert [nice_length(x) for x in (0.7, 1.0, 3.2, 9.99, 45.0)] == [0.5, 1.0, 2.0, 5.0, 20.0]
     w = chain_window
