@@ -198,11 +198,12 @@ def _entries(path: Path) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
             raise CacheUnusable(f"{path}: not a regular file")
         if path.stat().st_size > MAX_BYTES:
             raise CacheUnusable(f"{path}: larger than {MAX_BYTES >> 20} MB")
-        with zipfile.ZipFile(path) as zf:
-            for info in zf.infolist():
+        if not zipfile.is_zipfile(path):  # (np.load would take an .npy or a pickle too)
+            raise CacheUnusable(f"{path}: unreadable (not an .npz file)")
+        with np.load(path, allow_pickle=False) as npz:
+            for info in npz.zip.infolist():  # before any entry is read
                 if info.file_size > MAX_BYTES:
                     raise CacheUnusable(f"{path}: an entry larger than {MAX_BYTES >> 20} MB")
-        with np.load(path, allow_pickle=False) as npz:
             if "meta" not in npz.files:
                 raise CacheUnusable(f"{path}: not a morph cache (no meta entry)")
             raw = npz["meta"]

@@ -374,3 +374,11 @@ def test_a_record_made_to_break_the_reader_is_refused_not_raised(tmp_path: Path)
     _rewrite(tmp_path / "pair" / "stage19_20.morphs.npz", _pieces_shuffled)
     morphs, _, note = read_cache(project)
     assert morphs is None and "not a morph of this project" in note
+
+
+def test_an_npy_in_place_of_the_npz_is_refused(beside_project: Path) -> None:
+    project = load_project(beside_project)
+    np.save(beside(beside_project).with_suffix(""), np.zeros(3))  # writes limb.morphs.npy
+    beside(beside_project).with_suffix(".npy").replace(beside(beside_project))
+    morphs, _, note = read_cache(project)
+    assert morphs is None and "unreadable" in note
