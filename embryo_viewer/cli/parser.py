@@ -1,0 +1,119 @@
+"""The ``embryo-viewer`` parser and entry point: every command's parser comes from its
+group's module, in the order of ``--help``."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import traceback
+from collections.abc import Sequence
+from pathlib import Path
+from types import ModuleType
+
+from embryo_viewer import __version__
+from embryo_viewer.cli import app, build, evaluate, figures, models, video
+from embryo_viewer.cli.common import PROG, parent_parsers
+from embryo_viewer.errors import InputError
+
+#: the modules of the command groups, by name
+GROUPS: dict[str, ModuleType] = {
+    "app": app,
+    "build": build,
+    "evaluate": evaluate,
+    "figures": figures,
+    "models": models,
+    "video": video,
+}
+#: the commands in the order of ``--help``, with the module of their group
+ORDER = [
+    ("open", "app"),
+    ("tour", "app"),
+    ("screenshot", "figures"),
+    ("video", "video"),
+    ("morph", "build"),
+    ("precompute", "build"),
+    ("check", "build"),
+    ("evaluate", "evaluate"),
+    ("fig3", "figures"),
+    ("fig4", "figures"),
+    ("demo", "models"),
+    ("fig2", "figures"),
+    ("strip", "figures"),
+    ("fig5", "figures"),
+    ("fig6", "figures"),
+    ("demo-limb", "models"),
+    ("validate", "evaluate"),
+]
+
+
+#: the arguments that name a file written, and those that name a folder written into
+OUTPUT_FILES = ("output", "csv", "json", "markdown", "plot")
+OUTPUT_DIRS = ("out",)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The whole command line: every command of :data:`ORDER` with its options."""
+    common, building = parent_parsers()
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description="Medically valid 3D morphing of human-embryo growth (Carnegie stages 13-23).",
+        parents=[common],
+    )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    parser.set_defaults(func=app.cmd_app)
+    sub = parser.add_subparsers(
+        title="commands (none: open the app on the bundled chain of stages 13 to 23)",
+        metavar="COMMAND",
+    )
+    for command, module in ORDER:
+        getattr(GROUPS[module], "add_" + command.replace("-", "_"))(sub, common, building)
+    return parser
+
+
+def _check_outputs(args: argparse.Namespace) -> None:
+    """Every output the command names can be written (checked before any work)."""
+    from embryo_viewer.io.outputs import check_output
+
+    for name in OUTPUT_FILES + OUTPUT_DIRS:
+        value = getattr(args, name, None)
+        if isinstance(value, str) and value:
+            check_output(Path(value), folder=name in OUTPUT_DIRS)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        _check_outputs(args)
+        return int(args.func(args))
+    except InputError as exc:
+        if args.debug:
+            traceback.print_exc()
+        print(f"{PROG}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:  # the reader of our output went away (e.g. `| head`)
+        try:
+            sys.stdout = open(os.devnull, "w")  # noqa: SIM115
+        except OSError:
+            pass
+        return 0
+    except OSError as exc:  # writing an output: disk full, permissions, a name too long
+        if args.debug:
+            traceback.print_exc()
+        where = exc.filename if exc.filename else "output"
+        print(f"{PROG}: error: {where}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # a bug: say so in one line unless --debug
+        if args.debug:
+            traceback.print_exc()
+        else:
+            print(
+                f"{PROG}: internal error: {type(exc).__name__}: {exc} (run with --debug "
+                "for the traceback)",
+                file=sys.stderr,
+            )
+        return 1
