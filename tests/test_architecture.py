@@ -1,4 +1,7 @@
-"""The core is pure geometry: importing it never loads Qt, pyvista or matplotlib."""
+"""The layers hold: the core is pure geometry (never Qt, pyvista or matplotlib, never the
+layers above it), the file layer never reaches the app or the command line, the app's
+document model is Qt-free, and no module imports itself through others (no cycle),
+counting every import: at the top, inside functions and for type checking only."""
 
 from __future__ import annotations
 
@@ -7,7 +10,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-CORE = Path(__file__).resolve().parent.parent / "embryo_viewer" / "core"
+import pytest
+
+PACKAGE = Path(__file__).resolve().parent.parent / "embryo_viewer"
+CORE = PACKAGE / "core"
 FORBIDDEN = (
     "PySide6",
     "PyQt5",
@@ -54,3 +60,120 @@ def test_no_pickle_anywhere() -> None:
     for path in root.rglob("*.py"):
         text = path.read_text()
         assert "import pickle" not in text and "allow_pickle=True" not in text, path
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for path in PACKAGE.rglob("*.py"):
+        parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        out[name] = path
+    return out
+
+
+MODULES = _modules()
+
+
+def _imports(name: str) -> set[str]:
+    """The project's modules that module ``name`` imports, anywhere in it (a package's
+    own submodules and parents are not counted: importing them is how packages work)."""
+    path = MODULES[name]
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            targets = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                up = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join([*up, base] if base else up)
+            targets = [base] + [f"{base}.{a.name}" for a in node.names]
+        else:
+            continue
+        for target in targets:
+            while target and target not in MODULES:
+                target = target.rpartition(".")[0]
+            if target and target != name and not name.startswith(target + "."):
+                found.add(target)
+    return found
+
+
+GRAPH = {name: _imports(name) for name in MODULES}
+
+#: what each layer may not import (beyond the core's rule above)
+LAYERS = {
+    "embryo_viewer.core": ("embryo_viewer.",),  # but embryo_viewer.core and .errors
+    "embryo_viewer.io": ("embryo_viewer.app", "embryo_viewer.cli", "embryo_viewer.render"),
+    "embryo_viewer.validation": ("embryo_viewer.app", "embryo_viewer.cli"),
+    "embryo_viewer.models": ("embryo_viewer.app", "embryo_viewer.cli"),
+}
+ALLOWED_IN_CORE = ("embryo_viewer.core", "embryo_viewer.errors")
+#: the app's document model: no Qt, no widgets
+DOCUMENT = ("embryo_viewer.app.state", "embryo_viewer.app.edits", "embryo_viewer.app.events")
+
+
+@pytest.mark.parametrize("layer", sorted(LAYERS))
+def test_each_layer_imports_only_what_is_below_it(layer: str) -> None:
+    for name, deps in GRAPH.items():
+        if name != layer and not name.startswith(layer + "."):
+            continue
+        for dep in deps:
+            if layer == "embryo_viewer.core" and dep.startswith(ALLOWED_IN_CORE):
+                continue
+            assert not dep.startswith(LAYERS[layer]), f"{name} imports {dep}"
+
+
+def test_the_document_model_imports_no_qt_and_no_widgets() -> None:
+    qt = ("PySide6", "pyvista", "pyvistaqt", "vtk", "matplotlib")
+    for name in DOCUMENT:
+        tree = ast.parse(MODULES[name].read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                names = [node.module or ""]
+            else:
+                continue
+            for mod in names:
+                assert not mod.startswith(qt), f"{name} imports {mod}"
+        for dep in GRAPH[name]:
+            assert dep in DOCUMENT or not dep.startswith("embryo_viewer.app"), (
+                f"{name} imports {dep}"
+            )
+
+
+def _cycle() -> list[str] | None:
+    """One import cycle among the project's modules, or None."""
+    state: dict[str, int] = {}  # 1: on the current path, 2: done
+    path: list[str] = []
+
+    def visit(name: str) -> list[str] | None:
+        state[name] = 1
+        path.append(name)
+        for dep in sorted(GRAPH[name]):
+            if state.get(dep) == 1:
+                return path[path.index(dep) :] + [dep]
+            if dep not in state and (found := visit(dep)) is not None:
+                return found
+        path.pop()
+        state[name] = 2
+        return None
+
+    for name in sorted(GRAPH):
+        if name not in state and (found := visit(name)) is not None:
+            return found
+    return None
+
+
+def test_no_import_cycle() -> None:
+    cycle = _cycle()
+    assert cycle is None, "import cycle: " + " -> ".join(cycle or [])
+
+
+def test_the_cycle_check_sees_a_cycle() -> None:
+    GRAPH["embryo_viewer.core.basic"].add("embryo_viewer.core.deform")
+    try:
+        assert _cycle() is not None
+    finally:
+        GRAPH["embryo_viewer.core.basic"].discard("embryo_viewer.core.deform")

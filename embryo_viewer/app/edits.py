@@ -1,25 +1,26 @@
-"""Undoable edits of the project, as QUndoCommands on the state's stack.
+"""Undoable edits of the project: commands (:class:`~embryo_viewer.app.events.Command`)
+on the document's undo stack, without Qt.
 
 Landmarks (add, remove, rename, move), partitions (a brush stroke, a name, a
-removal) and the observed edges. Each command stores what it needs to undo
-itself; pushing one marks the fit stale.
+removal), the observed edges and the pleat setting. Each command stores the
+difference it makes (the faces and labels a stroke changed, the landmark before and
+after) and tells the document what changed through :class:`Editable`; every edit
+but the observed edges marks the fit stale.
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
-from PySide6.QtGui import QUndoCommand
 
-from embryo_viewer.io.project import Landmark
-
-if TYPE_CHECKING:
-    from embryo_viewer.app.state import AppState
+from embryo_viewer.app.events import Command
+from embryo_viewer.io.project import Landmark, Project
 
 __all__ = [
     "AddLandmark",
+    "Editable",
     "MoveLandmark",
     "PaintFaces",
     "RemoveLandmark",
@@ -31,8 +32,24 @@ __all__ = [
 ]
 
 
-class AddLandmark(QUndoCommand):
-    def __init__(self, state: AppState, landmark: Landmark, index: int | None = None) -> None:
+class Editable(Protocol):
+    """What the commands edit and whom they tell (the document,
+    :class:`~embryo_viewer.app.state.AppState`)."""
+
+    project: Project | None
+    observed_edges: np.ndarray
+
+    def landmarks_edited(self) -> None: ...
+
+    def partitions_edited(self) -> None: ...
+
+    def observed_edges_edited(self, edges: np.ndarray) -> None: ...
+
+    def mend_folds_edited(self, value: bool) -> None: ...
+
+
+class AddLandmark(Command):
+    def __init__(self, state: Editable, landmark: Landmark, index: int | None = None) -> None:
         super().__init__(f"add landmark {landmark.name}")
         self.state, self.landmark = state, landmark
         self.index = index
@@ -48,8 +65,8 @@ class AddLandmark(QUndoCommand):
         self.state.landmarks_edited()
 
 
-class RemoveLandmark(QUndoCommand):
-    def __init__(self, state: AppState, index: int) -> None:
+class RemoveLandmark(Command):
+    def __init__(self, state: Editable, index: int) -> None:
         lm = state.project.landmarks[index]  # type: ignore[union-attr]
         super().__init__(f"delete landmark {lm.name}")
         self.state, self.index, self.landmark = state, index, lm
@@ -63,8 +80,8 @@ class RemoveLandmark(QUndoCommand):
         self.state.landmarks_edited()
 
 
-class RenameLandmark(QUndoCommand):
-    def __init__(self, state: AppState, index: int, name: str) -> None:
+class RenameLandmark(Command):
+    def __init__(self, state: Editable, index: int, name: str) -> None:
         lm = state.project.landmarks[index]  # type: ignore[union-attr]
         super().__init__(f"rename landmark {lm.name} to {name}")
         self.state, self.index, self.old, self.new = state, index, lm.name, name
@@ -81,8 +98,8 @@ class RenameLandmark(QUndoCommand):
         self._set(self.old)
 
 
-class MoveLandmark(QUndoCommand):
-    def __init__(self, state: AppState, index: int, side: str, point: np.ndarray) -> None:
+class MoveLandmark(Command):
+    def __init__(self, state: Editable, index: int, side: str, point: np.ndarray) -> None:
         lm = state.project.landmarks[index]  # type: ignore[union-attr]
         old = getattr(lm, side)
         verb = "place" if old is None else "move"
@@ -104,14 +121,14 @@ class MoveLandmark(QUndoCommand):
         self._set(self.old)
 
 
-class PaintFaces(QUndoCommand):
+class PaintFaces(Command):
     """One brush, eraser or fill stroke: faces (k,) of one side, labels before and after.
 
     The stroke has already changed the labels when it is pushed; the first redo
     only announces it."""
 
     def __init__(
-        self, state: AppState, side: str, faces: np.ndarray, before: np.ndarray, after: np.ndarray
+        self, state: Editable, side: str, faces: np.ndarray, before: np.ndarray, after: np.ndarray
     ) -> None:
         super().__init__(f"paint {len(faces)} faces of the {side}")
         self.state, self.side, self.faces = state, side, faces
@@ -123,19 +140,17 @@ class PaintFaces(QUndoCommand):
 
     def redo(self) -> None:
         self._labels()[self.faces] = self.after
-        self.state.edited()
-        self.state.partitions_changed.emit()
+        self.state.partitions_edited()
 
     def undo(self) -> None:
         self._labels()[self.faces] = self.before
-        self.state.edited()
-        self.state.partitions_changed.emit()
+        self.state.partitions_edited()
 
 
-class SetPartitionName(QUndoCommand):
+class SetPartitionName(Command):
     """Name (or add, when new) partition ``pid``."""
 
-    def __init__(self, state: AppState, pid: int, name: str) -> None:
+    def __init__(self, state: Editable, pid: int, name: str) -> None:
         spec = state.project.partitions  # type: ignore[union-attr]
         self.old = spec.names.get(pid)
         text = f"name partition {pid} {name!r}" if self.old else f"add partition {name!r}"
@@ -148,8 +163,7 @@ class SetPartitionName(QUndoCommand):
             names.pop(self.pid, None)
         else:
             names[self.pid] = name
-        self.state.edited()
-        self.state.partitions_changed.emit()
+        self.state.partitions_edited()
 
     def redo(self) -> None:
         self._set(self.name)
@@ -158,10 +172,10 @@ class SetPartitionName(QUndoCommand):
         self._set(self.old)
 
 
-class RemovePartition(QUndoCommand):
+class RemovePartition(Command):
     """Unassign every face of partition ``pid`` on both sides and drop its name."""
 
-    def __init__(self, state: AppState, pid: int) -> None:
+    def __init__(self, state: Editable, pid: int) -> None:
         spec = state.project.partitions  # type: ignore[union-attr]
         super().__init__(f"remove partition {spec.name(pid)!r}")
         self.state, self.pid, self.name = state, pid, spec.names.get(pid)
@@ -172,8 +186,7 @@ class RemovePartition(QUndoCommand):
         for side, faces in self.faces.items():
             getattr(spec, side)[faces] = -1
         spec.names.pop(self.pid, None)
-        self.state.edited()
-        self.state.partitions_changed.emit()
+        self.state.partitions_edited()
 
     def undo(self) -> None:
         spec = self.state.project.partitions  # type: ignore[union-attr]
@@ -181,22 +194,18 @@ class RemovePartition(QUndoCommand):
             getattr(spec, side)[faces] = self.pid
         if self.name is not None:
             spec.names[self.pid] = self.name
-        self.state.edited()
-        self.state.partitions_changed.emit()
+        self.state.partitions_edited()
 
 
-class SetObservedEdges(QUndoCommand):
+class SetObservedEdges(Command):
     """Replace the observed edges (q, 2) of Fig. 4 (adding or removing one)."""
 
-    def __init__(self, state: AppState, edges: np.ndarray, text: str) -> None:
+    def __init__(self, state: Editable, edges: np.ndarray, text: str) -> None:
         super().__init__(text)
         self.state, self.new, self.old = state, edges, np.array(state.observed_edges)
 
     def _set(self, edges: np.ndarray) -> None:
-        self.state.observed_edges = np.array(edges, dtype=np.int64).reshape(-1, 2)
-        if self.state.project is not None:
-            self.state.project.observed_edges = np.array(self.state.observed_edges)
-        self.state.observed_edges_changed.emit()
+        self.state.observed_edges_edited(edges)
 
     def redo(self) -> None:
         self._set(self.new)
@@ -205,19 +214,17 @@ class SetObservedEdges(QUndoCommand):
         self._set(self.old)
 
 
-class SetMendFolds(QUndoCommand):
+class SetMendFolds(Command):
     """Switch the mending of pleats on or off (the project's ``"mending": {"folds": ...}``);
     the fit goes stale."""
 
-    def __init__(self, state: AppState, value: bool) -> None:
+    def __init__(self, state: Editable, value: bool) -> None:
         super().__init__("mend pleats" if value else "leave pleats")
         self.state, self.new = state, bool(value)
         self.old = state.project.mend_folds  # type: ignore[union-attr]
 
     def _set(self, value: bool) -> None:
-        self.state.project.mend_folds = value  # type: ignore[union-attr]
-        self.state.mend_folds_changed.emit(value)
-        self.state.edited()
+        self.state.mend_folds_edited(value)
 
     def redo(self) -> None:
         self._set(self.new)

@@ -244,12 +244,15 @@ class MainWindow(QMainWindow):
         self.true_size_action.toggled.connect(self.true_size.toggled)
         view.addAction(self.true_size_action)
         edit = self.menuBar().addMenu("&Edit")
-        undo = self.state.undo_stack.createUndoAction(self, "&Undo")
-        undo.setShortcut(QKeySequence.StandardKey.Undo)
-        redo = self.state.undo_stack.createRedoAction(self, "&Redo")
-        redo.setShortcut(QKeySequence.StandardKey.Redo)
-        edit.addAction(undo)
-        edit.addAction(redo)
+        self.undo_action = QAction("&Undo", self)
+        self.undo_action.setShortcut(QKeySequence.StandardKey.Undo)
+        self.undo_action.triggered.connect(self.state.undo_stack.undo)
+        self.redo_action = QAction("&Redo", self)
+        self.redo_action.setShortcut(QKeySequence.StandardKey.Redo)
+        self.redo_action.triggered.connect(self.state.undo_stack.redo)
+        edit.addAction(self.undo_action)
+        edit.addAction(self.redo_action)
+        self._show_undo()
         tools = self.addToolBar("Tools")
         tools.setObjectName("tools")
         self.tool_actions: dict[str, QAction] = {}
@@ -303,7 +306,7 @@ class MainWindow(QMainWindow):
         s.pending_changed.connect(self._show_landmarks)
         s.selection_changed.connect(self._show_landmarks)
         s.stale_changed.connect(self._on_stale)
-        s.undo_stack.indexChanged.connect(self._on_undo_index)
+        s.undo_stack.index_changed.connect(self._on_undo_index)
         self._undo_wired = True  # disconnected once, on close
         s.tool_changed.connect(self._on_tool)
         s.partitions_painted.connect(self._on_painted)
@@ -569,7 +572,7 @@ class MainWindow(QMainWindow):
 
     def _dirty(self) -> bool:
         return self.state.project is not None and (
-            not self.state.undo_stack.isClean() or self.state.dirty_recovered
+            not self.state.undo_stack.is_clean() or self.state.dirty_recovered
         )
 
     def _new_dialog(self) -> None:
@@ -629,7 +632,7 @@ class MainWindow(QMainWindow):
                 "Use Place landmarks: click the source, then the target."
             )
             return
-        saved = self.state.undo_stack.isClean() and not self.state.dirty_recovered
+        saved = self.state.undo_stack.is_clean() and not self.state.dirty_recovered
         self.worker = FitWorker(self.state.project, saved=saved)
         self.worker.progress.connect(self._on_progress)
         self.worker.finished_ok.connect(self._on_fitted)
@@ -1076,7 +1079,7 @@ class MainWindow(QMainWindow):
         return True
 
     def _saved(self, path) -> None:  # type: ignore[no-untyped-def]
-        self.state.undo_stack.setClean()
+        self.state.undo_stack.set_clean()
         self.state.dirty_recovered = False
         self.autosaves.clear()
         add_recent(path)
@@ -1091,7 +1094,7 @@ class MainWindow(QMainWindow):
             return False
         if p.path is None:
             self._save_as_dialog()
-            return self.state.undo_stack.isClean()
+            return self.state.undo_stack.is_clean()
         try:
             save_project(p)
         except (InputError, OSError) as exc:
@@ -1101,7 +1104,18 @@ class MainWindow(QMainWindow):
         return True
 
     def _on_undo_index(self, _index: int) -> None:
+        self._show_undo()
         self.autosave()
+
+    def _show_undo(self) -> None:
+        """The Undo and Redo items name the edit they take back or make again."""
+        stack = self.state.undo_stack
+        for action, verb, can, text in (
+            (self.undo_action, "&Undo", stack.can_undo(), stack.undo_text()),
+            (self.redo_action, "&Redo", stack.can_redo(), stack.redo_text()),
+        ):
+            action.setEnabled(can)
+            action.setText(f"{verb} {text}" if can else verb)
 
     def autosave(self) -> None:
         """Write the unsaved edits to this window's autosave
@@ -1275,7 +1289,7 @@ class MainWindow(QMainWindow):
         self._autosave_timer.stop()
         if getattr(self, "_undo_wired", False):  # a second close has nothing to undo
             self._undo_wired = False
-            self.state.undo_stack.indexChanged.disconnect(self._on_undo_index)
+            self.state.undo_stack.index_changed.disconnect(self._on_undo_index)
         if self.worker is not None and self.worker.isRunning():
             self.worker.cancel()
             self.worker.wait(30000)

@@ -1,29 +1,52 @@
-"""The app's state model: what is open and where the timeline is. Widgets observe it."""
+"""The app's document model: what is open, how it is edited and where the timeline is.
+
+Qt-free: its events are :class:`~embryo_viewer.app.events.Event` objects and its undo
+stack an :class:`~embryo_viewer.app.events.UndoStack`, so everything an edit does can
+be tested without a window (``tests/app/test_document.py``). The widgets observe it
+and call its methods; the tool handlers of the panes turn mouse events into its
+``place``, ``stroke``, ``move_landmark`` and ``toggle_observed_edge``.
+"""
 
 from __future__ import annotations
 
 from typing import Any
 
 import numpy as np
-from PySide6.QtCore import QObject, Signal
-from PySide6.QtGui import QUndoStack
 
+from embryo_viewer.app.edits import (
+    AddLandmark,
+    MoveLandmark,
+    PaintFaces,
+    RemoveLandmark,
+    RemovePartition,
+    RenameLandmark,
+    SetMendFolds,
+    SetObservedEdges,
+    SetPartitionName,
+)
+from embryo_viewer.app.events import Event, UndoStack
+from embryo_viewer.core.closest import closest_points
+from embryo_viewer.core.criterion import vertex_flags, vertex_rates
 from embryo_viewer.core.morph import METHODS
-from embryo_viewer.io.project import Project
+from embryo_viewer.core.partitioned import PartitionSpec
+from embryo_viewer.core.select import brush_faces, fill_faces
+from embryo_viewer.io.project import Landmark, Project
 
-__all__ = ["TOOLS", "AppState"]
+__all__ = ["COLOURS", "TOOLS", "AppState"]
 
 #: the mouse tools: camera only, landmark pairs, landmark dragging, partition
 #: brush / eraser / fill, observed-edge picking
 TOOLS = ("navigate", "place", "move", "paint", "erase", "fill", "edges")
 #: the label of faces that belong to no partition (the eraser's)
 UNASSIGNED = -1
+#: how the intermediate pane is coloured
+COLOURS = ("plain", "change rate", "non-monotone edges")
 
 
-class AppState(QObject):
+class AppState:
     """Project, built morphs, time t in [0, 1] and the method shown.
 
-    Signals:
+    Events (each an :class:`~embryo_viewer.app.events.Event`):
         project_changed(): a project was opened (morphs are not built yet).
         morphs_changed(): the morphs were (re)built, or cleared.
         t_changed(float): the time moved.
@@ -35,24 +58,36 @@ class AppState(QObject):
         observed_edges_changed(): the Fig. 4 edges changed.
         mend_folds_changed(bool): the morphs are to mend pleats too (or not).
         tool_changed(str): one of :data:`TOOLS`.
+        pending_changed(): a placed source point waits for its target, or no longer.
+        selection_changed(): the landmarks selected in the table changed.
+        compare_changed(bool): linear W(t) shown beside the method's (or no longer).
+        strip_changed(bool): the strip of four times shown instead of the three panes.
+        colour_changed(str): one of :data:`COLOURS`.
+
+    The view state (``compare``, ``strip``, ``colour``) is not part of the project and
+    not undoable; compare mode and the strip exclude each other.
     """
 
-    project_changed = Signal()
-    morphs_changed = Signal()
-    t_changed = Signal(float)
-    method_changed = Signal(str)
-    stale_changed = Signal(bool)
-    landmarks_changed = Signal()
-    pending_changed = Signal()
-    partitions_changed = Signal()
-    partitions_painted = Signal(str)
-    observed_edges_changed = Signal()
-    mend_folds_changed = Signal(bool)
-    tool_changed = Signal(str)
-    selection_changed = Signal()
-
     def __init__(self) -> None:
-        super().__init__()
+        self.project_changed = Event()
+        self.morphs_changed = Event()
+        self.t_changed = Event()
+        self.method_changed = Event()
+        self.stale_changed = Event()
+        self.landmarks_changed = Event()
+        self.pending_changed = Event()
+        self.partitions_changed = Event()
+        self.partitions_painted = Event()
+        self.observed_edges_changed = Event()
+        self.mend_folds_changed = Event()
+        self.tool_changed = Event()
+        self.selection_changed = Event()
+        self.compare_changed = Event()
+        self.strip_changed = Event()
+        self.colour_changed = Event()
+        self.compare = False
+        self.strip = False
+        self.colour = COLOURS[0]
         self.project: Project | None = None
         self.morphs: dict[str, Any] = {}
         #: (Proxy, {method: morph of its vertices}) for a source above PROXY_ABOVE faces
@@ -61,7 +96,7 @@ class AppState(QObject):
         self.method = "proposed"
         self.stale = False
         self.observed_edges = np.zeros((0, 2), dtype=np.int64)
-        self.undo_stack = QUndoStack(self)
+        self.undo_stack = UndoStack()
         self.pending_source: np.ndarray | None = None  # a placed source point awaiting its target
         self.tool = "navigate"
         self.selected: list[int] = []  # landmark indices selected in the table
@@ -86,8 +121,6 @@ class AppState(QObject):
 
     def set_mend_folds(self, value: bool) -> None:
         """Mend the pleats when the morphs are next built (slower), or not; undoable."""
-        from embryo_viewer.app.edits import SetMendFolds
-
         if self.project is not None and bool(value) != self.project.mend_folds:
             self.undo_stack.push(SetMendFolds(self, value))
 
@@ -96,11 +129,28 @@ class AppState(QObject):
         self.stale = True
         self.stale_changed.emit(True)
 
+    def partitions_edited(self) -> None:
+        """Called by the undo commands after they change labels or partition names."""
+        self.edited()
+        self.partitions_changed.emit()
+
+    def observed_edges_edited(self, edges: np.ndarray) -> None:
+        """Called by the undo commands with the new Fig. 4 edges (q, 2)."""
+        self.observed_edges = np.array(edges, dtype=np.int64).reshape(-1, 2)
+        if self.project is not None:
+            self.project.observed_edges = np.array(self.observed_edges)
+        self.observed_edges_changed.emit()
+
+    def mend_folds_edited(self, value: bool) -> None:
+        """Called by the undo commands when the pleat setting changes."""
+        assert self.project is not None
+        self.project.mend_folds = value
+        self.mend_folds_changed.emit(value)
+        self.edited()
+
     # ------------------------------------------------------------------ partitions
     def ensure_partitions(self):  # type: ignore[no-untyped-def]
         """The project's partitions, created as one partition per side when it has none."""
-        from embryo_viewer.core.partitioned import PartitionSpec
-
         assert self.project is not None
         if self.project.partitions is None:
             p = self.project
@@ -129,8 +179,6 @@ class AppState(QObject):
         of the clicked face's label. Labels change live; the whole stroke (press to
         release) becomes one undo step.
         """
-        from embryo_viewer.core.select import brush_faces, fill_faces
-
         if self.project is None or self.tool not in ("paint", "erase", "fill"):
             return
         spec = self.ensure_partitions()
@@ -157,8 +205,6 @@ class AppState(QObject):
     def end_stroke(self) -> None:
         """Make the stroke in progress (if any) its undo step now: a save in the middle
         of a stroke saves what is painted, and the edit is on the undo stack."""
-        from embryo_viewer.app.edits import PaintFaces
-
         if self._stroke is None or self.project is None or self.project.partitions is None:
             self._stroke = None
             return
@@ -172,8 +218,6 @@ class AppState(QObject):
             )
 
     def add_partition(self, name: str | None = None) -> int:
-        from embryo_viewer.app.edits import SetPartitionName
-
         self.ensure_partitions()
         pid = max([*self.partition_ids(), -1]) + 1
         self.undo_stack.push(SetPartitionName(self, pid, name or f"partition {pid}"))
@@ -181,24 +225,18 @@ class AppState(QObject):
         return pid
 
     def rename_partition(self, pid: int, name: str) -> None:
-        from embryo_viewer.app.edits import SetPartitionName
-
         spec = self.ensure_partitions()
         if name and name != spec.names.get(pid):
             self.undo_stack.push(SetPartitionName(self, pid, name))
 
     def remove_partition(self, pid: int) -> None:
         """Unassign the faces of partition ``pid`` on both sides and forget its name."""
-        from embryo_viewer.app.edits import RemovePartition
-
         self.ensure_partitions()
         self.undo_stack.push(RemovePartition(self, pid))
 
     # ------------------------------------------------------------------ observed edges
     def toggle_observed_edge(self, i: int, j: int) -> None:
         """Add the source edge (i, j) to the Fig. 4 edges, or remove it when present."""
-        from embryo_viewer.app.edits import SetObservedEdges
-
         pair = (min(i, j), max(i, j))
         cur = [tuple(sorted(map(int, e))) for e in self.observed_edges]
         new = [e for e in cur if e != pair] if pair in cur else [*cur, pair]
@@ -212,9 +250,6 @@ class AppState(QObject):
 
     def move_landmark(self, index: int, side: str, point: np.ndarray) -> None:
         """Move one side of landmark ``index`` to ``point`` (snapped to that surface)."""
-        from embryo_viewer.app.edits import MoveLandmark
-        from embryo_viewer.core.closest import closest_points
-
         mesh = self.mesh(side)
         snapped = closest_points(mesh.V, mesh.F, np.asarray(point, dtype=np.float64)[None])[0][0]
         self.undo_stack.push(MoveLandmark(self, index, side, snapped))
@@ -262,10 +297,6 @@ class AppState(QObject):
         Otherwise a source point waits for its target point; the pair becomes one
         landmark (one undo step). A target click with no source point waiting is ignored.
         """
-        from embryo_viewer.app.edits import AddLandmark
-        from embryo_viewer.core.closest import closest_points
-        from embryo_viewer.io.project import Landmark
-
         if self.project is None:
             return
         mesh = self.project.source if side == "source" else self.project.target
@@ -274,8 +305,6 @@ class AppState(QObject):
         if len(self.selected) == 1 and self.pending_source is None:
             k = self.selected[0]
             if k < len(lms) and getattr(lms[k], side) is None:  # pair an unpaired landmark
-                from embryo_viewer.app.edits import MoveLandmark
-
                 self.undo_stack.push(MoveLandmark(self, k, side, point))
                 return
         if side == "source":
@@ -290,13 +319,9 @@ class AppState(QObject):
             self.undo_stack.push(AddLandmark(self, lm))
 
     def remove_landmark(self, index: int) -> None:
-        from embryo_viewer.app.edits import RemoveLandmark
-
         self.undo_stack.push(RemoveLandmark(self, index))
 
     def rename_landmark(self, index: int, name: str) -> None:
-        from embryo_viewer.app.edits import RenameLandmark
-
         if self.project is None or not name or name in self.project.landmark_names:
             return
         self.undo_stack.push(RenameLandmark(self, index, name))
@@ -337,6 +362,62 @@ class AppState(QObject):
         if method != self.method:
             self.method = method
             self.method_changed.emit(method)
+
+    # ------------------------------------------------------------------ view state
+    def set_compare(self, on: bool) -> None:
+        """Compare mode: the source pane shows linear W(t) (tools off, strip off)."""
+        on = bool(on)
+        if on == self.compare:
+            return
+        if on:
+            self.set_tool("navigate")
+            self.set_strip(False)
+        self.compare = on
+        self.compare_changed.emit(on)
+
+    def set_strip(self, on: bool) -> None:
+        """The strip of four panes at fixed times (tools off, compare mode off)."""
+        on = bool(on)
+        if on == self.strip:
+            return
+        if on:
+            self.set_tool("navigate")
+            self.set_compare(False)
+        self.strip = on
+        self.strip_changed.emit(on)
+
+    def set_colour(self, colour: str) -> None:
+        if colour not in COLOURS:
+            raise ValueError(f"unknown colouring {colour!r}")
+        if colour != self.colour:
+            self.colour = colour
+            self.colour_changed.emit(colour)
+
+    def shown_method(self) -> str:
+        """The method of the intermediate pane: the chosen one, and in compare mode
+        (against linear) proposed when linear is chosen."""
+        if self.compare and self.method == "linear":
+            return "proposed"
+        return self.method
+
+    def vertex_rates(self, method: str) -> np.ndarray:
+        """(n,) per-vertex change rate of ``method``'s W(t) at the current t, over 1/100
+        of t (:func:`~embryo_viewer.core.criterion.vertex_rates`)."""
+        assert self.project is not None
+        t0 = min(self.t, 0.99)
+        morph = self.morphs[method]
+        return vertex_rates(
+            morph.evaluate(t0), morph.evaluate(t0 + 0.01), self.project.source.edges
+        )
+
+    def non_monotone(self, method: str, steps: int = 50) -> tuple[np.ndarray, int, int]:
+        """(n,) bool: the vertices on an edge whose length is not monotone under
+        ``method``'s W(t) (``steps`` steps); and how many edges of how many are not."""
+        p = self.project
+        assert p is not None
+        crit = self.morphs[method].evaluate_criterion(p.source.edges, steps=steps)
+        flags = vertex_flags(~crit.monotone, p.source.edges, p.source.n_vertices)
+        return flags, crit.non_monotone_edges, crit.edges
 
     def proxy_positions(self, method: str | None = None) -> np.ndarray | None:
         """(k, 3) the stand-in's positions at the current t (None without one)."""

@@ -7,24 +7,29 @@ A press on the surface starts a stroke (``handler("press", point, face)``, then
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 import vtk
 
-if TYPE_CHECKING:
-    from embryo_viewer.app.panes import MeshPane
-
-__all__ = ["MouseHandler", "ToolStyle"]
+__all__ = ["MouseHandler", "Pickable", "ToolStyle"]
 
 #: handler(kind, point (3,), face) with kind "press", "move" or "release"
 MouseHandler = Callable[[str, np.ndarray, int], None]
 
 
+class Pickable(Protocol):
+    """What the style needs of its pane (:class:`~embryo_viewer.app.panes.MeshPane`)."""
+
+    def pick(self, x: int, y: int) -> tuple[np.ndarray, int] | None:
+        """The surface point (3,) and face under the display position, if any."""
+        ...
+
+
 class ToolStyle(vtk.vtkInteractorStyleTrackballCamera):
     """Trackball camera, except that a left drag that starts on the mesh goes to a tool."""
 
-    def __init__(self, pane: MeshPane, handler: MouseHandler) -> None:
+    def __init__(self, pane: Pickable, handler: MouseHandler) -> None:
         super().__init__()
         self.pane, self.handler = pane, handler
         self.stroke = False

@@ -19,6 +19,7 @@ __all__ = [
     "Mesh",
     "MeshReport",
     "VertexNormals",
+    "face_adjacency",
     "unique_edges",
     "vertex_normals",
     "vertices_around",
@@ -249,8 +250,6 @@ class Mesh:
     @cached_property
     def face_neighbours(self):  # type: ignore[no-untyped-def]
         """(m, m) symmetric sparse CSR adjacency of faces that share an edge."""
-        from embryo_viewer.core.partitions import face_adjacency
-
         a = face_adjacency(self.F)
         return (a + a.T).tocsr()
 
@@ -331,3 +330,18 @@ def _edge_pieces(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         (np.ones(len(local)), (local[:, 0], local[:, 1])), shape=(len(verts), len(verts))
     )
     return verts, connected_components(graph, directed=False)[1]
+
+
+def face_adjacency(F: np.ndarray):  # type: ignore[no-untyped-def]
+    """(m, m) sparse COO adjacency of faces that share an edge (each pair once)."""
+    from scipy.sparse import coo_matrix
+
+    m = len(F)
+    e = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    e.sort(axis=1)
+    face = np.tile(np.arange(m), 3)
+    order = np.lexsort((e[:, 1], e[:, 0]))
+    e, face = e[order], face[order]
+    same = np.all(e[1:] == e[:-1], axis=1)
+    a, b = face[:-1][same], face[1:][same]
+    return coo_matrix((np.ones(len(a)), (a, b)), shape=(m, m))

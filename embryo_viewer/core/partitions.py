@@ -16,7 +16,6 @@ from embryo_viewer.core.mesh import Mesh, _edge_pieces, _edges_counted
 
 __all__ = [
     "PartitionTopology",
-    "face_adjacency",
     "partition_topology",
     "smooth_junctions",
     "submesh",
@@ -31,19 +30,6 @@ def submesh(mesh: Mesh, faces: np.ndarray, name: str | None = None) -> tuple[Mes
     F = mesh.F[faces]
     used, inverse = np.unique(F, return_inverse=True)
     return Mesh(mesh.V[used], inverse.reshape(-1, 3), name=name or mesh.name), used
-
-
-def face_adjacency(F: np.ndarray) -> coo_matrix:
-    """(m, m) sparse adjacency of faces that share an edge."""
-    m = len(F)
-    e = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
-    e.sort(axis=1)
-    face = np.tile(np.arange(m), 3)
-    order = np.lexsort((e[:, 1], e[:, 0]))
-    e, face = e[order], face[order]
-    same = np.all(e[1:] == e[:-1], axis=1)
-    a, b = face[:-1][same], face[1:][same]
-    return coo_matrix((np.ones(len(a)), (a, b)), shape=(m, m))
 
 
 @dataclass(frozen=True)

@@ -75,7 +75,7 @@ def test_saving_in_the_middle_of_a_brush_stroke(qtbot, project: Path) -> None:  
     s.stroke("release", "source", mesh.V[mesh.F[40]].mean(axis=0), 40)
     back = load_project(project)
     assert back.partitions is not None and back.partitions.source[10] == pid
-    assert w.state.undo_stack.isClean()
+    assert w.state.undo_stack.is_clean()
     w.close()
 
 

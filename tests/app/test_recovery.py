@@ -45,7 +45,7 @@ def _edited(qtbot, path: Path, kind: str):  # type: ignore[no-untyped-def]
     EDITS[kind](state)
     after = snapshot(state.project)
     assert after != before, f"{kind} changed nothing"
-    assert not state.undo_stack.isClean()
+    assert not state.undo_stack.is_clean()
     return state.project, after
 
 
