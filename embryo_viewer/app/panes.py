@@ -32,6 +32,7 @@ UPPER_EDGE = 7
 #: smooth shading from the mesh's own "Normals" (kept up to date by update_points)
 SHADING = {"smooth_shading": False, "interpolation": "gouraud"}
 
+
 def _shaded_surface(V: np.ndarray, F: np.ndarray) -> tuple[pv.PolyData, VertexNormals]:
     """The surface (V (n, 3), F (m, 3) int64) to show, with its "Normals" for the
     shading, and the normals' evaluator to keep them up to date as it moves."""

@@ -9,16 +9,26 @@ camera; the intermediate pane has a millimetre scale bar and the stage label.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from collections.abc import Callable
+from typing import Protocol
 
 import numpy as np
+from PySide6.QtGui import QAction
 
-if TYPE_CHECKING:
-    from embryo_viewer.app.main_window import MainWindow
-    from embryo_viewer.io.chain import Chain
-    from embryo_viewer.io.project import Project
+from embryo_viewer.app.panes import MeshPane
+from embryo_viewer.app.state import AppState
+from embryo_viewer.io.chain import Chain
+from embryo_viewer.io.project import Project
 
 __all__ = ["TrueSize"]
+
+
+class Chains(Protocol):
+    """What the mode reads of the chain open (:class:`~embryo_viewer.app.chain_mode.ChainMode`)."""
+
+    chain: Chain | None
+    index: int
+    pairs: dict[int, tuple[Project, dict]]
 
 
 class TrueSize:
@@ -29,14 +39,33 @@ class TrueSize:
             pairs is read (None before).
     """
 
-    def __init__(self, window: MainWindow) -> None:
-        self.window = window
+    def __init__(
+        self,
+        action: QAction,
+        panes: dict[str, MeshPane],
+        state: AppState,
+        reset_view: Callable[[], None],
+        refresh: Callable[[], None],
+    ) -> None:
+        """``action``: *View → True size*; ``reset_view`` frames the panes one by one
+        (the mode off); ``refresh`` redraws the landmarks and labels, which the mode
+        changes. ``chains`` is set once the chain mode exists."""
+        self.action, self.panes, self.state = action, panes, state
+        self.reset_view, self.refresh = reset_view, refresh
+        self.chains: Chains | None = None
         self.extents: list[float | None] = []
+        action.setEnabled(False)
+        action.toggled.connect(self.toggled)
 
     def start(self, chain: Chain) -> None:
         """A chain opened: its stages' extents to come, the mode available."""
         self.extents = [None] * len(chain.stages)
-        self.window.true_size_action.setEnabled(True)
+        self.action.setEnabled(True)
+
+    def stop(self) -> None:
+        """The chain closed: back to per-pane framing, the mode unavailable."""
+        self.action.setChecked(False)
+        self.action.setEnabled(False)
 
     def pair_read(self, k: int, project: Project) -> None:
         """Pair ``k`` read: the extents of its two stages."""
@@ -46,18 +75,16 @@ class TrueSize:
     @property
     def on(self) -> bool:
         """The chain shown at true size."""
-        w = self.window
-        return w.chain is not None and w.true_size_action.isChecked()
+        return self.chains is not None and self.chains.chain is not None and self.action.isChecked()
 
     def scales(self) -> tuple[float, float, float]:
         """Source, intermediate and target panes' scales, mm per model unit under true
         size (1 otherwise): the pair's stages' and, in between, as the label's CRL."""
-        w = self.window
-        if not self.on or w.chain_index < 0:
+        c = self.chains
+        if c is None or c.chain is None or not self.on or c.index < 0:
             return 1.0, 1.0, 1.0
-        assert w.chain is not None
-        mm = w.chain.mm_per_unit(self.extents)
-        k, t = w.chain_index, w.state.t
+        mm = c.chain.mm_per_unit(self.extents)
+        k, t = c.index, self.state.t
         a, b = mm[k], mm[k + 1]
         if a is None or b is None:
             return 1.0, 1.0, 1.0
@@ -65,19 +92,18 @@ class TrueSize:
 
     def apply(self) -> None:
         """The panes drawn at their scales (the source pane shows W(t) in compare mode)."""
-        w = self.window
         a, mid, b = self.scales()
-        w.panes["source"].set_scale(mid if w.compare_box.isChecked() else a)
-        w.panes["intermediate"].set_scale(mid)
-        w.panes["target"].set_scale(b)
+        self.panes["source"].set_scale(mid if self.state.compare else a)
+        self.panes["intermediate"].set_scale(mid)
+        self.panes["target"].set_scale(b)
 
     def frame(self) -> None:
         """Every pane looks at the whole chain along the current direction."""
-        w = self.window
-        assert w.chain is not None
-        mm = w.chain.mm_per_unit(self.extents)
+        c = self.chains
+        assert c is not None and c.chain is not None
+        mm = c.chain.mm_per_unit(self.extents)
         boxes = []
-        for k, (p, _) in w.chain_pairs.items():
+        for k, (p, _) in c.pairs.items():
             for mesh, scale in ((p.source, mm[k]), (p.target, mm[k + 1])):
                 if scale is not None:
                     boxes.append(mesh.V.min(axis=0) * scale)
@@ -86,20 +112,19 @@ class TrueSize:
             return
         lo, hi = np.min(boxes, axis=0), np.max(boxes, axis=0)
         bounds = (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
-        for pane in w.panes.values():
+        for pane in self.panes.values():
             pane.plotter.reset_camera(bounds=bounds, render=False)
             pane.request_render()
 
     def toggled(self, on: bool) -> None:
         """The mode turned on (scale bar, scales, one camera) or off (per-pane framing)."""
-        w = self.window
-        w.panes["intermediate"].show_scale_bar("mm" if on and w.chain else None)
+        chain = None if self.chains is None else self.chains.chain
+        self.panes["intermediate"].show_scale_bar("mm" if on and chain else None)
         self.apply()
-        if on and w.chain is not None:
+        if on and chain is not None:
             self.frame()
         else:
-            for pane in w.panes.values():
+            for pane in self.panes.values():
                 pane.set_caption(None)
-            w.reset_view()
-        w._show_landmarks()
-        w._refresh_labels()
+            self.reset_view()
+        self.refresh()

@@ -63,10 +63,11 @@ def test_open_and_recent_dispatch_chains_and_projects(window, monkeypatch) -> No
     from embryo_viewer.app.recent import add_recent
 
     opened = []
-    monkeypatch.setattr(window, "open_chain", lambda p: opened.append(("chain", p)) or True)
-    monkeypatch.setattr(window, "open_project", lambda p: opened.append(("project", p)) or True)
+    files = window.files
+    monkeypatch.setattr(files, "open_chain", lambda p: opened.append(("chain", p)) or True)
+    monkeypatch.setattr(files, "open_project", lambda p: opened.append(("project", p)) or True)
     add_recent(CHAIN)
-    window._fill_recent()
+    window.files.fill_recent(window.recent_menu)
     window.recent_menu.actions()[0].trigger()  # the chain from Open recent
     window.open_path("x.evp.json")
     assert [k for k, _ in opened] == ["chain", "project"]

@@ -171,7 +171,7 @@ def test_sigkill_after_an_edit_and_the_restart_offers_exactly_it(
     monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Yes)
     w = _window(qtbot, demo)
     assert snapshot(w.state.project) == expected
-    assert w._dirty()
+    assert w.files.dirty()
     monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Discard)
     w.close()
     assert orphans() == []

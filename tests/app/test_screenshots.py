@@ -42,10 +42,9 @@ def test_screenshot_matches_the_baseline(case: str, tmp_path: Path) -> None:
     out = tmp_path / f"{case}.png"
     assert main(["screenshot", str(ROOT / args[0]), *args[1:], "-o", str(out)]) == 0
     ref = BASELINE / f"{case}.png"
-    if os.environ.get("EMBRYO_VIEWER_REFRESH_BASELINES") == "1" or not ref.exists():
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"no baseline {ref.name}; refresh the baselines and commit them")
+    if os.environ.get("EMBRYO_VIEWER_REFRESH_BASELINES") == "1":
         shutil.copy(out, ref)
-        pytest.skip(f"baseline {ref.name} written")
+        pytest.skip(f"baseline {ref.name} written: look at it before committing it")
+    assert ref.exists(), f"no baseline {ref.name}: refresh the baselines (see above) and commit"
     error = pv.compare_images(pv.read(str(out)), pv.read(str(ref)))
     assert error < THRESHOLD, f"{case}: differs from its baseline by {error:.2f}"

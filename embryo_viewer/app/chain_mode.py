@@ -1,0 +1,149 @@
+"""Chain mode: one timeline across the stages of a chain (``*.evc.json``).
+
+The pairs are fitted (or read from their saved builds) in turn in a worker thread and
+become scrubbable as they are ready. The slider runs over the chain's time T in
+[0, number of pairs]; T = k + t shows pair k at its time t.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+
+from embryo_viewer.app.fit_control import FitControl
+from embryo_viewer.app.state import AppState
+from embryo_viewer.app.status import StatusArea
+from embryo_viewer.app.timeline_bar import SLIDER_STEPS, TimelineBar
+from embryo_viewer.app.true_size import TrueSize
+from embryo_viewer.app.worker import ChainWorker
+from embryo_viewer.io.chain import Chain, load_chain
+from embryo_viewer.io.project import Project
+
+__all__ = ["ChainMode"]
+
+
+class ChainMode:
+    """The chain open in the window, if any.
+
+    Attributes:
+        chain: the chain (None: a single project is open).
+        pairs: the pairs read so far, by index: (project, morphs by method).
+        index: the pair shown (-1 before the first is ready).
+        worker: the thread reading the pairs.
+        keep_camera: the pair shown is the next of a chain: the panes keep their view
+            direction (read by the window while it shows the new meshes).
+        moved: called when the time shown may have changed (a pair became ready).
+    """
+
+    def __init__(
+        self,
+        state: AppState,
+        status: StatusArea,
+        timeline: TimelineBar,
+        fits: FitControl,
+        true_size: TrueSize,
+        moved: Callable[[], None],
+    ) -> None:
+        self.state, self.status, self.timeline = state, status, timeline
+        self.fits, self.true_size, self.moved = fits, true_size, moved
+        self.chain: Chain | None = None
+        self.pairs: dict[int, tuple[Project, dict]] = {}
+        self.index = -1
+        self.worker: ChainWorker | None = None
+        self.keep_camera = False
+
+    def open(self, path: str | os.PathLike[str]) -> Chain:
+        """Read the chain at ``path`` (InputError when it is wrong) and start reading
+        its pairs."""
+        chain = load_chain(path)
+        self.leave()
+        self.chain = chain
+        self.pairs = {}
+        self.index = -1
+        self.true_size.start(chain)
+        self.timeline.set_slider_quietly(0, round(chain.span * SLIDER_STEPS))
+        self.timeline.ruler.set_ticks([str(s.stage) for s in chain.stages])
+        self.timeline.ruler.show()
+        self.timeline.stage_label.setText(chain.label(0.0) + " — fitting the pairs…")
+        self.worker = ChainWorker(chain)
+        self.worker.progress.connect(self._on_progress)
+        self.worker.pair_ready.connect(self._on_pair_ready)
+        self.worker.failed.connect(self.fits.failed)
+        self.worker.note.connect(self.fits.noted)
+        self.worker.finished.connect(self.status.idle)
+        self.status.busy(len(chain.projects))
+        self.worker.start()
+        return chain
+
+    def leave(self) -> None:
+        """Back to a single project: the chain's reading stopped, its ruler hidden."""
+        if self.worker is not None and self.worker.isRunning():
+            self.worker.cancel()
+            self.worker.wait(60_000)
+        self.worker = None
+        if self.chain is not None:
+            self.chain = None
+            self.pairs = {}
+            self.true_size.stop()
+            self.timeline.ruler.hide()
+            self.timeline.set_slider_quietly(self.timeline.slider.value(), SLIDER_STEPS)
+
+    def cancel(self) -> None:
+        if self.worker is not None:
+            self.worker.cancel()
+
+    def _on_progress(self, done: int, total: int, what: str) -> None:
+        self.status.step(done, total)
+        if done < total:
+            self.status.say(f"Fitting the chain: {what} ({done + 1}/{total})")
+        else:
+            self.status.say("Every pair of the chain is fitted", 10000)
+
+    def _on_pair_ready(self, k: int, project: Project, morphs: dict) -> None:
+        self.pairs[k] = (project, morphs)
+        self.true_size.pair_read(k, project)
+        if self.index < 0 or k == self.index:
+            self.show_pair(k)
+        elif self.true_size.on:
+            self.true_size.frame()  # the chain's frame grows with the pairs read
+        self.moved()
+
+    def show_pair(self, k: int) -> None:
+        """Show pair ``k`` of the chain (its meshes and its fitted morphs)."""
+        project, morphs = self.pairs[k]
+        first = self.index < 0
+        self.index = k
+        self.keep_camera = not first
+        self.state.set_project(project)
+        self.state.set_morphs(morphs)
+        self.keep_camera = False
+
+    def time(self) -> float:
+        """The chain's time T in [0, number of pairs] (the pair shown plus its t)."""
+        return max(self.index, 0) + self.state.t
+
+    def set_time(self, T: float) -> None:
+        """Move the chain's timeline to T (switching pairs when one is ready)."""
+        assert self.chain is not None
+        k, t = self.chain.locate(T)
+        if k != self.index:
+            if k not in self.pairs:
+                stages = self.chain.stages
+                self.status.say(
+                    f"Stages {stages[k].stage} → {stages[k + 1].stage} are still being fitted",
+                    3000,
+                )
+                self.moved()  # the slider goes back to where the view is
+                return
+            self.show_pair(k)
+        if t != self.state.t:
+            self.state.set_t(t)
+        else:
+            self.moved()
+
+    def step(self, dt: float) -> None:
+        """Play on by ``dt`` of chain time, as far as pairs are ready, looping."""
+        assert self.chain is not None
+        T = self.time() + dt
+        ready = max(self.pairs, default=0) + 1
+        self.set_time(T if T <= min(self.chain.span, ready) else 0.0)
