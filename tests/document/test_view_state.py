@@ -45,7 +45,7 @@ def test_only_known_colourings() -> None:
 def test_the_view_is_across_the_thinnest_direction_the_longest_upright() -> None:
     rng = np.random.default_rng(0)
     body = rng.normal(size=(4000, 3)) * [1.0, 5.0, 0.3]  # long along y, thin along z
-    view, up = common_view([body, body + 10.0])
+    view, up = common_view([body, 1.2 * body])
     assert abs(view[2]) > 0.99 and up[1] > 0.99
     bigger = 2.0 * body + 10.0
     cams = framing([body, bigger])
