@@ -40,8 +40,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from embryo_viewer.app.main_window import MainWindow  # noqa: E402
-from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine  # noqa: E402
-from embryo_viewer.core.mesh import vertex_normals  # noqa: E402
+from embryo_viewer.core.geometry.mesh import vertex_normals  # noqa: E402
+from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine  # noqa: E402
 from embryo_viewer.io.meshes import write_ply  # noqa: E402
 
 STEPS = 200

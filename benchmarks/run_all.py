@@ -21,9 +21,9 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from embryo_viewer.core.criterion import evaluate_trajectory  # noqa: E402
-from embryo_viewer.core.fit import fit_landmarks  # noqa: E402
-from embryo_viewer.core.morph import Morph  # noqa: E402
+from embryo_viewer.core.evaluate.criterion import evaluate_trajectory  # noqa: E402
+from embryo_viewer.core.morph.morphs import Morph  # noqa: E402
+from embryo_viewer.core.warp.fit import fit_landmarks  # noqa: E402
 from embryo_viewer.models.limb_demo import true_warp  # noqa: E402
 
 
@@ -130,7 +130,7 @@ def tube_mesh(rings: int, segments: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def bench_criterion() -> list[str]:
-    from embryo_viewer.core.mesh import unique_edges
+    from embryo_viewer.core.geometry.mesh import unique_edges
 
     V, F = tube_mesh(1000, 100)  # 100k vertices, 300k edges
     edges = unique_edges(F)
@@ -164,8 +164,8 @@ def dome_mesh(n_side: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def bench_harmonic() -> list[str]:
-    from embryo_viewer.core.harmonic import DiskMap
-    from embryo_viewer.core.mesh import Mesh
+    from embryo_viewer.core.correspond.harmonic import DiskMap
+    from embryo_viewer.core.geometry.mesh import Mesh
 
     V, F = dome_mesh(224)  # 50,176 vertices
     mesh = Mesh(V, F)
@@ -191,10 +191,10 @@ def bench_harmonic() -> list[str]:
 
 
 def bench_whole_embryo() -> list[str]:
-    from embryo_viewer.core.mesh import Mesh
-    from embryo_viewer.core.morph import build_morphs
-    from embryo_viewer.core.parallel import workers
-    from embryo_viewer.core.partitioned import PartitionSpec
+    from embryo_viewer.core.geometry.mesh import Mesh
+    from embryo_viewer.core.morph.morphs import build_morphs
+    from embryo_viewer.core.morph.parallel import workers
+    from embryo_viewer.core.morph.partitioned import PartitionSpec
     from embryo_viewer.io.project import load_project
     from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage
 

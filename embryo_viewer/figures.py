@@ -15,9 +15,9 @@ from matplotlib.axes import Axes
 from matplotlib.collections import PolyCollection
 from matplotlib.figure import Figure
 
-from embryo_viewer.core.criterion import edge_lengths, edge_rates
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.morph import Morph
+from embryo_viewer.core.evaluate.criterion import edge_lengths, edge_rates
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.morphs import Morph
 from embryo_viewer.io.atomic import atomic_write_bytes
 
 __all__ = [
@@ -222,7 +222,7 @@ def fig3_case(angle_deg: float = 90.0) -> tuple[Mesh, Mesh, dict[str, Morph]]:
     The target is the source rotated by ``angle_deg`` about the slab's normal
     and moved aside. The 8 corners are the landmarks.
     """
-    from embryo_viewer.core.morph import build_morphs
+    from embryo_viewer.core.morph.morphs import build_morphs
 
     x = np.array([-1.0, 1.0])
     y = np.array([-0.5, 0.5])
@@ -305,7 +305,7 @@ def load_series_distances(series_dir: str | os.PathLike[str]) -> dict[int, dict[
     import json
     from pathlib import Path
 
-    from embryo_viewer.core.geodesic import feature_distances
+    from embryo_viewer.core.geometry.geodesic import feature_distances
     from embryo_viewer.errors import InputError
     from embryo_viewer.io.meshes import read_mesh
 

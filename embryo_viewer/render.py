@@ -11,7 +11,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.geometry.mesh import Mesh
 
 __all__ = ["SKIN_RGB", "render_strip"]
 

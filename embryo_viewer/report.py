@@ -13,8 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from embryo_viewer.core.closest import barycentric, closest_points
-from embryo_viewer.core.quality import morph_quality
+from embryo_viewer.core.evaluate.quality import morph_quality
+from embryo_viewer.core.geometry.closest import barycentric, closest_points
 
 __all__ = ["evaluate_report", "finite", "landmark_residual_rms", "quality_report"]
 
@@ -36,7 +36,7 @@ def landmark_residual_rms(project: Any, morph: Any) -> float:
 
 def quality_report(source: Any, target: Any, morph: Any, steps: int) -> dict[str, Any]:
     """Where W(1) lies, how it covers the target, and the triangles on the way
-    (:func:`embryo_viewer.core.quality.morph_quality`)."""
+    (:func:`embryo_viewer.core.evaluate.quality.morph_quality`)."""
     return asdict(morph_quality(source, target, morph.evaluate, steps))
 
 

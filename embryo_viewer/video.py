@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from embryo_viewer.core.mesh import vertex_normals
+from embryo_viewer.core.geometry.mesh import vertex_normals
 from embryo_viewer.errors import InputError
 from embryo_viewer.render import SKIN_RGB
 

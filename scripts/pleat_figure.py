@@ -17,7 +17,7 @@ from scipy.spatial import cKDTree
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from embryo_viewer.core.quality import folded_on  # noqa: E402
+from embryo_viewer.core.evaluate.quality import folded_on  # noqa: E402
 from embryo_viewer.io.project import load_project  # noqa: E402
 
 

@@ -30,7 +30,7 @@ FORBIDDEN = (
 
 
 def test_core_imports_nothing_forbidden_statically() -> None:
-    for path in CORE.glob("*.py"):
+    for path in CORE.rglob("*.py"):
         tree = ast.parse(path.read_text())
         for node in ast.walk(tree):
             names = []
@@ -45,8 +45,8 @@ def test_core_imports_nothing_forbidden_statically() -> None:
 def test_core_imports_nothing_forbidden_at_run_time() -> None:
     code = (
         "import sys, pkgutil, importlib, embryo_viewer.core as c\n"
-        "for m in pkgutil.iter_modules(c.__path__):\n"
-        "    importlib.import_module('embryo_viewer.core.' + m.name)\n"
+        "for m in pkgutil.walk_packages(c.__path__, 'embryo_viewer.core.'):\n"
+        "    importlib.import_module(m.name)\n"
         f"top = {[f.split('.')[0] for f in FORBIDDEN[:7]]!r}\n"
         "bad = [m for m in sys.modules if m.split('.')[0] in top]\n"
         "print(','.join(bad))\n"
@@ -143,6 +143,39 @@ def test_the_document_model_imports_no_qt_and_no_widgets() -> None:
             )
 
 
+#: the core in the order of the method: a step uses the ones before it, never after
+CORE_STEPS = ("geometry", "warp", "evaluate", "correspond", "repair", "morph")
+#: what each step may use besides itself (the criterion judges, it does not correspond)
+CORE_USES = {
+    "geometry": (),
+    "warp": ("geometry",),
+    "evaluate": ("geometry",),
+    "correspond": ("geometry", "evaluate"),
+    "repair": ("geometry", "evaluate"),
+    "morph": ("geometry", "warp", "evaluate", "correspond", "repair"),
+}
+
+
+def test_the_core_is_laid_out_by_the_steps_of_the_method() -> None:
+    top = {p.name for p in CORE.iterdir() if p.suffix == ".py" and p.name != "__init__.py"}
+    assert top == set(), f"modules outside the steps' packages: {sorted(top)}"
+    packages = {p.name for p in CORE.iterdir() if (p / "__init__.py").exists()}
+    assert packages == set(CORE_STEPS)
+
+
+@pytest.mark.parametrize("step", CORE_STEPS)
+def test_each_step_of_the_core_uses_only_the_steps_below_it(step: str) -> None:
+    prefix = f"embryo_viewer.core.{step}"
+    for name, deps in GRAPH.items():
+        if not name.startswith(prefix):
+            continue
+        for dep in deps:
+            if not dep.startswith("embryo_viewer.core.") or dep.startswith(prefix):
+                continue
+            used = dep.split(".")[2]
+            assert used in CORE_USES[step], f"{name} ({step}) imports {dep} ({used})"
+
+
 def _cycle() -> list[str] | None:
     """One import cycle among the project's modules, or None."""
     state: dict[str, int] = {}  # 1: on the current path, 2: done
@@ -172,8 +205,8 @@ def test_no_import_cycle() -> None:
 
 
 def test_the_cycle_check_sees_a_cycle() -> None:
-    GRAPH["embryo_viewer.core.basic"].add("embryo_viewer.core.deform")
+    GRAPH["embryo_viewer.core.warp.basic"].add("embryo_viewer.core.warp.deform")
     try:
         assert _cycle() is not None
     finally:
-        GRAPH["embryo_viewer.core.basic"].discard("embryo_viewer.core.deform")
+        GRAPH["embryo_viewer.core.warp.basic"].discard("embryo_viewer.core.warp.deform")

@@ -21,7 +21,7 @@ from pyvistaqt import QtInteractor
 
 from embryo_viewer.app.scale_bar import ScaleBar
 from embryo_viewer.app.tool_style import MouseHandler, ToolStyle
-from embryo_viewer.core.mesh import VertexNormals
+from embryo_viewer.core.geometry.mesh import VertexNormals
 from embryo_viewer.figures import EDGE_COLOURS
 
 __all__ = ["MeshPane", "MouseHandler"]

@@ -25,11 +25,11 @@ from embryo_viewer.app.edits import (
     SetPartitionName,
 )
 from embryo_viewer.app.events import Event, UndoStack
-from embryo_viewer.core.closest import closest_points
-from embryo_viewer.core.criterion import vertex_flags, vertex_rates
-from embryo_viewer.core.morph import METHODS
-from embryo_viewer.core.partitioned import PartitionSpec
-from embryo_viewer.core.select import brush_faces, fill_faces
+from embryo_viewer.core.evaluate.criterion import vertex_flags, vertex_rates
+from embryo_viewer.core.geometry.closest import closest_points
+from embryo_viewer.core.geometry.select import brush_faces, fill_faces
+from embryo_viewer.core.morph.morphs import METHODS
+from embryo_viewer.core.morph.partitioned import PartitionSpec
 from embryo_viewer.io.project import Landmark, Project
 
 __all__ = ["COLOURS", "TOOLS", "AppState"]
@@ -402,7 +402,7 @@ class AppState:
 
     def vertex_rates(self, method: str) -> np.ndarray:
         """(n,) per-vertex change rate of ``method``'s W(t) at the current t, over 1/100
-        of t (:func:`~embryo_viewer.core.criterion.vertex_rates`)."""
+        of t (:func:`~embryo_viewer.core.evaluate.criterion.vertex_rates`)."""
         assert self.project is not None
         t0 = min(self.t, 0.99)
         morph = self.morphs[method]

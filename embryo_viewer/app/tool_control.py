@@ -17,7 +17,7 @@ from embryo_viewer.app.panes import MeshPane
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.status import StatusArea
 from embryo_viewer.app.tool_style import MouseHandler
-from embryo_viewer.core.select import nearest_edge
+from embryo_viewer.core.geometry.select import nearest_edge
 
 __all__ = ["TOOL_HINTS", "ToolControl"]
 

@@ -10,7 +10,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-from embryo_viewer.core.trajectory import CORRECTIONS
+from embryo_viewer.core.morph.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError
 
 PROG = "embryo-viewer"

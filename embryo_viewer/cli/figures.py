@@ -32,7 +32,7 @@ def cmd_fig2(args: argparse.Namespace) -> int:
     save_figure(fig2_figure(distances), args.output)
     print(f"wrote {args.output}")
     if args.csv:
-        from embryo_viewer.core.geodesic import FIG2_MEASURES
+        from embryo_viewer.core.geometry.geodesic import FIG2_MEASURES
         from embryo_viewer.io.atomic import atomic_write_text
 
         names = list(FIG2_MEASURES)
@@ -115,7 +115,7 @@ def cmd_fig4(args: argparse.Namespace) -> int:
 
 
 def _render_frames(args: argparse.Namespace, times: Sequence[float], methods: Sequence[str]) -> int:
-    from embryo_viewer.core.mesh import Mesh
+    from embryo_viewer.core.geometry.mesh import Mesh
     from embryo_viewer.render import render_strip
 
     project = open_project(args.project, args)
@@ -179,7 +179,7 @@ def cmd_strip(args: argparse.Namespace) -> int:
 
 
 def cmd_screenshot(args: argparse.Namespace) -> int:
-    from embryo_viewer.core.mesh import Mesh
+    from embryo_viewer.core.geometry.mesh import Mesh
     from embryo_viewer.render import render_strip
 
     if not 0.0 <= args.t <= 1.0:

@@ -1,6 +1,6 @@
 """Reading and writing meshes: PLY, OBJ, STL, OFF, VTK, VTP.
 
-``read_mesh`` returns a validated :class:`~embryo_viewer.core.mesh.Mesh`
+``read_mesh`` returns a validated :class:`~embryo_viewer.core.geometry.mesh.Mesh`
 (polygons fan-triangulated). PLY, OBJ and STL are read with meshio (pure
 Python, so a malformed file gives an error rather than a crash), OFF by
 :func:`_read_off`, VTK and VTP with pyvista. ``write_ply`` writes binary
@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.errors import MeshError
 from embryo_viewer.io.atomic import atomic_write_bytes
 

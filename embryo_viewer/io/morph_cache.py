@@ -1,7 +1,7 @@
 """Built morphs saved, so that a project opens without fitting again.
 
 A build (:meth:`~embryo_viewer.io.project.Project.build_morphs`) is saved as a
-compressed ``.npz`` of its record (:mod:`~embryo_viewer.core.morph_record`): one
+compressed ``.npz`` of its record (:mod:`~embryo_viewer.core.morph.morph_record`): one
 ``meta`` entry (UTF-8 JSON: the format, its version, the key, the record) and the
 record's arrays. No pickle: the file is read with ``allow_pickle=False``.
 
@@ -42,13 +42,13 @@ from typing import Any
 import numpy as np
 
 import embryo_viewer.core as core_package
-from embryo_viewer.core.morph import METHODS
-from embryo_viewer.core.morph_record import (
+from embryo_viewer.core.morph.morph_record import (
     RECORD_VERSION,
     RecordError,
     morphs_from_record,
     record_of,
 )
+from embryo_viewer.core.morph.morphs import METHODS
 from embryo_viewer.io.atomic import atomic_write_bytes
 from embryo_viewer.io.project import Project
 

@@ -29,11 +29,11 @@ from typing import Any
 
 import numpy as np
 
-from embryo_viewer.core.closest import closest_points
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.morph import METHODS, build_morphs
-from embryo_viewer.core.partitioned import PartitionSpec
-from embryo_viewer.core.trajectory import CORRECTIONS
+from embryo_viewer.core.geometry.closest import closest_points
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.morphs import METHODS, build_morphs
+from embryo_viewer.core.morph.partitioned import PartitionSpec
+from embryo_viewer.core.morph.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.atomic import atomic_write_text
 from embryo_viewer.io.jsonfile import read_json_object
@@ -141,7 +141,7 @@ class Project:
     def correction(self) -> str:
         """The forms of the correction the proposed trajectory may take
         (``"trajectory": {"correction": "auto"}`` in the project file; "additive" is the
-        paper's form, see :data:`~embryo_viewer.core.trajectory.CORRECTIONS`)."""
+        paper's form, see :data:`~embryo_viewer.core.morph.trajectory.CORRECTIONS`)."""
         return str(self.extra.get("trajectory", {}).get("correction", "auto"))
 
     @correction.setter
@@ -153,7 +153,7 @@ class Project:
         methods: Sequence[str] = METHODS,
         progress: Callable[[int, int, str], None] | None = None,
     ) -> dict[str, Any]:
-        """The project's morphs (:func:`~embryo_viewer.core.morph.build_morphs` on its
+        """The project's morphs (:func:`~embryo_viewer.core.morph.morphs.build_morphs` on its
         meshes, paired landmarks and partitions, mending pleats if
         :attr:`mend_folds`), by method."""
         if self.partitions is not None:

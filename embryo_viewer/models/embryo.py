@@ -13,9 +13,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from embryo_viewer.core.closest import closest_points
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitions import submesh
+from embryo_viewer.core.correspond.partitions import submesh
+from embryo_viewer.core.geometry.closest import closest_points
+from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.models.anatomy import AGE_DAYS, CRL_MM, STAGES, Skeleton, build_skeleton
 from embryo_viewer.models.mesher import clip_plane, decimate_open, polygonise
 from embryo_viewer.models.sdf import label_points
@@ -184,7 +184,7 @@ def limb_landmarks_18(sk: Skeleton, tag: str = "r") -> dict[str, np.ndarray]:
     if limb.elbow is None or len(limb.tips) != 5:
         raise ValueError("the 18-landmark set needs an elbow and five digits (stage >= 18)")
     out: dict[str, np.ndarray] = {}
-    from embryo_viewer.core.rotations import rotvec_to_matrix
+    from embryo_viewer.core.geometry.rotations import rotvec_to_matrix
 
     hinge = limb.directions["hinge"]
     flex = float(limb.directions["flex_angle"][0])

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
+from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.io.atomic import atomic_write_text
 from embryo_viewer.io.meshes import write_ply
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.errors import MeshError
 from embryo_viewer.models.sdf import Primitive, evaluate_field
 

@@ -36,10 +36,10 @@ from pathlib import Path
 
 import numpy as np
 
-from embryo_viewer.core.locate import closest_points_fast
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.morph import METHODS, build_morphs
-from embryo_viewer.core.quality import path_triangles
+from embryo_viewer.core.evaluate.quality import path_triangles
+from embryo_viewer.core.geometry.locate import closest_points_fast
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.morphs import METHODS, build_morphs
 from embryo_viewer.errors import InputError
 from embryo_viewer.validation.cases import Case, CaseResult
 from embryo_viewer.validation.known import known_cases
@@ -115,7 +115,7 @@ def path_metrics(
     case: Case,
 ) -> dict[str, float | None]:
     """The metrics of one path ``evaluate(t)`` (n, 3) of the case's source vertices."""
-    from embryo_viewer.core.criterion import evaluate_trajectory
+    from embryo_viewer.core.evaluate.criterion import evaluate_trajectory
 
     src = case.source
     crit = evaluate_trajectory(evaluate, src.edges, STEPS)

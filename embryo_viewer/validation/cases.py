@@ -6,9 +6,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from embryo_viewer.core.deform import Composite
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitioned import PartitionSpec
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.partitioned import PartitionSpec
+from embryo_viewer.core.warp.deform import Composite
 
 __all__ = ["Case", "CaseResult"]
 

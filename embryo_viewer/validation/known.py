@@ -7,8 +7,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.validation.cases import Case
 
 __all__ = ["known_cases"]
@@ -82,7 +82,7 @@ def _body(level: int, spin: float) -> Mesh:
     surface: other vertices, other connectivity)."""
     V, F = _icosphere(level)
     if spin:
-        from embryo_viewer.core.basic import rodrigues
+        from embryo_viewer.core.warp.basic import rodrigues
 
         V = V @ rodrigues(spin * np.array([0.3, 0.9, 0.3]) / np.linalg.norm([0.3, 0.9, 0.3])).T
         F = F[np.random.default_rng(0).permutation(len(F))]

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.validation.cases import Case
 
 __all__ = ["DATA", "limb_bud_cases", "limb_bud_landmarks"]

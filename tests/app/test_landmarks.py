@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from embryo_viewer.core.closest import closest_points
+from embryo_viewer.core.geometry.closest import closest_points
 
 
 def test_place_rename_delete_undo_redo(window) -> None:  # type: ignore[no-untyped-def]
@@ -48,7 +48,7 @@ def _screen_position(pane, point: np.ndarray) -> tuple[int, int]:  # type: ignor
 
 def _facing_vertex(pane, mesh) -> np.ndarray:  # type: ignore[no-untyped-def]
     """A vertex in the middle of the mesh that faces the camera."""
-    from embryo_viewer.core.mesh import vertex_normals
+    from embryo_viewer.core.geometry.mesh import vertex_normals
 
     cam = np.array(pane.plotter.camera.position)
     n = vertex_normals(mesh.V, mesh.F)

@@ -92,7 +92,7 @@ def test_screenshot_command_is_deterministic(tmp_path) -> None:
 
 
 def test_colour_by_rate_and_non_monotone(window) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.core.criterion import vertex_rates
+    from embryo_viewer.core.evaluate.criterion import vertex_rates
 
     window.slider.setValue(300)
     window.colour_box.setCurrentText("change rate")

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from embryo_viewer.core.closest import closest_points
+from embryo_viewer.core.geometry.closest import closest_points
 from tests.app.test_landmarks import _facing_vertex, _screen_position
 
 

@@ -49,7 +49,7 @@ def test_morph_writes_frames(
     assert np.array_equal(last.V, project.target.V)
     assert np.array_equal(first.F, project.source.F)
     # the middle frame is the core's W(0.5), not a linear blend
-    from embryo_viewer.core.morph import build_morphs
+    from embryo_viewer.core.morph.morphs import build_morphs
 
     src, dst = project.landmark_arrays()
     morph = build_morphs(project.source, project.target, src, dst, methods=["proposed"])["proposed"]
@@ -225,7 +225,7 @@ def test_target_with_own_connectivity_morphs_end_to_end(
     src, dst = read_mesh(series / "limb18.ply"), read_mesh(series / "limb23.ply")
     last = read_mesh(out / "frame_0002.ply")
     assert np.array_equal(last.F, src.F)  # the source's connectivity all along
-    from embryo_viewer.core.locate import closest_points_fast
+    from embryo_viewer.core.geometry.locate import closest_points_fast
 
     _, d = closest_points_fast(dst.V, dst.F, last.V)
     assert d.max() <= 1e-6 * dst.bbox_diagonal  # W(1) lies on the target

@@ -20,8 +20,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from embryo_viewer.core.closest import barycentric, closest_points
-from embryo_viewer.core.quality import morph_quality
+from embryo_viewer.core.evaluate.quality import morph_quality
+from embryo_viewer.core.geometry.closest import barycentric, closest_points
 from embryo_viewer.io.project import load_project
 
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"

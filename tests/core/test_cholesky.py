@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from embryo_viewer.core import cholesky
-from embryo_viewer.core.cholesky import factor_spd, have_cholmod, solve_spd
-from embryo_viewer.core.harmonic import boundary_loop, cotangent_laplacian
+from embryo_viewer.core.correspond.harmonic import boundary_loop, cotangent_laplacian
+from embryo_viewer.core.geometry import cholesky
+from embryo_viewer.core.geometry.cholesky import factor_spd, have_cholmod, solve_spd
 from tests.core.test_select import _grid
 
 

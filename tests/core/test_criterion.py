@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from embryo_viewer.core.criterion import (
+from embryo_viewer.core.evaluate.criterion import (
     RateAccumulator,
     edge_lengths,
     edge_rates,
@@ -12,7 +12,7 @@ from embryo_viewer.core.criterion import (
     monotone_mask,
     sign_changes,
 )
-from embryo_viewer.core.deform import PolarAffine
+from embryo_viewer.core.warp.deform import PolarAffine
 from embryo_viewer.figures import fig3_case
 
 

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from embryo_viewer.core.deform import (
+from embryo_viewer.core.geometry.rotations import rotvec_to_matrix
+from embryo_viewer.core.warp.deform import (
     Bend,
     Composite,
     Frame,
@@ -13,7 +14,6 @@ from embryo_viewer.core.deform import (
     Twist,
     deformation_from_dict,
 )
-from embryo_viewer.core.rotations import rotvec_to_matrix
 
 IDENTITY_FRAME = Frame([0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
 RNG = np.random.default_rng(3)

@@ -7,11 +7,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
-from embryo_viewer.core.fit import ORDERS, TIE_REL, FitCancelled, fit_landmarks, order_name
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.morph import Morph
-from embryo_viewer.core.rotations import rotvec_to_matrix
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.geometry.rotations import rotvec_to_matrix
+from embryo_viewer.core.morph.morphs import Morph
+from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
+from embryo_viewer.core.warp.fit import ORDERS, TIE_REL, FitCancelled, fit_landmarks, order_name
 from embryo_viewer.errors import FitError
 from tests.conftest import limb_cloud, limb_landmarks
 
@@ -161,7 +161,7 @@ def test_rigid_motions_keep_every_edge_length(rotvec: list, shift: list) -> None
 
 
 def test_the_model_groups_combine_to_the_whole_fit() -> None:
-    from embryo_viewer.core.fit import MODEL_GROUPS, combine_model_groups, fit_model_group
+    from embryo_viewer.core.warp.fit import MODEL_GROUPS, combine_model_groups, fit_model_group
 
     rng = np.random.default_rng(11)
     P = rng.normal(size=(9, 3)) * [0.4, 2.0, 0.4]

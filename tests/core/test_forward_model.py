@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from embryo_viewer.core import fit as fitmod
-from embryo_viewer.core.basic import bend_xy, bend_xy_inverse
-from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
-from embryo_viewer.core.warp_eval import WarpEvaluator
+from embryo_viewer.core.warp import fit as fitmod
+from embryo_viewer.core.warp.basic import bend_xy, bend_xy_inverse
+from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
+from embryo_viewer.core.warp.warp_eval import WarpEvaluator
 
 RNG = np.random.default_rng(11)
 POINTS = RNG.normal(size=(200, 3))

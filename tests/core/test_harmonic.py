@@ -8,16 +8,16 @@ import numpy as np
 import pytest
 from scipy.spatial import Delaunay
 
-from embryo_viewer.core.correspond import harmonic_correspondence
-from embryo_viewer.core.harmonic import (
+from embryo_viewer.core.correspond.correspondence import harmonic_correspondence
+from embryo_viewer.core.correspond.harmonic import (
     DiskMap,
     boundary_loop,
     circle_by_arc_length,
     cotangent_laplacian,
     signed_areas_2d,
 )
-from embryo_viewer.core.locate import TriangleLocator, closest_points_fast
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.geometry.locate import TriangleLocator, closest_points_fast
+from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.meshes import read_mesh
 
@@ -98,7 +98,7 @@ def test_closest_points_fast_is_exact() -> None:
     P = np.einsum("ij,ijk->ik", rng.dirichlet([1, 1, 1], 300), m.V[m.F[f]])
     _, d = closest_points_fast(m.V, m.F, P)
     assert d.max() < 1e-12
-    from embryo_viewer.core.closest import closest_points
+    from embryo_viewer.core.geometry.closest import closest_points
 
     Q = P[:30] + rng.normal(0, 0.02, (30, 3))
     _, d_fast = closest_points_fast(m.V, m.F, Q)

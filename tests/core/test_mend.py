@@ -1,4 +1,4 @@
-"""Mending H on the target surface (core/mend.py): the path walk, turned triangles
+"""Mending H on the target surface (core/repair/mend.py): the path walk, turned triangles
 mended, far target vertices reached, and nothing else broken on the way."""
 
 from __future__ import annotations
@@ -6,22 +6,22 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from embryo_viewer.core import mend
-from embryo_viewer.core.locate import SurfaceProjector, closest_points_fast
-from embryo_viewer.core.mend import (
-    _path_walk,
-    mend_on_surface,
-    path_flipped,
-    reach_on_surface,
-    triangles_to_mend,
-)
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.quality import (
+from embryo_viewer.core.evaluate.quality import (
     ALONG_ANGLE,
     FOLD_ANGLE,
     folded_triangles,
     path_triangles,
     unit_normals,
+)
+from embryo_viewer.core.geometry.locate import SurfaceProjector, closest_points_fast
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.repair import mend
+from embryo_viewer.core.repair.mend import (
+    _path_walk,
+    mend_on_surface,
+    path_flipped,
+    reach_on_surface,
+    triangles_to_mend,
 )
 from tests.core.test_select import _grid
 

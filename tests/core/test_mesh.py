@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from embryo_viewer.core.closest import closest_points
-from embryo_viewer.core.mesh import Mesh, unique_edges, vertices_around
+from embryo_viewer.core.geometry.closest import closest_points
+from embryo_viewer.core.geometry.mesh import Mesh, unique_edges, vertices_around
 from embryo_viewer.errors import MeshError
 from tests.conftest import tetrahedron
 
@@ -116,7 +116,7 @@ def test_boundary_vertices_and_rings_around() -> None:
 
 
 def test_vertex_normals_of_a_fixed_triangulation_are_the_one_off_normals() -> None:
-    from embryo_viewer.core.mesh import VertexNormals, vertex_normals
+    from embryo_viewer.core.geometry.mesh import VertexNormals, vertex_normals
 
     rng = np.random.default_rng(3)
     V, F = tetrahedron()

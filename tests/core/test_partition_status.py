@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitioned import PartitionSpec, check_partitions, partition_status
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.partitioned import PartitionSpec, check_partitions, partition_status
 from embryo_viewer.errors import InputError
 from tests.core.test_select import _grid
 
@@ -43,7 +43,7 @@ def test_all_labels_at_once_agree_with_each_partition_on_its_own() -> None:
     characteristic, and their pieces by shared edges."""
     from scipy.sparse.csgraph import connected_components
 
-    from embryo_viewer.core.partitions import partition_topology, submesh
+    from embryo_viewer.core.correspond.partitions import partition_topology, submesh
 
     m = _grid(12)
     c = m.face_centroids

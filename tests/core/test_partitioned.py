@@ -5,14 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitioned import (
+from embryo_viewer.core.correspond.partitions import partition_topology
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.partitioned import (
     PartitionSpec,
     auto_split,
     build_partitioned_morphs,
     check_partitions,
 )
-from embryo_viewer.core.partitions import partition_topology
 from embryo_viewer.errors import InputError
 
 
@@ -125,8 +125,8 @@ def test_landmark_in_different_partitions_is_an_error() -> None:
 def test_closest_faces_pick_the_brute_force_face_even_on_shared_vertices() -> None:
     from pathlib import Path
 
-    from embryo_viewer.core.closest import closest_points
-    from embryo_viewer.core.locate import closest_faces
+    from embryo_viewer.core.geometry.closest import closest_points
+    from embryo_viewer.core.geometry.locate import closest_faces
     from embryo_viewer.io.meshes import read_mesh
 
     mesh = read_mesh(Path(__file__).resolve().parents[2] / "resources" / "embryo" / "stage18.ply")
@@ -149,7 +149,7 @@ def test_closest_faces_pick_the_brute_force_face_even_on_shared_vertices() -> No
 def test_a_partition_with_degenerate_landmarks_falls_back_to_the_fit_of_all(
     workers: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    from embryo_viewer.core.closest import closest_points
+    from embryo_viewer.core.geometry.closest import closest_points
     from tests.core.test_junctions import _labels, _pair
 
     monkeypatch.setenv("EMBRYO_VIEWER_WORKERS", workers)
@@ -182,11 +182,11 @@ def test_a_partition_with_degenerate_landmarks_falls_back_to_the_fit_of_all(
 
 
 def test_a_junction_vertex_is_mended_across_the_junction_alike_in_both_partitions() -> None:
-    from embryo_viewer.core.deform import Composite
-    from embryo_viewer.core.harmonic import boundary_loop
-    from embryo_viewer.core.mend import PATH_STEPS, mend_on_surface, triangles_to_mend
-    from embryo_viewer.core.partitioned import Piece, _mend_across
-    from embryo_viewer.core.partitions import submesh
+    from embryo_viewer.core.correspond.harmonic import boundary_loop
+    from embryo_viewer.core.correspond.partitions import submesh
+    from embryo_viewer.core.morph.partitioned import Piece, _mend_across
+    from embryo_viewer.core.repair.mend import PATH_STEPS, mend_on_surface, triangles_to_mend
+    from embryo_viewer.core.warp.deform import Composite
     from tests.core.test_select import _grid
 
     source, target = _grid(8), _grid(21)  # one square, two tessellations

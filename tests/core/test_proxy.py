@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import pyvista as pv
 
-from embryo_viewer.core.proxy import cluster_proxy
+from embryo_viewer.core.geometry.proxy import cluster_proxy
 from embryo_viewer.io.morph_cache import read_cache
 from embryo_viewer.io.project import load_project
 from tests.conftest import DEMO, SERIES

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.select import brush_faces, fill_faces, nearest_edge, nearest_vertex
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.geometry.select import brush_faces, fill_faces, nearest_edge, nearest_vertex
 
 
 def _grid(n: int = 10, gap: bool = False) -> Mesh:

@@ -6,16 +6,16 @@ from pathlib import Path
 
 import numpy as np
 
-from embryo_viewer.core.correspond import harmonic_correspondence
-from embryo_viewer.core.harmonic import (
+from embryo_viewer.core.correspond.correspondence import harmonic_correspondence
+from embryo_viewer.core.correspond.harmonic import (
     DiskMap,
     boundary_loop,
     circle_by_arc_length,
     signed_areas_2d,
 )
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitions import partition_topology, smooth_junctions
-from embryo_viewer.core.spread import spread_disk_map
+from embryo_viewer.core.correspond.partitions import partition_topology, smooth_junctions
+from embryo_viewer.core.correspond.spread import spread_disk_map
+from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.io.meshes import read_mesh
 from tests.core.test_harmonic import disk_patch, random_interior
 
@@ -59,12 +59,12 @@ def test_an_uncrowded_flat_patch_keeps_its_harmonic_map() -> None:
 def test_the_limb_correspondence_covers_the_digits() -> None:
     """Stage-18 limb (a hand plate) onto stage 23 (five digits): every target point is
     near W(1), which a harmonic-map correspondence missed by a digit's length."""
-    from embryo_viewer.core.locate import closest_points_fast
+    from embryo_viewer.core.geometry.locate import closest_points_fast
     from embryo_viewer.io.project import load_project
 
     p = load_project(SERIES / "limb_18_23.evp.json")
     src, dst = p.landmark_arrays()
-    from embryo_viewer.core.fit import fit_landmarks
+    from embryo_viewer.core.warp.fit import fit_landmarks
 
     fit = fit_landmarks(src, dst, p.landmark_names)
     moved = Mesh(fit.deformation.apply(p.source.V, 1.0), p.source.F)
@@ -102,8 +102,8 @@ def test_junction_ears_are_given_across_and_partitions_stay_disks() -> None:
 
 
 def test_the_morph_moves_the_ears_and_no_junction_triangle_ends_flat() -> None:
-    from embryo_viewer.core.partitioned import PartitionSpec, build_partitioned_morphs
-    from embryo_viewer.core.quality import morph_quality
+    from embryo_viewer.core.evaluate.quality import morph_quality
+    from embryo_viewer.core.morph.partitioned import PartitionSpec, build_partitioned_morphs
     from tests.core.test_partitioned import tube
 
     src, lab_s = _zigzag_pair()

@@ -5,17 +5,17 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from embryo_viewer.core.arap import ArapInterpolator
-from embryo_viewer.core.criterion import evaluate_trajectory
-from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.morph import build_morphs
-from embryo_viewer.core.trajectory import (
+from embryo_viewer.core.evaluate.criterion import evaluate_trajectory
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.arap import ArapInterpolator
+from embryo_viewer.core.morph.morphs import build_morphs
+from embryo_viewer.core.morph.trajectory import (
     LINEAR,
     Trajectory,
     TrajectoryEvaluator,
     choose_trajectory,
 )
+from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.validation.known import _body
 
 BODY = _body(3, 0.0)

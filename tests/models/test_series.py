@@ -9,10 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from embryo_viewer.core.closest import closest_points
-from embryo_viewer.core.intersect import self_intersecting_pairs
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitions import partition_topology
+from embryo_viewer.core.correspond.partitions import partition_topology
+from embryo_viewer.core.geometry.closest import closest_points
+from embryo_viewer.core.geometry.intersect import self_intersecting_pairs
+from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.io.markups import read_markups
 from embryo_viewer.io.meshes import read_mesh
 from embryo_viewer.models.anatomy import STAGES

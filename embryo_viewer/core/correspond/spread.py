@@ -23,13 +23,13 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from embryo_viewer.core.cholesky import solve_spd
-from embryo_viewer.core.harmonic import (
+from embryo_viewer.core.correspond.harmonic import (
     corner_cotangents,
     corner_laplacian,
     signed_areas_2d,
 )
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.geometry.cholesky import solve_spd
+from embryo_viewer.core.geometry.mesh import Mesh
 
 __all__ = ["SpreadMap", "spread_disk_map"]
 

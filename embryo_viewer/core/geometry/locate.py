@@ -131,7 +131,7 @@ class SurfaceProjector:
 
     def closest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Closest points (q, 3), distances (q,) and faces (q,) int64 of ``points`` (q, 3)."""
-        from embryo_viewer.core.closest import _closest_on_triangles_batch
+        from embryo_viewer.core.geometry.closest import _closest_on_triangles_batch
 
         points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
         tri = self.tri
@@ -196,7 +196,7 @@ def closest_points_fast(
     points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     F = np.asarray(F, dtype=np.int64)
     if 0 < len(F) * len(points) <= BRUTE_FORCE_PAIRS:
-        from embryo_viewer.core.closest import _closest_on_triangles_batch
+        from embryo_viewer.core.geometry.closest import _closest_on_triangles_batch
 
         tri = np.asarray(V, dtype=np.float64)[F]
         pi = np.repeat(np.arange(len(points)), len(F))
@@ -215,11 +215,11 @@ def closest_points_fast(
 
 def closest_faces(V: np.ndarray, F: np.ndarray, points: np.ndarray) -> np.ndarray:
     """(k,) int64 face nearest each of ``points`` (k, 3), exactly as the brute-force
-    :func:`~embryo_viewer.core.closest.closest_points` picks it (the lowest face index
+    :func:`~embryo_viewer.core.geometry.closest.closest_points` picks it (the lowest face index
     among equally near faces, e.g. at a vertex or edge that faces share), but testing
     only the faces that can be nearest: those whose centroid lies within the distance
     found by :class:`SurfaceProjector` plus their centroid-to-corner radius."""
-    from embryo_viewer.core.closest import _closest_on_triangles
+    from embryo_viewer.core.geometry.closest import _closest_on_triangles
 
     points = np.atleast_2d(np.asarray(points, dtype=np.float64))
     if len(points) == 0:

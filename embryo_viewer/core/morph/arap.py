@@ -22,8 +22,8 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial.transform import Rotation
 
-from embryo_viewer.core.basic import rodrigues
-from embryo_viewer.core.cholesky import factor_spd
+from embryo_viewer.core.geometry.cholesky import factor_spd
+from embryo_viewer.core.warp.basic import rodrigues
 
 __all__ = ["ArapInterpolator"]
 

@@ -13,10 +13,10 @@ is the fitted end deformation. All evaluation is vectorised over points.
   of curvature ``k * t`` in the local x-y plane (the stable curvature form).
 - :class:`Composite`: several of them applied in order with the same ``t``.
 
-The formulas live once, in :mod:`~embryo_viewer.core.basic` (shared with the fit and
+The formulas live once, in :mod:`~embryo_viewer.core.warp.basic` (shared with the fit and
 the fast evaluator). Every deformation also has ``invert(points, t)``, the closed-form
 inverse of ``apply(., t)``, for the correction that moves with the body
-(:mod:`~embryo_viewer.core.trajectory`).
+(:mod:`~embryo_viewer.core.morph.trajectory`).
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ from typing import Any, Protocol
 import numpy as np
 from scipy.linalg import polar
 
-from embryo_viewer.core.basic import bend_xy, bend_xy_inverse, rodrigues, twist_xz
-from embryo_viewer.core.rotations import matrix_to_rotvec
+from embryo_viewer.core.geometry.rotations import matrix_to_rotvec
+from embryo_viewer.core.warp.basic import bend_xy, bend_xy_inverse, rodrigues, twist_xz
 from embryo_viewer.errors import FitError
 
 __all__ = [

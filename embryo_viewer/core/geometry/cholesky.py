@@ -11,7 +11,7 @@ result is the same to rounding, only slower (about 2.5x on mesh Laplacians).
 :func:`solve_spd` factorises and solves at once; it keeps the ordering and
 symbolic analysis of the last few sparsity patterns it saw, so that a series of
 matrices with one pattern and new values (the re-weighted maps of
-:mod:`~embryo_viewer.core.spread`, the guided map's trials) pays for the
+:mod:`~embryo_viewer.core.correspond.spread`, the guided map's trials) pays for the
 numeric factorisation only. The solutions are bit for bit those of a fresh
 factorisation.
 """

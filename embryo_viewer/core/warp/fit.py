@@ -30,9 +30,9 @@ import numpy as np
 from scipy.linalg import polar
 from scipy.optimize import least_squares
 
-from embryo_viewer.core.basic import bend_xy, rodrigues, twist_xz
-from embryo_viewer.core.deform import Bend, Composite, Frame, PolarAffine, Twist
-from embryo_viewer.core.rotations import frame_with_axes, matrix_to_rotvec
+from embryo_viewer.core.geometry.rotations import frame_with_axes, matrix_to_rotvec
+from embryo_viewer.core.warp.basic import bend_xy, rodrigues, twist_xz
+from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.errors import FitError
 
 __all__ = [
@@ -122,7 +122,7 @@ class FitResult:
         landmark_residuals: (k,) float64 distances |W'(1) p_i - p'_i| for the best fit.
         models: the fit of every sequence fitted (the 6 orders and the shorter ones),
             the candidates of the trajectory's choice
-            (:func:`~embryo_viewer.core.trajectory.choose_trajectory`).
+            (:func:`~embryo_viewer.core.morph.trajectory.choose_trajectory`).
     """
 
     best: OrderFit

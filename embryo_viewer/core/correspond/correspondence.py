@@ -4,10 +4,10 @@ After Kanai, Suzuki & Kimura (2000), with the changes that the bundled models
 showed to be needed (docs/method.md §5):
 
 1. Boundaries. Both boundary loops go onto the unit circle: by a boundary match
-   (:mod:`embryo_viewer.core.junctions`: corners to corners, shared borders by
+   (:mod:`embryo_viewer.core.correspond.junctions`: corners to corners, shared borders by
    arc length) or, without one, by arc length from corresponding start points.
 2. Disks. Each partition is mapped into its disk by a *spread* map
-   (:mod:`embryo_viewer.core.spread`): the cotangent harmonic map (positive part
+   (:mod:`embryo_viewer.core.correspond.spread`): the cotangent harmonic map (positive part
    of the weights) re-weighted until no region is crowded. A plain harmonic
    map of a limb squeezes the hand into about 1e-10 of the disk, and the digits
    could then only be reached through a few source vertices.
@@ -20,8 +20,8 @@ showed to be needed (docs/method.md §5):
    barycentric position on the target surface is H. Triangles that land turned
    over (a chord cutting a corner of the target's boundary curve) are relaxed
    in the disk (``_untangle``).
-6. Mending (:mod:`embryo_viewer.core.mend`, called by
-   :mod:`embryo_viewer.core.partitioned` once every partition has its H, on the
+6. Mending (:mod:`embryo_viewer.core.repair.mend`, called by
+   :mod:`embryo_viewer.core.morph.partitioned` once every partition has its H, on the
    whole morph's path). Triangles turned over on the path, or ending it
    degenerate, are mended on the target surface, where the disk cannot: a free corner
    behind a boundary chord goes in front of it; and target vertices left far
@@ -37,18 +37,18 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from embryo_viewer.core.cholesky import solve_spd
-from embryo_viewer.core.closest import barycentric, closest_points
-from embryo_viewer.core.harmonic import (
+from embryo_viewer.core.correspond.harmonic import (
     boundary_loop,
     circle_by_arc_length,
     signed_areas_2d,
 )
-from embryo_viewer.core.junctions import BoundaryMatch
-from embryo_viewer.core.locate import TriangleLocator, closest_points_fast
-from embryo_viewer.core.mesh import Mesh, vertex_normals, vertices_around
-from embryo_viewer.core.quality import unit_normals
-from embryo_viewer.core.spread import spread_disk_map
+from embryo_viewer.core.correspond.junctions import BoundaryMatch
+from embryo_viewer.core.correspond.spread import spread_disk_map
+from embryo_viewer.core.evaluate.quality import unit_normals
+from embryo_viewer.core.geometry.cholesky import solve_spd
+from embryo_viewer.core.geometry.closest import barycentric, closest_points
+from embryo_viewer.core.geometry.locate import TriangleLocator, closest_points_fast
+from embryo_viewer.core.geometry.mesh import Mesh, vertex_normals, vertices_around
 
 __all__ = ["Correspondence", "harmonic_correspondence"]
 
@@ -71,7 +71,7 @@ class Correspondence:
         folds: triangles of the source disk map that are folded (0: H is one-to-one).
         turned: source triangles left turned over: from :func:`harmonic_correspondence`,
             those that land against their W'(1) orientation after ``_untangle``;
-            in a morph's pieces (:mod:`embryo_viewer.core.partitioned`), those still
+            in a morph's pieces (:mod:`embryo_viewer.core.morph.partitioned`), those still
             turned over at some step of the whole path, or ending it degenerate,
             after the mending step (:func:`triangles_to_mend`).
         spread_rounds: re-weighting rounds of the source and target spread maps.
@@ -390,7 +390,7 @@ def harmonic_correspondence(
         source_landmarks, target_landmarks: (p, 3) landmark pairs inside the
             partition (after W' on the source side), aligned in the disk.
         boundary: where the source boundary goes on the target's
-            (:func:`~embryo_viewer.core.junctions.match_boundaries`); the boundary
+            (:func:`~embryo_viewer.core.correspond.junctions.match_boundaries`); the boundary
             vertices are then sent exactly there. Default: both loops by arc
             length, started at the target point nearest the first source vertex.
     """

@@ -15,8 +15,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from embryo_viewer.core.cholesky import factor_spd
-from embryo_viewer.core.mesh import Mesh, edge_adjacency, unique_edges
+from embryo_viewer.core.geometry.cholesky import factor_spd
+from embryo_viewer.core.geometry.mesh import Mesh, edge_adjacency, unique_edges
 from embryo_viewer.errors import InputError
 
 __all__ = [

@@ -9,13 +9,13 @@ For a vertex ``v`` of the source with target position ``h_v = H(W'(1) v)``::
 
 so ``W(0) = V`` and ``W(1) = H`` for all. The proposed W' and form are chosen by the
 criterion among the fitted sequences and the identity
-(:func:`~embryo_viewer.core.trajectory.choose_trajectory`). All solving happens when
+(:func:`~embryo_viewer.core.morph.trajectory.choose_trajectory`). All solving happens when
 the morph is built; :meth:`Morph.evaluate` is cheap enough to follow a slider. A
 Morph keeps work buffers: use one Morph from one thread at a time.
 
 When the target shares the source's connectivity, ``h_v = V'_v``; a target
 with its own connectivity (or any project with partitions) goes through
-:mod:`embryo_viewer.core.partitioned` (harmonic maps per partition).
+:mod:`embryo_viewer.core.morph.partitioned` (harmonic maps per partition).
 """
 
 from __future__ import annotations
@@ -26,12 +26,14 @@ from functools import cached_property
 
 import numpy as np
 
-from embryo_viewer.core.criterion import CriterionResult, evaluate_trajectory
-from embryo_viewer.core.deform import Composite
-from embryo_viewer.core.fit import FitResult, fit_landmarks, shape_sample
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitioned import PartitionedMorph, PartitionSpec, build_partitioned_morphs
-from embryo_viewer.core.trajectory import (
+from embryo_viewer.core.evaluate.criterion import CriterionResult, evaluate_trajectory
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.partitioned import (
+    PartitionedMorph,
+    PartitionSpec,
+    build_partitioned_morphs,
+)
+from embryo_viewer.core.morph.trajectory import (
     ARAP,
     CORRECTIONS,
     LINEAR,
@@ -40,6 +42,8 @@ from embryo_viewer.core.trajectory import (
     TrajectoryEvaluator,
     choose_trajectory,
 )
+from embryo_viewer.core.warp.deform import Composite
+from embryo_viewer.core.warp.fit import FitResult, fit_landmarks, shape_sample
 from embryo_viewer.errors import InputError
 
 __all__ = ["METHODS", "Morph", "build_morphs", "correspondence"]
@@ -76,7 +80,7 @@ class Morph:
             criterion chose the linear morph, or for "linear").
         fit: the fitting result (proposed only).
         form: the correction's form ("additive" or "body", see
-            :mod:`~embryo_viewer.core.trajectory`).
+            :mod:`~embryo_viewer.core.morph.trajectory`).
         choice: how the trajectory was chosen (proposed only; None when given).
     """
 
@@ -131,7 +135,7 @@ class Morph:
 
     def restricted(self, keep: np.ndarray, faces: np.ndarray) -> Morph:
         """This morph of the vertices ``keep`` (k,) only, with triangles ``faces`` (f, 3)
-        in their indices (a stand-in, :mod:`~embryo_viewer.core.proxy`): the same
+        in their indices (a stand-in, :mod:`~embryo_viewer.core.geometry.proxy`): the same
         positions as ``evaluate(t)[keep]``, except for the ARAP form, which is solved on
         ``faces``."""
         return replace(self, V=self.V[keep], H=self.H[keep], faces=faces)
@@ -167,7 +171,7 @@ def build_morphs(
     correspondence, averaging at the junctions (:mod:`partitioned`); there
     ``mend_folds`` mends the pleats too (slower; H = V' has none to mend).
     ``correction`` ("auto", "additive" or "body") is the form of the correction the
-    proposed trajectory may take (:func:`~embryo_viewer.core.trajectory.choose_trajectory`).
+    proposed trajectory may take (:func:`~embryo_viewer.core.morph.trajectory.choose_trajectory`).
 
     Raises:
         InputError: bad partitions, or landmarks that cannot be fitted (FitError).

@@ -21,9 +21,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from embryo_viewer.core.harmonic import boundary_loop
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.partitions import submesh
+from embryo_viewer.core.correspond.harmonic import boundary_loop
+from embryo_viewer.core.correspond.partitions import submesh
+from embryo_viewer.core.geometry.mesh import Mesh
 
 __all__ = ["OUTSIDE", "BoundaryMatch", "match_boundaries", "partition_loop"]
 
@@ -35,7 +35,7 @@ OUTSIDE = -2
 class BoundaryMatch:
     """Where each vertex of a source partition's boundary goes on the target's.
 
-    Both loops are those of :func:`~embryo_viewer.core.harmonic.boundary_loop`
+    Both loops are those of :func:`~embryo_viewer.core.correspond.harmonic.boundary_loop`
     on the partitions' sub-meshes (local vertex ids, same order). Source loop
     vertex ``i`` goes to ``(1 - lam[i]) * T[loop_t[pos[i]]] + lam[i] *
     T[loop_t[pos[i] + 1]]`` (the target loop edge ``pos[i]``).

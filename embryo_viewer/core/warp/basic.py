@@ -1,8 +1,8 @@
 """The one forward model of the paper's basic deformations (METHOD.md §4), and its inverse.
 
 Every place that moves points by a basic deformation goes through these kernels: the
-fit (batched over parameter sets), :mod:`~embryo_viewer.core.deform` (``apply``,
-``invert``) and the fast :class:`~embryo_viewer.core.warp_eval.WarpEvaluator`. The
+fit (batched over parameter sets), :mod:`~embryo_viewer.core.warp.deform` (``apply``,
+``invert``) and the fast :class:`~embryo_viewer.core.warp.warp_eval.WarpEvaluator`. The
 kernels work on coordinate components, so that any layout can call them: ``x``,
 ``y``, ``z`` are arrays of one shape (points along the last axis, or a (3, n) array's
 rows), the rate or curvature broadcasts against them.

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.geometry.mesh import Mesh
 
 __all__ = ["GeodesicSolver"]
 

@@ -1,6 +1,6 @@
 """Mending H on the target surface, once the disk maps have given it (docs/method.md §5).
 
-The disk maps of :mod:`embryo_viewer.core.correspond` leave two kinds of defect
+The disk maps of :mod:`embryo_viewer.core.correspond.correspondence` leave two kinds of defect
 that only the target surface can see:
 
 * triangles that end the morph's path turned over, or degenerate
@@ -26,14 +26,14 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from embryo_viewer.core.locate import (
+from embryo_viewer.core.evaluate.quality import folded_triangles, triangle_quality, unit_normals
+from embryo_viewer.core.geometry.locate import (
     BRUTE_FORCE_PAIRS,
     SurfaceProjector,
     closest_points_fast,
     points_near,
 )
-from embryo_viewer.core.mesh import Mesh, vertices_around
-from embryo_viewer.core.quality import folded_triangles, triangle_quality, unit_normals
+from embryo_viewer.core.geometry.mesh import Mesh, vertices_around
 
 __all__ = [
     "DEGENERATE_QUALITY",
@@ -86,7 +86,7 @@ def path_flipped(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray
     The path is ``frames[k] + t_k (H - frames[-1])`` at t_k = k / K, with ``frames``
     (K + 1, n, 3) the W'(t_k)-deformed source (in a morph, W' averaged at the
     junctions, so that this is the morph's W(t)). Counted by
-    :func:`~embryo_viewer.core.quality.path_triangles`, the walk behind ``evaluate``'s
+    :func:`~embryo_viewer.core.evaluate.quality.path_triangles`, the walk behind ``evaluate``'s
     ``flipped_faces``.
     """
     return _path_walk(frames, H, F, quality=False)[1]
@@ -112,7 +112,7 @@ def _path_states(
     k = 1 .. K of the path (see :func:`path_flipped`); and (m,) the smallest quality
     of each on the way (inf with ``quality=False``, which skips it).
 
-    The walk of :func:`~embryo_viewer.core.quality.path_triangles`, all steps at
+    The walk of :func:`~embryo_viewer.core.evaluate.quality.path_triangles`, all steps at
     once (in blocks of triangles): a triangle turns at a step when its normal
     points against its last proper (not degenerate) normal before.
     """
@@ -295,7 +295,7 @@ class _Editor:
 
     def folded(self, P: np.ndarray, faces: np.ndarray) -> np.ndarray:
         """(j,) bool: the triangles ``faces`` folded against a triangle sharing an
-        edge at the positions P (:func:`~embryo_viewer.core.quality.folded_triangles`:
+        edge at the positions P (:func:`~embryo_viewer.core.evaluate.quality.folded_triangles`:
         a pleat that no turn on the path shows, but the shading does; not where the
         target itself turns that way, at a fingertip smaller than an edge)."""
         rows = self.face_ring[faces].tocoo()

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from embryo_viewer.core.locate import closest_points_fast
-from embryo_viewer.core.mesh import Mesh
+from embryo_viewer.core.geometry.locate import closest_points_fast
+from embryo_viewer.core.geometry.mesh import Mesh
 
 __all__ = [
     "ALONG_ANGLE",

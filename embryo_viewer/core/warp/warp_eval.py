@@ -9,7 +9,7 @@ rounding) with less work per frame, for the slider and for the criterion:
   with one matrix product;
 - :meth:`WarpEvaluator.frames` evaluates many t in one pass (the criterion's steps),
   each stage's maps stacked over t;
-- the twist and the bend are the kernels of :mod:`~embryo_viewer.core.basic`, the
+- the twist and the bend are the kernels of :mod:`~embryo_viewer.core.warp.basic`, the
   same formulas as the fit's and ``apply``'s (tested to agree to 1e-12).
 """
 
@@ -17,8 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from embryo_viewer.core.basic import bend_xy, rodrigues, twist_xz
-from embryo_viewer.core.deform import Bend, Composite, PolarAffine, Twist
+from embryo_viewer.core.warp.basic import bend_xy, rodrigues, twist_xz
+from embryo_viewer.core.warp.deform import Bend, Composite, PolarAffine, Twist
 
 __all__ = ["WarpEvaluator"]
 

@@ -8,9 +8,9 @@ W(1) = H exactly. Two forms of the correction (METHOD.md §3 step 3):
   correction added in world coordinates;
 - ``body``: ``W(t) v = W'(t)(v + t d(v))``, ``d(v) = W'(1)^-1(H(v)) - v``, the
   correction made before W' and carried by it, so that it turns with a rotating or
-  bending body (closed-form inverses of :mod:`~embryo_viewer.core.basic`);
+  bending body (closed-form inverses of :mod:`~embryo_viewer.core.warp.basic`);
 - ``arap``: ``W(t) = W'(t) ∘ A(t)``, ``A(t)`` the as-rigid-as-possible interpolation
-  (:mod:`~embryo_viewer.core.arap`) of V to ``W'(1)^-1 H`` in the body's frame: a
+  (:mod:`~embryo_viewer.core.morph.arap`) of V to ``W'(1)^-1 H`` in the body's frame: a
   correction that slides vertices along the surface (a remeshed target) keeps each
   triangle's edges growing or shrinking instead of taking them on straight lines.
 
@@ -36,12 +36,12 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from embryo_viewer.core.arap import ArapInterpolator
-from embryo_viewer.core.criterion import edge_rates, monotone_mask
-from embryo_viewer.core.deform import Composite
-from embryo_viewer.core.fit import FitResult, OrderFit, order_name
-from embryo_viewer.core.quality import path_triangles
-from embryo_viewer.core.warp_eval import WarpEvaluator
+from embryo_viewer.core.evaluate.criterion import edge_rates, monotone_mask
+from embryo_viewer.core.evaluate.quality import path_triangles
+from embryo_viewer.core.morph.arap import ArapInterpolator
+from embryo_viewer.core.warp.deform import Composite
+from embryo_viewer.core.warp.fit import FitResult, OrderFit, order_name
+from embryo_viewer.core.warp.warp_eval import WarpEvaluator
 
 __all__ = [
     "ARAP",
@@ -291,7 +291,8 @@ def monotone_edges(
     evaluate: TrajectoryEvaluator, edges: np.ndarray, steps: int = SAMPLE_STEPS
 ) -> np.ndarray:
     """(e,) bool: the edges (e, 2) of W(t) whose length keeps one sign of change over
-    t = k / steps (the criterion's rule, :func:`~embryo_viewer.core.criterion.monotone_mask`)."""
+    t = k / steps (the criterion's rule,
+    :func:`~embryo_viewer.core.evaluate.criterion.monotone_mask`)."""
     frames = evaluate.frames(np.arange(steps + 1) / steps)
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
     d = frames[:, edges[:, 0]] - frames[:, edges[:, 1]]
@@ -390,7 +391,7 @@ def _flips(
     limit: int | None = None,
 ) -> tuple[int, np.ndarray | None]:
     """The most triangles ``faces`` turned over at a step of ``traj``'s path (as
-    :func:`~embryo_viewer.core.quality.path_triangles` counts them), and the path of
+    :func:`~embryo_viewer.core.evaluate.quality.path_triangles` counts them), and the path of
     the vertices ``follow`` (see :class:`_Recorder`). The walk stops as soon as more
     than ``limit`` are turned over (the count is then a lower bound). A body form
     that W'(1)^-1 cannot undo somewhere on the piece (its path would jump at t = 1)

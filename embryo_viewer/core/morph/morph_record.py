@@ -25,14 +25,14 @@ from typing import Any
 
 import numpy as np
 
-from embryo_viewer.core.correspond import Correspondence
-from embryo_viewer.core.deform import Composite, deformation_from_dict
-from embryo_viewer.core.fit import FitResult, OrderFit
-from embryo_viewer.core.mesh import Mesh
-from embryo_viewer.core.morph import METHODS, Morph
-from embryo_viewer.core.partitioned import PartitionedMorph, PartitionSpec, Piece
-from embryo_viewer.core.partitions import submesh
-from embryo_viewer.core.trajectory import FORMS, Choice, Scored, Trajectory
+from embryo_viewer.core.correspond.correspondence import Correspondence
+from embryo_viewer.core.correspond.partitions import submesh
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.morphs import METHODS, Morph
+from embryo_viewer.core.morph.partitioned import PartitionedMorph, PartitionSpec, Piece
+from embryo_viewer.core.morph.trajectory import FORMS, Choice, Scored, Trajectory
+from embryo_viewer.core.warp.deform import Composite, deformation_from_dict
+from embryo_viewer.core.warp.fit import FitResult, OrderFit
 
 __all__ = ["RECORD_VERSION", "RecordError", "morphs_from_record", "record_of"]
 
@@ -108,7 +108,7 @@ def _correspondence(c: Correspondence) -> dict[str, Any]:
 def record_of(
     morphs: dict[str, Morph | PartitionedMorph],
 ) -> tuple[dict[str, Any], dict[str, np.ndarray]] | None:
-    """The record of a build (the dict :func:`~embryo_viewer.core.morph.build_morphs`
+    """The record of a build (the dict :func:`~embryo_viewer.core.morph.morphs.build_morphs`
     returned): JSON-ready values and named arrays. None when the build has no
     proposed morph (nothing was fitted or chosen to keep)."""
     proposed = morphs.get("proposed")

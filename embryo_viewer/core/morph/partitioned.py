@@ -3,14 +3,14 @@
 1. Partitions: per-face labels with matching ids on source and target, each a disk.
    Source faces that stick out across a junction with all three corners on it
    (ears) are given to the partition across for the morph
-   (:func:`~embryo_viewer.core.partitions.smooth_junctions`).
+   (:func:`~embryo_viewer.core.correspond.partitions.smooth_junctions`).
 2. W'_p is fitted per partition from the landmarks that snap into it (a
    partition with fewer than 4 usable landmarks uses the fit over all
    landmarks, and says so).
 3. H_p: harmonic-map correspondence of the W'_p-deformed source partition onto
    the target partition (:mod:`correspond`); then, on the whole morph's path,
    the triangles turned over on it, or ending it degenerate, are mended on the target
-   surface (:func:`~embryo_viewer.core.mend.mend_on_surface`).
+   surface (:func:`~embryo_viewer.core.repair.mend.mend_on_surface`).
 4. Junctions: a vertex shared by several partitions gets the average of the
    positions they give it, at every t; the mesh keeps the source's connectivity.
 
@@ -28,41 +28,26 @@ import numpy as np
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from embryo_viewer.core.correspond import Correspondence, harmonic_correspondence
-from embryo_viewer.core.criterion import (
-    CriterionResult,
-    edge_rates,
-    evaluate_trajectory,
-    monotone_mask,
-)
-from embryo_viewer.core.deform import Composite
-from embryo_viewer.core.fit import (
-    MODEL_GROUPS,
-    FitResult,
-    combine_model_groups,
-    fit_landmarks,
-    fit_model_group,
-    shape_sample,
-)
-from embryo_viewer.core.harmonic import boundary_loop
-from embryo_viewer.core.junctions import match_boundaries
-from embryo_viewer.core.locate import closest_faces, points_near
-from embryo_viewer.core.mend import (
-    MEND_COVER,
-    PATH_STEPS,
-    mend_and_reach,
-    mend_on_surface,
-)
-from embryo_viewer.core.mesh import Mesh, vertices_around
-from embryo_viewer.core.parallel import Task, run_jobs, run_tasks
-from embryo_viewer.core.partitions import (
+from embryo_viewer.core.correspond.correspondence import Correspondence, harmonic_correspondence
+from embryo_viewer.core.correspond.harmonic import boundary_loop
+from embryo_viewer.core.correspond.junctions import match_boundaries
+from embryo_viewer.core.correspond.partitions import (
     PartitionTopology,
     partition_topology,
     smooth_junctions,
     submesh,
 )
-from embryo_viewer.core.quality import folded_on
-from embryo_viewer.core.trajectory import (
+from embryo_viewer.core.evaluate.criterion import (
+    CriterionResult,
+    edge_rates,
+    evaluate_trajectory,
+    monotone_mask,
+)
+from embryo_viewer.core.evaluate.quality import folded_on
+from embryo_viewer.core.geometry.locate import closest_faces, points_near
+from embryo_viewer.core.geometry.mesh import Mesh, vertices_around
+from embryo_viewer.core.morph.parallel import Task, run_jobs, run_tasks
+from embryo_viewer.core.morph.trajectory import (
     CORRECTIONS,
     LINEAR,
     SAMPLE_STEPS,
@@ -80,7 +65,22 @@ from embryo_viewer.core.trajectory import (
     shortlist,
     with_arap,
 )
-from embryo_viewer.core.warp_eval import WarpEvaluator
+from embryo_viewer.core.repair.mend import (
+    MEND_COVER,
+    PATH_STEPS,
+    mend_and_reach,
+    mend_on_surface,
+)
+from embryo_viewer.core.warp.deform import Composite
+from embryo_viewer.core.warp.fit import (
+    MODEL_GROUPS,
+    FitResult,
+    combine_model_groups,
+    fit_landmarks,
+    fit_model_group,
+    shape_sample,
+)
+from embryo_viewer.core.warp.warp_eval import WarpEvaluator
 from embryo_viewer.errors import FitError, InputError
 
 __all__ = [
@@ -306,7 +306,7 @@ class PartitionedMorph:
 
     def restricted(self, keep: np.ndarray, faces: np.ndarray) -> PartitionedMorph:
         """This morph of the source vertices ``keep`` (k,) only, with triangles ``faces``
-        (f, 3) in their indices (a stand-in, :mod:`~embryo_viewer.core.proxy`): the
+        (f, 3) in their indices (a stand-in, :mod:`~embryo_viewer.core.geometry.proxy`): the
         same positions as ``evaluate(t)[keep]``, except where a piece takes the ARAP
         form, solved on ``faces``. Its ``spec`` stays the whole mesh's (for the names)."""
         keep = np.asarray(keep, dtype=np.int64)
@@ -382,7 +382,7 @@ def build_partitioned_morphs(
     """The morphs of ``source`` onto ``target`` (each with its own connectivity).
 
     ``correction``: the forms of the correction the proposed trajectory may take
-    (:data:`~embryo_viewer.core.trajectory.CORRECTIONS`).
+    (:data:`~embryo_viewer.core.morph.trajectory.CORRECTIONS`).
 
     ``mend_folds``: mend the pleats too (triangles folded against a neighbour at
     t = 1; slower, see :func:`_mend_pieces`).
@@ -606,7 +606,7 @@ def build_partitioned_morphs(
 def _fit_partition(
     src: np.ndarray, dst: np.ndarray, names: Sequence[str], shape: np.ndarray
 ) -> FitResult:
-    """:func:`~embryo_viewer.core.fit.fit_landmarks` with the partition's shape sample."""
+    """:func:`~embryo_viewer.core.warp.fit.fit_landmarks` with the partition's shape sample."""
     return fit_landmarks(src, dst, names, shape=shape)
 
 
@@ -749,7 +749,7 @@ def _mend_pieces(
 ) -> list[Piece]:
     """The pieces with H mended where the proposed path turns a triangle over, or
     ends it degenerate, and where it leaves target vertices uncovered
-    (:mod:`~embryo_viewer.core.mend`); with ``mend_folds``, where W(1) folds a
+    (:mod:`~embryo_viewer.core.repair.mend`); with ``mend_folds``, where W(1) folds a
     triangle against a neighbour too (most pleats touch a junction, so these are
     mended across junctions, after the partitions).
 
@@ -833,7 +833,7 @@ def _mend_job(
     The partition's part of the whole path: W'_pid(t) for its own vertices, the
     mean over their partitions' W'(t) for its junction vertices. Turned-over
     triangles are mended first, then the target vertices further than ``reach``
-    from H are reached for (:func:`~embryo_viewer.core.mend.reach_on_surface`).
+    from H are reached for (:func:`~embryo_viewer.core.repair.mend.reach_on_surface`).
     """
     faces = source_labels == pid
     sub_s, verts = submesh(source, faces)
@@ -868,7 +868,7 @@ def _mend_piece(
     lenient: float,
     folds: bool,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`~embryo_viewer.core.mend.mend_on_surface` of one piece of the patch of
+    """:func:`~embryo_viewer.core.repair.mend.mend_on_surface` of one piece of the patch of
     :func:`_mend_across` (run in a worker process)."""
     return mend_on_surface(patch, rim, start, around, frames, bad=bad, lenient=lenient, folds=folds)
 
@@ -884,7 +884,7 @@ def _mend_across(
 ) -> tuple[dict[int, np.ndarray], np.ndarray]:
     """The triangles ``left`` (m,) bool mended on the whole surface, and with
     ``mend_folds`` the pleats (the triangles W(1) folds against a neighbour,
-    :func:`~embryo_viewer.core.quality.folded_on`, as ``evaluate`` counts them): H per
+    :func:`~embryo_viewer.core.evaluate.quality.folded_on`, as ``evaluate`` counts them): H per
     partition and the (m,) bool triangles still to mend.
 
     A patch of :data:`ACROSS_RINGS` rings around the triangles to mend, and

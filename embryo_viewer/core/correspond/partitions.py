@@ -12,7 +12,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from embryo_viewer.core.mesh import Mesh, _edge_pieces, _edges_counted
+from embryo_viewer.core.geometry.mesh import Mesh, _edge_pieces, _edges_counted
 
 __all__ = [
     "PartitionTopology",
