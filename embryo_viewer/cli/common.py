@@ -29,8 +29,8 @@ SIZE_RANGE = (16, 8192)
 
 def bundled_demo() -> Path:
     """The bundled same-connectivity limb project (resources/demo/limb)."""
-    here = Path(__file__).resolve().parent
-    for base in (here.parent / "resources", here / "resources"):
+    here = Path(__file__).resolve().parent  # embryo_viewer/cli
+    for base in (here.parent.parent / "resources", here.parent / "resources"):
         p = base / "demo" / "limb" / "limb.evp.json"
         if p.exists():
             return p
@@ -42,8 +42,8 @@ def bundled_demo() -> Path:
 
 def bundled_series() -> Path:
     """The bundled Carnegie-stage series (resources/embryo)."""
-    here = Path(__file__).resolve().parent
-    for base in (here.parent / "resources", here / "resources"):
+    here = Path(__file__).resolve().parent  # embryo_viewer/cli
+    for base in (here.parent.parent / "resources", here.parent / "resources"):
         if (base / "embryo" / "models.json").exists():
             return base / "embryo"
     raise InputError(

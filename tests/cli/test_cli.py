@@ -379,3 +379,11 @@ def test_no_cache_writes_nothing(uncached_demo: Path, tmp_path: Path) -> None:
         "target.ply",
     ]
     assert not (tmp_path / "xdg").exists()
+
+
+def test_the_bundled_resources_are_found_from_the_command_line_package() -> None:
+    from embryo_viewer.cli.common import bundled_demo, bundled_series, default_project
+
+    assert bundled_demo().is_file() and bundled_demo().name == "limb.evp.json"
+    assert (bundled_series() / "models.json").is_file()
+    assert default_project().is_file() and default_project().suffixes[-2:] == [".evc", ".json"]
