@@ -191,10 +191,10 @@ def bench_harmonic() -> list[str]:
 
 
 def bench_whole_embryo() -> list[str]:
+    from embryo_viewer.core.correspond.partition_spec import PartitionSpec
     from embryo_viewer.core.geometry.mesh import Mesh
     from embryo_viewer.core.morph.morphs import build_morphs
-    from embryo_viewer.core.morph.parallel import workers
-    from embryo_viewer.core.morph.partitioned import PartitionSpec
+    from embryo_viewer.core.parallel import workers
     from embryo_viewer.io.project import load_project
     from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage
 

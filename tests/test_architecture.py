@@ -151,14 +151,14 @@ CORE_USES = {
     "warp": ("geometry",),
     "evaluate": ("geometry",),
     "correspond": ("geometry", "evaluate"),
-    "repair": ("geometry", "evaluate"),
+    "repair": ("geometry", "warp", "evaluate", "correspond"),
     "morph": ("geometry", "warp", "evaluate", "correspond", "repair"),
 }
 
 
 def test_the_core_is_laid_out_by_the_steps_of_the_method() -> None:
     top = {p.name for p in CORE.iterdir() if p.suffix == ".py" and p.name != "__init__.py"}
-    assert top == set(), f"modules outside the steps' packages: {sorted(top)}"
+    assert top == {"parallel.py"}, f"modules outside the steps' packages: {sorted(top)}"
     packages = {p.name for p in CORE.iterdir() if (p / "__init__.py").exists()}
     assert packages == set(CORE_STEPS)
 
@@ -171,6 +171,8 @@ def test_each_step_of_the_core_uses_only_the_steps_below_it(step: str) -> None:
             continue
         for dep in deps:
             if not dep.startswith("embryo_viewer.core.") or dep.startswith(prefix):
+                continue
+            if dep == "embryo_viewer.core.parallel":  # the worker processes, for every step
                 continue
             used = dep.split(".")[2]
             assert used in CORE_USES[step], f"{name} ({step}) imports {dep} ({used})"

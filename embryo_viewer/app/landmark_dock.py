@@ -74,7 +74,7 @@ class LandmarkDock(QDockWidget):
 
     def _partitions(self) -> list[str]:
         """The partition of each landmark (of the face it snaps to, source side first)."""
-        from embryo_viewer.core.morph.partitioned import landmark_partitions
+        from embryo_viewer.core.correspond.partition_spec import landmark_partitions
 
         p = self.state.project
         assert p is not None
@@ -92,7 +92,7 @@ class LandmarkDock(QDockWidget):
 
     def _residuals(self) -> dict[int, float]:
         """|W'(1) x_source - x_target| of each paired landmark (its partition's W')."""
-        from embryo_viewer.core.morph.partitioned import landmark_partitions
+        from embryo_viewer.core.correspond.partition_spec import landmark_partitions
 
         p = self.state.project
         morph = self.state.morphs.get("proposed")

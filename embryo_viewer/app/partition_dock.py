@@ -2,7 +2,7 @@
 
 Each row shows a partition's colour, name (editable), face counts on both
 sides and, live, whether it is a valid disk on both sides (from the core's
-:func:`~embryo_viewer.core.morph.partitioned.partition_status`).
+:func:`~embryo_viewer.core.correspond.partition_spec.partition_status`).
 """
 
 from __future__ import annotations
@@ -132,7 +132,7 @@ class PartitionDock(QDockWidget):
 
     # ------------------------------------------------------------------ list
     def refresh(self) -> None:
-        from embryo_viewer.core.morph.partitioned import partition_status
+        from embryo_viewer.core.correspond.partition_spec import partition_status
 
         p = self.state.project
         self.table.blockSignals(True)

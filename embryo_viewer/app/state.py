@@ -25,11 +25,11 @@ from embryo_viewer.app.edits import (
     SetPartitionName,
 )
 from embryo_viewer.app.events import Event, UndoStack
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.criterion import vertex_flags, vertex_rates
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.geometry.select import brush_faces, fill_faces
 from embryo_viewer.core.morph.morphs import METHODS
-from embryo_viewer.core.morph.partitioned import PartitionSpec
 from embryo_viewer.io.project import Landmark, Project
 
 __all__ = ["COLOURS", "TOOLS", "AppState"]

@@ -14,8 +14,12 @@ from typing import Any
 
 import numpy as np
 
+from embryo_viewer.core.correspond.partition_spec import (
+    PartitionSpec,
+    check_label_counts,
+    check_partitions,
+)
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.partitioned import PartitionSpec, check_label_counts, check_partitions
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.jsonfile import check_regular
 
@@ -126,7 +130,7 @@ def parse_partitions(raw: Any, path: Path, source: Mesh, target: Mesh) -> Partit
 
 def check_ready(source: Mesh, target: Mesh, spec: PartitionSpec, path: Path | None) -> None:
     """Raise ProjectError, naming the project file, unless the partitions can be morphed
-    (:func:`~embryo_viewer.core.morph.partitioned.check_partitions`)."""
+    (:func:`~embryo_viewer.core.correspond.partition_spec.check_partitions`)."""
     try:
         check_partitions(source, target, spec, where=str(path) if path else "")
     except InputError as exc:

@@ -29,10 +29,10 @@ from typing import Any
 
 import numpy as np
 
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.morphs import METHODS, build_morphs
-from embryo_viewer.core.morph.partitioned import PartitionSpec
 from embryo_viewer.core.morph.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.atomic import atomic_write_text

@@ -6,8 +6,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.partitioned import PartitionSpec
 from embryo_viewer.core.warp.deform import Composite
 
 __all__ = ["Case", "CaseResult"]

@@ -6,10 +6,11 @@ from __future__ import annotations
 import numpy as np
 
 from embryo_viewer.core.correspond.junctions import OUTSIDE, match_boundaries, partition_loop
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.quality import morph_quality, path_triangles
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.partitioned import PartitionSpec, build_partitioned_morphs
+from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
 from tests.core.test_partitioned import tube
 
 

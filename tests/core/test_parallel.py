@@ -8,7 +8,7 @@ import os
 import numpy as np
 import pytest
 
-from embryo_viewer.core.morph.parallel import run_jobs
+from embryo_viewer.core.parallel import run_jobs
 
 
 def _job(k: int, a: np.ndarray) -> tuple[int, float, int]:
@@ -42,7 +42,7 @@ def test_the_pool_gives_the_in_process_results_in_job_order(
     assert {pid for *_, pid in serial} == {os.getpid()}
     out = _in_a_fresh_process(
         "import os, json, threading, numpy as np\n"
-        "from embryo_viewer.core.morph import parallel\n"
+        "from embryo_viewer.core import parallel\n"
         "from tests.core.test_parallel import _job\n"
         "seen = []\n"
         "r = parallel.run_jobs(_job, [(k, np.arange(10.0)) for k in range(6)],"
@@ -132,7 +132,7 @@ def _sum_job(values: list[float]) -> float:
 
 
 _GRAPH = (
-    "from embryo_viewer.core.morph.parallel import Task, run_tasks\n"
+    "from embryo_viewer.core.parallel import Task, run_tasks\n"
     "from tests.core.test_parallel import _job, _sum_job\n"
     "import numpy as np, json, os\n"
     "tasks = [Task(_job, (1, np.ones(3))), Task(_job, (2, np.ones(3))),\n"
@@ -163,7 +163,7 @@ def test_tasks_get_the_results_they_come_after(workers: str) -> None:
 
 
 def test_a_task_may_only_come_after_earlier_ones() -> None:
-    from embryo_viewer.core.morph.parallel import Task, run_tasks
+    from embryo_viewer.core.parallel import Task, run_tasks
 
     with pytest.raises(ValueError, match="only earlier tasks"):
         run_tasks([Task(_sum_job, ([1.0],), (1,)), Task(_sum_job, ([2.0],))])

@@ -5,8 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from embryo_viewer.core.correspond.partition_spec import (
+    PartitionSpec,
+    check_partitions,
+    partition_status,
+)
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.partitioned import PartitionSpec, check_partitions, partition_status
 from embryo_viewer.errors import InputError
 from tests.core.test_select import _grid
 

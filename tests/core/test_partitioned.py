@@ -5,14 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec, auto_split, check_partitions
 from embryo_viewer.core.correspond.partitions import partition_topology
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.partitioned import (
-    PartitionSpec,
-    auto_split,
-    build_partitioned_morphs,
-    check_partitions,
-)
+from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
 from embryo_viewer.errors import InputError
 
 
@@ -184,7 +180,8 @@ def test_a_partition_with_degenerate_landmarks_falls_back_to_the_fit_of_all(
 def test_a_junction_vertex_is_mended_across_the_junction_alike_in_both_partitions() -> None:
     from embryo_viewer.core.correspond.harmonic import boundary_loop
     from embryo_viewer.core.correspond.partitions import submesh
-    from embryo_viewer.core.morph.partitioned import Piece, _mend_across
+    from embryo_viewer.core.morph.piecewise import Piece
+    from embryo_viewer.core.repair.across import mend_across
     from embryo_viewer.core.repair.mend import PATH_STEPS, mend_on_surface, triangles_to_mend
     from embryo_viewer.core.warp.deform import Composite
     from tests.core.test_select import _grid
@@ -205,7 +202,7 @@ def test_a_junction_vertex_is_mended_across_the_junction_alike_in_both_partition
         # a partition on its own keeps its junction vertices, and cannot mend this
         _, still = mend_on_surface(sub, boundary_loop(sub.F), H[pid], target, frames[:, verts])
         assert still.any() == left[labels == pid].any()
-    out, still = _mend_across(source, target, labels, pieces, H, left)
+    out, still = mend_across(source, target, labels, pieces, H, left)
     assert not still.any()
     mended = np.zeros_like(source.V)
     for p in pieces:

@@ -102,8 +102,9 @@ def test_junction_ears_are_given_across_and_partitions_stay_disks() -> None:
 
 
 def test_the_morph_moves_the_ears_and_no_junction_triangle_ends_flat() -> None:
+    from embryo_viewer.core.correspond.partition_spec import PartitionSpec
     from embryo_viewer.core.evaluate.quality import morph_quality
-    from embryo_viewer.core.morph.partitioned import PartitionSpec, build_partitioned_morphs
+    from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
     from tests.core.test_partitioned import tube
 
     src, lab_s = _zigzag_pair()

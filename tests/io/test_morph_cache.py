@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from embryo_viewer.core.morph.partitioned import PartitionSpec
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.io import morph_cache
 from embryo_viewer.io.chain import load_chain
 from embryo_viewer.io.morph_cache import (

@@ -247,7 +247,7 @@ def test_unpaired_landmarks_load_save_and_stay_out_of_the_fit(project_dir: Path)
 def _repaint(p) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
     """Move a corner of each side's first partition into its neighbour, as the brush
     does (the labels edited in place); the new labels of both sides."""
-    from embryo_viewer.core.morph.partitioned import check_partitions
+    from embryo_viewer.core.correspond.partition_spec import check_partitions
 
     spec = p.partitions
     for labels, mesh in ((spec.source, p.source), (spec.target, p.target)):

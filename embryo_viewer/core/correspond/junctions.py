@@ -17,7 +17,9 @@ at the target boundary vertex nearest the W'-moved first source vertex.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -25,7 +27,14 @@ from embryo_viewer.core.correspond.harmonic import boundary_loop
 from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.core.geometry.mesh import Mesh
 
-__all__ = ["OUTSIDE", "BoundaryMatch", "match_boundaries", "partition_loop"]
+__all__ = [
+    "OUTSIDE",
+    "BoundaryMatch",
+    "JunctionPiece",
+    "junction_mean",
+    "match_boundaries",
+    "partition_loop",
+]
 
 #: the neighbour "label" of a boundary edge on the open edge of the mesh
 OUTSIDE = -2
@@ -173,3 +182,24 @@ def match_boundaries(
         pos[s_pos[:-1]] = t_pos[idx[:-1]]
         lam[s_pos[:-1]] = lam_seg[:-1]
     return BoundaryMatch(pos, lam, m)
+
+
+class JunctionPiece(Protocol):
+    """A partition's part of a morph: its id and its source vertices (k,) int64."""
+
+    pid: int
+    verts: np.ndarray
+
+
+def junction_mean(
+    n: int, pieces: Sequence[JunctionPiece], H: dict[int, np.ndarray]
+) -> tuple[np.ndarray, np.ndarray]:
+    """(n, 3) H of every one of the n source vertices, a junction vertex's the mean of
+    its partitions' (``H``: each piece's, by partition id); and (n,) how many
+    partitions each vertex is in."""
+    out = np.zeros((n, 3))
+    count = np.zeros(n)
+    for p in pieces:
+        out[p.verts] += H[p.pid]
+        count[p.verts] += 1
+    return out / count[:, None], count
