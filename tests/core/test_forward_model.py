@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from embryo_viewer.core.warp import fit as fitmod
+from embryo_viewer.core.warp import fit_problem
 from embryo_viewer.core.warp.basic import bend_xy, bend_xy_inverse
 from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.core.warp.warp_eval import WarpEvaluator
@@ -37,7 +38,7 @@ def test_fit_kernels_apply_and_evaluator_agree(order: tuple[str, ...]) -> None:
     params = _params(order)
     lm = POINTS[:20]
     # the fit's forward model (landmarks first: the affine centre is their mean)
-    fitted = fitmod._limits(order, params[None], POINTS, len(lm))[0][0]
+    fitted = fit_problem.limits(order, params[None], POINTS, len(lm))[0][0]
     comp = fitmod._to_world(order, params, lm, np.zeros(3), 1.0)
     np.testing.assert_allclose(comp.apply(lm, 1.0), fitted, atol=1e-12)
     ev = WarpEvaluator(comp, POINTS)
@@ -109,8 +110,8 @@ def test_invert_undoes_apply_on_the_whole_path(dfm: object) -> None:
 
 
 def test_principal_stretches_are_bounded_as_principal_stretches() -> None:
-    lo, hi = fitmod._Problem(("affine",), POINTS[:8], POINTS[:8], 0.0).bounds()
+    lo, hi = fit_problem.Problem(("affine",), POINTS[:8], POINTS[:8], 0.0).bounds()
     p = np.clip(np.r_[np.zeros(6), RNG.normal(size=3), [5.0, -5.0, 0.0]], lo, hi)
-    stretch = fitmod._stretch(p[None])[0]
+    stretch = fit_problem.stretch_matrix(p[None])[0]
     eig = np.linalg.eigvalsh(stretch)
     np.testing.assert_allclose(eig, sorted([10.0, 0.1, 1.0]), rtol=1e-12)

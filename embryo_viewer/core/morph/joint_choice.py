@@ -19,13 +19,10 @@ from embryo_viewer.core.evaluate.criterion import (
     monotone_mask,
 )
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.piecewise import Piece
-from embryo_viewer.core.morph.trajectory import (
-    LINEAR,
+from embryo_viewer.core.morph.choice import (
     SAMPLE_STEPS,
     Choice,
     Scored,
-    _with_path,
     candidates_of,
     explain,
     rank,
@@ -35,7 +32,10 @@ from embryo_viewer.core.morph.trajectory import (
     score,
     shortlist,
     with_arap,
+    with_path,
 )
+from embryo_viewer.core.morph.piecewise import Piece
+from embryo_viewer.core.morph.trajectory import LINEAR
 from embryo_viewer.core.parallel import run_jobs
 from embryo_viewer.core.warp.fit import (
     FitResult,
@@ -60,7 +60,7 @@ def _shortlist_job(
     (run in a worker process). ``allowed``: the triangles the mending left turned
     over on the reference's path."""
     if fit is None:
-        return [], [_with_path(Scored(LINEAR, 0.0, 0.0), V, H, faces, follow)]
+        return [], [with_path(Scored(LINEAR, 0.0, 0.0), V, H, faces, follow)]
     scored = score(V, H, interior, candidates_of(fit, forms))
     if "arap" in forms:
         scored += score(V, H, interior, with_arap(rank(scored)), faces)

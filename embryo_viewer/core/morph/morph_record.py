@@ -29,9 +29,10 @@ from embryo_viewer.core.correspond.correspondence import Correspondence
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.choice import Choice, Scored
 from embryo_viewer.core.morph.morphs import METHODS, Morph
 from embryo_viewer.core.morph.piecewise import PartitionedMorph, Piece
-from embryo_viewer.core.morph.trajectory import FORMS, Choice, Scored, Trajectory
+from embryo_viewer.core.morph.trajectory import FORMS, Trajectory
 from embryo_viewer.core.warp.deform import Composite, deformation_from_dict
 from embryo_viewer.core.warp.fit import FitResult, OrderFit
 

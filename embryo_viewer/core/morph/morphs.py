@@ -9,7 +9,7 @@ For a vertex ``v`` of the source with target position ``h_v = H(W'(1) v)``::
 
 so ``W(0) = V`` and ``W(1) = H`` for all. The proposed W' and form are chosen by the
 criterion among the fitted sequences and the identity
-(:func:`~embryo_viewer.core.morph.trajectory.choose_trajectory`). All solving happens when
+(:func:`~embryo_viewer.core.morph.choice.choose_trajectory`). All solving happens when
 the morph is built; :meth:`Morph.evaluate` is cheap enough to follow a slider. A
 Morph keeps work buffers: use one Morph from one thread at a time.
 
@@ -29,19 +29,19 @@ import numpy as np
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.choice import Choice, choose_trajectory
 from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
 from embryo_viewer.core.morph.piecewise import PartitionedMorph
 from embryo_viewer.core.morph.trajectory import (
     ARAP,
     CORRECTIONS,
     LINEAR,
-    Choice,
     Trajectory,
     TrajectoryEvaluator,
-    choose_trajectory,
 )
 from embryo_viewer.core.warp.deform import Composite
-from embryo_viewer.core.warp.fit import FitResult, fit_landmarks, shape_sample
+from embryo_viewer.core.warp.fit import FitResult, fit_landmarks
+from embryo_viewer.core.warp.landmarks import shape_sample
 from embryo_viewer.errors import InputError
 
 __all__ = ["METHODS", "Morph", "build_morphs", "correspondence"]
@@ -169,7 +169,7 @@ def build_morphs(
     correspondence, averaging at the junctions (:mod:`partitioned`); there
     ``mend_folds`` mends the pleats too (slower; H = V' has none to mend).
     ``correction`` ("auto", "additive" or "body") is the form of the correction the
-    proposed trajectory may take (:func:`~embryo_viewer.core.morph.trajectory.choose_trajectory`).
+    proposed trajectory may take (:func:`~embryo_viewer.core.morph.choice.choose_trajectory`).
 
     Raises:
         InputError: bad partitions, or landmarks that cannot be fitted (FitError).

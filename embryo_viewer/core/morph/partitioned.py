@@ -56,8 +56,8 @@ from embryo_viewer.core.warp.fit import (
     combine_model_groups,
     fit_landmarks,
     fit_model_group,
-    shape_sample,
 )
+from embryo_viewer.core.warp.landmarks import shape_sample
 from embryo_viewer.errors import FitError, InputError
 
 __all__ = ["build_partitioned_morphs"]

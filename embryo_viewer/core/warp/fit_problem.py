@@ -1,0 +1,284 @@
+"""The least-squares problem of one sequence of basic deformations (METHOD.md §4.4).
+
+The forward model is batched over parameter sets: ``p`` is (B, n_params) and points
+are (B, k, 3), so that a finite-difference Jacobian is one call. The parameters of a
+stage: affine, translation d (3), rotation vector q (3) of Q, rotation vector u (3) of
+the stretch's principal axes U, log principal stretches l (3), so that L = Q S,
+S = U diag(exp(l)) U^T and bounds on l are bounds on the principal stretches; twist and
+bend, a frame's origin (3) and rotation vector (3), then the rate or curvature (1).
+
+:class:`Problem` is the landmark residual at t = 1, the limits of the bends and twists
+over the mesh's sample, and a group-L1 penalty on the size of each deformation, with
+their bounds (:data:`STRETCH_RANGE`, :data:`MAX_RATE`, :data:`BEND_LIMIT`,
+:data:`MAX_SWEEP`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from embryo_viewer.core.warp.basic import bend_xy, rodrigues, twist_xz
+
+__all__ = [
+    "BEND_LIMIT",
+    "MAX_RATE",
+    "MAX_SWEEP",
+    "NPARAM",
+    "PENALTY",
+    "STRETCH_RANGE",
+    "Problem",
+    "affine_apply",
+    "limits",
+    "split_params",
+    "stage_apply",
+    "stretch_matrix",
+]
+
+NPARAM = {"affine": 12, "twist": 7, "bend": 7}
+
+
+#: weight of the deformation-size penalty relative to the (normalised) residual
+PENALTY = 1e-2
+
+
+#: bound on |theta| r and |k| r (r: the landmarks' RMS radius): about 46 degrees of twist or
+#: bend per landmark radius. Beyond it a basic deformation no longer describes growth between
+#: stages; unbounded fits were seen to trade a strong twist against a strong bend for a small
+#: gain in residual, with a wild path.
+MAX_RATE = 0.8
+
+
+#: bounds on the affine's principal stretches (the eigenvalues of S), as principal
+#: stretches: real growth between stages stretches an axis 3-10x; beyond these a
+#: direction the landmarks leave unconstrained would be squashed or blown up.
+STRETCH_RANGE = (0.1, 10.0)
+
+
+def stretch_matrix(p: np.ndarray) -> np.ndarray:
+    """p (B, 12) -> S (B, 3, 3) = U diag(exp(l)) U^T."""
+    u = rodrigues(p[:, 6:9])
+    return (u * np.exp(p[:, 9:12])[:, None, :]) @ u.transpose(0, 2, 1)
+
+
+def _affine_linear(p: np.ndarray) -> np.ndarray:
+    """p (B, 12) -> L (B, 3, 3) = rot(q) S."""
+    return rodrigues(p[:, 3:6]) @ stretch_matrix(p)
+
+
+def affine_apply(
+    p: np.ndarray, x: np.ndarray, k: int | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """p (B, 12), x (B, n, 3) -> (B, n, 3), centres (B, 3): the centre is the mean of
+    the first ``k`` points (the landmarks; all when None)."""
+    centre = x[:, :k].mean(axis=1)
+    lin = _affine_linear(p)
+    xc = x - centre[:, None, :]
+    out = xc @ lin.transpose(0, 2, 1) + (centre + p[:, :3])[:, None, :]
+    return out, centre
+
+
+def _local(p: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    m = rodrigues(p[:, 3:6])
+    return (x - p[:, None, :3]) @ m, m
+
+
+def _world(loc: np.ndarray, m: np.ndarray, p: np.ndarray) -> np.ndarray:
+    return loc @ m.transpose(0, 2, 1) + p[:, None, :3]
+
+
+def _twist_local(p: np.ndarray, loc: np.ndarray, m: np.ndarray) -> np.ndarray:
+    out = loc.copy()
+    out[..., 0], out[..., 2] = twist_xz(loc[..., 0], loc[..., 1], loc[..., 2], p[:, 6:7])
+    return _world(out, m, p)
+
+
+def _bend_local(p: np.ndarray, loc: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """The bend of points given in its frame: ``loc`` (B, n, 3), ``m`` (B, 3, 3)."""
+    out = loc.copy()
+    out[..., 0], out[..., 1] = bend_xy(loc[..., 0], loc[..., 1], p[:, 6:7])
+    return _world(out, m, p)
+
+
+def stage_apply(kind: str, p: np.ndarray, x: np.ndarray, k: int | None = None) -> np.ndarray:
+    if kind == "affine":
+        return affine_apply(p, x, k)[0]
+    if kind == "twist":
+        return _twist_local(p, *_local(p, x))
+    return _bend_local(p, *_local(p, x))
+
+
+def _penalty_groups(order: Sequence[str]) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Groups of penalised parameters as (indices, weights).
+
+    Affine: the rotation vector, and the log principal stretches; twist: theta;
+    bend: k. The translation is motion, not deformation; the rigid frames and the
+    stretch's axes are free.
+    """
+    groups, i = [], 0
+    for kind in order:
+        if kind == "affine":
+            groups.append((np.arange(i + 3, i + 6), np.ones(3)))
+            groups.append((np.arange(i + 9, i + 12), np.ones(3)))
+        else:
+            groups.append((np.array([i + 6]), np.ones(1)))
+        i += NPARAM[kind]
+    return groups
+
+
+#: smoothing of the group-L1 penalty near zero (normalised units)
+_DELTA = 1e-3
+
+
+def split_params(order: Sequence[str], params: np.ndarray) -> list[np.ndarray]:
+    """Split (B, n) or (n,) parameters into per-stage blocks."""
+    out, i = [], 0
+    for kind in order:
+        out.append(params[..., i : i + NPARAM[kind]])
+        i += NPARAM[kind]
+    return out
+
+
+#: a bend keeps every point of the shape (the mesh's sample and the landmarks) within
+#: |k x_local| <= BEND_LIMIT of its axis line, on both sides: the bend's own stretch
+#: along the axis, 1 - k x, stays within [0.4, 1.6] (at k x = 1 the surface would fold
+#: through the axis; far on the other side a bend acts as a large stretch, which is
+#: the affine's to give)
+BEND_LIMIT = 0.6
+
+
+#: a bend or a twist sweeps at most this angle (radians) over the shape's extent
+#: along its axis
+MAX_SWEEP = np.pi
+
+
+FOLD_WEIGHT = 10.0
+
+
+def limits(
+    order: Sequence[str], params: np.ndarray, x: np.ndarray, k: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """params (B, n), x (k + m, 3) landmarks then shape sample -> (B, k, 3) landmarks
+    after all stages at t = 1, and (B, f) residuals that grow when a bend or a twist
+    leaves its limits over the shape (:data:`BEND_LIMIT`, :data:`MAX_SWEEP`)."""
+    cur = np.broadcast_to(x, (len(params), *x.shape))
+    limits = []
+    for kind, p in zip(order, split_params(order, params), strict=True):
+        if kind == "affine":
+            cur = affine_apply(p, cur, k)[0]
+            continue
+        loc, m = _local(p, cur)
+        rate = p[:, 6:7]
+        span = loc[..., 1].max(axis=1, keepdims=True) - loc[..., 1].min(axis=1, keepdims=True)
+        limits.append(FOLD_WEIGHT * np.maximum(np.abs(rate) * span - MAX_SWEEP, 0.0))
+        if kind == "bend":  # the limits and the bend from one change of frame
+            kx = rate * loc[..., 0]
+            limits.append(FOLD_WEIGHT * np.maximum(np.abs(kx) - BEND_LIMIT, 0.0))
+            cur = _bend_local(p, loc, m)
+        else:
+            cur = _twist_local(p, loc, m)
+    empty = np.zeros((len(params), 0))
+    return cur[:, :k], np.concatenate(limits, axis=1) if limits else empty
+
+
+class Problem:
+    """Landmark residual plus penalty for one order, with a batched Jacobian."""
+
+    def __init__(
+        self,
+        order: Sequence[str],
+        x: np.ndarray,
+        y: np.ndarray,
+        penalty: float,
+        align: bool = False,
+        shape: np.ndarray | None = None,
+    ) -> None:
+        self.order = tuple(order)
+        self.x, self.y = x, y
+        self.k = len(x)
+        self.pts = x if shape is None or len(shape) == 0 else np.concatenate([x, shape])
+        self.penalty = penalty
+        self.align = align
+        self.groups = _penalty_groups(self.order)
+        self.n = sum(NPARAM[k] for k in self.order)
+
+    def _landmark_residual(self, params: np.ndarray) -> np.ndarray:
+        z, folds = limits(self.order, params, self.pts, self.k)  # (B, k, 3), (B, f)
+        if self.align:  # residual after the best affine map (for staged inits)
+            a = np.concatenate([z, np.ones((*z.shape[:2], 1))], axis=2)
+            sol = np.linalg.lstsq(a[0], self.y, rcond=None)[0] if len(a) == 1 else None
+            if sol is not None:
+                return np.concatenate([(a[0] @ sol - self.y).reshape(1, -1), folds], axis=1)
+            out = np.empty((len(a), z.shape[1] * 3))
+            pinv = np.linalg.pinv(a)
+            fit = a @ (pinv @ self.y)
+            out[:] = (fit - self.y).reshape(len(a), -1)
+            return np.concatenate([out, folds], axis=1)
+        return np.concatenate([(z - self.y).reshape(len(params), -1), folds], axis=1)
+
+    def fun(self, p: np.ndarray) -> np.ndarray:
+        r = self._landmark_residual(p[None])[0]
+        return np.concatenate([r, self._penalty_residual(p)])
+
+    def _penalty_residual(self, p: np.ndarray) -> np.ndarray:
+        """One residual per group; their squares sum to about 2 penalty^2 sum |g|.
+
+        A (smoothed) group-L1 penalty: among exact fits it prefers the one with
+        fewer and smaller deformations, not a spread of small ones.
+        """
+        out = np.empty(len(self.groups))
+        for j, (idx, w) in enumerate(self.groups):
+            norm = np.sqrt(np.sum((w * p[idx]) ** 2) + _DELTA**2)
+            out[j] = self.penalty * np.sqrt(2.0 * (norm - _DELTA))
+        return out
+
+    def _penalty_jac(self, p: np.ndarray) -> np.ndarray:
+        jp = np.zeros((len(self.groups), self.n))
+        for j, (idx, w) in enumerate(self.groups):
+            g = w * p[idx]
+            norm = np.sqrt(np.sum(g * g) + _DELTA**2)
+            f = 2.0 * (norm - _DELTA)
+            if f <= 0.0:
+                continue
+            jp[j, idx] = self.penalty * w * g / (np.sqrt(f) * norm)
+        return jp
+
+    def jac(self, p: np.ndarray) -> np.ndarray:
+        h = 1e-7 * np.maximum(1.0, np.abs(p))
+        batch = np.repeat(p[None], self.n + 1, axis=0)
+        batch[1:][np.diag_indices(self.n)] += h
+        r = self._landmark_residual(batch)
+        jl = ((r[1:] - r[0]) / h[:, None]).T
+        return np.vstack([jl, self._penalty_jac(p)])
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Twist rate and curvature within +-MAX_RATE (normalised units), the affine's
+        principal stretches within :data:`STRETCH_RANGE`; the rest free."""
+        lo, hi = np.full(self.n, -np.inf), np.full(self.n, np.inf)
+        i = 0
+        for kind in self.order:
+            if kind != "affine":
+                lo[i + 6], hi[i + 6] = -MAX_RATE, MAX_RATE
+            else:
+                lo[i + 9 : i + 12], hi[i + 9 : i + 12] = np.log(STRETCH_RANGE)
+            i += NPARAM[kind]
+        return lo, hi
+
+    def solve(self, p0: np.ndarray, max_nfev: int = 100, tol: float = 1e-10) -> np.ndarray:
+        """Unbounded least squares; again within the rate bounds if the solution leaves them."""
+        lo, hi = self.bounds()
+        kw = {
+            "jac": self.jac,
+            "method": "trf",
+            "max_nfev": max_nfev,
+            "xtol": tol,
+            "ftol": tol,
+            "gtol": tol,
+        }
+        x = least_squares(self.fun, p0, **kw).x
+        if np.all((x >= lo) & (x <= hi)):
+            return x
+        start = np.clip(x, lo + 1e-9, hi - 1e-9)
+        return least_squares(self.fun, start, bounds=(lo, hi), **kw).x
