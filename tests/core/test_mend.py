@@ -1,4 +1,4 @@
-"""Mending H on the target surface (core/repair/mend.py): the path walk, turned triangles
+"""Mending H on the target surface (core/repair/: mend, path, editor, reach): the path walk, turned triangles
 mended, far target vertices reached, and nothing else broken on the way."""
 
 from __future__ import annotations
@@ -15,14 +15,11 @@ from embryo_viewer.core.evaluate.quality import (
 )
 from embryo_viewer.core.geometry.locate import SurfaceProjector, closest_points_fast
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.repair import mend
-from embryo_viewer.core.repair.mend import (
-    _path_walk,
-    mend_on_surface,
-    path_flipped,
-    reach_on_surface,
-    triangles_to_mend,
-)
+from embryo_viewer.core.repair import reach as reach_module
+from embryo_viewer.core.repair.editor import Editor
+from embryo_viewer.core.repair.mend import mend_on_surface
+from embryo_viewer.core.repair.path import path_flipped, path_walk, triangles_to_mend
+from embryo_viewer.core.repair.reach import reach_on_surface
 from tests.core.test_select import _grid
 
 
@@ -43,7 +40,7 @@ def test_path_walk_is_the_quality_walk_all_steps_at_once() -> None:
             return frames[round(t * K)] + t * R
 
         worst, qmin, flipped = path_triangles(at, F, K)
-        w, f, q = _path_walk(frames, H, F)
+        w, f, q = path_walk(frames, H, F)
         assert w == worst
         np.testing.assert_array_equal(f, flipped)
         assert abs(q - qmin) <= 1e-12
@@ -83,7 +80,7 @@ def test_a_triangle_turned_over_and_back_on_the_way_is_to_mend() -> None:
     H = V * [-2.0, -0.5, 1.0]
     assert not path_flipped(still, H, F).any()
     assert triangles_to_mend(still, H, F).all()
-    assert _path_walk(still, H, F)[0] == 1  # evaluate's flipped_faces counts it
+    assert path_walk(still, H, F)[0] == 1  # evaluate's flipped_faces counts it
 
 
 def _folds(mesh: Mesh, P: np.ndarray) -> np.ndarray:
@@ -150,7 +147,7 @@ def test_reach_moves_a_corner_onto_a_tip_the_source_missed() -> None:
     # on the target, nothing turned over or degenerate, the rim where it was
     assert closest_points_fast(target.V, target.F, reached)[1].max() < 1e-9
     assert not triangles_to_mend(frames, reached, source.F).any()
-    assert _path_walk(frames, reached, source.F)[0] == 0
+    assert path_walk(frames, reached, source.F)[0] == 0
     np.testing.assert_array_equal(reached[rim], H[rim])
     assert not _folds(source, reached).any()
     # and no other target vertex is uncovered for it
@@ -174,12 +171,12 @@ def test_reach_drags_the_ring_along_where_one_corner_would_fold_its_fan(
     rim = source.boundary_vertices
 
     def reach(rings: int) -> tuple[np.ndarray, float]:
-        monkeypatch.setattr(mend, "DRAG_RINGS", rings)
+        monkeypatch.setattr(reach_module, "DRAG_RINGS", rings)
         reached, _ = reach_on_surface(source, rim, H, target, frames, 0.02)
         return reached, float(closest_points_fast(reached, source.F, V[[apex]])[1][0])
 
     before = float(closest_points_fast(H, source.F, V[[apex]])[1][0])
-    rings = mend.DRAG_RINGS
+    rings = reach_module.DRAG_RINGS
     _, alone = reach(0)
     dragged, along = reach(rings)
     assert along < 0.8 * alone < before
@@ -187,7 +184,7 @@ def test_reach_drags_the_ring_along_where_one_corner_would_fold_its_fan(
     # rim where it was, no other target vertex uncovered
     assert closest_points_fast(target.V, target.F, dragged)[1].max() < 1e-9
     assert not triangles_to_mend(frames, dragged, source.F).any()
-    assert _path_walk(frames, dragged, source.F)[0] == 0
+    assert path_walk(frames, dragged, source.F)[0] == 0
     assert not _folds(source, dragged).any()
     np.testing.assert_array_equal(dragged[rim], H[rim])
     was = closest_points_fast(H, source.F, V)[1]
@@ -239,7 +236,7 @@ def test_a_place_is_searched_where_the_fan_turns_over_least_and_stays_thickest()
     H = source.V.copy()
     v = int(np.argmin(np.linalg.norm(source.V - [0.5, 0.5, 0.0], axis=1)))
     H[v] += [0.2, 0.15, 0.0]  # past its neighbours: its fan turns over on the way
-    ed = mend._Editor(source, source.boundary_vertices, H, target, frames, None)
+    ed = Editor(source, source.boundary_vertices, H, target, frames, None)
     fan = np.flatnonzero((source.F == v).any(axis=1))
     turned_before = int(triangles_to_mend(frames, H, source.F)[fan].sum())
     assert turned_before >= 2
@@ -255,4 +252,4 @@ def test_a_place_is_searched_where_the_fan_turns_over_least_and_stays_thickest()
     assert abs(trial[v, 2]) < 1e-12
     assert not triangles_to_mend(frames, trial, source.F)[fan].any()
     assert not _folds(source, trial).any()
-    assert _path_walk(frames, trial, source.F[fan])[2] > 0.1
+    assert path_walk(frames, trial, source.F[fan])[2] > 0.1

@@ -182,7 +182,8 @@ def test_a_junction_vertex_is_mended_across_the_junction_alike_in_both_partition
     from embryo_viewer.core.correspond.partitions import submesh
     from embryo_viewer.core.morph.piecewise import Piece
     from embryo_viewer.core.repair.across import mend_across
-    from embryo_viewer.core.repair.mend import PATH_STEPS, mend_on_surface, triangles_to_mend
+    from embryo_viewer.core.repair.mend import mend_on_surface
+    from embryo_viewer.core.repair.path import PATH_STEPS, triangles_to_mend
     from embryo_viewer.core.warp.deform import Composite
     from tests.core.test_select import _grid
 

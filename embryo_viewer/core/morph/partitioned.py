@@ -46,9 +46,7 @@ from embryo_viewer.core.morph.trajectory import (
 )
 from embryo_viewer.core.parallel import Task, run_jobs, run_tasks
 from embryo_viewer.core.repair.across import mend_job, mend_pieces
-from embryo_viewer.core.repair.mend import (
-    MEND_COVER,
-)
+from embryo_viewer.core.repair.editor import MEND_COVER
 from embryo_viewer.core.warp.deform import Composite
 from embryo_viewer.core.warp.fit import (
     MODEL_GROUPS,

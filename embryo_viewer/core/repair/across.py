@@ -24,12 +24,9 @@ from embryo_viewer.core.evaluate.quality import folded_on
 from embryo_viewer.core.geometry.locate import points_near
 from embryo_viewer.core.geometry.mesh import Mesh, vertices_around
 from embryo_viewer.core.parallel import run_jobs
-from embryo_viewer.core.repair.mend import (
-    MEND_COVER,
-    PATH_STEPS,
-    mend_and_reach,
-    mend_on_surface,
-)
+from embryo_viewer.core.repair.editor import MEND_COVER
+from embryo_viewer.core.repair.mend import mend_and_reach, mend_on_surface
+from embryo_viewer.core.repair.path import PATH_STEPS
 from embryo_viewer.core.warp.deform import Composite
 from embryo_viewer.core.warp.warp_eval import WarpEvaluator
 
@@ -163,7 +160,7 @@ def mend_job(
     The partition's part of the whole path: W'_pid(t) for its own vertices, the
     mean over their partitions' W'(t) for its junction vertices. Turned-over
     triangles are mended first, then the target vertices further than ``reach``
-    from H are reached for (:func:`~embryo_viewer.core.repair.mend.reach_on_surface`).
+    from H are reached for (:func:`~embryo_viewer.core.repair.reach.reach_on_surface`).
     """
     faces = source_labels == pid
     sub_s, verts = submesh(source, faces)
