@@ -3,6 +3,9 @@
 - :func:`cotangent_laplacian`: the (n, n) sparse cotangent Laplacian.
 - :func:`boundary_loop`: the ordered boundary of a disk, oriented with the faces.
 - :func:`circle_by_arc_length`: boundary vertices onto the unit circle.
+- :class:`DirichletSystem`: the interior of a Laplacian system with some vertices
+  fixed, the one harmonic solve behind the disk maps (:class:`DiskMap`, and each
+  round of the spread map of :mod:`~embryo_viewer.core.correspond.spread`).
 - :class:`DiskMap`: factorises the interior system once and solves both
   coordinates; falls back to positive (uniform) weights when the cotangent
   embedding folds (obtuse triangles can make cotangent weights negative).
@@ -15,11 +18,12 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from embryo_viewer.core.geometry.cholesky import factor_spd
+from embryo_viewer.core.geometry.cholesky import factor_spd, solve_spd
 from embryo_viewer.core.geometry.mesh import Mesh, edge_adjacency, unique_edges
 from embryo_viewer.errors import InputError
 
 __all__ = [
+    "DirichletSystem",
     "DiskMap",
     "boundary_loop",
     "circle_by_arc_length",
@@ -131,6 +135,38 @@ def signed_areas_2d(U: np.ndarray, F: np.ndarray) -> np.ndarray:
     )
 
 
+class DirichletSystem:
+    """``-L_ii u_i = L_ib u_b``: the interior vertices of a Laplacian ``L`` (n, n) with the
+    vertices ``fixed`` (b,) held at given positions (the harmonic extension).
+
+    Attributes:
+        interior: (i,) int64 the vertices not fixed, in increasing order.
+        A: (i, i) ``-L_ii``, symmetric positive definite for a Laplacian with positive
+            weights (or cotangent weights on a good mesh).
+        B: (i, b) ``L_ib``, the pull of the fixed vertices.
+    """
+
+    def __init__(self, L: sp.spmatrix, fixed: np.ndarray, factor: bool = True) -> None:
+        """``factor``: factorise ``A`` now, for several :meth:`solve` calls; else each
+        call solves afresh (:func:`~embryo_viewer.core.geometry.cholesky.solve_spd`)."""
+        L = L.tocsc()
+        n = L.shape[0]
+        self.fixed = np.asarray(fixed, dtype=np.int64)
+        interior = np.ones(n, dtype=bool)
+        interior[self.fixed] = False
+        self.interior = np.flatnonzero(interior)
+        self.A = -L[self.interior][:, self.interior]
+        self.B = L[self.interior][:, self.fixed]
+        self._factor = factor_spd(self.A) if factor and len(self.interior) else None
+
+    def solve(self, fixed_values: np.ndarray) -> np.ndarray:
+        """(i, k) the interior positions for the fixed ones at ``fixed_values`` (b, k)."""
+        rhs = self.B @ fixed_values
+        if self._factor is not None:
+            return self._factor.solve(rhs)
+        return solve_spd(self.A, rhs)
+
+
 class DiskMap:
     """Harmonic map of a disk-like mesh to the unit disk.
 
@@ -156,20 +192,14 @@ class DiskMap:
             else np.setdiff1d(np.asarray(extra_fixed, dtype=np.int64), self.loop)
         )
         self.fixed = np.concatenate([self.loop, self.extra])
-        interior = np.ones(n, dtype=bool)
-        interior[self.fixed] = False
-        self.interior = np.flatnonzero(interior)
         self.weights = weights
         L = (
             cotangent_laplacian(mesh.V, mesh.F)
             if weights == "cotangent"
             else uniform_laplacian(mesh.F, n)
         )
-        L = L.tocsc()
-        self._lib = L[self.interior][:, self.fixed]
-        self._solve = (
-            factor_spd(-L[self.interior][:, self.interior]) if len(self.interior) else None
-        )
+        self.system = DirichletSystem(L, self.fixed)
+        self.interior = self.system.interior
 
     def solve(self, boundary_uv: np.ndarray, extra_uv: np.ndarray | None = None) -> np.ndarray:
         """Disk positions (n, 2) float64 with the boundary at ``boundary_uv`` (b, 2) and the
@@ -181,8 +211,8 @@ class DiskMap:
             assert extra_uv is not None
             U[self.extra] = extra_uv
             fixed_uv = np.vstack([boundary_uv, extra_uv])
-        if self._solve is not None:
-            U[self.interior] = self._solve.solve(self._lib @ fixed_uv)
+        if len(self.interior):
+            U[self.interior] = self.system.solve(fixed_uv)
         return U
 
     def map(self, start_angle: float = 0.0) -> np.ndarray:

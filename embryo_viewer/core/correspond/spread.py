@@ -24,11 +24,11 @@ import numpy as np
 import scipy.sparse as sp
 
 from embryo_viewer.core.correspond.harmonic import (
+    DirichletSystem,
     corner_cotangents,
     corner_laplacian,
     signed_areas_2d,
 )
-from embryo_viewer.core.geometry.cholesky import solve_spd
 from embryo_viewer.core.geometry.mesh import Mesh
 
 __all__ = ["SpreadMap", "spread_disk_map"]
@@ -86,8 +86,7 @@ def spread_disk_map(
     def solve(weights: np.ndarray) -> sp.csr_matrix:
         L = corner_laplacian(F, n, weights)
         if len(inner):
-            Lc = L.tocsc()
-            U[inner] = solve_spd(-Lc[inner][:, inner], Lc[inner][:, loop] @ U[loop])
+            U[inner] = DirichletSystem(L, loop, factor=False).solve(U[loop])
         return L
 
     # round 0 is the cotangent harmonic map itself when it folds nothing (on a flat
