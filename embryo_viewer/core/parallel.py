@@ -22,12 +22,12 @@ import multiprocessing
 import os
 import sys
 import threading
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
-__all__ = ["Task", "run_jobs", "run_tasks", "workers"]
+__all__ = ["Task", "run_jobs", "run_named", "run_tasks", "workers"]
 
 
 def workers() -> int:
@@ -69,7 +69,8 @@ class Task:
 
     fn: Callable[..., Any]
     args: tuple[Any, ...] | Callable[[list[Any]], tuple[Any, ...] | None]
-    after: tuple[int, ...] = ()
+    #: the tasks it comes after: indices (:func:`run_tasks`) or names (:func:`run_named`)
+    after: tuple[Any, ...] = ()
 
 
 def run_jobs(
@@ -80,6 +81,18 @@ def run_jobs(
     """``[fn(*job) for job in jobs]``, on the worker processes when there are several
     (:func:`run_tasks` with no dependencies)."""
     return run_tasks([Task(fn, tuple(job)) for job in jobs], done)
+
+
+def run_named(
+    tasks: dict[Hashable, Task], done: Callable[[Hashable, Any], None] | None = None
+) -> dict[Hashable, Any]:
+    """:func:`run_tasks` with the tasks named: ``after`` holds the names of tasks listed
+    before; the results by name, and ``done(name, result)``."""
+    names = list(tasks)
+    index = {name: i for i, name in enumerate(names)}
+    plain = [replace(task, after=tuple(index[a] for a in task.after)) for task in tasks.values()]
+    results = run_tasks(plain, None if done is None else lambda i, r: done(names[i], r))
+    return dict(zip(names, results, strict=True))
 
 
 def run_tasks(tasks: Sequence[Task], done: Callable[[int, Any], None] | None = None) -> list[Any]:

@@ -167,3 +167,24 @@ def test_a_task_may_only_come_after_earlier_ones() -> None:
 
     with pytest.raises(ValueError, match="only earlier tasks"):
         run_tasks([Task(_sum_job, ([1.0],), (1,)), Task(_sum_job, ([2.0],))])
+
+
+def _plus(a: int, b: int) -> int:
+    return a + b
+
+
+def test_named_tasks_run_after_the_tasks_they_name() -> None:
+    from embryo_viewer.core.parallel import Task, run_named
+
+    seen: list[object] = []
+    tasks = {
+        ("fit", 1): Task(_plus, (1, 2)),
+        ("fit", 2): Task(_plus, (10, 20)),
+        ("H", 1): Task(_plus, lambda r: (r[0], r[1]), (("fit", 2), ("fit", 1))),
+        ("skipped", 0): Task(_plus, lambda r: None, (("H", 1),)),
+    }
+    out = run_named(tasks, lambda name, result: seen.append(name))
+    assert out == {("fit", 1): 3, ("fit", 2): 30, ("H", 1): 33, ("skipped", 0): None}
+    assert sorted(seen) == sorted(tasks)
+    with pytest.raises(KeyError):
+        run_named({("a", 0): Task(_plus, lambda r: (r[0], 1), (("missing", 0),))})

@@ -44,7 +44,7 @@ from embryo_viewer.core.morph.piecewise import PartitionedMorph, Piece
 from embryo_viewer.core.morph.trajectory import (
     CORRECTIONS,
 )
-from embryo_viewer.core.parallel import Task, run_jobs, run_tasks
+from embryo_viewer.core.parallel import Task, run_jobs, run_named
 from embryo_viewer.core.repair.across import mend_job, mend_pieces
 from embryo_viewer.core.repair.editor import MEND_COVER
 from embryo_viewer.core.warp.deform import Composite
@@ -156,12 +156,15 @@ def build_partitioned_morphs(
     # then the partitions' own fits
     n_groups = len(MODEL_GROUPS) if need_all else 0
     whole_shape = shape_sample(source.V)
-    tasks = [
-        Task(_fit_job, (fit_model_group, src_lm, dst_lm, labels, g, whole_shape))
+    # the tasks by name: ("fit of all", g) the model groups of the fit over all
+    # landmarks (the longest, first), ("fit", pid) a partition's own fit, ("H", pid) its
+    # correspondence, ("mend", pid) its mending on the whole path
+    tasks: dict[tuple[str, int], Task] = {
+        ("fit of all", g): Task(_fit_job, (fit_model_group, src_lm, dst_lm, labels, g, whole_shape))
         for g in range(n_groups)
-    ]
-    tasks += [
-        Task(
+    }
+    for pid in own:
+        tasks["fit", pid] = Task(
             _fit_job,
             (
                 _fit_partition,
@@ -171,11 +174,10 @@ def build_partitioned_morphs(
                 shape_sample(source.V[np.unique(source.F[spec.source == pid])]),
             ),
         )
-        for pid in own
-    ]
-    n_fits = len(tasks)
+    groups = [("fit of all", g) for g in range(n_groups)]
+    fit_names = list(tasks)
     # the fits, the correspondences, their mending, the mending across junctions
-    total = n_fits + 2 * len(ids) + 2
+    total = len(fit_names) + 2 * len(ids) + 2
     steps = [0]
     of_all: list[FitResult | FitError] = []
 
@@ -184,12 +186,12 @@ def build_partitioned_morphs(
         if progress is not None:
             progress(steps[0], total, what)
 
-    def fit_of_all(groups: list[object]) -> FitResult | FitError:
-        """The fit over all landmarks from its model groups (combined once)."""
+    def fit_of_all(parts: list[object]) -> FitResult | FitError:
+        """The fit over all landmarks from its model groups' results (combined once)."""
         if not of_all:
-            bad = [g for g in groups if isinstance(g, FitError)]
+            bad = [g for g in parts if isinstance(g, FitError)]
             of_all.append(
-                bad[0] if bad else _fit_job(combine_model_groups, src_lm, dst_lm, labels, groups)
+                bad[0] if bad else _fit_job(combine_model_groups, src_lm, dst_lm, labels, parts)
             )
         return of_all[0]
 
@@ -210,29 +212,25 @@ def build_partitioned_morphs(
     def corr_task(pid: int) -> Task:
         """H of ``pid`` as soon as its fit is in: its own, or the one over all landmarks."""
         if pid in own:
-            return Task(
-                _correspondence_job, lambda r: corr_args(pid, r[0]), (n_groups + own.index(pid),)
-            )
+            return Task(_correspondence_job, lambda r: corr_args(pid, r[0]), (("fit", pid),))
         # not in own: need_all is True
-        return Task(
-            _correspondence_job, lambda r: corr_args(pid, fit_of_all(r)), tuple(range(n_groups))
-        )
+        return Task(_correspondence_job, lambda r: corr_args(pid, fit_of_all(r)), tuple(groups))
 
     # the largest partitions first, so that the last job to finish is a small one; a
     # partition's correspondence starts as soon as its fit is done (no wait for the rest)
     order = sorted(ids, key=lambda pid: -int(np.count_nonzero(spec.source == pid)))
-    corr_tasks = [corr_task(pid) for pid in order]
     reach = MEND_COVER * target.bbox_diagonal
 
-    def warps_of(fits: list[object]) -> dict[int, Composite | None] | None:
+    def warps_of(fits: dict[tuple[str, int], object]) -> dict[int, Composite | None] | None:
         """Each partition's W' from the fits' results, as chosen below (None when a
         fit failed, and the choice is left to below)."""
         out: dict[int, Composite | None] = {}
         for pid in ids:
-            if pid in own and isinstance(fits[n_groups + own.index(pid)], FitResult):
-                out[pid] = fits[n_groups + own.index(pid)].deformation  # type: ignore[union-attr]
+            own_fit = fits.get(("fit", pid))
+            if isinstance(own_fit, FitResult):
+                out[pid] = own_fit.deformation
                 continue
-            whole = fit_of_all(fits[:n_groups]) if need_all else None
+            whole = fit_of_all([fits[g] for g in groups]) if need_all else None
             if not isinstance(whole, FitResult):
                 return None
             out[pid] = whole.deformation
@@ -243,48 +241,45 @@ def build_partitioned_morphs(
         junctions follow the mean of their partitions' W'(t))."""
 
         def args(r: list[object]) -> tuple[object, ...] | None:
-            corr, warps = r[-1], warps_of(r[:-1])
+            corr, warps = r[-1], warps_of(dict(zip(fit_names, r[:-1], strict=True)))
             if corr is None or warps is None:
                 return None  # mended below, once the fits are settled
             H = corr[1].H  # type: ignore[index]
             return (source, target, spec.source, spec.target, pid, H, warps, reach)
 
-        return Task(mend_job, args, (*range(n_fits), n_fits + 2 * order.index(pid)))
+        return Task(mend_job, args, (*fit_names, ("H", pid)))
 
     # each mending listed right after its correspondence: a free core takes it before
     # the next correspondence, so that a long one (reaching for fingertips) is not
     # left to the end
-    for pid, corr in zip(order, corr_tasks, strict=True):
-        tasks += [corr, mend_task(pid)]
+    for pid in order:
+        tasks["H", pid] = corr_task(pid)
+        tasks["mend", pid] = mend_task(pid)
 
-    def finished(i: int, result: object) -> None:
+    def finished(name: tuple[str, int], result: object) -> None:
         if result is None:  # a skipped task: counted when it runs below
             return
-        if i < n_groups:
-            step(f"fit of all landmarks, part {i + 1} of {n_groups}")
-        elif i < n_fits:
-            step(f"fit of {spec.name(own[i - n_groups])}")
+        kind, key = name
+        if kind == "fit of all":
+            step(f"fit of all landmarks, part {key + 1} of {n_groups}")
+        elif kind == "fit":
+            step(f"fit of {spec.name(key)}")
         else:
-            k, mending = divmod(i - n_fits, 2)
-            step(f"{'mending ' if mending else 'partition '}{spec.name(order[k])}")
+            step(f"{'mending ' if kind == 'mend' else 'partition '}{spec.name(key)}")
 
-    out_tasks = run_tasks(tasks, finished)
-    early = dict(zip(order, out_tasks[n_fits::2], strict=True))
-    mended = {
-        pid: r for pid, r in zip(order, out_tasks[n_fits + 1 :: 2], strict=True) if r is not None
-    }
-    global_fit = fit_of_all(out_tasks[:n_groups]) if need_all else None
-    fitted = out_tasks[n_groups:n_fits]
+    ran = run_named(tasks, finished)  # type: ignore[arg-type]
+    early = {pid: ran["H", pid] for pid in order}
+    mended = {pid: ran["mend", pid] for pid in order if ran["mend", pid] is not None}
+    global_fit = fit_of_all([ran[g] for g in groups]) if need_all else None
+    fitted = {pid: ran["fit", pid] for pid in own}
     chosen: dict[int, tuple[FitResult, str]] = {}
     for pid in ids:
         k = len(inside[pid])
-        if pid in own and isinstance(fitted[own.index(pid)], FitResult):
-            chosen[pid] = (fitted[own.index(pid)], f"{k} landmarks of the partition")
+        if pid in own and isinstance(fitted[pid], FitResult):
+            chosen[pid] = (fitted[pid], f"{k} landmarks of the partition")
             continue
         if not isinstance(global_fit, FitResult):
-            global_fit = global_fit or _fit_job(
-                _fit_partition, src_lm, dst_lm, labels, whole_shape
-            )
+            global_fit = global_fit or _fit_job(_fit_partition, src_lm, dst_lm, labels, whole_shape)
             if not isinstance(global_fit, FitResult):
                 raise global_fit
         if pid in own:  # coplanar or degenerate inside the partition
@@ -333,5 +328,3 @@ def _fit_partition(
 ) -> FitResult:
     """:func:`~embryo_viewer.core.warp.fit.fit_landmarks` with the partition's shape sample."""
     return fit_landmarks(src, dst, names, shape=shape)
-
-
