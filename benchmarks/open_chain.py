@@ -19,7 +19,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from embryo_viewer.app.main_window import MainWindow  # noqa: E402
-from embryo_viewer.io.morph_cache import cached_morphs  # noqa: E402
+from embryo_viewer.builds import cached_morphs  # noqa: E402
 from embryo_viewer.io.project import load_project  # noqa: E402
 
 CHAIN = ROOT / "resources" / "embryo" / "chain_13_23.evc.json"

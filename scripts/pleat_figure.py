@@ -17,6 +17,7 @@ from scipy.spatial import cKDTree
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from embryo_viewer.builds import build_project  # noqa: E402
 from embryo_viewer.core.evaluate.quality import folded_on  # noqa: E402
 from embryo_viewer.io.project import load_project  # noqa: E402
 
@@ -25,7 +26,7 @@ def _end_and_folds(project_path: Path, mend: bool) -> tuple[object, np.ndarray, 
     """The project, W(1) (n, 3) and its (m,) bool folded triangles."""
     p = load_project(project_path)
     p.mend_folds = mend
-    end = p.build_morphs(("proposed",))["proposed"].evaluate(1.0)
+    end = build_project(p, ("proposed",))["proposed"].evaluate(1.0)
     return p, end, folded_on(p.source, end, p.target)
 
 

@@ -104,7 +104,12 @@ GRAPH = {name: _imports(name) for name in MODULES}
 #: what each layer may not import (beyond the core's rule above)
 LAYERS = {
     "embryo_viewer.core": ("embryo_viewer.",),  # but embryo_viewer.core and .errors
-    "embryo_viewer.io": ("embryo_viewer.app", "embryo_viewer.cli", "embryo_viewer.render"),
+    "embryo_viewer.io": (
+        "embryo_viewer.app",
+        "embryo_viewer.cli",
+        "embryo_viewer.render",
+        "embryo_viewer.builds",
+    ),
     "embryo_viewer.validation": ("embryo_viewer.app", "embryo_viewer.cli"),
     "embryo_viewer.models": ("embryo_viewer.app", "embryo_viewer.cli"),
 }

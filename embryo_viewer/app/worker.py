@@ -7,11 +7,11 @@ from typing import Any
 
 from PySide6.QtCore import QThread, Signal
 
+from embryo_viewer.builds import cached_morphs
 from embryo_viewer.core.geometry.proxy import Proxy, cluster_proxy
 from embryo_viewer.core.warp.fit import FitCancelled
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.chain import Chain
-from embryo_viewer.io.morph_cache import cached_morphs
 from embryo_viewer.io.project import Project
 
 __all__ = ["PROXY_ABOVE", "PROXY_FACES", "ChainWorker", "FitWorker", "ProjectLoader"]

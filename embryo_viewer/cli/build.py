@@ -59,6 +59,7 @@ def cmd_precompute(args: argparse.Namespace) -> int:
     app and the other commands open them without fitting."""
     import time
 
+    from embryo_viewer.builds import build_project
     from embryo_viewer.io.morph_cache import morph_key, read_cache, write_cache
 
     _, paths = projects_of(args.project)
@@ -75,7 +76,7 @@ def cmd_precompute(args: argparse.Namespace) -> int:
                 print(f"{PROG}: note: {note}", file=sys.stderr)
         start = time.perf_counter()
         with progress_bar(15, f"fitting {path.name}") as bar:
-            built = project.build_morphs(progress=fit_progress(bar))
+            built = build_project(project, progress=fit_progress(bar))
         written = write_cache(project, built, key)
         print(f"{where}: built in {time.perf_counter() - start:.1f} s, saved to {written}")
     return 0

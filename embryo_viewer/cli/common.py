@@ -99,7 +99,7 @@ def built_morphs(
 ) -> dict[str, Any]:
     """The morphs of ``project``: from its cache when nothing changed since it was
     built (unless ``--no-cache``), else built with a progress bar and saved."""
-    from embryo_viewer.io.morph_cache import cached_morphs
+    from embryo_viewer.builds import cached_morphs
 
     use_cache = not getattr(args, "no_cache", False)
     with progress_bar(15, "fitting W'") as bar:

@@ -1,6 +1,6 @@
 """Built morphs saved, so that a project opens without fitting again.
 
-A build (:meth:`~embryo_viewer.io.project.Project.build_morphs`) is saved as a
+A build (:func:`~embryo_viewer.builds.build_project`) is saved as a
 compressed ``.npz`` of its record (:mod:`~embryo_viewer.core.morph.morph_record`): one
 ``meta`` entry (UTF-8 JSON: the format, its version, the key, the record) and the
 record's arrays. No pickle: the file is read with ``allow_pickle=False``.
@@ -33,8 +33,7 @@ import json
 import os
 import re
 import zipfile
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -55,9 +54,7 @@ from embryo_viewer.io.project import Project
 __all__ = [
     "CACHE_FORMAT",
     "CACHE_VERSION",
-    "Built",
     "cache_folder",
-    "cached_morphs",
     "code_digest",
     "morph_key",
     "read_cache",
@@ -303,53 +300,3 @@ def write_cache(
     if path.parent == cache_folder():
         _prune(path.parent)
     return path
-
-
-# ------------------------------------------------------------------ the one call
-
-
-@dataclass(frozen=True)
-class Built:
-    """Morphs by method, and where they come from.
-
-    Attributes:
-        morphs: by method.
-        cached: True when read from a cache, False when built now.
-        path: the cache read or written (None: none written).
-        note: one line for the user ('' when all went as expected): why a cache
-            found was not used, or why the new one could not be saved.
-    """
-
-    morphs: dict[str, Any]
-    cached: bool
-    path: Path | None
-    note: str = ""
-
-
-def cached_morphs(
-    project: Project,
-    methods: Sequence[str] = METHODS,
-    progress: Callable[[int, int, str], None] | None = None,
-    use_cache: bool = True,
-    saved: bool = True,
-) -> Built:
-    """The morphs ``methods`` of ``project``: from its cache when the key matches,
-    else built (``progress`` as for the build) and saved for next time (beside the
-    project only when it is ``saved``: as its file says).
-
-    Raises:
-        InputError: what the build raises (a failed build is not cached).
-    """
-    if not use_cache:
-        return Built(project.build_morphs(methods, progress=progress), False, None)
-    key = morph_key(project)
-    morphs, path, note = read_cache(project, key, methods)
-    if morphs is not None:
-        return Built(morphs, True, path)
-    built = project.build_morphs(methods, progress=progress)
-    try:
-        written = write_cache(project, built, key, saved)
-    except OSError as exc:
-        failed = f"the morphs could not be saved for next time ({exc})"
-        return Built(built, False, None, f"{note}; {failed}" if note else failed)
-    return Built(built, False, written, note)

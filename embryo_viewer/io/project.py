@@ -22,7 +22,6 @@ from __future__ import annotations
 import copy
 import json
 import os
-from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -32,14 +31,12 @@ import numpy as np
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.morphs import METHODS, build_morphs
 from embryo_viewer.core.morph.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError, ProjectError
 from embryo_viewer.io.atomic import atomic_write_text
 from embryo_viewer.io.jsonfile import read_json_object
 from embryo_viewer.io.meshes import read_mesh
 from embryo_viewer.io.partitions import (
-    check_ready,
     parse_partitions,
     partition_files,
     partitions_entry,
@@ -147,30 +144,6 @@ class Project:
     @correction.setter
     def correction(self, value: str) -> None:
         self.extra["trajectory"] = {**self.extra.get("trajectory", {}), "correction": value}
-
-    def build_morphs(
-        self,
-        methods: Sequence[str] = METHODS,
-        progress: Callable[[int, int, str], None] | None = None,
-    ) -> dict[str, Any]:
-        """The project's morphs (:func:`~embryo_viewer.core.morph.morphs.build_morphs` on its
-        meshes, paired landmarks and partitions, mending pleats if
-        :attr:`mend_folds`), by method."""
-        if self.partitions is not None:
-            check_ready(self.source, self.target, self.partitions, self.path)
-        src, dst = self.landmark_arrays()
-        return build_morphs(
-            self.source,
-            self.target,
-            src,
-            dst,
-            self.paired_names,
-            methods,
-            progress=progress,
-            partitions=self.partitions,
-            mend_folds=self.mend_folds,
-            correction=self.correction,
-        )
 
     def snapshot(self) -> Project:
         """A copy to build from while this one goes on being edited: its own

@@ -274,16 +274,16 @@ def test_bundled_demo_regenerates_identically(tmp_path: Path, demo_project_path:
 def test_mend_folds_flag_asks_the_build_for_it(
     demo_project_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture
 ) -> None:
-    import embryo_viewer.io.project as project_module
+    import embryo_viewer.builds as builds_module
 
     asked: list[bool] = []
-    build = project_module.build_morphs
+    build = builds_module.build_morphs
 
     def spy(*args, **kwargs):  # type: ignore[no-untyped-def]
         asked.append(kwargs["mend_folds"])
         return build(*args, **kwargs)
 
-    monkeypatch.setattr(project_module, "build_morphs", spy)
+    monkeypatch.setattr(builds_module, "build_morphs", spy)
     for flag in ([], ["--mend-folds"]):
         args = ["evaluate", str(demo_project_path), "--steps", "4", "--json", "--no-cache"]
         assert main([*args, *flag]) == 0

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from embryo_viewer.builds import build_project
 from embryo_viewer.core.evaluate.quality import morph_quality
 from embryo_viewer.core.geometry.closest import barycentric, closest_points
 from embryo_viewer.io.project import load_project
@@ -34,7 +35,7 @@ FOLDS_BEFORE_MENDING = {"stage17_18": 152, "stage18_19": 156, "stage19_20": 48, 
 def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None:
     p = load_project(SERIES / f"{pair}.evp.json")
     src, dst = p.landmark_arrays()
-    morph = p.build_morphs(("proposed",))["proposed"]
+    morph = build_project(p, ("proposed",))["proposed"]
     q = morph_quality(p.source, p.target, morph.evaluate)
     assert q.max_distance_to_target < 1e-6
     assert q.hausdorff_target_to_result < 0.01  # W(1) covers the target within 1%
@@ -57,7 +58,7 @@ def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None
 
 def test_the_fingertips_of_stage_23_are_reached() -> None:
     p = load_project(SERIES / "stage22_23.evp.json")
-    morph = p.build_morphs(("proposed",))["proposed"]
+    morph = build_project(p, ("proposed",))["proposed"]
     q = morph_quality(p.source, p.target, morph.evaluate)
     assert q.max_distance_to_target < 1e-6
     # the thin fingertips covered within 1% of the diagonal (target vertices beyond a
@@ -77,7 +78,7 @@ def test_every_other_bundled_morph_lands_covers_and_turns_no_triangle_over(name:
     W(1) on the target, covering it within 1%, and no triangle turned over or
     degenerate on the way (but one on the limb's thin digit)."""
     p = load_project(SERIES / f"{name}.evp.json")
-    morph = p.build_morphs(("proposed",))["proposed"]
+    morph = build_project(p, ("proposed",))["proposed"]
     q = morph_quality(p.source, p.target, morph.evaluate)
     assert q.max_distance_to_target < 1e-6
     assert q.hausdorff_target_to_result < 0.01

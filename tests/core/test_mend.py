@@ -1,5 +1,5 @@
-"""Mending H on the target surface (core/repair/: mend, path, editor, reach): the path walk, turned triangles
-mended, far target vertices reached, and nothing else broken on the way."""
+"""Mending H on the target surface (core/repair/: mend, path, editor, reach): the path
+walk, turned triangles mended, far target vertices reached, and nothing else broken on the way."""
 
 from __future__ import annotations
 

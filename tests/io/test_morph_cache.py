@@ -11,16 +11,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from embryo_viewer.builds import build_project, cached_morphs
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.io import morph_cache
 from embryo_viewer.io.chain import load_chain
-from embryo_viewer.io.morph_cache import (
-    beside,
-    cached_morphs,
-    morph_key,
-    read_cache,
-    write_cache,
-)
+from embryo_viewer.io.morph_cache import beside, morph_key, read_cache, write_cache
 from embryo_viewer.io.project import load_project
 from embryo_viewer.report import evaluate_report
 from tests.conftest import DEMO, ROOT, SERIES, copy_pair
@@ -300,7 +295,7 @@ def test_no_cache_neither_reads_nor_writes(beside_project: Path) -> None:
 
 def test_a_build_without_the_proposed_morph_is_not_kept(beside_project: Path) -> None:
     project = load_project(beside_project)
-    assert write_cache(project, project.build_morphs(("linear",))) is None
+    assert write_cache(project, build_project(project, ("linear",))) is None
 
 
 def _bundled() -> list[Path]:

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from embryo_viewer.builds import build_project
 from embryo_viewer.errors import ProjectError
 from embryo_viewer.io import atomic
 from embryo_viewer.io.project import load_project, save_project
@@ -220,7 +221,7 @@ def test_partitions_being_painted_load_and_the_build_names_what_is_missing(
     out = save_project(p, tmp_path / "again.evp.json")
     np.testing.assert_array_equal(load_project(out).partitions.target, lab)
     with pytest.raises(ProjectError, match=f"again.evp.json: .*{match}"):  # saved there
-        p.build_morphs()
+        build_project(p)
 
 
 def test_unpaired_landmarks_load_save_and_stay_out_of_the_fit(project_dir: Path) -> None:

@@ -1,0 +1,101 @@
+"""A project's morphs built, or read from its saved build: what the app and the
+command line ask for.
+
+This is the one place that runs the method on a project: :func:`build_project` hands
+the project's meshes, paired landmarks, partitions and settings to
+:func:`~embryo_viewer.core.morph.morphs.build_morphs`; :func:`cached_morphs` reads the
+saved build when it is up to date (:mod:`~embryo_viewer.io.morph_cache`) and builds
+and saves it otherwise. The file layer (:mod:`embryo_viewer.io`) reads and writes;
+it never builds.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from embryo_viewer.core.morph.morphs import METHODS, build_morphs
+from embryo_viewer.io.morph_cache import morph_key, read_cache, write_cache
+from embryo_viewer.io.partitions import check_ready
+from embryo_viewer.io.project import Project
+
+__all__ = ["Built", "build_project", "cached_morphs"]
+
+
+def build_project(
+    project: Project,
+    methods: Sequence[str] = METHODS,
+    progress: Callable[[int, int, str], None] | None = None,
+) -> dict[str, Any]:
+    """The project's morphs by method (:func:`~embryo_viewer.core.morph.morphs.build_morphs`
+    on its meshes, paired landmarks and partitions, mending pleats if its
+    ``mend_folds``, with its trajectory correction).
+
+    Raises:
+        InputError: partitions not ready (named with the project file), landmarks that
+            cannot be fitted.
+    """
+    if project.partitions is not None:
+        check_ready(project.source, project.target, project.partitions, project.path)
+    src, dst = project.landmark_arrays()
+    return build_morphs(
+        project.source,
+        project.target,
+        src,
+        dst,
+        project.paired_names,
+        methods,
+        progress=progress,
+        partitions=project.partitions,
+        mend_folds=project.mend_folds,
+        correction=project.correction,
+    )
+
+
+@dataclass(frozen=True)
+class Built:
+    """Morphs by method, and where they come from.
+
+    Attributes:
+        morphs: by method.
+        cached: True when read from a cache, False when built now.
+        path: the cache read or written (None: none written).
+        note: one line for the user ('' when all went as expected): why a cache
+            found was not used, or why the new one could not be saved.
+    """
+
+    morphs: dict[str, Any]
+    cached: bool
+    path: Path | None
+    note: str = ""
+
+
+def cached_morphs(
+    project: Project,
+    methods: Sequence[str] = METHODS,
+    progress: Callable[[int, int, str], None] | None = None,
+    use_cache: bool = True,
+    saved: bool = True,
+) -> Built:
+    """The morphs ``methods`` of ``project``: from its cache when the key matches,
+    else built (``progress`` as for the build) and saved for next time (beside the
+    project only when it is ``saved``: as its file says).
+
+    Raises:
+        InputError: what the build raises (a failed build is not cached).
+    """
+    if not use_cache:
+        return Built(build_project(project, methods, progress), False, None)
+    key = morph_key(project)
+    morphs, path, note = read_cache(project, key, methods)
+    if morphs is not None:
+        return Built(morphs, True, path)
+    built = build_project(project, methods, progress)
+    try:
+        written = write_cache(project, built, key, saved)
+    except OSError as exc:
+        failed = f"the morphs could not be saved for next time ({exc})"
+        return Built(built, False, None, f"{note}; {failed}" if note else failed)
+    return Built(built, False, written, note)
