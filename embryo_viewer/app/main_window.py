@@ -20,25 +20,23 @@ from PySide6.QtWidgets import QMainWindow, QSplitter, QStackedWidget, QVBoxLayou
 
 from embryo_viewer.app.camera_link import CameraLink
 from embryo_viewer.app.chain_mode import ChainMode
+from embryo_viewer.app.document_view import DocumentView
 from embryo_viewer.app.exports import Exports
 from embryo_viewer.app.fig4_dock import Fig4Dock
 from embryo_viewer.app.files import DocumentFiles
 from embryo_viewer.app.fit_control import FitControl
 from embryo_viewer.app.landmark_dock import LandmarkDock
 from embryo_viewer.app.panes import MeshPane
-from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
+from embryo_viewer.app.partition_dock import PartitionDock
 from embryo_viewer.app.playback import Playback
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.status import StatusArea
-from embryo_viewer.app.summaries import fit_summary, trajectory_reasons, trajectory_summary
 from embryo_viewer.app.timeline_bar import TimelineBar
 from embryo_viewer.app.tool_control import ToolControl
 from embryo_viewer.app.true_size import TrueSize
 
 __all__ = ["MainWindow"]
 
-#: the times of the strip of four panes (Fig. 5, 6)
-STRIP_TIMES = (0.0, 0.4, 0.6, 1.0)
 TOOLS = (
     ("navigate", "Navigate", "N", "Rotate, pan and zoom only"),
     ("place", "Place landmarks", "L", "Click the source, then the target surface"),
@@ -68,9 +66,14 @@ class MainWindow(QMainWindow):
         self.compare_box, self.strip_box = t.compare_box, t.strip_box
         self._build_docks()
         self.status = StatusArea(self)
+        self.view = DocumentView(self, self.state)
         self.true_size_action = QAction("&True size (chain)", self, checkable=True)
         self.true_size = TrueSize(
-            self.true_size_action, self.panes, self.state, self.reset_view, self._true_size_changed
+            self.true_size_action,
+            self.panes,
+            self.state,
+            self.reset_view,
+            self.view.true_size_changed,
         )
         self.fits = FitControl(self, self.state, self.status)
         self.chain_mode = ChainMode(
@@ -82,7 +85,7 @@ class MainWindow(QMainWindow):
             moved=lambda: self.playback.on_t(self.state.t),
         )
         self.true_size.chains = self.chain_mode
-        self.playback = Playback(self.state, self.timeline, self.chain_mode, self)
+        self.playback = Playback(self.state, self.timeline, self.chain_mode, self.view)
         self.files = DocumentFiles(self, self.state, self.status, self.fits, self.chain_mode)
         self.exports = Exports(
             self,
@@ -102,7 +105,7 @@ class MainWindow(QMainWindow):
             self.partition_dock,
             self.partition_dock.show_box,
             self.status,
-            self._show_landmarks,
+            self.view.show_landmarks,
         )
         self.landmark_dock.placing_toggled.connect(self.tools.set_placing)
         self.status.cancel_button.clicked.connect(self.cancel_fit)
@@ -140,7 +143,6 @@ class MainWindow(QMainWindow):
         self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.partition_dock)
         self.tabifyDockWidget(self.landmark_dock, self.partition_dock)
         self.landmark_dock.raise_()
-        self.partition_dock.show_box.toggled.connect(lambda _on: self._show_partitions())
 
     def _action(self, text: str, slot, key=None, tip: str = "") -> QAction:  # type: ignore[no-untyped-def]
         act = QAction(text, self)
@@ -221,21 +223,7 @@ class MainWindow(QMainWindow):
         self.colour_box.currentTextChanged.connect(s.set_colour)
         self.compare_box.toggled.connect(s.set_compare)
         self.strip_box.toggled.connect(s.set_strip)
-        s.method_changed.connect(lambda _m: self._recolour())
-        s.method_changed.connect(lambda _m: self._refresh_strip())
-        s.colour_changed.connect(lambda _c: self._recolour())
-        s.compare_changed.connect(self._on_compare)
-        s.strip_changed.connect(self._on_strip)
-        s.morphs_changed.connect(self._on_morphs)
-        s.project_changed.connect(self._on_project)
-        s.landmarks_changed.connect(self._show_landmarks)
-        s.pending_changed.connect(self._show_landmarks)
-        s.selection_changed.connect(self._show_landmarks)
-        s.stale_changed.connect(self._on_stale)
         s.undo_stack.index_changed.connect(self._on_undo_index)
-        s.partitions_painted.connect(self._on_painted)
-        s.partitions_changed.connect(self._show_partitions)
-        s.observed_edges_changed.connect(self._on_observed_edges)
         s.mend_folds_changed.connect(self._show_mend_folds)
         s.project_changed.connect(lambda: self._show_mend_folds(self._project_mends_folds()))
 
@@ -354,234 +342,6 @@ class MainWindow(QMainWindow):
     @property
     def autosaves(self):  # type: ignore[no-untyped-def]
         return self.files.autosaves
-
-    # ------------------------------------------------------------------ showing the document
-    def _on_project(self) -> None:
-        p = self.state.project
-        assert p is not None
-        self.setWindowTitle(f"embryo-viewer — {p.path.name if p.path else 'new project'}")
-        self.panes["source"].set_mesh(p.source.V, p.source.F, reset_camera=False)
-        self.panes["intermediate"].set_mesh(p.source.V, p.source.F, reset_camera=False)
-        self.panes["target"].set_mesh(p.target.V, p.target.F, reset_camera=False)
-        sides = p.extra.get("_side_extra", {})
-        s0, s1 = sides.get("source", {}), sides.get("target", {})
-        chain = self.chain_mode.chain
-        if chain is not None:
-            self.setWindowTitle(f"embryo-viewer — {chain.path.name} ({p.path.name})")
-            self.stage_label.setText(chain.label(self.chain_mode.time()))
-        elif "stage" in s0 and "stage" in s1:
-            self.stage_label.setText(f"Carnegie stage {s0['stage']} → {s1['stage']}")
-        else:
-            self.stage_label.setText("")
-        self._refresh_strip(new_mesh=True)
-        self.true_size.apply()
-        if self.true_size.on:
-            self.true_size.frame()
-        elif self.chain_mode.keep_camera:  # the next pair of a chain: same view, re-framed
-            self.reset_view(*self.cameras.current_view(self.panes["source"]))
-        else:
-            self.reset_view()
-        self._show_landmarks()
-        self._show_partitions()
-
-    def _on_morphs(self) -> None:
-        morphs = self.state.morphs
-        if not morphs:
-            return
-        if self.state.proxy is not None:
-            stand_in = self.state.proxy[0]
-            self.panes["intermediate"].set_proxy(
-                self.state.proxy_positions(self.state.shown_method()), stand_in.faces
-            )
-        fit = getattr(morphs["proposed"], "fit", None)
-        if fit is not None:
-            chosen = trajectory_summary(morphs["proposed"])
-            origin = " (the saved build)" if self.fits.from_saved_build() else ""
-            note = self.fits.take_note()
-            message = f"{fit_summary(fit)}{origin}. {chosen}" + (f" — {note}" if note else "")
-            self.status.say(message, 15000)
-            self.method_box.setToolTip(trajectory_reasons(morphs["proposed"]))
-        pairs = self.state.observed_edges
-        if len(pairs) == 0:
-            from embryo_viewer.figures import choose_observed_edges
-
-            assert self.state.project is not None
-            pairs = choose_observed_edges(morphs["linear"], self.state.project.source, 4, 50)
-            self.state.observed_edges = pairs
-        self.fig4.set_data(morphs, pairs)
-        self.fig4.set_cursor(self.state.t)
-        self.refresh_intermediate()
-        self._show_edges()
-        self._refresh_strip(new_mesh=True)
-
-    def _on_painted(self, side: str) -> None:
-        spec = self.state.project.partitions if self.state.project else None
-        if spec is not None and self.partition_dock.show_box.isChecked():
-            self.panes[side].set_face_colours(partition_colours(getattr(spec, side)))
-
-    def _show_partitions(self) -> None:
-        p = self.state.project
-        on = self.partition_dock.show_box.isChecked() and p is not None
-        for side in ("source", "target"):
-            if not on:
-                self.panes[side].set_face_colours(None)
-                continue
-            assert p is not None
-            spec = p.partitions
-            labels = np.zeros(p.source.n_faces if side == "source" else p.target.n_faces)
-            if spec is not None:
-                labels = getattr(spec, side)
-            self.panes[side].set_face_colours(partition_colours(labels))
-
-    def _on_observed_edges(self) -> None:
-        pairs = self.state.observed_edges
-        if self.state.morphs:
-            self.fig4.set_data(self.state.morphs, pairs)
-            self.fig4.set_cursor(self.state.t)
-        self._show_edges()
-
-    def _show_edges(self) -> None:
-        """The observed edges in all three panes: on the source, following W(t), and at
-        their W(1) position on the target."""
-        pairs = self.state.observed_edges
-        self.panes["source"].show_edges(pairs)
-        morph = self.state.morphs.get(self.state.method)
-        if morph is not None:
-            self.panes["intermediate"].show_edges(pairs)
-            self.panes["target"].show_edges(pairs, P=morph.evaluate(1.0))
-
-    def _show_landmarks(self) -> None:
-        """Each side shows the landmarks it has, coloured by landmark (a pair shares its
-        colour), the selected ones larger; none at true size."""
-        p = self.state.project
-        if p is None:
-            return
-        drag = self.tools.drag
-        for side in ("source", "target"):
-            pts, idx = p.side_points(side)
-            names = [p.landmarks[i].name for i in idx]
-            if drag is not None and drag[1] == side and drag[0] in idx:
-                pts[idx.index(drag[0])] = drag[2]  # where the drag is now
-            if side == "source" and self.state.pending_source is not None:
-                pts = np.vstack([pts, self.state.pending_source[None]])
-                idx = [*idx, len(p.landmarks)]
-                names = [*names, "(new)"]
-            # (true size: a picture of growth; the labels would not follow the scale)
-            if (side == "source" and self.state.compare) or self.true_size.on:
-                pts, idx, names = np.zeros((0, 3)), [], []
-            self.panes[side].show_landmarks(pts, names, idx, self.state.selected)
-
-    def _true_size_changed(self) -> None:
-        self._show_landmarks()
-        self.refresh_labels()
-
-    def _on_stale(self, stale: bool) -> None:
-        if stale:
-            self.status.say("Landmarks edited: the fit is stale (Fit → Fit again)")
-
-    def refresh_labels(self) -> None:
-        """The numbers shown for t: the t box, the panes' titles, the stage label."""
-        t = self.state.t
-        chain = self.chain_mode.chain
-        if chain is not None:
-            T = self.chain_mode.time()
-            self.stage_label.setText(chain.label(T))
-            if self.true_size.on:
-                # the stage on one line, age and length on the next (narrow panes)
-                self.panes["intermediate"].set_caption(chain.plain_label(T).replace(", ", "\n", 1))
-        self.timeline.show_t(t)
-        if not self.state.morphs:
-            return
-        if self.state.compare:
-            self.panes["source"].title.setText(f"Linear W(t), t = {t:.3f}")
-        method = self.state.shown_method()
-        self.panes["intermediate"].title.setText(f"Intermediate W(t), {method}, t = {t:.3f}")
-
-    def refresh_intermediate(self) -> None:
-        """The intermediate pane (and in compare mode the linear one) at the current t."""
-        if not self.state.morphs:
-            return
-        pane = self.panes["intermediate"]
-        method = self.state.shown_method()
-        if self.true_size.on:
-            self.true_size.apply()
-        if pane.proxy_shown:
-            pane.update_proxy_points(self.state.proxy_positions(method))
-            return
-        if self.state.colour == "change rate":
-            pane.update_scalars(self.state.vertex_rates(method))
-        pane.update_points(self.state.positions(method))
-        if self.state.compare:
-            self.panes["source"].update_points(self.state.positions("linear"))
-        if not self.slider.isSliderDown():
-            self.refresh_labels()
-
-    def _recolour(self) -> None:
-        mode = self.state.colour
-        pane = self.panes["intermediate"]
-        if not self.state.morphs or self.state.project is None:
-            return
-        method = self.state.shown_method()
-        if mode == "plain":
-            pane.set_colouring(None)
-        elif mode == "change rate":
-            r = self.state.vertex_rates(method)
-            lim = float(np.percentile(np.abs(r), 99)) or 1e-6
-            pane.set_colouring(r, "RdBu_r", (-lim, lim), "change rate per 1/100 of t")
-        else:
-            flags, bad, edges = self.state.non_monotone(method)
-            pane.set_colouring(
-                flags.astype(float),
-                "coolwarm",
-                (0.0, 1.0),
-                f"non-monotone edges ({bad} of {edges})",
-            )
-        self.refresh_intermediate()
-
-    def _on_compare(self, on: bool) -> None:
-        s = self.state
-        self.timeline.show_view(s.compare, s.strip, s.colour)
-        p = s.project
-        if p is None:
-            return
-        if on:  # the source pane shows linear W(t): its landmarks would float
-            self.panes["source"].show_landmarks(np.zeros((0, 3)), [])
-        else:
-            self.panes["source"].update_points(p.source.V)
-            self.panes["source"].title.setText("Source")
-            self._show_landmarks()
-        self._recolour()
-
-    def _on_strip(self, on: bool) -> None:
-        """Show the strip of four panes at :data:`STRIP_TIMES` (current method) or the
-        three panes."""
-        s = self.state
-        self.timeline.show_view(s.compare, s.strip, s.colour)
-        if on and not self.strip_panes:
-            row = QSplitter(Qt.Orientation.Horizontal)
-            self.strip_panes = [MeshPane(f"t = {t:g}") for t in STRIP_TIMES]
-            for pane in self.strip_panes:
-                row.addWidget(pane)
-            self.views.addWidget(row)
-            self.cameras.watch(self.strip_panes)
-        self.views.setCurrentIndex(1 if on else 0)
-        if on:
-            self._refresh_strip(new_mesh=True)
-        self.reset_view()
-
-    def _refresh_strip(self, new_mesh: bool = False) -> None:
-        if self.views.currentIndex() != 1 or self.state.project is None:
-            return
-        p = self.state.project
-        morph = self.state.morphs.get(self.state.method)
-        for pane, t in zip(self.strip_panes, STRIP_TIMES, strict=True):
-            if new_mesh or pane.mesh is None or pane.mesh.n_points != p.source.n_vertices:
-                pane.set_mesh(p.source.V, p.source.F, reset_camera=False)
-            if morph is not None:
-                pane.update_points(morph.evaluate(t))
-                pane.title.setText(f"{self.state.method}, t = {t:g}")
-            else:
-                pane.title.setText(f"t = {t:g} (not fitted yet)")
 
     def closeEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
         if not self.files.close():

@@ -10,6 +10,7 @@ import pytest
 from PySide6.QtWidgets import QMessageBox
 
 from embryo_viewer.io.project import load_project
+from tests.app.gui import open_window
 
 DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb"
 
@@ -21,20 +22,6 @@ def project(tmp_path: Path) -> Path:
     return tmp_path / "limb.evp.json"
 
 
-def _window(qtbot, path):  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import MainWindow
-
-    w = MainWindow(path)
-    qtbot.addWidget(w)
-    w.show()
-    qtbot.waitUntil(
-        lambda: w.state.project is not None
-        and (bool(w.state.morphs) or w.worker is None or w.worker.isFinished()),
-        timeout=60_000,
-    )
-    return w
-
-
 def _add_pair(w) -> None:  # type: ignore[no-untyped-def]
     p = w.state.project
     w.state.place("source", p.source.V[33])
@@ -42,7 +29,7 @@ def _add_pair(w) -> None:  # type: ignore[no-untyped-def]
 
 
 def test_save_and_reopen(qtbot, project: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    w = _window(qtbot, project)
+    w = open_window(qtbot, project)
     _add_pair(w)
     assert w.autosaves.path.exists()  # edits are autosaved
     assert w.save()
@@ -54,7 +41,7 @@ def test_save_and_reopen(qtbot, project: Path, monkeypatch) -> None:  # type: ig
 
 
 def test_undoing_every_edit_leaves_nothing_to_recover(qtbot, project: Path) -> None:  # type: ignore[no-untyped-def]
-    w = _window(qtbot, project)
+    w = open_window(qtbot, project)
     _add_pair(w)
     assert w.autosaves.path.exists()
     w.state.undo_stack.undo()
@@ -63,7 +50,7 @@ def test_undoing_every_edit_leaves_nothing_to_recover(qtbot, project: Path) -> N
 
 
 def test_saving_in_the_middle_of_a_brush_stroke(qtbot, project: Path) -> None:  # type: ignore[no-untyped-def]
-    w = _window(qtbot, project)
+    w = open_window(qtbot, project)
     s = w.state
     pid = s.add_partition("stroke")
     s.set_tool("paint")
@@ -80,7 +67,7 @@ def test_saving_in_the_middle_of_a_brush_stroke(qtbot, project: Path) -> None:  
 
 
 def test_close_can_be_cancelled(qtbot, project: Path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    w = _window(qtbot, project)
+    w = open_window(qtbot, project)
     _add_pair(w)
     monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Cancel)
     w.close()

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from embryo_viewer.core.geometry.closest import closest_points
+from tests.app.gui import facing_vertex, screen_position
+from tests.resources import DEMO
 
 
 def test_place_rename_delete_undo_redo(window) -> None:  # type: ignore[no-untyped-def]
@@ -38,28 +40,6 @@ def test_place_rename_delete_undo_redo(window) -> None:  # type: ignore[no-untyp
     assert state.project.landmarks[n].name == "elbow_tip"
 
 
-def _screen_position(pane, point: np.ndarray) -> tuple[int, int]:  # type: ignore[no-untyped-def]
-    ren = pane.plotter.renderer
-    ren.SetWorldPoint(*point, 1.0)
-    ren.WorldToDisplay()
-    x, y, _ = ren.GetDisplayPoint()
-    return round(x), round(y)
-
-
-def _facing_vertex(pane, mesh) -> np.ndarray:  # type: ignore[no-untyped-def]
-    """A vertex in the middle of the mesh that faces the camera."""
-    from embryo_viewer.core.geometry.mesh import vertex_normals
-
-    cam = np.array(pane.plotter.camera.position)
-    n = vertex_normals(mesh.V, mesh.F)
-    to_cam = cam - mesh.V
-    to_cam /= np.linalg.norm(to_cam, axis=1)[:, None]
-    facing = np.einsum("ij,ij->i", n, to_cam)
-    middle = np.linalg.norm(mesh.V - mesh.V.mean(axis=0), axis=1)
-    score = facing - 0.5 * middle / middle.max()
-    return mesh.V[int(np.argmax(score))]
-
-
 def test_click_on_the_panes_places_a_landmark_on_the_surfaces(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     state = window.state
     n = len(state.project.landmarks)
@@ -67,8 +47,8 @@ def test_click_on_the_panes_places_a_landmark_on_the_surfaces(window, qtbot) -> 
     aimed = {}
     for side, mesh in (("source", state.project.source), ("target", state.project.target)):
         pane = window.panes[side]
-        aimed[side] = _facing_vertex(pane, mesh)
-        x, y = _screen_position(pane, aimed[side])
+        aimed[side] = facing_vertex(pane, mesh)
+        x, y = screen_position(pane, aimed[side])
         pane.plotter.iren._mouse_left_button_click(x, y)
         qtbot.wait(50)
     assert len(state.project.landmarks) == n + 1
@@ -98,7 +78,6 @@ def test_unpaired_landmark_is_flagged_and_paired_by_a_click(qtbot, tmp_path) -> 
     import shutil
 
     from embryo_viewer.app.main_window import MainWindow
-    from tests.app.conftest import DEMO
 
     for f in DEMO.parent.iterdir():
         shutil.copy(f, tmp_path / f.name)

@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from embryo_viewer.cli import main
-
-DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb" / "limb.evp.json"
+from tests.resources import DEMO
 
 
 def test_slider_drives_the_intermediate_pane(window, qtbot) -> None:  # type: ignore[no-untyped-def]
@@ -225,7 +222,6 @@ def test_a_large_mesh_is_dragged_as_its_stand_in(qtbot, monkeypatch) -> None:  #
     is down (its points the morph at its vertices), the whole mesh once released."""
     import embryo_viewer.app.worker as worker
     from embryo_viewer.app.main_window import MainWindow
-    from tests.app.conftest import DEMO
 
     monkeypatch.setattr(worker, "PROXY_ABOVE", 1000)
     monkeypatch.setattr(worker, "PROXY_FACES", 1500)

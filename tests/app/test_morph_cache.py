@@ -6,7 +6,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from tests.conftest import DEMO, SERIES
+from tests.resources import DEMO, SERIES
 
 
 def _demo_copy(folder: Path) -> Path:

@@ -16,7 +16,8 @@ from PySide6.QtWidgets import QMessageBox
 from embryo_viewer.io.project import load_project, save_project
 from embryo_viewer.io.recovery import AutosaveSession, orphans
 from tests.app.edit_kinds import EDITS, snapshot
-from tests.conftest import copy_pair
+from tests.app.gui import open_window
+from tests.resources import copy_pair
 
 ROOT = Path(__file__).resolve().parents[2]
 DEMO = ROOT / "resources" / "demo" / "limb"
@@ -109,9 +110,9 @@ def test_recovery_after_a_crash_in_the_window(qtbot, demo: Path, monkeypatch) ->
     """A second window never sees the first one's live work; once the first is gone
     without closing, the next start offers it, and recovering it keeps the work in the
     new window's autosave."""
-    from tests.app.test_files import _window
 
-    w = _window(qtbot, demo)
+
+    w = open_window(qtbot, demo)
     EDITS["add landmark"](w.state)
     assert w.autosaves.path.exists()
     asked: list[str] = []
@@ -121,14 +122,14 @@ def test_recovery_after_a_crash_in_the_window(qtbot, demo: Path, monkeypatch) ->
         return QMessageBox.StandardButton.Yes
 
     monkeypatch.setattr(QMessageBox, "question", answer)
-    w2 = _window(qtbot, demo)
+    w2 = open_window(qtbot, demo)
     assert asked == []  # w is alive: its autosave is not offered
     assert len(w2.state.project.landmarks) == 18
     w2.close()
     left = w.autosaves.path
     w.autosaves._lock.close()  # w dies without closing
     w.autosaves._lock = None
-    w3 = _window(qtbot, demo)
+    w3 = open_window(qtbot, demo)
     assert len(asked) == 1 and "limb.evp.json" in asked[0]
     assert len(w3.state.project.landmarks) == 19
     assert w3.state.project.path == demo.resolve()
@@ -148,7 +149,7 @@ def test_sigkill_after_an_edit_and_the_restart_offers_exactly_it(
     kind: str,  # type: ignore[no-untyped-def]
 ) -> None:
     """A real app process, killed with SIGKILL right after the edit was autosaved."""
-    from tests.app.test_files import _window
+
 
     env = dict(os.environ, PYTHONPATH=str(ROOT), EMBRYO_VIEWER_WORKERS="1")
     log = tmp_path / "app-stderr.txt"
@@ -169,7 +170,7 @@ def test_sigkill_after_an_edit_and_the_restart_offers_exactly_it(
         proc.wait(30)
     _, expected = _edited(qtbot, demo, kind)  # the same edit, made here
     monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Yes)
-    w = _window(qtbot, demo)
+    w = open_window(qtbot, demo)
     assert snapshot(w.state.project) == expected
     assert w.files.dirty()
     monkeypatch.setattr(QMessageBox, "question", lambda *a, **k: QMessageBox.StandardButton.Discard)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from embryo_viewer.core.geometry.closest import closest_points
-from tests.app.test_landmarks import _facing_vertex, _screen_position
+from tests.app.gui import facing_vertex, screen_position
 
 
 def _stroke(pane, points: list[tuple[int, int]], qtbot) -> None:  # type: ignore[no-untyped-def]
@@ -26,8 +26,8 @@ def test_brush_stroke_paints_faces_and_is_one_undo_step(window, qtbot) -> None: 
     assert state.tool == "paint" and window.partition_dock.show_box.isChecked()
     pid = state.add_partition("elbow patch")
     assert pid == 1 and state.current_partition == 1
-    aim = _facing_vertex(pane, src)
-    x, y = _screen_position(pane, aim)
+    aim = facing_vertex(pane, src)
+    x, y = screen_position(pane, aim)
     steps_before = state.undo_stack.index()
     _stroke(pane, [(x + dx, y) for dx in range(0, 31, 3)], qtbot)
     labels = state.project.partitions.source
@@ -57,7 +57,7 @@ def test_eraser_and_fill(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     state = window.state
     pane = window.panes["target"]
     tgt = state.project.target
-    x, y = _screen_position(pane, _facing_vertex(pane, tgt))
+    x, y = screen_position(pane, facing_vertex(pane, tgt))
     window.partition_dock.tool_buttons["erase"].setChecked(True)
     assert state.tool == "erase"
     _stroke(pane, [(x, y), (x, y + 10)], qtbot)
@@ -95,8 +95,8 @@ def test_click_toggles_an_observed_edge_in_fig4_and_all_panes(window, qtbot) -> 
     pane = window.panes["source"]
     before = len(state.observed_edges)
     window.tool_actions["edges"].trigger()
-    aim = _facing_vertex(pane, src)
-    x, y = _screen_position(pane, aim)
+    aim = facing_vertex(pane, src)
+    x, y = screen_position(pane, aim)
     _stroke(pane, [(x, y)], qtbot)
     assert len(state.observed_edges) == before + 1
     i, j = state.observed_edges[-1]
@@ -120,9 +120,9 @@ def test_drag_moves_a_landmark_along_the_surface(window, qtbot) -> None:  # type
     k = 0
     old = np.array(state.project.landmarks[k].source)
     target_old = np.array(state.project.landmarks[k].target)
-    x0, y0 = _screen_position(pane, old)
-    aim = _facing_vertex(pane, src)
-    x1, y1 = _screen_position(pane, aim)
+    x0, y0 = screen_position(pane, old)
+    aim = facing_vertex(pane, src)
+    x1, y1 = screen_position(pane, aim)
     path = [(round(x0 + (x1 - x0) * s), round(y0 + (y1 - y0) * s)) for s in np.linspace(0, 1, 8)]
     _stroke(pane, path, qtbot)
     new = state.project.landmarks[k].source

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.conftest import SERIES
+from tests.resources import SERIES
 
 
 @pytest.fixture

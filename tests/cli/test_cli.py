@@ -245,6 +245,7 @@ def test_target_with_own_connectivity_morphs_end_to_end(
         assert row["max_distance_to_target"] <= 1e-6
 
 
+@pytest.mark.slow
 def test_console_script_and_module(tmp_path: Path) -> None:
     exe = Path(sys.executable).parent / "embryo-viewer"
     for cmd in ([str(exe)], [sys.executable, "-m", "embryo_viewer"]):
@@ -337,6 +338,7 @@ def uncached_demo(tmp_path: Path, demo_project_path: Path, monkeypatch: pytest.M
     return folder / "limb.evp.json"
 
 
+@pytest.mark.slow
 def test_precompute_saves_the_build_and_keeps_an_up_to_date_one(
     uncached_demo: Path, capsys: pytest.CaptureFixture
 ) -> None:

@@ -36,6 +36,7 @@ def test_a_gif_of_the_limb_has_its_frames_and_is_the_same_every_run(tmp_path: Pa
     assert not list(tmp_path.glob(".*"))  # no temporary file left
 
 
+@pytest.mark.slow
 def test_an_mp4_of_a_chain_of_two_stages(tmp_path: Path) -> None:
     import imageio.v2 as imageio
 

@@ -25,6 +25,9 @@ from embryo_viewer.core.evaluate.quality import morph_quality
 from embryo_viewer.core.geometry.closest import barycentric, closest_points
 from embryo_viewer.io.project import load_project
 
+#: whole-embryo builds of every bundled project
+pytestmark = pytest.mark.slow
+
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 #: triangles of W(1) folded against a neighbour by the disk maps, measured with the
 #: mending switched off (2026-12-15); the mending may mend some, never add any

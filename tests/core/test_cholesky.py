@@ -9,16 +9,16 @@ import scipy.sparse as sp
 from embryo_viewer.core.correspond.harmonic import boundary_loop, cotangent_laplacian
 from embryo_viewer.core.geometry import cholesky
 from embryo_viewer.core.geometry.cholesky import factor_spd, have_cholmod, solve_spd
-from tests.core.test_select import _grid
+from tests.shapes import grid
 
 
 def _grid_system(n: int = 29) -> sp.csc_matrix:
     """Minus the interior block of a bumpy grid's cotangent Laplacian (SPD)."""
-    grid = _grid(n)
-    V = grid.V.copy()
+    sheet = grid(n)
+    V = sheet.V.copy()
     V[:, 2] = 0.2 * np.sin(3 * V[:, 0]) * V[:, 1]
-    L = cotangent_laplacian(V, grid.F).tocsc()
-    inner = np.setdiff1d(np.arange(len(V)), boundary_loop(grid.F))
+    L = cotangent_laplacian(V, sheet.F).tocsc()
+    inner = np.setdiff1d(np.arange(len(V)), boundary_loop(sheet.F))
     return (-L[inner][:, inner]).tocsc()
 
 

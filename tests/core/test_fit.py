@@ -13,7 +13,7 @@ from embryo_viewer.core.morph.morphs import Morph
 from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.core.warp.fit import ORDERS, TIE_REL, FitCancelled, fit_landmarks, order_name
 from embryo_viewer.errors import FitError
-from tests.conftest import limb_cloud, limb_landmarks
+from tests.shapes import limb_cloud, limb_landmarks
 
 P = limb_landmarks()
 CLOUD = limb_cloud()

@@ -6,7 +6,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.spatial import Delaunay
 
 from embryo_viewer.core.correspond.correspondence import harmonic_correspondence
 from embryo_viewer.core.correspond.harmonic import (
@@ -17,30 +16,11 @@ from embryo_viewer.core.correspond.harmonic import (
     signed_areas_2d,
 )
 from embryo_viewer.core.geometry.locate import TriangleLocator, closest_points_fast
-from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.meshes import read_mesh
+from tests.shapes import disk_patch, random_interior
 
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
-
-
-def disk_patch(n_boundary: int, interior: np.ndarray) -> Mesh:
-    """A planar unit-disk patch: boundary vertices evenly on the circle, given interior points."""
-    ang = np.linspace(0, 2 * np.pi, n_boundary, endpoint=False)
-    ring = np.column_stack([np.cos(ang), np.sin(ang)])
-    pts = np.vstack([ring, interior])
-    tri = Delaunay(pts).simplices
-    a, b, c = pts[tri[:, 0]], pts[tri[:, 1]], pts[tri[:, 2]]
-    flip = ((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0]) < 0
-    tri[flip] = tri[flip][:, ::-1]
-    return Mesh(np.column_stack([pts, np.zeros(len(pts))]), tri)
-
-
-def random_interior(n: int, seed: int) -> np.ndarray:
-    rng = np.random.default_rng(seed)
-    r = 0.92 * np.sqrt(rng.uniform(0, 1, n))
-    a = rng.uniform(0, 2 * np.pi, n)
-    return np.column_stack([r * np.cos(a), r * np.sin(a)])
 
 
 def test_laplacian_rows_sum_to_zero_and_symmetric() -> None:

@@ -9,26 +9,13 @@ from embryo_viewer.core.correspond.junctions import OUTSIDE, match_boundaries, p
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.quality import morph_quality, path_triangles
 from embryo_viewer.core.geometry.closest import closest_points
-from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
-from tests.core.test_partitioned import tube
-
-
-def _labels(m: Mesh) -> np.ndarray:
-    """Bottom (with its cap), top (with its cap), and the middle band cut in two halves."""
-    c = m.face_centroids
-    lab = np.where(c[:, 1] < 1.2, 0, np.where(c[:, 1] > 1.8, 1, 2))
-    lab[(lab == 2) & (c[:, 0] < 0)] = 3
-    return lab
-
-
-def _pair() -> tuple[Mesh, Mesh]:
-    return tube(12, 16, closed=True), tube(17, 23, closed=True)
+from tests.shapes import grid, tube, tube_labels, tube_pair
 
 
 def test_partition_loop_neighbours() -> None:
-    src, _ = _pair()
-    lab = _labels(src)
+    src, _ = tube_pair()
+    lab = tube_labels(src)
     loop, nbr = partition_loop(src, lab, 2)
     assert set(nbr.tolist()) == {0, 1, 3}
     assert len(set(loop.tolist())) == len(loop)
@@ -39,8 +26,8 @@ def test_partition_loop_neighbours() -> None:
 
 
 def test_corners_go_to_corners_and_borders_to_the_same_target_points() -> None:
-    src, dst = _pair()
-    ls, lt = _labels(src), _labels(dst)
+    src, dst = tube_pair()
+    ls, lt = tube_labels(src), tube_labels(dst)
     targets: dict[int, dict[int, np.ndarray]] = {}
     for pid in range(4):
         match = match_boundaries(src, dst, ls, lt, pid)
@@ -73,11 +60,11 @@ def test_corners_go_to_corners_and_borders_to_the_same_target_points() -> None:
 
 
 def test_w1_lies_on_the_target_at_the_junctions_too() -> None:
-    src, dst = _pair()
+    src, dst = tube_pair()
     idx = [0, 5, 40, 77, 120, 150, 181, 100]
     lm_s = src.V[idx]
     lm_t = closest_points(dst.V, dst.F, lm_s)[0]
-    spec = PartitionSpec(_labels(src), _labels(dst), {0: "bottom", 1: "top"})
+    spec = PartitionSpec(tube_labels(src), tube_labels(dst), {0: "bottom", 1: "top"})
     morphs = build_partitioned_morphs(src, dst, lm_s, lm_t, spec=spec)
     for morph in morphs.values():
         q = morph_quality(src, dst, morph.evaluate)
@@ -98,9 +85,9 @@ def test_flips_are_tracked_along_the_path() -> None:
     worst, qmin, flipped = path_triangles(rotate, m.F, 100)
     assert worst == 0 and not flipped.any() and qmin > 0.1
 
-    from tests.core.test_select import _grid
 
-    g = _grid(4)  # a flat grid in z = 0, spacing 0.25
+
+    g = grid(4)  # a flat grid in z = 0, spacing 0.25
     centre = int(np.argmin(np.linalg.norm(g.V - [0.5, 0.5, 0], axis=1)))
 
     def push(t: float) -> np.ndarray:  # the centre vertex slides over its neighbours

@@ -20,7 +20,7 @@ from embryo_viewer.core.repair.editor import Editor
 from embryo_viewer.core.repair.mend import mend_on_surface
 from embryo_viewer.core.repair.path import path_flipped, path_walk, triangles_to_mend
 from embryo_viewer.core.repair.reach import reach_on_surface
-from tests.core.test_select import _grid
+from tests.shapes import grid
 
 
 def test_path_walk_is_the_quality_walk_all_steps_at_once() -> None:
@@ -107,8 +107,8 @@ def _still(mesh: Mesh, steps: int = 20) -> np.ndarray:
 
 
 def test_mend_turns_a_pushed_vertex_back_on_the_target_plane() -> None:
-    source = _grid(8)
-    target = _grid(21)  # the same square, another tessellation
+    source = grid(8)
+    target = grid(21)  # the same square, another tessellation
     frames = _still(source)
     H = source.V.copy()
     v = int(np.argmin(np.linalg.norm(source.V - [0.5, 0.5, 0.0], axis=1)))
@@ -126,8 +126,8 @@ def test_mend_turns_a_pushed_vertex_back_on_the_target_plane() -> None:
 
 
 def test_reach_moves_a_corner_onto_a_tip_the_source_missed() -> None:
-    source = _grid(8)  # edges of 1/8
-    fine = _grid(48)
+    source = grid(8)  # edges of 1/8
+    fine = grid(48)
     V = fine.V.copy()
     tip = np.array([0.56, 0.44])  # a narrow bump between source vertices
     V[:, 2] = 0.06 * np.exp(-np.sum((V[:, :2] - tip) ** 2, axis=1) / 0.006)
@@ -155,11 +155,12 @@ def test_reach_moves_a_corner_onto_a_tip_the_source_missed() -> None:
     assert np.all(after <= np.maximum(1.01 * was, reach) + 1e-12)
 
 
+@pytest.mark.slow
 def test_reach_drags_the_ring_along_where_one_corner_would_fold_its_fan(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    source = _grid(8)
-    fine = _grid(64)
+    source = grid(8)
+    fine = grid(64)
     V = fine.V.copy()
     # a tip taller and narrower than a source edge: one corner pulled up alone folds
     # or turns the triangles around it, so it only gets part of the way
@@ -214,15 +215,15 @@ def test_a_fold_the_target_has_is_not_a_pleat() -> None:
 
 def test_small_closest_point_queries_match_the_search_trees() -> None:
     rng = np.random.default_rng(4)
-    grid = _grid(6)
-    V = grid.V + 0.05 * rng.normal(size=grid.V.shape)
+    sheet = grid(6)
+    V = sheet.V + 0.05 * rng.normal(size=sheet.V.shape)
     pts = rng.uniform(-0.2, 1.2, size=(30, 3))
-    q, d, f = closest_points_fast(V, grid.F, pts, return_face=True)  # all pairs (2,160)
-    q2, d2, _ = SurfaceProjector(V, grid.F).closest(pts)
+    q, d, f = closest_points_fast(V, sheet.F, pts, return_face=True)  # all pairs (2,160)
+    q2, d2, _ = SurfaceProjector(V, sheet.F).closest(pts)
     np.testing.assert_allclose(d, d2, atol=1e-12)
     np.testing.assert_allclose(q, q2, atol=1e-12)
     # the face given holds the point given
-    tri = V[grid.F[f]]
+    tri = V[sheet.F[f]]
     assert np.all(
         np.linalg.norm(tri.mean(axis=1) - q, axis=1)
         <= np.max(np.linalg.norm(tri - tri.mean(axis=1)[:, None], axis=2), axis=1) + 1e-12
@@ -230,8 +231,8 @@ def test_small_closest_point_queries_match_the_search_trees() -> None:
 
 
 def test_a_place_is_searched_where_the_fan_turns_over_least_and_stays_thickest() -> None:
-    source = _grid(8)
-    target = _grid(21)
+    source = grid(8)
+    target = grid(21)
     frames = _still(source)
     H = source.V.copy()
     v = int(np.argmin(np.linalg.norm(source.V - [0.5, 0.5, 0.0], axis=1)))

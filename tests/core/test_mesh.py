@@ -8,7 +8,7 @@ import pytest
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.geometry.mesh import Mesh, unique_edges, vertices_around
 from embryo_viewer.errors import MeshError
-from tests.conftest import tetrahedron
+from tests.shapes import tetrahedron
 
 
 def test_tetrahedron_topology() -> None:

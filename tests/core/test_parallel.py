@@ -91,16 +91,18 @@ def test_a_cancel_from_the_progress_callback_stops_the_rest(
             run_jobs(_job, [(k, np.ones(3)) for k in range(8)], done)
 
 
+@pytest.mark.slow
 def test_partitioned_morphs_are_the_same_on_one_or_two_processes() -> None:
     out = _in_a_fresh_process(
         "import os, numpy as np\n"
         "from embryo_viewer.core.geometry.closest import closest_points\n"
-        "from embryo_viewer.core.morph.partitioned import PartitionSpec, build_partitioned_morphs\n"
-        "from tests.core.test_junctions import _labels, _pair\n"
-        "src, dst = _pair()\n"
+        "from embryo_viewer.core.correspond.partition_spec import PartitionSpec\n"
+        "from embryo_viewer.core.morph.partitioned import build_partitioned_morphs\n"
+        "from tests.shapes import tube_labels, tube_pair\n"
+        "src, dst = tube_pair()\n"
         "lm_s = src.V[[0, 5, 40, 77, 120, 150, 181, 100]]\n"
         "lm_t = closest_points(dst.V, dst.F, lm_s)[0]\n"
-        "spec = PartitionSpec(_labels(src), _labels(dst))\n"
+        "spec = PartitionSpec(tube_labels(src), tube_labels(dst))\n"
         "res = []\n"
         "for n in ('1', '2'):\n"
         "    os.environ['EMBRYO_VIEWER_WORKERS'] = n\n"

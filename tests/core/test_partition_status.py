@@ -12,11 +12,11 @@ from embryo_viewer.core.correspond.partition_spec import (
 )
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.errors import InputError
-from tests.core.test_select import _grid
+from tests.shapes import grid
 
 
 def test_status_names_each_problem() -> None:
-    m = _grid(10)
+    m = grid(10)
     c = m.face_centroids
     labels = np.zeros(m.n_faces, dtype=np.int64)
     ring = (np.abs(c[:, 0] - 0.5) < 0.3) & (np.abs(c[:, 1] - 0.5) < 0.3)
@@ -34,7 +34,7 @@ def test_status_names_each_problem() -> None:
 
 
 def test_unassigned_faces_are_an_error_naming_the_side() -> None:
-    m: Mesh = _grid(4)
+    m: Mesh = grid(4)
     labels = np.zeros(m.n_faces, dtype=np.int64)
     labels[5] = -1
     with pytest.raises(InputError, match="1 faces of the target have no partition.*face 5"):
@@ -49,7 +49,7 @@ def test_all_labels_at_once_agree_with_each_partition_on_its_own() -> None:
 
     from embryo_viewer.core.correspond.partitions import partition_topology, submesh
 
-    m = _grid(12)
+    m = grid(12)
     c = m.face_centroids
     rng = np.random.default_rng(3)
     labelings = [

@@ -10,35 +10,7 @@ from embryo_viewer.core.correspond.partitions import partition_topology
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
 from embryo_viewer.errors import InputError
-
-
-def tube(rings: int = 12, seg: int = 16, closed: bool = False) -> Mesh:
-    """A tube along y (open at both ends), or a closed capsule-like tube."""
-    ang = np.linspace(0, 2 * np.pi, seg, endpoint=False)
-    y = np.linspace(0, 3, rings)
-    r = 0.4 + 0.1 * np.sin(y)
-    V = np.column_stack(
-        [
-            np.tile(np.cos(ang), rings) * np.repeat(r, seg),
-            np.repeat(y, seg),
-            np.tile(np.sin(ang), rings) * np.repeat(r, seg),
-        ]
-    )
-    i = np.arange(rings - 1)[:, None] * seg
-    j = np.arange(seg)[None, :]
-    a, b = i + j, i + (j + 1) % seg
-    c, d = a + seg, b + seg
-    F = np.concatenate(
-        [np.stack([a, d, c], -1).reshape(-1, 3), np.stack([a, b, d], -1).reshape(-1, 3)]
-    )
-    if closed:
-        n = len(V)
-        V = np.vstack([V, [0, -0.3, 0], [0, 3.3, 0]])
-        ring0, ringN = np.arange(seg), (rings - 1) * seg + np.arange(seg)
-        cap0 = np.column_stack([np.full(seg, n), np.roll(ring0, -1), ring0])
-        capN = np.column_stack([np.full(seg, n + 1), ringN, np.roll(ringN, -1)])
-        F = np.vstack([F, cap0, capN])
-    return Mesh(V, F)
+from tests.shapes import grid, tube, tube_labels, tube_pair
 
 
 def test_label_count_must_match_faces() -> None:
@@ -141,16 +113,17 @@ def test_closest_faces_pick_the_brute_force_face_even_on_shared_vertices() -> No
     assert np.array_equal(got[:40], lowest)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("workers", ["1", "2"])
 def test_a_partition_with_degenerate_landmarks_falls_back_to_the_fit_of_all(
     workers: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     from embryo_viewer.core.geometry.closest import closest_points
-    from tests.core.test_junctions import _labels, _pair
+
 
     monkeypatch.setenv("EMBRYO_VIEWER_WORKERS", workers)
-    src, dst = _pair()
-    ls, lt = _labels(src), _labels(dst)
+    src, dst = tube_pair()
+    ls, lt = tube_labels(src), tube_labels(dst)
     cen = src.face_centroids
     A = src.face_neighbours.tocsr()
     same = np.array(
@@ -185,9 +158,9 @@ def test_a_junction_vertex_is_mended_across_the_junction_alike_in_both_partition
     from embryo_viewer.core.repair.mend import mend_on_surface
     from embryo_viewer.core.repair.path import PATH_STEPS, triangles_to_mend
     from embryo_viewer.core.warp.deform import Composite
-    from tests.core.test_select import _grid
 
-    source, target = _grid(8), _grid(21)  # one square, two tessellations
+
+    source, target = grid(8), grid(21)  # one square, two tessellations
     labels = (source.face_centroids[:, 0] > 0.5).astype(np.int64)  # the junction: x = 0.5
     j = int(np.argmin(np.linalg.norm(source.V - [0.5, 0.5, 0.0], axis=1)))
     H_all = source.V.copy()

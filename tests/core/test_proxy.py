@@ -10,7 +10,7 @@ import pyvista as pv
 from embryo_viewer.core.geometry.proxy import cluster_proxy
 from embryo_viewer.io.morph_cache import read_cache
 from embryo_viewer.io.project import load_project
-from tests.conftest import DEMO, SERIES
+from tests.resources import DEMO, SERIES
 
 
 def _sphere(faces: int) -> tuple[np.ndarray, np.ndarray]:

@@ -7,23 +7,11 @@ import pytest
 
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.geometry.select import brush_faces, fill_faces, nearest_edge, nearest_vertex
-
-
-def _grid(n: int = 10, gap: bool = False) -> Mesh:
-    """A unit square of 2 n^2 triangles in z = 0; with ``gap``, a second copy at x + 1.02."""
-    x, y = np.meshgrid(np.linspace(0, 1, n + 1), np.linspace(0, 1, n + 1))
-    V = np.column_stack([x.ravel(), y.ravel(), np.zeros(x.size)])
-    idx = np.arange((n + 1) ** 2).reshape(n + 1, n + 1)
-    a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:]
-    F = np.vstack([np.column_stack([a, b, d.ravel()]), np.column_stack([a, d.ravel(), c])])
-    if gap:
-        V = np.vstack([V, V + [1.02, 0, 0]])
-        F = np.vstack([F, F + len(idx.ravel())])
-    return Mesh(V, F)
+from tests.shapes import grid
 
 
 def test_brush_takes_faces_within_the_radius_and_connected() -> None:
-    m = _grid(20, gap=True)
+    m = grid(20, gap=True)
     point = np.array([0.99, 0.5, 0.0])
     face = int(np.argmin(np.linalg.norm(m.face_centroids - point, axis=1)))
     faces = brush_faces(m, face, point, 0.1)
@@ -37,7 +25,7 @@ def test_brush_takes_faces_within_the_radius_and_connected() -> None:
 
 
 def test_fill_takes_the_connected_region_of_one_label() -> None:
-    m = _grid(10)
+    m = grid(10)
     labels = np.zeros(m.n_faces, dtype=np.int64)
     labels[m.face_centroids[:, 0] > 0.5] = 1
     labels[(m.face_centroids[:, 0] < 0.2)] = 1  # a second, separate strip of label 1

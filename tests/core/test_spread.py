@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from embryo_viewer.core.correspond.correspondence import harmonic_correspondence
 from embryo_viewer.core.correspond.harmonic import (
@@ -17,7 +18,7 @@ from embryo_viewer.core.correspond.partitions import partition_topology, smooth_
 from embryo_viewer.core.correspond.spread import spread_disk_map
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.io.meshes import read_mesh
-from tests.core.test_harmonic import disk_patch, random_interior
+from tests.shapes import disk_patch, random_interior, tube
 
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 
@@ -56,6 +57,7 @@ def test_an_uncrowded_flat_patch_keeps_its_harmonic_map() -> None:
     np.testing.assert_allclose(spread.U, m.V[:, :2], atol=1e-10)
 
 
+@pytest.mark.slow
 def test_the_limb_correspondence_covers_the_digits() -> None:
     """Stage-18 limb (a hand plate) onto stage 23 (five digits): every target point is
     near W(1), which a harmonic-map correspondence missed by a digit's length."""
@@ -78,7 +80,7 @@ def test_the_limb_correspondence_covers_the_digits() -> None:
 def _zigzag_pair() -> tuple[Mesh, np.ndarray]:
     """A fine open tube split lengthwise along a wavy line by face centroids: the
     junction zigzags through the triangles, with ears."""
-    from tests.core.test_partitioned import tube
+
 
     m = tube(40, 48)
     c = m.face_centroids
@@ -105,7 +107,7 @@ def test_the_morph_moves_the_ears_and_no_junction_triangle_ends_flat() -> None:
     from embryo_viewer.core.correspond.partition_spec import PartitionSpec
     from embryo_viewer.core.evaluate.quality import morph_quality
     from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
-    from tests.core.test_partitioned import tube
+
 
     src, lab_s = _zigzag_pair()
     dst = tube(31, 37)

@@ -13,7 +13,7 @@ import pytest
 from embryo_viewer.app.state import AppState
 from embryo_viewer.io.project import load_project
 from tests.app.edit_kinds import EDITS, snapshot
-from tests.conftest import copy_pair
+from tests.resources import copy_pair
 
 #: the event each kind of edit sends (besides the undo stack's)
 EVENT_OF = {

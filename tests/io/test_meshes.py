@@ -11,7 +11,7 @@ import pyvista as pv
 
 from embryo_viewer.errors import MeshError
 from embryo_viewer.io.meshes import read_mesh, write_ply
-from tests.conftest import tetrahedron
+from tests.shapes import tetrahedron
 
 V, F = tetrahedron()
 

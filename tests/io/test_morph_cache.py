@@ -18,7 +18,7 @@ from embryo_viewer.io.chain import load_chain
 from embryo_viewer.io.morph_cache import beside, morph_key, read_cache, write_cache
 from embryo_viewer.io.project import load_project
 from embryo_viewer.report import evaluate_report
-from tests.conftest import DEMO, ROOT, SERIES, copy_pair
+from tests.resources import DEMO, ROOT, SERIES, copy_pair
 
 TIMES = (0.0, 0.1, 0.37, 0.5, 0.81, 1.0)
 
@@ -66,6 +66,7 @@ def _shipped_pair(folder: Path) -> Path:
     return path
 
 
+@pytest.mark.slow
 def test_a_partitioned_build_comes_back_bit_identical(tmp_path: Path) -> None:
     """The whole method (pieces, fits, choices, junction averaging) through the file:
     the shipped cache of a stage pair is what the code builds now, bit for bit."""

@@ -14,7 +14,7 @@ from embryo_viewer.builds import build_project
 from embryo_viewer.errors import ProjectError
 from embryo_viewer.io import atomic
 from embryo_viewer.io.project import load_project, save_project
-from tests.conftest import copy_pair
+from tests.resources import copy_pair
 
 
 @pytest.fixture

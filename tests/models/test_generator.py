@@ -21,6 +21,7 @@ def test_same_parameters_same_mesh() -> None:
     assert a.mesh.n_faces == 8000
 
 
+@pytest.mark.slow
 def test_regeneration_reproduces_the_bundled_series(tmp_path: Path) -> None:
     assert main(["demo", "--out", str(tmp_path)]) == 0
     # (the saved builds beside the projects come from `make caches`, not the generator)

@@ -1,0 +1,33 @@
+"""Where the bundled resources are, and copies of them to edit in a test."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+DEMO = ROOT / "resources" / "demo" / "limb" / "limb.evp.json"
+
+
+#: the files of the bundled stage pair 19 -> 20, whose partitions are read from files
+PAIR_FILES = (
+    "stage19.ply",
+    "stage20.ply",
+    "stage19_20.evp.json",
+    "stage20.partitions.txt",
+    "stage19_20.source-partitions.txt",
+)
+
+
+SERIES = Path(__file__).resolve().parents[1] / "resources" / "embryo"
+
+
+def copy_pair(folder: Path) -> Path:
+    """Copy the stage pair 19 -> 20 into ``folder``; returns its project file."""
+    import shutil
+
+    folder.mkdir(parents=True, exist_ok=True)
+    for name in PAIR_FILES:
+        shutil.copy(SERIES / name, folder / name)
+    return folder / "stage19_20.evp.json"
