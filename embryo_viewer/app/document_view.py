@@ -21,12 +21,13 @@ from embryo_viewer.app.fig4_dock import Fig4Dock
 from embryo_viewer.app.fit_control import FitControl
 from embryo_viewer.app.panes import MeshPane
 from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
-from embryo_viewer.app.state import AppState
+from embryo_viewer.app.state import AppState, Judged
 from embryo_viewer.app.status import StatusArea
 from embryo_viewer.app.summaries import fit_summary, trajectory_reasons, trajectory_summary
 from embryo_viewer.app.timeline_bar import TimelineBar
 from embryo_viewer.app.tool_control import ToolControl
 from embryo_viewer.app.true_size import TrueSize
+from embryo_viewer.app.worker import EdgeJudge
 
 __all__ = ["STRIP_TIMES", "DocumentView"]
 
@@ -64,6 +65,9 @@ class DocumentView:
 
     def __init__(self, window: Window, state: AppState) -> None:
         self.w, self.state = window, state
+        #: the thread judging the edges for the non-monotone colouring (None before)
+        self.judge: EdgeJudge | None = None
+        self._pending: str | None = None
         s = state
         s.method_changed.connect(lambda _m: self.recolour())
         s.method_changed.connect(lambda _m: self.refresh_strip())
@@ -265,14 +269,49 @@ class DocumentView:
             lim = float(np.percentile(np.abs(r), 99)) or 1e-6
             pane.set_colouring(r, "RdBu_r", (-lim, lim), "change rate per 1/100 of t")
         else:
-            flags, bad, edges = self.state.non_monotone(method)
+            judged = self.state.judged(method)
+            if judged is None:  # judged off the GUI thread; coloured when it is done
+                self._judge(method)
+                return
             pane.set_colouring(
-                flags.astype(float),
+                judged.flags.astype(float),
                 "coolwarm",
                 (0.0, 1.0),
-                f"non-monotone edges ({bad} of {edges})",
+                f"non-monotone edges ({judged.bad} of {judged.edges})",
             )
         self.refresh_intermediate()
+
+    def _judge(self, method: str) -> None:
+        """Judge every edge of ``method``'s W(t) in a worker thread (one at a time)."""
+        morph = self.state.morphs[method]
+        if self.judge is not None and self.judge.isRunning():
+            if self.judge.morph is morph and self.judge.method == method:
+                return  # already being judged
+            self._pending = method  # judged next
+            return
+        assert self.state.project is not None
+        self.judge = EdgeJudge(morph, method, self.state.project.source)
+        self.judge.judged.connect(self._judged)
+        self.w.status.say(f"Judging every edge of W(t) ({method})…")
+        self.judge.start()
+
+    def _judged(self, morph: object, method: str, judged: Judged | None) -> None:
+        if judged is None:
+            self.w.status.say("The edges could not be judged (see the log)", 10000)
+        else:
+            self.state.store_judged(morph, method, judged)
+            self.w.status.say(f"{judged.bad} of {judged.edges} edges are not monotone", 5000)
+        pending, self._pending = self._pending, None
+        if self.judge is not None:
+            self.judge.wait()
+        if self.state.colour == "non-monotone edges" and self.state.morphs:
+            if pending is not None or judged is not None:
+                self.recolour()
+
+    def stop(self) -> None:
+        """Wait for the judging in progress (the window closes)."""
+        if self.judge is not None:
+            self.judge.wait()
 
     def _on_compare(self, on: bool) -> None:
         s = self.state

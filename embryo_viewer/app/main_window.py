@@ -353,6 +353,7 @@ class MainWindow(QMainWindow):
         except ValueError:  # a second close
             pass
         self.fits.stop()
+        self.view.stop()
         self.exports.stop()
         self.chain_mode.leave()
         for pane in self._every_pane():

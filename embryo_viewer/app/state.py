@@ -9,6 +9,7 @@ and call its methods; the tool handlers of the panes turn mouse events into its
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -28,11 +29,12 @@ from embryo_viewer.app.events import Event, UndoStack
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.criterion import vertex_flags, vertex_rates
 from embryo_viewer.core.geometry.closest import closest_points
+from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.geometry.select import brush_faces, fill_faces
 from embryo_viewer.core.morph.morphs import METHODS
 from embryo_viewer.io.project import Landmark, Project
 
-__all__ = ["COLOURS", "TOOLS", "AppState"]
+__all__ = ["COLOURS", "TOOLS", "AppState", "Judged", "judge_edges"]
 
 #: the mouse tools: camera only, landmark pairs, landmark dragging, partition
 #: brush / eraser / fill, observed-edge picking
@@ -41,6 +43,25 @@ TOOLS = ("navigate", "place", "move", "paint", "erase", "fill", "edges")
 UNASSIGNED = -1
 #: how the intermediate pane is coloured
 COLOURS = ("plain", "change rate", "non-monotone edges")
+
+
+@dataclass(frozen=True)
+class Judged:
+    """The criterion over a morph's W(t): ``flags`` (n,) bool the vertices on an edge
+    whose length is not monotone, ``bad`` of the ``edges`` edges are not."""
+
+    flags: np.ndarray
+    bad: int
+    edges: int
+
+
+def judge_edges(morph: Any, source: Mesh, steps: int = 50) -> Judged:
+    """Every edge of ``source`` under ``morph``'s W(t) at ``steps`` steps (the criterion,
+    :func:`~embryo_viewer.core.evaluate.criterion.evaluate_trajectory`); run on a morph of
+    the thread's own (``morph.independent()``)."""
+    crit = morph.evaluate_criterion(source.edges, steps=steps)
+    flags = vertex_flags(~crit.monotone, source.edges, source.n_vertices)
+    return Judged(flags, crit.non_monotone_edges, crit.edges)
 
 
 class AppState:
@@ -97,6 +118,8 @@ class AppState:
         self.stale = False
         self.observed_edges = np.zeros((0, 2), dtype=np.int64)
         self.undo_stack = UndoStack()
+        #: the judged non-monotone edges by method, with the morph they are of
+        self._judged: dict[str, tuple[Any, Judged]] = {}
         self.pending_source: np.ndarray | None = None  # a placed source point awaiting its target
         self.tool = "navigate"
         self.selected: list[int] = []  # landmark indices selected in the table
@@ -329,6 +352,7 @@ class AppState:
     def set_project(self, project: Project) -> None:
         self.project = project
         self.morphs = {}
+        self._judged = {}
         self.proxy = None
         self.undo_stack.clear()
         self.pending_source = None
@@ -345,6 +369,7 @@ class AppState:
         its morphs, ``(Proxy, {method: morph})``, for dragging a large mesh (None)."""
         self.morphs = morphs
         self.proxy = proxy
+        self._judged = {}
         self.landmarks_changed.emit()  # residuals are new
         self.stale = False
         self.stale_changed.emit(False)
@@ -410,14 +435,17 @@ class AppState:
             morph.evaluate(t0), morph.evaluate(t0 + 0.01), self.project.source.edges
         )
 
-    def non_monotone(self, method: str, steps: int = 50) -> tuple[np.ndarray, int, int]:
-        """(n,) bool: the vertices on an edge whose length is not monotone under
-        ``method``'s W(t) (``steps`` steps); and how many edges of how many are not."""
-        p = self.project
-        assert p is not None
-        crit = self.morphs[method].evaluate_criterion(p.source.edges, steps=steps)
-        flags = vertex_flags(~crit.monotone, p.source.edges, p.source.n_vertices)
-        return flags, crit.non_monotone_edges, crit.edges
+    def judged(self, method: str) -> Judged | None:
+        """The non-monotone edges of ``method``'s morph, once judged (:func:`judge_edges`,
+        off the GUI thread; :meth:`store_judged`), else None."""
+        morph = self.morphs.get(method)
+        found = self._judged.get(method)
+        return found[1] if found is not None and found[0] is morph else None
+
+    def store_judged(self, morph: Any, method: str, judged: Judged) -> None:
+        """Keep the judgement of ``morph`` (ignored when the morphs changed since)."""
+        if self.morphs.get(method) is morph:
+            self._judged[method] = (morph, judged)
 
     def proxy_positions(self, method: str | None = None) -> np.ndarray | None:
         """(k, 3) the stand-in's positions at the current t (None without one)."""

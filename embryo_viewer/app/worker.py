@@ -183,3 +183,30 @@ class ProjectLoader(QThread):
             self.failed.emit(_failure(exc))
             return
         self.loaded.emit(project)
+
+
+class EdgeJudge(QThread):
+    """The criterion over every edge of a morph's W(t), off the GUI thread (the
+    non-monotone colouring): on a copy of the morph with its own buffers.
+
+    Signals:
+        judged(object, str, object): the morph judged, its method and the
+            :class:`~embryo_viewer.app.state.Judged` (None when the judging failed).
+    """
+
+    judged = Signal(object, str, object)
+
+    def __init__(self, morph: Any, method: str, source: Any) -> None:
+        super().__init__()
+        self.morph, self.method, self.source = morph, method, source
+        self._own = morph.independent()
+
+    def run(self) -> None:
+        from embryo_viewer.app.state import judge_edges
+
+        try:
+            result = judge_edges(self._own, self.source)
+        except Exception:  # a bug: said in the status bar, the colouring stays as it was
+            traceback.print_exc()
+            result = None
+        self.judged.emit(self.morph, self.method, result)

@@ -88,7 +88,7 @@ def test_screenshot_command_is_deterministic(tmp_path) -> None:
     assert img[..., :3].std() > 0.01  # not blank
 
 
-def test_colour_by_rate_and_non_monotone(window) -> None:  # type: ignore[no-untyped-def]
+def test_colour_by_rate_and_non_monotone(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     from embryo_viewer.core.evaluate.criterion import vertex_rates
 
     window.slider.setValue(300)
@@ -100,8 +100,14 @@ def test_colour_by_rate_and_non_monotone(window) -> None:  # type: ignore[no-unt
     np.testing.assert_allclose(pane.mesh.point_data["colour"], expected)
     assert pane.plotter.scalar_bars
     window.colour_box.setCurrentText("non-monotone edges")
+    # judged off the GUI thread, on a morph of the thread's own; coloured when done
+    assert window.view.judge is not None
+    qtbot.waitUntil(lambda: window.state.judged("proposed") is not None, timeout=60_000)
+    qtbot.waitUntil(lambda: "non-monotone" in str(pane.plotter.scalar_bars.keys()), timeout=10_000)
     flags = pane.mesh.point_data["colour"]
     assert set(np.unique(flags)) <= {0.0, 1.0}
+    judged = window.state.judged("proposed")
+    np.testing.assert_array_equal(flags, judged.flags.astype(float))
     window.colour_box.setCurrentText("plain")
     assert not pane.plotter.scalar_bars
 

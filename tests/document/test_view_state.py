@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from embryo_viewer.app.framing import DISTANCE, common_view, framing
-from embryo_viewer.app.state import COLOURS, AppState
+from embryo_viewer.app.state import COLOURS, AppState, judge_edges
+from embryo_viewer.builds import cached_morphs
+from embryo_viewer.io.project import load_project
+from tests.resources import DEMO, copy_pair
 
 
 def test_compare_and_the_strip_exclude_each_other_and_turn_the_tools_off() -> None:
@@ -55,3 +60,25 @@ def test_the_view_is_across_the_thinnest_direction_the_longest_upright() -> None
         np.testing.assert_allclose(cam.focal, centre)
         assert np.linalg.norm(cam.position - cam.focal) == pytest.approx(DISTANCE * radius)
         np.testing.assert_allclose(cam.up, common_view([body, bigger])[1])
+
+
+def test_the_edges_are_judged_on_a_morph_of_the_threads_own(tmp_path: Path) -> None:
+    """The same-connectivity demo and a partitioned stage pair: a morph's independent copy
+    gives the same positions, and its judgement is kept for that morph only."""
+    for project in (load_project(DEMO), load_project(copy_pair(tmp_path / "pair"))):
+        morph = cached_morphs(project, ("proposed",)).morphs["proposed"]
+        own = morph.independent()
+        assert own is not morph
+        for t in (0.0, 0.3, 0.77, 1.0):
+            np.testing.assert_array_equal(own.evaluate(t), morph.evaluate(t))
+        state = AppState()
+        state.set_project(project)
+        state.set_morphs({"proposed": morph})
+        assert state.judged("proposed") is None
+        judged = judge_edges(own, project.source)
+        crit = morph.evaluate_criterion(project.source.edges, steps=50)
+        assert judged.bad == crit.non_monotone_edges and judged.edges == crit.edges
+        state.store_judged(morph, "proposed", judged)
+        assert state.judged("proposed") is judged
+        state.set_morphs({"proposed": own})  # other morphs: the judgement is not theirs
+        assert state.judged("proposed") is None

@@ -131,6 +131,10 @@ class Morph:
         """Positions (n, 3) float64 at time ``t`` (exactly V at 0 and H at 1)."""
         return self._evaluator(t)
 
+    def independent(self) -> Morph:
+        """The same morph with work buffers of its own, to evaluate from another thread."""
+        return replace(self)
+
     def restricted(self, keep: np.ndarray, faces: np.ndarray) -> Morph:
         """This morph of the vertices ``keep`` (k,) only, with triangles ``faces`` (f, 3)
         in their indices (a stand-in, :mod:`~embryo_viewer.core.geometry.proxy`): the same

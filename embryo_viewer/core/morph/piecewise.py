@@ -109,6 +109,11 @@ class PartitionedMorph:
     ) -> CriterionResult:
         return evaluate_trajectory(self.evaluate, edges, steps, eps, observed, progress)
 
+    def independent(self) -> PartitionedMorph:
+        """The same morph with evaluators of its own, to evaluate from another thread."""
+        pieces = [replace(p, evaluator=None) for p in self.pieces]
+        return PartitionedMorph(self.method, self.V, pieces, self.spec)
+
     def restricted(self, keep: np.ndarray, faces: np.ndarray) -> PartitionedMorph:
         """This morph of the source vertices ``keep`` (k,) only, with triangles ``faces``
         (f, 3) in their indices (a stand-in, :mod:`~embryo_viewer.core.geometry.proxy`): the
