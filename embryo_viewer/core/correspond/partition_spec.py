@@ -27,11 +27,15 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
+@dataclass(eq=False)
 class PartitionSpec:
-    """Per-face labels of source (m_s,) and target (m_t,) and the names of the ids.
+    """Per-face labels of source (m_s,) int64 and target (m_t,) int64, and the names of
+    the ids (-1: a face of no partition).
 
-    The morph's spec (``PartitionedMorph.spec``) is the project's with the source's
+    Mutable: the document's commands paint the label arrays and edit the names in
+    place (a brush stroke shows as it is painted), so a build works on a snapshot
+    (:meth:`~embryo_viewer.io.project.Project.snapshot`). The morph's spec
+    (``PartitionedMorph.spec``) is the one it was built from, with the source's
     junction ears given across (``ears_moved`` of them; see :func:`smooth_junctions`).
     """
 
