@@ -115,7 +115,13 @@ LAYERS = {
 }
 ALLOWED_IN_CORE = ("embryo_viewer.core", "embryo_viewer.errors")
 #: the app's document model: no Qt, no widgets
-DOCUMENT = ("embryo_viewer.app.state", "embryo_viewer.app.edits", "embryo_viewer.app.events")
+DOCUMENT = (
+    "embryo_viewer.app.state",
+    "embryo_viewer.app.edits",
+    "embryo_viewer.app.events",
+    "embryo_viewer.app.measures",
+    "embryo_viewer.app.framing",
+)
 
 
 @pytest.mark.parametrize("layer", sorted(LAYERS))

@@ -19,9 +19,10 @@ from embryo_viewer.app.camera_link import CameraLink
 from embryo_viewer.app.chain_mode import ChainMode
 from embryo_viewer.app.fig4_dock import Fig4Dock
 from embryo_viewer.app.fit_control import FitControl
+from embryo_viewer.app.measures import Judged
 from embryo_viewer.app.panes import MeshPane
 from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
-from embryo_viewer.app.state import AppState, Judged
+from embryo_viewer.app.state import AppState
 from embryo_viewer.app.status import StatusArea
 from embryo_viewer.app.summaries import fit_summary, trajectory_reasons, trajectory_summary
 from embryo_viewer.app.timeline_bar import TimelineBar

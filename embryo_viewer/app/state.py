@@ -9,7 +9,6 @@ and call its methods; the tool handlers of the panes turn mouse events into its
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -26,15 +25,15 @@ from embryo_viewer.app.edits import (
     SetPartitionName,
 )
 from embryo_viewer.app.events import Event, UndoStack
+from embryo_viewer.app.measures import Judged
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
-from embryo_viewer.core.evaluate.criterion import vertex_flags, vertex_rates
+from embryo_viewer.core.evaluate.criterion import vertex_rates
 from embryo_viewer.core.geometry.closest import closest_points
-from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.geometry.select import brush_faces, fill_faces
 from embryo_viewer.core.morph.morphs import METHODS
 from embryo_viewer.io.project import Landmark, Project
 
-__all__ = ["COLOURS", "TOOLS", "AppState", "Judged", "judge_edges"]
+__all__ = ["COLOURS", "TOOLS", "AppState"]
 
 #: the mouse tools: camera only, landmark pairs, landmark dragging, partition
 #: brush / eraser / fill, observed-edge picking
@@ -43,25 +42,6 @@ TOOLS = ("navigate", "place", "move", "paint", "erase", "fill", "edges")
 UNASSIGNED = -1
 #: how the intermediate pane is coloured
 COLOURS = ("plain", "change rate", "non-monotone edges")
-
-
-@dataclass(frozen=True)
-class Judged:
-    """The criterion over a morph's W(t): ``flags`` (n,) bool the vertices on an edge
-    whose length is not monotone, ``bad`` of the ``edges`` edges are not."""
-
-    flags: np.ndarray
-    bad: int
-    edges: int
-
-
-def judge_edges(morph: Any, source: Mesh, steps: int = 50) -> Judged:
-    """Every edge of ``source`` under ``morph``'s W(t) at ``steps`` steps (the criterion,
-    :func:`~embryo_viewer.core.evaluate.criterion.evaluate_trajectory`); run on a morph of
-    the thread's own (``morph.independent()``)."""
-    crit = morph.evaluate_criterion(source.edges, steps=steps)
-    flags = vertex_flags(~crit.monotone, source.edges, source.n_vertices)
-    return Judged(flags, crit.non_monotone_edges, crit.edges)
 
 
 class AppState:

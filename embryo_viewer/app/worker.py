@@ -202,7 +202,7 @@ class EdgeJudge(QThread):
         self._own = morph.independent()
 
     def run(self) -> None:
-        from embryo_viewer.app.state import judge_edges
+        from embryo_viewer.app.measures import judge_edges
 
         try:
             result = judge_edges(self._own, self.source)

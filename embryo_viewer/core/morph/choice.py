@@ -15,238 +15,44 @@ chosen W(t) is never less monotone on the sample than the linear morph.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 import numpy as np
 
-from embryo_viewer.core.evaluate.criterion import edge_rates, monotone_mask
 from embryo_viewer.core.evaluate.quality import path_triangles
+from embryo_viewer.core.morph.candidates import (
+    SAMPLE_STEPS,
+    Choice,
+    Scored,
+    candidates_of,
+    rank,
+    reference_of,
+    sample_edges,
+    score,
+    with_arap,
+)
 from embryo_viewer.core.morph.trajectory import (
-    ARAP,
     CORRECTIONS,
-    FORMS,
     INVERSE_TOL,
     LINEAR,
     Trajectory,
     TrajectoryEvaluator,
 )
-from embryo_viewer.core.warp.deform import Composite
-from embryo_viewer.core.warp.fit import FitResult, OrderFit, order_name
+from embryo_viewer.core.warp.fit import FitResult
 
 __all__ = [
-    "MONOTONE_TIE",
-    "RMS_BAND",
-    "SAMPLE_EDGES",
-    "SAMPLE_STEPS",
-    "Choice",
-    "Scored",
-    "candidates_of",
+    "FLIP_CHECKS",
+    "FLIP_STEPS",
     "choose_trajectory",
     "explain",
-    "rank",
-    "reference_of",
     "report",
-    "sample_edges",
-    "score",
     "shortlist",
-    "with_arap",
     "with_path",
 ]
-
-#: candidates' landmark RMS at most best + max(RMS_BAND * best, 1e-3 * scale)
-RMS_BAND = 0.5
-
-
-#: monotone ratios within this of the best are a tie (decided by the preference)
-MONOTONE_TIE = 0.01
-
-
-#: edges and steps of the sample the choice is judged on
-SAMPLE_EDGES = 2000
-
-
-SAMPLE_STEPS = 50
 
 
 #: steps of the flip check
 FLIP_STEPS = 100
-
-
-@dataclass(frozen=True)
-class Scored:
-    """One candidate of the choice: its trajectory, landmark RMS (model units; 0 for the
-    identity, which does not fit the landmarks), deformation size, and the monotone
-    edges of its W(t) on the sample (``count`` of ``judged``); ``refused`` says why it
-    could not be taken."""
-
-    trajectory: Trajectory
-    rms: float
-    magnitude: float
-    count: int = 0
-    judged: int = 0
-    refused: str = ""
-    #: (SAMPLE_STEPS + 1, j, 3) the path of the vertices the caller asked to follow
-    path: np.ndarray | None = field(default=None, repr=False, compare=False)
-
-    @property
-    def ratio(self) -> float:
-        return self.count / self.judged if self.judged else 1.0
-
-
-@dataclass(frozen=True)
-class Choice:
-    """The trajectory chosen for one piece, the candidates it was chosen from (the
-    chosen first), and why, in one sentence."""
-
-    chosen: Trajectory
-    candidates: tuple[Scored, ...] = ()
-    reason: str = ""
-
-    @property
-    def label(self) -> str:
-        return self.chosen.label
-
-    def to_dict(self) -> dict[str, object]:
-        return {
-            "chosen": self.chosen.label,
-            "reason": self.reason,
-            "candidates": [
-                {
-                    "trajectory": c.trajectory.label,
-                    "monotone_ratio": c.ratio,
-                    "landmark_rms": c.rms,
-                    "magnitude": c.magnitude,
-                    **({"refused": c.refused} if c.refused else {}),
-                }
-                for c in self.candidates
-            ],
-        }
-
-
-def sample_edges(edges: np.ndarray, count: int = SAMPLE_EDGES) -> np.ndarray:
-    """At most ``count`` of ``edges`` (e, 2), evenly spread over the list (deterministic)."""
-    edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    if len(edges) <= count:
-        return edges
-    return edges[np.linspace(0, len(edges) - 1, count).astype(np.int64)]
-
-
-def _fits_in_band(fit: FitResult) -> list[OrderFit]:
-    models = [f for f in (fit.models or fit.fits) if f.valid and f.deformation is not None]
-    if not any(f is fit.best for f in models):
-        models.append(fit.best)
-    best = min(f.rms for f in models)
-    band = best + max(RMS_BAND * best, 1e-3 * fit.scale)
-    seen: set[tuple[str, ...]] = set()
-    out = []
-    for f in sorted(models, key=lambda f: f.rms):
-        key = tuple(f.active)
-        if f.rms <= band and key not in seen:
-            seen.add(key)
-            out.append(f)
-    return out
-
-
-def reference_of(fit: FitResult) -> Trajectory:
-    """The paper's trajectory: the best landmark fit, additive (the one H is mended for)."""
-    return Trajectory(fit.deformation, "additive", order_name(fit.best.active))
-
-
-def candidates_of(fit: FitResult, forms: Sequence[str] = FORMS) -> list[Scored]:
-    """The identity, then every fitted sequence in the landmark band in each of the
-    ``forms`` but the ARAP one (:func:`with_arap`) (unscored)."""
-    out = [Scored(LINEAR, 0.0, 0.0)]
-    forms = [f for f in forms if f != "arap"]
-    for f in _fits_in_band(fit):
-        assert f.deformation is not None
-        steps = tuple(s for s, k in zip(f.deformation.steps, f.order, strict=True) if k in f.active)
-        warp = Composite(steps)
-        for form in forms:
-            name = order_name(f.active) + ("" if form == "additive" else " body")
-            out.append(Scored(Trajectory(warp, form, name), f.rms, f.magnitude))
-    return out
-
-
-def _form_name(label: str, form: str) -> str:
-    base = label.removesuffix(" body").removesuffix(" arap")
-    if base == "linear":
-        return "arap" if form == "arap" else "linear"
-    return base if form == "additive" else f"{base} {form}"
-
-
-def with_arap(ranked: Sequence[Scored]) -> list[Scored]:
-    """The ARAP-form candidates worth scoring (each costs a factorisation): the ARAP
-    morph itself and the best-ranked fitted W' with the ARAP correction."""
-    out = [Scored(ARAP, 0.0, 0.0)]
-    fitted = [s for s in ranked if s.trajectory.warp is not None]
-    if fitted:
-        best = fitted[0]
-        name = _form_name(best.trajectory.label, "arap")
-        out.append(Scored(Trajectory(best.trajectory.warp, "arap", name), best.rms, best.magnitude))
-    return out
-
-
-def monotone_edges(
-    evaluate: TrajectoryEvaluator, edges: np.ndarray, steps: int = SAMPLE_STEPS
-) -> np.ndarray:
-    """(e,) bool: the edges (e, 2) of W(t) whose length keeps one sign of change over
-    t = k / steps (the criterion's rule,
-    :func:`~embryo_viewer.core.evaluate.criterion.monotone_mask`)."""
-    frames = evaluate.frames(np.arange(steps + 1) / steps)
-    edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    d = frames[:, edges[:, 0]] - frames[:, edges[:, 1]]
-    return monotone_mask(edge_rates(np.sqrt(np.einsum("sek,sek->se", d, d))))
-
-
-def score(
-    V: np.ndarray,
-    H: np.ndarray,
-    edges: np.ndarray,
-    trials: Sequence[Scored],
-    faces: np.ndarray | None = None,
-) -> list[Scored]:
-    """``trials`` with their monotone edges counted on ``edges`` (e, 2) of V -> H; a
-    body form whose W'(1)^-1 does not bring H back is refused. An ARAP form is
-    evaluated on the whole piece (``faces`` (f, 3)), the others on the edges' ends."""
-    edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    used, local = np.unique(edges, return_inverse=True)
-    local = local.reshape(-1, 2)
-    size = float(np.ptp(V, axis=0).max()) if len(V) else 1.0
-    out = []
-    for trial in trials:
-        if trial.trajectory.form == "arap":
-            if faces is None:
-                continue
-            whole = TrajectoryEvaluator(trial.trajectory, V, H, faces)
-            if whole.inverse_error() > INVERSE_TOL * size or whole._arap is None:
-                out.append(replace(trial, judged=len(local), refused="W'(1) cannot be undone on H"))
-                continue
-            count = int(np.count_nonzero(monotone_edges(whole, edges)))
-            out.append(replace(trial, count=count, judged=len(local)))
-            continue
-        ev = TrajectoryEvaluator(trial.trajectory, V[used], H[used])
-        if not np.isfinite(ev.correction).all() or ev.inverse_error() > INVERSE_TOL * size:
-            out.append(replace(trial, judged=len(local), refused="W'(1) cannot be undone on H"))
-            continue
-        count = int(np.count_nonzero(monotone_edges(ev, local)))
-        out.append(replace(trial, count=count, judged=len(local)))
-    return out
-
-
-def _preference(s: Scored) -> tuple[bool, bool, bool, float]:
-    t = s.trajectory
-    return (t.warp is None, t.form == "arap", t.form != "additive", s.magnitude)
-
-
-def rank(scored: Sequence[Scored]) -> list[Scored]:
-    """The candidates that are not refused, best first: the most monotone, and within
-    :data:`MONOTONE_TIE` of it a fitted W' before the identity, additive before body,
-    then the least deformation."""
-    ok = [s for s in scored if not s.refused]
-    top = max(s.ratio for s in ok)
-    tied = [s for s in ok if s.ratio >= top - MONOTONE_TIE]
-    rest = [s for s in ok if s.ratio < top - MONOTONE_TIE]
-    return sorted(tied, key=_preference) + sorted(rest, key=lambda s: -s.ratio)
 
 
 #: at most this many candidates are checked for flips (each a walk over the piece)

@@ -19,21 +19,18 @@ from embryo_viewer.core.evaluate.criterion import (
     monotone_mask,
 )
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.choice import (
+from embryo_viewer.core.morph.candidates import (
     SAMPLE_STEPS,
     Choice,
     Scored,
     candidates_of,
-    explain,
     rank,
     reference_of,
-    report,
     sample_edges,
     score,
-    shortlist,
     with_arap,
-    with_path,
 )
+from embryo_viewer.core.morph.choice import explain, report, shortlist, with_path
 from embryo_viewer.core.morph.piecewise import Piece
 from embryo_viewer.core.morph.trajectory import LINEAR
 from embryo_viewer.core.parallel import run_jobs

@@ -29,7 +29,7 @@ from embryo_viewer.core.correspond.correspondence import Correspondence
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.choice import Choice, Scored
+from embryo_viewer.core.morph.candidates import Choice, Scored
 from embryo_viewer.core.morph.morphs import METHODS, Morph
 from embryo_viewer.core.morph.piecewise import PartitionedMorph, Piece
 from embryo_viewer.core.morph.trajectory import FORMS, Trajectory

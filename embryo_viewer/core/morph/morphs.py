@@ -29,7 +29,8 @@ import numpy as np
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.choice import Choice, choose_trajectory
+from embryo_viewer.core.morph.candidates import Choice
+from embryo_viewer.core.morph.choice import choose_trajectory
 from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
 from embryo_viewer.core.morph.piecewise import PartitionedMorph
 from embryo_viewer.core.morph.trajectory import (

@@ -14,7 +14,7 @@ from embryo_viewer.core.evaluate.criterion import (
     CriterionResult,
     evaluate_trajectory,
 )
-from embryo_viewer.core.morph.choice import Choice
+from embryo_viewer.core.morph.candidates import Choice
 from embryo_viewer.core.morph.trajectory import LINEAR, TrajectoryEvaluator
 from embryo_viewer.core.warp.deform import Composite
 from embryo_viewer.core.warp.fit import (
