@@ -1,7 +1,8 @@
 """Trial, run by hand: SLIM (libigl's symmetric-Dirichlet locally injective map) in place
 of the guided disk map of the correspondence, on bundled projects.
 
-The guided map (``core/correspond/correspondence._guided_map``) pulls each source vertex
+The guided map (``core/correspond/guided.guided_map``, called by the correspondence) pulls
+each source vertex
 towards the disk image of its closest target point and lets the pulls go where the map
 folds. The trial starts SLIM from the same injective map (the spread map after the
 landmark warp), with the boundary and the landmarks as soft constraints, as issue 18
@@ -31,7 +32,7 @@ from embryo_viewer.io.project import load_project  # noqa: E402
 from embryo_viewer.report import evaluate_report  # noqa: E402
 
 SERIES = Path(__file__).resolve().parent.parent / "resources" / "embryo"
-GUIDED = correspondence._guided_map
+GUIDED = correspondence.guided_map
 KEYS = (
     "monotone_edge_ratio",
     "flipped_faces",
@@ -70,13 +71,13 @@ def main(names: list[str]) -> None:
     for name in names:
         project = load_project(SERIES / f"{name}.evp.json")
         for label, fn in (("guided (current)", GUIDED), ("SLIM", slim_map)):
-            correspondence._guided_map = fn
+            correspondence.guided_map = fn
             try:
                 start = time.perf_counter()
                 morphs = build_project(project, ("linear", "proposed"))
                 seconds = time.perf_counter() - start
             finally:
-                correspondence._guided_map = GUIDED
+                correspondence.guided_map = GUIDED
             r = evaluate_report(project, morphs, 50, 1e-6, lambda k, n: None)["proposed"]
             print(
                 f"| {name} | {label} | {r[KEYS[0]]:.3f} | {r[KEYS[1]]} | {r[KEYS[2]]} | "
