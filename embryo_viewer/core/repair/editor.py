@@ -9,16 +9,15 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.spatial import cKDTree
 
 from embryo_viewer.core.evaluate.quality import folded_triangles, triangle_quality, unit_normals
 from embryo_viewer.core.geometry.locate import (
-    BRUTE_FORCE_PAIRS,
     SurfaceProjector,
     closest_points_fast,
     points_near,
 )
 from embryo_viewer.core.geometry.mesh import Mesh, vertices_around
+from embryo_viewer.core.repair.coverage import Coverage
 from embryo_viewer.core.repair.path import DEGENERATE_QUALITY, path_states
 
 __all__ = ["MEND_COVER", "MEND_QUALITY", "Editor", "Verdict"]
@@ -108,14 +107,10 @@ class Editor:
         self.deg = np.asarray(self.ring.sum(axis=1)).ravel()
         self.target = target
         self.lenient = MEND_COVER * target.bbox_diagonal if lenient is None else lenient
-        self.target_tree = cKDTree(target.V)
+        self.coverage = Coverage(target, F)
+        self.target_tree = self.coverage.tree
         self.onto = SurfaceProjector(target.V, target.F)  # closest points, trees built once
         self.target_normals = unit_normals(target.V, target.F)
-        self._cover = np.full(target.n_vertices, np.nan)  # nan: not measured yet
-        # the closest points on H, searched once: on the triangles as they were then,
-        # those moved since (kept edits) looked at apart
-        self._cover_search: SurfaceProjector | None = None
-        self._moved = np.zeros(len(F), dtype=bool)
         m = len(F)
         # the triangles around each vertex: row v of a (n, m) CSR incidence
         self.fans = sp.csr_matrix(
@@ -128,34 +123,9 @@ class Editor:
         return self.cover_of(np.arange(self.target.n_vertices))
 
     def cover_of(self, idx: np.ndarray) -> np.ndarray:
-        """(j,) how far the target vertices ``idx`` are from the triangles of H: each
-        measured once, when first asked, then kept up to date as H is edited (for
-        the target vertices near the moved corners; the others keep theirs)."""
-        todo = idx[np.isnan(self._cover[idx])]
-        if len(todo):
-            self._cover[todo] = self._distances(self.target.V[todo])
-        return self._cover[idx]
-
-    def _distances(self, points: np.ndarray) -> np.ndarray:
-        """(j,) how far ``points`` (j, 3) are from the triangles of H, exactly: the
-        search trees are built once, on H as it was then; a point whose nearest
-        triangle there has moved since is measured afresh, and the others against
-        the moved triangles too."""
-        F = self.F
-        if len(F) * len(points) <= BRUTE_FORCE_PAIRS:
-            return closest_points_fast(self.H, F, points)[1]
-        if self._cover_search is None:
-            self._cover_search = SurfaceProjector(self.H, F)
-            self._moved[:] = False
-        _, d, face = self._cover_search.closest(points)
-        stale = self._moved[face]
-        if stale.any():
-            d[stale] = closest_points_fast(self.H, F, points[stale])[1]
-        moved = np.flatnonzero(self._moved)
-        if len(moved) and not stale.all():
-            fresh = ~stale
-            d[fresh] = np.minimum(d[fresh], closest_points_fast(self.H, F[moved], points[fresh])[1])
-        return d
+        """(j,) how far the target vertices ``idx`` are from the triangles of H
+        (:meth:`Coverage.of`)."""
+        return self.coverage.of(self.H, idx)
 
     def cover_at(self, t: int) -> float:
         """How far the target vertex ``t`` is from the triangles of H (:meth:`cover_of`)."""
@@ -362,7 +332,4 @@ class Editor:
         # the folds change only where a corner moved or a neighbour's did
         self._folds[v.touched] = v.folds
         self._under[v.around] = np.nan
-        self._moved[v.around] = True
-        # (a target vertex whose nearest triangle moved away may be nearer another:
-        # its distance is then an upper bound, the one the edit was judged by)
-        self._cover[v.near_targets] = v.cover
+        self.coverage.kept(v.around, v.near_targets, v.cover)
