@@ -1,11 +1,21 @@
-"""Building the morphs off the GUI thread, with progress and cancel."""
+"""Building the morphs off the GUI thread, with progress and cancel.
+
+Every worker is a :class:`Worker`: Python's cyclic garbage is collected on the GUI
+thread only. A closed window's panes can be cyclic garbage, and VTK objects destroyed
+from a worker thread wait for a lock the GUI thread holds while it waits for that
+worker: a deadlock. So the garbage is collected before a worker starts, the cyclic
+collector is off while any worker runs (counted), and on again, with a collection on
+the GUI thread, once the last one has finished.
+"""
 
 from __future__ import annotations
 
+import gc
+import threading
 import traceback
 from typing import Any
 
-from PySide6.QtCore import QThread, Signal
+from PySide6.QtCore import QThread, QTimer, Signal
 
 from embryo_viewer.builds import cached_morphs
 from embryo_viewer.core.geometry.proxy import Proxy, cluster_proxy
@@ -14,7 +24,15 @@ from embryo_viewer.errors import InputError
 from embryo_viewer.io.chain import Chain
 from embryo_viewer.io.project import Project
 
-__all__ = ["PROXY_ABOVE", "PROXY_FACES", "ChainWorker", "FitWorker", "ProjectLoader"]
+__all__ = [
+    "PROXY_ABOVE",
+    "PROXY_FACES",
+    "ChainWorker",
+    "EdgeJudge",
+    "FitWorker",
+    "ProjectLoader",
+    "Worker",
+]
 
 #: a source with more triangles than this is dragged as a stand-in of PROXY_FACES
 PROXY_ABOVE = 200_000
@@ -29,7 +47,48 @@ def _failure(exc: Exception) -> str:
     return f"internal error: {type(exc).__name__}: {exc}"
 
 
-class FitWorker(QThread):
+_running = 0  # workers started and not yet finished
+_running_lock = threading.Lock()
+
+
+def _collect_later() -> None:
+    """The cyclic collector on again once no worker runs, and the garbage collected on
+    the GUI thread (this runs there: a queued call of the GUI thread's event loop)."""
+    with _running_lock:
+        if _running:
+            return
+        gc.enable()
+    gc.collect()
+
+
+class Worker(QThread):
+    """A QThread whose work never collects Python's cyclic garbage (see the module)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.finished.connect(self._done)
+        self._counted = False
+
+    def start(self) -> None:  # type: ignore[override]
+        global _running
+        gc.collect()  # on the GUI thread, which calls this
+        with _running_lock:
+            _running += 1
+            self._counted = True
+            gc.disable()
+        super().start()
+
+    def _done(self) -> None:
+        global _running
+        with _running_lock:
+            if not self._counted:
+                return
+            self._counted = False
+            _running -= 1
+        QTimer.singleShot(0, _collect_later)
+
+
+class FitWorker(Worker):
     """Builds the morphs (every method) of a snapshot of the project, or reads them
     from its cache (:mod:`~embryo_viewer.io.morph_cache`) when nothing changed.
 
@@ -101,7 +160,7 @@ class FitWorker(QThread):
         self.finished_ok.emit(built.morphs)
 
 
-class ChainWorker(QThread):
+class ChainWorker(Worker):
     """Loads and fits every pair of a chain in turn, off the GUI thread.
 
     Signals:
@@ -159,7 +218,7 @@ class ChainWorker(QThread):
         self.progress.emit(total, total, "all pairs")
 
 
-class ProjectLoader(QThread):
+class ProjectLoader(Worker):
     """Reads a project file (its meshes, landmarks and partitions) off the GUI thread.
 
     Signals:
@@ -185,7 +244,7 @@ class ProjectLoader(QThread):
         self.loaded.emit(project)
 
 
-class EdgeJudge(QThread):
+class EdgeJudge(Worker):
     """The criterion over every edge of a morph's W(t), off the GUI thread (the
     non-monotone colouring): on a copy of the morph with its own buffers.
 
