@@ -258,13 +258,13 @@ class EdgeJudge(Worker):
     def __init__(self, morph: Any, method: str, source: Any) -> None:
         super().__init__()
         self.morph, self.method, self.source = morph, method, source
-        self._own = morph.independent()
 
     def run(self) -> None:
         from embryo_viewer.app.measures import judge_edges
 
         try:
-            result = judge_edges(self._own, self.source)
+            # the copy is made here: its evaluators (an ARAP factorisation) cost time
+            result = judge_edges(self.morph.independent(), self.source)
         except Exception:  # a bug: said in the status bar, the colouring stays as it was
             traceback.print_exc()
             result = None

@@ -27,29 +27,36 @@ MAX_STEPS = 10_000
 SIZE_RANGE = (16, 8192)
 
 
-def bundled_demo() -> Path:
-    """The bundled same-connectivity limb project (resources/demo/limb)."""
+def _bundled(relative: str) -> Path | None:
+    """``resources/<relative>`` of the source tree, or of an installed package; None
+    when neither has it."""
     here = Path(__file__).resolve().parent  # embryo_viewer/cli
     for base in (here.parent.parent / "resources", here.parent / "resources"):
-        p = base / "demo" / "limb" / "limb.evp.json"
-        if p.exists():
-            return p
-    raise InputError(
-        "the bundled demo (resources/demo/limb) is missing; run "
-        f"'{PROG} demo-limb --out resources/demo/limb' from the source tree"
-    )
+        if (base / relative).exists():
+            return base / relative
+    return None
+
+
+def bundled_demo() -> Path:
+    """The bundled same-connectivity limb project (resources/demo/limb)."""
+    found = _bundled("demo/limb/limb.evp.json")
+    if found is None:
+        raise InputError(
+            "the bundled demo (resources/demo/limb) is missing; run "
+            f"'{PROG} demo-limb --out resources/demo/limb' from the source tree"
+        )
+    return found
 
 
 def bundled_series() -> Path:
     """The bundled Carnegie-stage series (resources/embryo)."""
-    here = Path(__file__).resolve().parent  # embryo_viewer/cli
-    for base in (here.parent.parent / "resources", here.parent / "resources"):
-        if (base / "embryo" / "models.json").exists():
-            return base / "embryo"
-    raise InputError(
-        f"the bundled series (resources/embryo) is missing; run '{PROG} demo --out "
-        "resources/embryo' from the source tree"
-    )
+    found = _bundled("embryo/models.json")
+    if found is None:
+        raise InputError(
+            f"the bundled series (resources/embryo) is missing; run '{PROG} demo --out "
+            "resources/embryo' from the source tree"
+        )
+    return found.parent
 
 
 def default_project() -> Path:

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.resources import DEMO
+
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     """Every GUI test opens real widgets: marked slow."""
@@ -51,7 +53,6 @@ def _no_modal_questions(monkeypatch) -> None:  # type: ignore[no-untyped-def]
         )
 
 
-DEMO = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb" / "limb.evp.json"
 
 
 @pytest.fixture

@@ -108,7 +108,6 @@ class Editor:
         self.target = target
         self.lenient = MEND_COVER * target.bbox_diagonal if lenient is None else lenient
         self.coverage = Coverage(target, F)
-        self.target_tree = self.coverage.tree
         self.onto = SurfaceProjector(target.V, target.F)  # closest points, trees built once
         self.target_normals = unit_normals(target.V, target.F)
         m = len(F)
@@ -300,7 +299,7 @@ class Editor:
         edges = H[F[around]] - H[F[around]][:, [1, 2, 0]]
         reach = float(np.linalg.norm(edges, axis=2).max())
         # (a target vertex left uncovered is far from H: look a few MEND_COVER out)
-        near_t = points_near(self.target_tree, pts, reach + 3.0 * self.lenient)
+        near_t = points_near(self.coverage.tree, pts, reach + 3.0 * self.lenient)
         new_cover = np.zeros(0)
         if len(near_t):
             # measured on the triangles within two rings of the moved corners
