@@ -22,7 +22,7 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from embryo_viewer.core.evaluate.criterion import evaluate_trajectory  # noqa: E402
-from embryo_viewer.core.morph.morphs import Morph  # noqa: E402
+from embryo_viewer.core.morph.morph import Morph  # noqa: E402
 from embryo_viewer.core.warp.fit import fit_landmarks  # noqa: E402
 from embryo_viewer.models.limb_demo import true_warp  # noqa: E402
 
@@ -65,8 +65,8 @@ def bench_frames() -> list[str]:
     for n in (10_000, 100_000, 1_000_000):
         V = limb_points(n)
         H = warp.apply(V, 1.0) + 0.01
-        lin = Morph("linear", V, H)
-        prop = Morph("proposed", V, H, warp)
+        lin = Morph.whole("linear", V, H)
+        prop = Morph.along(V, H, warp)
         repeat = 20 if n < 1_000_000 else 5
         tl = best_of(lambda: lin.evaluate(0.37), repeat)  # noqa: B023
         tp = best_of(lambda: prop.evaluate(0.37), repeat)  # noqa: B023
@@ -89,10 +89,10 @@ def bench_arap() -> list[str]:
         V = mesh.V
         H = warp.apply(V, 1.0)
         t0 = time.perf_counter()
-        arap = Morph("arap", V, H, faces=mesh.F)
+        arap = Morph.whole("arap", V, H, faces=mesh.F)
         arap.evaluate(0.5)
         factor = time.perf_counter() - t0
-        prop = Morph("proposed", V, H, warp)
+        prop = Morph.along(V, H, warp)
         ta = best_of(lambda: arap.evaluate(0.37), 10)  # noqa: B023
         tp = best_of(lambda: prop.evaluate(0.37), 10)  # noqa: B023
         rows.append(
@@ -135,7 +135,7 @@ def bench_criterion() -> list[str]:
     V, F = tube_mesh(1000, 100)  # 100k vertices, 300k edges
     edges = unique_edges(F)
     warp = true_warp()
-    morph = Morph("proposed", V, warp.apply(V, 1.0), warp)
+    morph = Morph.along(V, warp.apply(V, 1.0), warp)
     frames = [morph.evaluate(k / 100) for k in range(101)]
     t = best_of(lambda: evaluate_trajectory(lambda s: frames[round(s * 100)], edges, 100), 3)
     t_all = best_of(lambda: evaluate_trajectory(morph.evaluate, edges, 100), 2)
@@ -193,7 +193,7 @@ def bench_harmonic() -> list[str]:
 def bench_whole_embryo() -> list[str]:
     from embryo_viewer.core.correspond.partition_spec import PartitionSpec
     from embryo_viewer.core.geometry.mesh import Mesh
-    from embryo_viewer.core.morph.morphs import build_morphs
+    from embryo_viewer.core.morph.build import build_morphs
     from embryo_viewer.core.parallel import workers
     from embryo_viewer.io.project import load_project
     from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage

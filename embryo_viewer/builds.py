@@ -3,7 +3,7 @@ command line ask for.
 
 This is the one place that runs the method on a project: :func:`build_project` hands
 the project's meshes, paired landmarks, partitions and settings to
-:func:`~embryo_viewer.core.morph.morphs.build_morphs`; :func:`cached_morphs` reads the
+:func:`~embryo_viewer.core.morph.build.build_morphs`; :func:`cached_morphs` reads the
 saved build when it is up to date (:mod:`~embryo_viewer.io.morph_cache`) and builds
 and saves it otherwise. The file layer (:mod:`embryo_viewer.io`) reads and writes;
 it never builds.
@@ -16,7 +16,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from embryo_viewer.core.morph.morphs import METHODS, build_morphs
+from embryo_viewer.core.morph.build import build_morphs
+from embryo_viewer.core.morph.morph import METHODS
 from embryo_viewer.io.morph_cache import morph_key, read_cache, write_cache
 from embryo_viewer.io.partitions import check_ready
 from embryo_viewer.io.project import Project
@@ -29,7 +30,7 @@ def build_project(
     methods: Sequence[str] = METHODS,
     progress: Callable[[int, int, str], None] | None = None,
 ) -> dict[str, Any]:
-    """The project's morphs by method (:func:`~embryo_viewer.core.morph.morphs.build_morphs`
+    """The project's morphs by method (:func:`~embryo_viewer.core.morph.build.build_morphs`
     on its meshes, paired landmarks and partitions, mending pleats if its
     ``mend_folds``, with its trajectory correction).
 

@@ -17,7 +17,7 @@ from matplotlib.figure import Figure
 
 from embryo_viewer.core.evaluate.criterion import edge_lengths, edge_rates
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.morphs import Morph
+from embryo_viewer.core.morph.morph import Morph
 from embryo_viewer.io.atomic import atomic_write_bytes
 
 __all__ = [
@@ -202,14 +202,12 @@ def fig4_figure(
     return fig, rates
 
 
-def trajectory_title(morph: object) -> str:
+def trajectory_title(morph: Morph) -> str:
     """The proposed morph's trajectory in words: "affine → bend → twist, carried by the
     body" (the largest partition's, for a partitioned morph)."""
-    choice = getattr(morph, "choice", None)
-    if choice is None:
-        fit = getattr(morph, "fit", None)
-        return " → ".join(fit.order) if fit is not None else ""
-    label = choice.label
+    if morph.choice is None:
+        return " → ".join(morph.fit.order) if morph.fit is not None else ""
+    label = morph.choice.label
     forms = {" body": ", carried by the body", " arap": ", ARAP correction"}
     tail = next((words for end, words in forms.items() if label.endswith(end)), "")
     base = label.removesuffix(" body").removesuffix(" arap")
@@ -222,7 +220,7 @@ def fig3_case(angle_deg: float = 90.0) -> tuple[Mesh, Mesh, dict[str, Morph]]:
     The target is the source rotated by ``angle_deg`` about the slab's normal
     and moved aside. The 8 corners are the landmarks.
     """
-    from embryo_viewer.core.morph.morphs import build_morphs
+    from embryo_viewer.core.morph.build import build_morphs
 
     x = np.array([-1.0, 1.0])
     y = np.array([-0.5, 0.5])

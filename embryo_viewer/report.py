@@ -55,10 +55,9 @@ def evaluate_report(
         row: dict[str, Any] = dict(crit.summary())
         row["landmark_residual_rms"] = landmark_residual_rms(project, morph)
         row.update(quality_report(project.source, project.target, morph, steps))
-        pieces = getattr(morph, "pieces", None)
-        if pieces is not None:
+        if morph.spec is not None:
             row["partitions"] = {
-                morph.spec.name(p.pid): {
+                morph.name(p): {
                     "vertices": len(p.verts),
                     "fit": p.fit_scope,
                     "order": "-".join(p.fit.order) if p.fit is not None else None,
@@ -66,7 +65,7 @@ def evaluate_report(
                     "folded_in_disk": p.correspondence.folds if p.correspondence else 0,
                     "landing_turned_over": p.correspondence.turned if p.correspondence else 0,
                 }
-                for p in pieces
+                for p in morph.pieces
             }
             row["junction_ears_moved"] = morph.spec.ears_moved
         if morph.fit is not None:

@@ -121,6 +121,7 @@ DOCUMENT = (
     "embryo_viewer.app.events",
     "embryo_viewer.app.measures",
     "embryo_viewer.app.framing",
+    "embryo_viewer.app.view_state",
 )
 
 

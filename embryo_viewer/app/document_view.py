@@ -72,9 +72,9 @@ class DocumentView:
         s = state
         s.method_changed.connect(lambda _m: self.recolour())
         s.method_changed.connect(lambda _m: self.refresh_strip())
-        s.colour_changed.connect(lambda _c: self.recolour())
-        s.compare_changed.connect(self._on_compare)
-        s.strip_changed.connect(self._on_strip)
+        s.view.colour_changed.connect(lambda _c: self.recolour())
+        s.view.compare_changed.connect(self._on_compare)
+        s.view.strip_changed.connect(self._on_strip)
         s.morphs_changed.connect(self._on_morphs)
         s.project_changed.connect(self._on_project)
         s.landmarks_changed.connect(self.show_landmarks)
@@ -132,7 +132,7 @@ class DocumentView:
             self.w.panes["intermediate"].set_proxy(
                 self.state.proxy_positions(self.state.shown_method()), stand_in.faces
             )
-        fit = getattr(morphs["proposed"], "fit", None)
+        fit = morphs["proposed"].fit
         if fit is not None:
             chosen = trajectory_summary(morphs["proposed"])
             origin = " (the saved build)" if self.w.fits.from_saved_build() else ""
@@ -206,7 +206,7 @@ class DocumentView:
                 idx = [*idx, len(p.landmarks)]
                 names = [*names, "(new)"]
             # (true size: a picture of growth; the labels would not follow the scale)
-            if (side == "source" and self.state.compare) or self.w.true_size.on:
+            if (side == "source" and self.state.view.compare) or self.w.true_size.on:
                 pts, idx, names = np.zeros((0, 3)), [], []
             self.w.panes[side].show_landmarks(pts, names, idx, self.state.selected)
 
@@ -233,7 +233,7 @@ class DocumentView:
         self.w.timeline.show_t(t)
         if not self.state.morphs:
             return
-        if self.state.compare:
+        if self.state.view.compare:
             self.w.panes["source"].title.setText(f"Linear W(t), t = {t:.3f}")
         method = self.state.shown_method()
         self.w.panes["intermediate"].title.setText(f"Intermediate W(t), {method}, t = {t:.3f}")
@@ -249,16 +249,16 @@ class DocumentView:
         if pane.proxy_shown:
             pane.update_proxy_points(self.state.proxy_positions(method))
             return
-        if self.state.colour == "change rate":
+        if self.state.view.colour == "change rate":
             pane.update_scalars(self.state.vertex_rates(method))
         pane.update_points(self.state.positions(method))
-        if self.state.compare:
+        if self.state.view.compare:
             self.w.panes["source"].update_points(self.state.positions("linear"))
         if not self.w.slider.isSliderDown():
             self.refresh_labels()
 
     def recolour(self) -> None:
-        mode = self.state.colour
+        mode = self.state.view.colour
         pane = self.w.panes["intermediate"]
         if not self.state.morphs or self.state.project is None:
             return
@@ -305,7 +305,7 @@ class DocumentView:
         pending, self._pending = self._pending, None
         if self.judge is not None:
             self.judge.wait()
-        if self.state.colour == "non-monotone edges" and self.state.morphs:
+        if self.state.view.colour == "non-monotone edges" and self.state.morphs:
             if pending is not None or judged is not None:
                 self.recolour()
 
@@ -316,7 +316,7 @@ class DocumentView:
 
     def _on_compare(self, on: bool) -> None:
         s = self.state
-        self.w.timeline.show_view(s.compare, s.strip, s.colour)
+        self.w.timeline.show_view(s.view.compare, s.view.strip, s.view.colour)
         p = s.project
         if p is None:
             return
@@ -332,7 +332,7 @@ class DocumentView:
         """Show the strip of four panes at :data:`STRIP_TIMES` (current method) or the
         three panes."""
         s = self.state
-        self.w.timeline.show_view(s.compare, s.strip, s.colour)
+        self.w.timeline.show_view(s.view.compare, s.view.strip, s.view.colour)
         if on and not self.w.strip_panes:
             row = QSplitter(Qt.Orientation.Horizontal)
             self.w.strip_panes = [MeshPane(f"t = {t:g}") for t in STRIP_TIMES]

@@ -87,7 +87,7 @@ class Exports:
         if source is None:
             return False
         if options is None:
-            compare = self.state.compare
+            compare = self.state.view.compare
             options = ["--compare"] if compare else ["--method", self.state.method]
         # not *.evp.json: never taken for an autosave to recover
         copy = self.autosaves.folder / f"video-{self.autosaves.id}.project.json"

@@ -102,17 +102,16 @@ class LandmarkDock(QDockWidget):
         if not idx:
             return {}
         src, dst = p.landmark_arrays()
-        pieces = getattr(morph, "pieces", None)
-        if pieces is None:
-            moved = morph.warp.apply(src, 1.0) if getattr(morph, "warp", None) else None
+        if morph.spec is None:
+            labels = np.zeros(len(src), dtype=np.int64)
         else:
             labels = landmark_partitions(p.source, morph.spec.source, src)
-            warps = {piece.pid: piece.warp for piece in pieces}
-            moved = np.array(
-                [warps[int(lab)].apply(x[None], 1.0)[0] for lab, x in zip(labels, src, strict=True)]
-            )
-        if moved is None:
+        warps = {piece.pid: piece.warp for piece in morph.pieces}
+        if any(warps[int(lab)] is None for lab in labels):
             return {}
+        moved = np.array(
+            [warps[int(lab)].apply(x[None], 1.0)[0] for lab, x in zip(labels, src, strict=True)]
+        )
         res = np.linalg.norm(moved - dst, axis=1)
         return dict(zip(idx, res.tolist(), strict=True))
 

@@ -220,9 +220,9 @@ class MainWindow(QMainWindow):
     def _connect_state(self) -> None:
         s = self.state
         self.method_box.currentTextChanged.connect(s.set_method)
-        self.colour_box.currentTextChanged.connect(s.set_colour)
-        self.compare_box.toggled.connect(s.set_compare)
-        self.strip_box.toggled.connect(s.set_strip)
+        self.colour_box.currentTextChanged.connect(s.view.set_colour)
+        self.compare_box.toggled.connect(s.view.set_compare)
+        self.strip_box.toggled.connect(s.view.set_strip)
         s.undo_stack.index_changed.connect(self._on_undo_index)
         s.mend_folds_changed.connect(self._show_mend_folds)
         s.project_changed.connect(lambda: self._show_mend_folds(self._project_mends_folds()))
@@ -312,7 +312,7 @@ class MainWindow(QMainWindow):
         self.chain_mode.set_time(T)
 
     def set_strip(self, on: bool) -> None:
-        self.state.set_strip(on)
+        self.state.view.set_strip(on)
 
     @property
     def worker(self):  # type: ignore[no-untyped-def]

@@ -19,10 +19,10 @@ from PySide6.QtCore import Qt, QTimer
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 from pyvistaqt import QtInteractor
 
+from embryo_viewer.app.overlays import draw_edges, draw_landmarks, edge_ends
 from embryo_viewer.app.scale_bar import ScaleBar
 from embryo_viewer.app.tool_style import MouseHandler, ToolStyle
 from embryo_viewer.core.geometry.mesh import VertexNormals
-from embryo_viewer.figures import EDGE_COLOURS
 
 __all__ = ["MeshPane", "MouseHandler"]
 
@@ -192,7 +192,7 @@ class MeshPane(QWidget):
             return
         _move(self.mesh, self._normals, P)
         if self._edge_lines is not None and self._edges_follow:
-            self._edge_lines.points[:] = self._edge_points(np.asarray(P))
+            self._edge_lines.points[:] = edge_ends(self._edge_pairs, np.asarray(P))
             self._edge_lines.Modified()
         self.render_now()
 
@@ -287,13 +287,6 @@ class MeshPane(QWidget):
     def points(self) -> np.ndarray | None:
         return None if self.mesh is None else np.array(self.mesh.points)
 
-    def _edge_points(self, P: np.ndarray) -> np.ndarray:
-        """(2q, 3) ends of the highlighted edges, drawn 8x their length about the midpoint
-        (a mesh edge alone is a few pixels long)."""
-        seg = P[self._edge_pairs]  # (q, 2, 3)
-        mid = seg.mean(axis=1, keepdims=True)
-        return (mid + 8.0 * (seg - mid)).reshape(-1, 3)
-
     def show_edges(self, pairs: np.ndarray, P: np.ndarray | None = None) -> None:
         """Highlight vertex pairs (q, 2) as thick coloured lines (observed edges a, b, ...).
 
@@ -306,23 +299,8 @@ class MeshPane(QWidget):
             self.request_render()
             return
         self._edges_follow = P is None
-        pts = self._edge_points(np.asarray(self.mesh.points if P is None else P))
-        q = len(self._edge_pairs)
-        lines = np.column_stack([np.full(q, 2), 2 * np.arange(q), 2 * np.arange(q) + 1])
-        self._edge_lines = pv.PolyData(pts, lines=lines.ravel())
-        colours = np.array(
-            [pv.Color(EDGE_COLOURS[j % len(EDGE_COLOURS)]).int_rgb for j in range(q)],
-            dtype=np.uint8,
-        )
-        self._edge_lines.cell_data["edge_rgb"] = colours
-        self.plotter.add_mesh(
-            self._edge_lines,
-            scalars="edge_rgb",
-            rgb=True,
-            line_width=7,
-            name="observed_edges",
-            show_scalar_bar=False,
-        )
+        P = np.asarray(self.mesh.points if P is None else P)
+        self._edge_lines = draw_edges(self.plotter, self._edge_pairs, P)
         self.request_render()
 
     def edges_shown(self) -> np.ndarray:
@@ -338,53 +316,7 @@ class MeshPane(QWidget):
     ) -> None:
         """Landmarks (p, 3) as labelled spheres. ``ids`` (p) numbers them (the colour of
         landmark k is the same on both sides); the ``selected`` ids are drawn larger."""
-        for name in ("landmarks", "landmark_labels", "landmarks_selected", "selected_labels"):
-            self.plotter.remove_actor(name, render=False)
-        pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-        ids = list(range(len(pts))) if ids is None else list(ids)
-        self._landmark_ids = ids
-        if len(pts):
-            cloud = pv.PolyData(pts)
-            cloud.point_data["pair"] = np.asarray(ids) % len(EDGE_COLOURS)
-            self.plotter.add_points(
-                cloud,
-                scalars="pair",
-                cmap=list(EDGE_COLOURS),
-                clim=(0, len(EDGE_COLOURS) - 1),
-                point_size=12,
-                render_points_as_spheres=True,
-                show_scalar_bar=False,
-                name="landmarks",
-            )
-            self.plotter.add_point_labels(
-                pts,
-                labels,
-                font_size=11,
-                point_size=1,
-                shape_opacity=0.5,
-                name="landmark_labels",
-                always_visible=True,
-            )
-            chosen = [j for j, i in enumerate(ids) if selected and i in selected]
-            if chosen:  # selected: a larger sphere and a yellow label
-                self.plotter.add_points(
-                    pts[chosen],
-                    color="yellow",
-                    point_size=20,
-                    render_points_as_spheres=True,
-                    name="landmarks_selected",
-                )
-                self.plotter.add_point_labels(
-                    pts[chosen],
-                    [labels[j] for j in chosen],
-                    font_size=13,
-                    bold=True,
-                    point_size=1,
-                    shape_color="yellow",
-                    shape_opacity=0.9,
-                    name="selected_labels",
-                    always_visible=True,
-                )
+        self._landmark_ids = draw_landmarks(self.plotter, points, labels, ids, selected)
         self.request_render()
 
     def landmarks_shown(self) -> list[int]:

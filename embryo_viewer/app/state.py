@@ -26,22 +26,21 @@ from embryo_viewer.app.edits import (
 )
 from embryo_viewer.app.events import Event, UndoStack
 from embryo_viewer.app.measures import Judged
+from embryo_viewer.app.view_state import ViewState
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.criterion import vertex_rates
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.geometry.select import brush_faces, fill_faces
-from embryo_viewer.core.morph.morphs import METHODS
+from embryo_viewer.core.morph.morph import METHODS
 from embryo_viewer.io.project import Landmark, Project
 
-__all__ = ["COLOURS", "TOOLS", "AppState"]
+__all__ = ["TOOLS", "AppState"]
 
 #: the mouse tools: camera only, landmark pairs, landmark dragging, partition
 #: brush / eraser / fill, observed-edge picking
 TOOLS = ("navigate", "place", "move", "paint", "erase", "fill", "edges")
 #: the label of faces that belong to no partition (the eraser's)
 UNASSIGNED = -1
-#: how the intermediate pane is coloured
-COLOURS = ("plain", "change rate", "non-monotone edges")
 
 
 class AppState:
@@ -61,12 +60,9 @@ class AppState:
         tool_changed(str): one of :data:`TOOLS`.
         pending_changed(): a placed source point waits for its target, or no longer.
         selection_changed(): the landmarks selected in the table changed.
-        compare_changed(bool): linear W(t) shown beside the method's (or no longer).
-        strip_changed(bool): the strip of four times shown instead of the three panes.
-        colour_changed(str): one of :data:`COLOURS`.
 
-    The view state (``compare``, ``strip``, ``colour``) is not part of the project and
-    not undoable; compare mode and the strip exclude each other.
+    How it is shown (compare mode, the strip, the colouring) is ``view``, a
+    :class:`~embryo_viewer.app.view_state.ViewState` with events of its own.
     """
 
     def __init__(self) -> None:
@@ -83,12 +79,7 @@ class AppState:
         self.mend_folds_changed = Event()
         self.tool_changed = Event()
         self.selection_changed = Event()
-        self.compare_changed = Event()
-        self.strip_changed = Event()
-        self.colour_changed = Event()
-        self.compare = False
-        self.strip = False
-        self.colour = COLOURS[0]
+        self.view = ViewState(lambda: self.set_tool("navigate"))
         self.project: Project | None = None
         self.morphs: dict[str, Any] = {}
         #: (Proxy, {method: morph of its vertices}) for a source above PROXY_ABOVE faces
@@ -368,42 +359,9 @@ class AppState:
             self.method = method
             self.method_changed.emit(method)
 
-    # ------------------------------------------------------------------ view state
-    def set_compare(self, on: bool) -> None:
-        """Compare mode: the source pane shows linear W(t) (tools off, strip off)."""
-        on = bool(on)
-        if on == self.compare:
-            return
-        if on:
-            self.set_tool("navigate")
-            self.set_strip(False)
-        self.compare = on
-        self.compare_changed.emit(on)
-
-    def set_strip(self, on: bool) -> None:
-        """The strip of four panes at fixed times (tools off, compare mode off)."""
-        on = bool(on)
-        if on == self.strip:
-            return
-        if on:
-            self.set_tool("navigate")
-            self.set_compare(False)
-        self.strip = on
-        self.strip_changed.emit(on)
-
-    def set_colour(self, colour: str) -> None:
-        if colour not in COLOURS:
-            raise ValueError(f"unknown colouring {colour!r}")
-        if colour != self.colour:
-            self.colour = colour
-            self.colour_changed.emit(colour)
-
     def shown_method(self) -> str:
-        """The method of the intermediate pane: the chosen one, and in compare mode
-        (against linear) proposed when linear is chosen."""
-        if self.compare and self.method == "linear":
-            return "proposed"
-        return self.method
+        """The method of the intermediate pane (:meth:`ViewState.shown_method`)."""
+        return self.view.shown_method(self.method)
 
     def vertex_rates(self, method: str) -> np.ndarray:
         """(n,) per-vertex change rate of ``method``'s W(t) at the current t, over 1/100

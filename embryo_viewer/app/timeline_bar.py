@@ -17,7 +17,7 @@ from PySide6.QtWidgets import (
 )
 
 from embryo_viewer.app.chain_ruler import ChainRuler
-from embryo_viewer.app.state import COLOURS
+from embryo_viewer.app.view_state import COLOURS
 
 __all__ = ["SLIDER_STEPS", "SPEEDS", "TimelineBar"]
 

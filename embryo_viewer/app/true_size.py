@@ -93,7 +93,7 @@ class TrueSize:
     def apply(self) -> None:
         """The panes drawn at their scales (the source pane shows W(t) in compare mode)."""
         a, mid, b = self.scales()
-        self.panes["source"].set_scale(mid if self.state.compare else a)
+        self.panes["source"].set_scale(mid if self.state.view.compare else a)
         self.panes["intermediate"].set_scale(mid)
         self.panes["target"].set_scale(b)
 

@@ -15,7 +15,7 @@ from embryo_viewer.cli.common import (
     open_project,
     progress_bar,
 )
-from embryo_viewer.core.morph.morphs import METHODS
+from embryo_viewer.core.morph.morph import METHODS
 from embryo_viewer.errors import InputError
 
 

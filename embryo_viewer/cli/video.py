@@ -14,7 +14,7 @@ from embryo_viewer.cli.common import (
     progress_bar,
     projects_of,
 )
-from embryo_viewer.core.morph.morphs import METHODS
+from embryo_viewer.core.morph.morph import METHODS
 from embryo_viewer.errors import InputError
 
 

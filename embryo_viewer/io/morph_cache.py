@@ -41,13 +41,13 @@ from typing import Any
 import numpy as np
 
 import embryo_viewer.core as core_package
+from embryo_viewer.core.morph.morph import METHODS
 from embryo_viewer.core.morph.morph_record import (
     RECORD_VERSION,
     RecordError,
     morphs_from_record,
     record_of,
 )
-from embryo_viewer.core.morph.morphs import METHODS
 from embryo_viewer.io.atomic import atomic_write_bytes
 from embryo_viewer.io.project import Project
 

@@ -39,7 +39,8 @@ import numpy as np
 from embryo_viewer.core.evaluate.quality import path_triangles
 from embryo_viewer.core.geometry.locate import closest_points_fast
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.morphs import METHODS, build_morphs
+from embryo_viewer.core.morph.build import build_morphs
+from embryo_viewer.core.morph.morph import METHODS
 from embryo_viewer.errors import InputError
 from embryo_viewer.validation.cases import Case, CaseResult
 from embryo_viewer.validation.known import known_cases
@@ -163,7 +164,7 @@ def run_case(
         metrics = path_metrics(m.evaluate, case)
         metrics["seconds"] = seconds
         out.metrics[method] = metrics
-        if method == "proposed" and getattr(m, "pieces", None) is not None:
+        if method == "proposed" and m.spec is not None:
             out.chosen[method] = "; ".join(
                 f"{k}: {c.label}" for k, c in m.choices.items() if c is not None
             )

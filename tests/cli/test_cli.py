@@ -49,7 +49,7 @@ def test_morph_writes_frames(
     assert np.array_equal(last.V, project.target.V)
     assert np.array_equal(first.F, project.source.F)
     # the middle frame is the core's W(0.5), not a linear blend
-    from embryo_viewer.core.morph.morphs import build_morphs
+    from embryo_viewer.core.morph.build import build_morphs
 
     src, dst = project.landmark_arrays()
     morph = build_morphs(project.source, project.target, src, dst, methods=["proposed"])["proposed"]

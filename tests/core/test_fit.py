@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.geometry.rotations import rotvec_to_matrix
-from embryo_viewer.core.morph.morphs import Morph
+from embryo_viewer.core.morph.morph import Morph
 from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.core.warp.fit import ORDERS, TIE_REL, FitCancelled, fit_landmarks, order_name
 from embryo_viewer.errors import FitError
@@ -85,12 +85,10 @@ def test_noisy_landmarks_choose_the_lowest_residual_order() -> None:
     Q = true.apply(P, 1.0) + rng.normal(0, 0.01, P.shape)
     fit = fit_landmarks(P, Q)
     best = min(fit.residuals.values())
-    # within the tie band of the best order, and the simplest fit in it
+    # within the tie band of the best order, and the least deformation in it
     assert fit.residual_rms <= best * (1 + TIE_REL) + 1e-12
     tied = [f for f in fit.fits if f.rms <= best * (1 + TIE_REL) + 1e-12]
-    assert all(
-        (len(fit.best.active), fit.best.magnitude) <= (len(f.active), f.magnitude) for f in tied
-    )
+    assert all(fit.best.magnitude <= f.magnitude for f in tied)
     assert fit.residual_rms < 0.02
     assert fit.landmark_residuals.shape == (len(P),)
 
@@ -151,7 +149,7 @@ def test_rigid_motions_keep_every_edge_length(rotvec: list, shift: list) -> None
     R = rotvec_to_matrix(np.array(rotvec))
     target = MESH.V @ R.T + np.array(shift)
     fit = fit_landmarks(MESH.V, target)
-    morph = Morph("proposed", np.array(MESH.V), target, fit.deformation, fit)
+    morph = Morph.along(np.array(MESH.V), target, fit.deformation)
     e = MESH.edges
     l0 = np.linalg.norm(MESH.V[e[:, 0]] - MESH.V[e[:, 1]], axis=1)
     for t in (0.1, 0.3, 0.5, 0.7, 0.9, 1.0):

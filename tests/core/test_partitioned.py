@@ -9,6 +9,7 @@ from embryo_viewer.core.correspond.partition_spec import PartitionSpec, auto_spl
 from embryo_viewer.core.correspond.partitions import partition_topology
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
+from embryo_viewer.core.morph.trajectory import TrajectoryEvaluator
 from embryo_viewer.errors import InputError
 from tests.shapes import grid, tube, tube_labels, tube_pair
 
@@ -74,7 +75,8 @@ def test_closed_mesh_morphs_with_junction_averaging() -> None:
         for p in prop.pieces:
             k = np.flatnonzero(p.verts == v)
             if len(k):
-                pos = p.evaluator(t)[k[0]]
+                own = TrajectoryEvaluator(p.trajectory, prop.V[p.verts], p.H, p.faces)
+                pos = own(t)[k[0]]
                 positions.append(pos)
         np.testing.assert_allclose(P[v], np.mean(positions, axis=0), atol=1e-12)
     np.testing.assert_array_equal(prop.evaluate(0.0), src.V)
@@ -153,7 +155,7 @@ def test_a_partition_with_degenerate_landmarks_falls_back_to_the_fit_of_all(
 def test_a_junction_vertex_is_mended_across_the_junction_alike_in_both_partitions() -> None:
     from embryo_viewer.core.correspond.harmonic import boundary_loop
     from embryo_viewer.core.correspond.partitions import submesh
-    from embryo_viewer.core.morph.piecewise import Piece
+    from embryo_viewer.core.morph.morph import Piece
     from embryo_viewer.core.repair.across import mend_across
     from embryo_viewer.core.repair.mend import mend_on_surface
     from embryo_viewer.core.repair.path import PATH_STEPS, triangles_to_mend

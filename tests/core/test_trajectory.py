@@ -8,8 +8,8 @@ import pytest
 from embryo_viewer.core.evaluate.criterion import evaluate_trajectory
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.arap import ArapInterpolator
+from embryo_viewer.core.morph.build import build_morphs
 from embryo_viewer.core.morph.choice import choose_trajectory
-from embryo_viewer.core.morph.morphs import build_morphs
 from embryo_viewer.core.morph.trajectory import LINEAR, Trajectory, TrajectoryEvaluator
 from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.validation.known import _body

@@ -9,7 +9,8 @@ import pytest
 
 from embryo_viewer.app.framing import DISTANCE, common_view, framing
 from embryo_viewer.app.measures import judge_edges
-from embryo_viewer.app.state import COLOURS, AppState
+from embryo_viewer.app.state import AppState
+from embryo_viewer.app.view_state import COLOURS
 from embryo_viewer.builds import cached_morphs
 from embryo_viewer.io.project import load_project
 from tests.resources import DEMO, copy_pair
@@ -18,14 +19,14 @@ from tests.resources import DEMO, copy_pair
 def test_compare_and_the_strip_exclude_each_other_and_turn_the_tools_off() -> None:
     state = AppState()
     seen: list[tuple[str, object]] = []
-    state.compare_changed.connect(lambda on: seen.append(("compare", on)))
-    state.strip_changed.connect(lambda on: seen.append(("strip", on)))
+    state.view.compare_changed.connect(lambda on: seen.append(("compare", on)))
+    state.view.strip_changed.connect(lambda on: seen.append(("strip", on)))
     state.set_tool("paint")
-    state.set_strip(True)
-    assert state.strip and state.tool == "navigate"
-    state.set_compare(True)
-    assert state.compare and not state.strip
-    state.set_compare(True)  # no change: no event
+    state.view.set_strip(True)
+    assert state.view.strip and state.tool == "navigate"
+    state.view.set_compare(True)
+    assert state.view.compare and not state.view.strip
+    state.view.set_compare(True)  # no change: no event
     assert seen == [("strip", True), ("strip", False), ("compare", True)]
 
 
@@ -33,19 +34,19 @@ def test_compare_against_linear_shows_proposed_beside_it() -> None:
     state = AppState()
     state.set_method("linear")
     assert state.shown_method() == "linear"
-    state.set_compare(True)
+    state.view.set_compare(True)
     assert state.shown_method() == "proposed"
 
 
 def test_only_known_colourings() -> None:
     state = AppState()
     colours: list[str] = []
-    state.colour_changed.connect(colours.append)
-    state.set_colour(COLOURS[1])
-    state.set_colour(COLOURS[1])
+    state.view.colour_changed.connect(colours.append)
+    state.view.set_colour(COLOURS[1])
+    state.view.set_colour(COLOURS[1])
     assert colours == [COLOURS[1]]
     with pytest.raises(ValueError, match="colouring"):
-        state.set_colour("rainbow")
+        state.view.set_colour("rainbow")
 
 
 def test_the_view_is_across_the_thinnest_direction_the_longest_upright() -> None:

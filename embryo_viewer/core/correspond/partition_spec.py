@@ -35,7 +35,7 @@ class PartitionSpec:
     Mutable: the document's commands paint the label arrays and edit the names in
     place (a brush stroke shows as it is painted), so a build works on a snapshot
     (:meth:`~embryo_viewer.io.project.Project.snapshot`). The morph's spec
-    (``PartitionedMorph.spec``) is the one it was built from, with the source's
+    (``Morph.spec``) is the one it was built from, with the source's
     junction ears given across (``ears_moved`` of them; see :func:`smooth_junctions`).
     """
 

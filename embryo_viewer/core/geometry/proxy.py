@@ -5,7 +5,7 @@ of the surface (vertex clustering, Rossignac and Borrel 1993, with the cells spl
 the direction of the normals) and the triangles whose corners fall in three
 different cells: a mesh of about the asked number of triangles whose vertices are
 vertices of the original, so that W(t) of the stand-in is W(t) of those vertices
-(:meth:`~embryo_viewer.core.morph.morphs.Morph.restricted`). The stand-in is for the eye
+(:meth:`~embryo_viewer.core.morph.morph.Morph.restricted`). The stand-in is for the eye
 only: it may have small holes and non-manifold edges where the surface is thinner
 than a cell.
 """

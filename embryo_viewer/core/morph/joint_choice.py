@@ -31,7 +31,7 @@ from embryo_viewer.core.morph.candidates import (
     with_arap,
 )
 from embryo_viewer.core.morph.choice import explain, report, shortlist, with_path
-from embryo_viewer.core.morph.piecewise import Piece
+from embryo_viewer.core.morph.morph import Piece
 from embryo_viewer.core.morph.trajectory import LINEAR
 from embryo_viewer.core.parallel import run_jobs
 from embryo_viewer.core.warp.fit import (

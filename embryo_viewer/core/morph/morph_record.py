@@ -30,8 +30,7 @@ from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.candidates import Choice, Scored
-from embryo_viewer.core.morph.morphs import METHODS, Morph
-from embryo_viewer.core.morph.piecewise import PartitionedMorph, Piece
+from embryo_viewer.core.morph.morph import METHODS, Morph, Piece
 from embryo_viewer.core.morph.trajectory import FORMS, Trajectory
 from embryo_viewer.core.warp.deform import Composite, deformation_from_dict
 from embryo_viewer.core.warp.fit import FitResult, OrderFit
@@ -108,15 +107,15 @@ def _correspondence(c: Correspondence) -> dict[str, Any]:
 
 
 def record_of(
-    morphs: dict[str, Morph | PartitionedMorph],
+    morphs: dict[str, Morph],
 ) -> tuple[dict[str, Any], dict[str, np.ndarray]] | None:
-    """The record of a build (the dict :func:`~embryo_viewer.core.morph.morphs.build_morphs`
+    """The record of a build (the dict :func:`~embryo_viewer.core.morph.build.build_morphs`
     returned): JSON-ready values and named arrays. None when the build has no
     proposed morph (nothing was fitted or chosen to keep)."""
     proposed = morphs.get("proposed")
     if proposed is None:
         return None
-    if isinstance(proposed, Morph):
+    if proposed.spec is None:
         assert proposed.fit is not None and proposed.choice is not None
         meta = {
             "version": RECORD_VERSION,
@@ -308,7 +307,7 @@ def morphs_from_record(
     source: Mesh,
     target: Mesh,
     methods: Sequence[str] = METHODS,
-) -> dict[str, Morph | PartitionedMorph]:
+) -> dict[str, Morph]:
     """The morphs ``methods`` of the build recorded in ``meta`` and ``arrays``
     (:func:`record_of`), of ``source`` onto ``target``.
 
@@ -327,12 +326,17 @@ def morphs_from_record(
         fit = _fit_of(meta.get("fit"), "the fit")
         choice = _choice_of(meta.get("choice"), "the choice")
         h = np.array(target.V)
-        whole: dict[str, Morph | PartitionedMorph] = {
-            "linear": Morph("linear", V, h),
-            "proposed": Morph("proposed", V, h, fit=fit, choice=choice, faces=source.F),
-            "arap": Morph("arap", V, h, faces=source.F),
+        return {
+            m: Morph.whole(
+                m,
+                V,
+                h,
+                faces=source.F,
+                fit=fit if m == "proposed" else None,
+                choice=choice if m == "proposed" else None,
+            )
+            for m in methods
         }
-        return {m: whole[m] for m in methods}
     if meta.get("kind") != "partitioned":
         raise RecordError("a record of an unknown kind")
     labels = _array(arrays, "spec_source", np.int64, (source.n_faces,))
@@ -378,12 +382,4 @@ def morphs_from_record(
                 faces=sub.F,
             )
         )
-    built: dict[str, Morph | PartitionedMorph] = {
-        m: PartitionedMorph(m, V, pieces, spec) for m in ("linear", "proposed") if m in methods
-    }
-    if "arap" in methods:
-        H_all = (
-            next(iter(built.values())).H if built else PartitionedMorph("linear", V, pieces, spec).H
-        )
-        built["arap"] = Morph("arap", V, H_all, faces=source.F)
-    return {m: built[m] for m in methods}
+    return {m: Morph(m, V, pieces, spec, source.F) for m in methods}

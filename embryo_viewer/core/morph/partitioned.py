@@ -15,7 +15,8 @@
    positions they give it, at every t; the mesh keeps the source's connectivity.
 
 ``W(t) v = W'_p(t) v + t (H_p(v) - W'_p(1) v)``; the linear baseline is
-``(1 - t) v + t H(v)`` with the same (averaged) H.
+``v + t (H(v) - v)`` and the ARAP morph is solved on the whole mesh, both with the
+same (averaged) H (:class:`~embryo_viewer.core.morph.morph.Morph`).
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ from embryo_viewer.core.correspond.partitions import (
 )
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.joint_choice import choose_trajectories
-from embryo_viewer.core.morph.piecewise import PartitionedMorph, Piece
+from embryo_viewer.core.morph.morph import METHODS, Morph, Piece
 from embryo_viewer.core.morph.trajectory import (
     CORRECTIONS,
 )
@@ -103,7 +104,7 @@ def build_partitioned_morphs(
     progress: Callable[[int, int, str], None] | None = None,
     mend_folds: bool = False,
     correction: str = "auto",
-) -> dict[str, PartitionedMorph]:
+) -> dict[str, Morph]:
     """The morphs of ``source`` onto ``target`` (each with its own connectivity).
 
     ``correction``: the forms of the correction the proposed trajectory may take
@@ -312,7 +313,7 @@ def build_partitioned_morphs(
         for pid in ids
     ]
     for method in methods:
-        if method not in ("linear", "proposed"):
+        if method not in METHODS:
             raise InputError(f"unknown method {method!r}")
     pieces = mend_pieces(source, target, spec, pieces, mended, reach, step, mend_folds)
     what = "triangles turned over and pleats" if mend_folds else "triangles turned over"
@@ -320,7 +321,7 @@ def build_partitioned_morphs(
     if "proposed" in methods:
         pieces = choose_trajectories(source, spec, pieces, CORRECTIONS[correction])
     step("trajectories chosen by the criterion")
-    return {method: PartitionedMorph(method, source.V, pieces, spec) for method in methods}
+    return {method: Morph(method, source.V, pieces, spec, source.F) for method in methods}
 
 
 def _fit_partition(

@@ -33,7 +33,7 @@ from embryo_viewer.core.warp.warp_eval import WarpEvaluator
 
 class MendedPiece(Protocol):
     """What the mending reads of a partition's piece of the morph
-    (:class:`~embryo_viewer.core.morph.piecewise.Piece`, a dataclass)."""
+    (:class:`~embryo_viewer.core.morph.morph.Piece`, a dataclass)."""
 
     pid: int
     verts: np.ndarray

@@ -1,0 +1,103 @@
+"""The build of a project's morphs: one method or all, of a target with the source's
+connectivity (one piece) or with its own (the whole method, :mod:`partitioned`).
+
+The morph itself, W(t), is :class:`~embryo_viewer.core.morph.morph.Morph`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.morph.choice import choose_trajectory
+from embryo_viewer.core.morph.morph import METHODS, Morph
+from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
+from embryo_viewer.core.morph.trajectory import CORRECTIONS
+from embryo_viewer.core.warp.fit import fit_landmarks
+from embryo_viewer.core.warp.landmarks import shape_sample
+from embryo_viewer.errors import InputError
+
+__all__ = ["build_morphs", "correspondence"]
+
+
+def correspondence(source: Mesh, target: Mesh) -> np.ndarray:
+    """Target position of every source vertex, (n, 3) float64.
+
+    Raises:
+        InputError: the target has its own connectivity (different vertex
+            count or faces); that needs the harmonic-map fitting.
+    """
+    if source.same_connectivity(target):
+        return np.array(target.V)
+    raise InputError(
+        f"target {target.name!r} does not share the source's connectivity "
+        f"({target.n_vertices} vertices / {target.n_faces} faces vs {source.n_vertices} / "
+        f"{source.n_faces}); morphing between meshes with their own connectivity needs the "
+        "harmonic-map correspondence, which this version does not have yet"
+    )
+
+
+def build_morphs(
+    source: Mesh,
+    target: Mesh,
+    landmarks_source: np.ndarray,
+    landmarks_target: np.ndarray,
+    names: Sequence[str] | None = None,
+    methods: Sequence[str] = METHODS,
+    progress: Callable[[int, int, str], None] | None = None,
+    partitions: PartitionSpec | None = None,
+    mend_folds: bool = False,
+    correction: str = "auto",
+) -> dict[str, Morph]:
+    """Build the requested morphs of ``source`` onto ``target``.
+
+    A target with the source's connectivity and no partitions: ``H = V'``
+    and one W'. Otherwise the whole method: per-partition W', harmonic-map
+    correspondence, averaging at the junctions (:mod:`partitioned`); there
+    ``mend_folds`` mends the pleats too (slower; H = V' has none to mend).
+    ``correction`` ("auto", "additive" or "body") is the form of the correction the
+    proposed trajectory may take (:func:`~embryo_viewer.core.morph.choice.choose_trajectory`).
+
+    Raises:
+        InputError: bad partitions, or landmarks that cannot be fitted (FitError).
+    """
+    for method in methods:
+        if method not in METHODS:
+            raise InputError(f"unknown method {method!r}; choose from {', '.join(METHODS)}")
+    if correction not in CORRECTIONS:
+        raise InputError(f"unknown correction {correction!r}; choose from {', '.join(CORRECTIONS)}")
+    if partitions is not None or not source.same_connectivity(target):
+        return build_partitioned_morphs(
+            source,
+            target,
+            landmarks_source,
+            landmarks_target,
+            names,
+            partitions,
+            methods,
+            progress,
+            mend_folds,
+            correction,
+        )
+    h = correspondence(source, target)
+    V = np.array(source.V)
+    out: dict[str, Morph] = {}
+    for method in methods:
+        if method != "proposed":
+            out[method] = Morph.whole(method, V, h, faces=source.F)
+            continue
+        fit = fit_landmarks(
+            landmarks_source,
+            landmarks_target,
+            names,
+            progress=progress,
+            shape=shape_sample(source.V),
+        )
+        choice = choose_trajectory(
+            source.V, h, source.edges, fit, source.F, CORRECTIONS[correction]
+        )
+        out[method] = Morph.whole("proposed", V, h, faces=source.F, fit=fit, choice=choice)
+    return out
