@@ -13,24 +13,24 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.models.anatomy import AGE_DAYS, CRL_MM, STAGES, Skeleton, build_skeleton
-from embryo_viewer.models.mesher import clip_plane, decimate_open, polygonise
+from embryo_viewer.models.mesher import polygonise
 from embryo_viewer.models.sdf import label_points
 
 __all__ = [
     "DEFAULT_FACES",
-    "LIMB_STAGES",
     "PARTITION_NAMES",
     "StageModel",
-    "generate_limb",
     "generate_stage",
+    "grow_faces",
+    "normalisation",
+    "snap_landmarks",
+    "stage_metadata",
 ]
 
 DEFAULT_FACES = 30_000
-LIMB_STAGES = (18, 23)
 #: partition ids, the same at every stage (the tail is absent from stage 20 on)
 PARTITION_NAMES = {
     0: "head",
@@ -52,8 +52,6 @@ _PART_OF_LABEL = {
 }
 #: voxel size of the implicit surface (raw units): resolves the fingers of stage 23
 SPACING = 0.015
-LIMB_SPACING = 0.007
-LIMB_FACES = 20_000
 
 
 @dataclass
@@ -77,7 +75,7 @@ class StageModel:
     observed_edges: list[list[int]] = field(default_factory=list)
 
 
-def _normalisation(sk: Skeleton) -> tuple[np.ndarray, float]:
+def normalisation(sk: Skeleton) -> tuple[np.ndarray, float]:
     """Centre (3,) and scale: the limb roots 1 unit apart, centred between them."""
     roots = [
         sk.limbs[k].root for k in ("upper_limb_l", "lower_limb_l", "upper_limb_r", "lower_limb_r")
@@ -173,46 +171,6 @@ def _trunk_landmarks(
     return out
 
 
-def limb_landmarks_18(sk: Skeleton, tag: str = "r") -> dict[str, np.ndarray]:
-    """The paper's 18-landmark upper-limb set (stages >= 18), raw units.
-
-    Four around the shoulder, four around the elbow, four around the wrist
-    (dorsal, ventral, and the two sides), the five fingertips (or digital-ray
-    tips) and the back of the hand.
-    """
-    limb = sk.limbs[f"upper_limb_{tag}"]
-    if limb.elbow is None or len(limb.tips) != 5:
-        raise ValueError("the 18-landmark set needs an elbow and five digits (stage >= 18)")
-    out: dict[str, np.ndarray] = {}
-    from embryo_viewer.core.geometry.rotations import rotvec_to_matrix
-
-    hinge = limb.directions["hinge"]
-    flex = float(limb.directions["flex_angle"][0])
-    for joint, centre, axis, turn in (
-        ("shoulder", limb.shoulder, limb.directions["upper"], 0.0),
-        ("elbow", limb.elbow, 0.5 * (limb.directions["upper"] + limb.directions["fore"]), 0.5),
-        ("wrist", limb.wrist, limb.directions["fore"], 1.0),
-    ):
-        # the ring's frame is the shoulder's, carried round the elbow's hinge: no false twist
-        rot = rotvec_to_matrix(hinge * (turn * flex))
-        axis = axis / np.linalg.norm(axis)
-        dorsal = rot @ limb.dorsal
-        dorsal = dorsal - (dorsal @ axis) * axis
-        dorsal /= np.linalg.norm(dorsal)
-        side = np.cross(axis, dorsal)
-        for name, vec in (
-            ("dorsal", dorsal),
-            ("ventral", -dorsal),
-            ("radial", side),
-            ("ulnar", -side),
-        ):
-            out[f"{joint}_{name}"] = centre + vec * (1.5 * limb.radius)
-    for i, tip in enumerate(limb.tips):
-        out[f"fingertip_{i + 1}"] = tip
-    out["hand_dorsal"] = limb.palm + limb.dorsal * limb.radius
-    return out
-
-
 def _interior(adj, faces: np.ndarray, rings: int) -> np.ndarray:  # type: ignore[no-untyped-def]
     """The faces (m,) bool of ``faces`` at least ``rings`` face rings from any other face
     (``adj``: the symmetric face adjacency)."""
@@ -222,7 +180,7 @@ def _interior(adj, faces: np.ndarray, rings: int) -> np.ndarray:  # type: ignore
     return inside
 
 
-def _snap(
+def snap_landmarks(
     mesh: Mesh, points: dict[str, np.ndarray], parts: np.ndarray | None = None
 ) -> dict[str, np.ndarray]:
     """Snap to the nearest surface point; the landmarks of :data:`BODY_LANDMARK_PARTS` to
@@ -288,7 +246,7 @@ def _anatomical_labels(sk: Skeleton, points: np.ndarray) -> np.ndarray:
     return labels
 
 
-def _grow(mesh: Mesh, faces: np.ndarray, rings: int) -> np.ndarray:
+def grow_faces(mesh: Mesh, faces: np.ndarray, rings: int) -> np.ndarray:
     """The face mask grown by ``rings`` rings of edge-adjacent faces."""
     adj = mesh.face_neighbours
     mask = faces.copy()
@@ -333,16 +291,16 @@ def generate_stage(stage: int, faces: int = DEFAULT_FACES) -> StageModel:
     sk = build_skeleton(float(stage))
     raw = polygonise(sk.primitives, SPACING, faces, name=f"stage {stage}")
     parts = _partitions(raw, sk)
-    centre, scale = _normalisation(sk)
+    centre, scale = normalisation(sk)
     mesh = Mesh((raw.V - centre) * scale, raw.F, name=f"stage {stage}")
     raw_lms = _raw_landmarks(sk)
-    landmarks = _snap(mesh, {k: (v - centre) * scale for k, v in raw_lms.items()}, parts)
+    landmarks = snap_landmarks(mesh, {k: (v - centre) * scale for k, v in raw_lms.items()}, parts)
     landmarks.update(_trunk_landmarks(mesh, parts, sk, centre, scale))
-    meta = _metadata(stage, scale, centre)
+    meta = stage_metadata(stage, scale, centre)
     return StageModel(stage, mesh, landmarks, parts, meta)
 
 
-def _metadata(stage: int, scale: float, centre: np.ndarray) -> dict[str, object]:
+def stage_metadata(stage: int, scale: float, centre: np.ndarray) -> dict[str, object]:
     return {
         "carnegie_stage": stage,
         "age_days": AGE_DAYS[stage],
@@ -352,63 +310,3 @@ def _metadata(stage: int, scale: float, centre: np.ndarray) -> dict[str, object]
         "centre_in_generator_units": [float(c) for c in centre],
         "synthetic": "synthetic model, not medical data",
     }
-
-
-def generate_limb(stage: int, faces: int = LIMB_FACES) -> StageModel:
-    """The right upper limb of ``stage`` (18 or 23) cut at the shoulder.
-
-    An open surface with one boundary loop, the 18 landmarks, and four
-    suggested observed edges: a across the elbow, b along the forearm, c at
-    the wrist, d on the upper arm.
-    """
-    if stage not in LIMB_STAGES:
-        raise ValueError(f"the limb model exists for stages {LIMB_STAGES}, got {stage}")
-    sk = build_skeleton(float(stage))
-    # mesh the limb's neighbourhood finely, cut the limb partition out, then decimate it
-    limb_prims = [p for p in sk.primitives if p.label == "upper_limb_r"]
-    lo = np.min([p.bounds()[0] for p in limb_prims], axis=0) - 0.25
-    hi = np.max([p.bounds()[1] for p in limb_prims], axis=0) + 0.25
-    local = polygonise(sk.primitives, LIMB_SPACING, 10**9, name=f"stage {stage}", box=(lo, hi))
-    labels = label_points(sk.primitives, local.V[local.F].mean(axis=1))
-    limb = sk.limbs["upper_limb_r"]
-    region, _ = submesh(local, _grow(local, labels == "upper_limb_r", 3))
-    cut = clip_plane(
-        region,
-        limb.root + limb.directions["upper"] * limb.cut,
-        limb.directions["upper"],
-        name=f"stage {stage} right upper limb",
-    )
-    cut = decimate_open(cut, faces)
-    centre, scale = _normalisation(sk)
-    mesh = Mesh((cut.V - centre) * scale, cut.F, name=cut.name)
-    lms = _snap(mesh, {k: (v - centre) * scale for k, v in limb_landmarks_18(sk).items()})
-    edges = _observed_edges(mesh, sk, centre, scale)
-    meta = _metadata(stage, scale, centre) | {"part": "right upper limb, cut at the shoulder"}
-    return StageModel(stage, mesh, lms, np.zeros(mesh.n_faces, dtype=np.int64), meta, edges)
-
-
-def _observed_edges(mesh: Mesh, sk: Skeleton, centre: np.ndarray, scale: float) -> list[list[int]]:
-    """Edges along the limb where the paper marks them: a elbow, b forearm, c wrist, d upper arm."""
-    limb = sk.limbs["upper_limb_r"]
-    assert limb.elbow is not None
-    places = [
-        (limb.elbow, 0.5 * (limb.directions["upper"] + limb.directions["fore"])),
-        (0.5 * (limb.elbow + limb.wrist), limb.directions["fore"]),
-        (limb.wrist, limb.directions["fore"]),
-        (0.5 * (limb.shoulder + limb.elbow), limb.directions["upper"]),
-    ]
-    E = mesh.edges
-    mid = 0.5 * (mesh.V[E[:, 0]] + mesh.V[E[:, 1]])
-    vec = mesh.V[E[:, 1]] - mesh.V[E[:, 0]]
-    vec /= np.linalg.norm(vec, axis=1)[:, None]
-    out = []
-    for point, axis in places:
-        target = (point + limb.dorsal * limb.radius - centre) * scale
-        axis = axis / np.linalg.norm(axis)
-        d = np.linalg.norm(mid - target, axis=1)
-        along = np.abs(vec @ axis)
-        score = d - 0.02 * along  # near the place, and along the limb
-        cand = np.argsort(score)[:20]
-        best = cand[np.argmax(along[cand])]
-        out.append([int(E[best, 0]), int(E[best, 1])])
-    return out

@@ -30,13 +30,11 @@ from embryo_viewer.io.meshes import write_ply
 from embryo_viewer.models.anatomy import STAGES
 from embryo_viewer.models.embryo import (
     DEFAULT_FACES,
-    LIMB_FACES,
-    LIMB_STAGES,
     PARTITION_NAMES,
     StageModel,
-    generate_limb,
     generate_stage,
 )
+from embryo_viewer.models.limb_pair import LIMB_FACES, LIMB_STAGES, generate_limb
 
 __all__ = ["CHAIN_FORMAT", "write_series"]
 

@@ -140,7 +140,7 @@ def mend_clusters(ed: Editor, rounds: int = 4, relax: int = 2, search: bool = Tr
         idx = np.flatnonzero(ed.around(faces, grow) & ~ed.fixed)
         rows = ed.ring[idx]
         for _ in range(relax * (1 + grow) if len(idx) else 0):
-            res = (rows @ (trial - end)) / ed.deg[idx, None]
+            res = (rows @ (trial - end)) / ed.moves.deg[idx, None]
             trial[idx] = ed.onto.closest(end[idx] + res)[0]
         return trial
 
