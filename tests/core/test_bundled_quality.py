@@ -1,17 +1,7 @@
 """The whole method on the bundled projects (the whole-embryo pairs: 30,000 faces
 each, 8 partitions; and the limb pair): W(1) on the target, covering it, nothing
-turned over or degenerate on the way, the landmarks where they belong.
-
-Before the mending step on the target surface, stage 18 -> 19 had 2 triangles ending
-turned over and one ending degenerate (quality 1e-15, at a junction), and stage
-19 -> 20 had 3 ending turned over. Before the mend across junctions, 20 -> 21 and
-21 -> 22 had 2 each, next to a junction. Before target vertices were reached for,
-22 -> 23 left a fingertip 1.5% of the diagonal from W(1) (1.1% while a reaching
-corner could not drag its neighbours along). Before the search for places, 18 -> 19
-kept one tail triangle that swung through degenerate in the last step, and 22 -> 23
-one on a foot plate mid-path. The bundled pairs ask for their pleats to be mended
-too ("mending": {"folds": true}): 40-190 triangles a pair were folded against a
-neighbour at t = 1 without. Numbers for every pair: docs/method.md section 5."""
+turned over or degenerate on the way, the pleats mended, the landmarks where they
+belong. What each repair step contributes, pair by pair: docs/method.md section 5."""
 
 from __future__ import annotations
 
