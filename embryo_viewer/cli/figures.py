@@ -146,6 +146,10 @@ def cmd_fig6(args: argparse.Namespace) -> int:
     return _render_frames(args, (0.0, 0.4, 1.0), ("proposed",))
 
 
+#: the directions the series is seen from: its left side, its ventral side
+STRIP_VIEWS = {"lateral": (1.0, 0.15, 0.1), "frontal": (0.1, 0.15, 1.0)}
+
+
 def cmd_strip(args: argparse.Namespace) -> int:
 
     from embryo_viewer.io.meshes import read_mesh
@@ -164,7 +168,7 @@ def cmd_strip(args: argparse.Namespace) -> int:
         labels.append(f"stage {stage}\n{meta['age_days']:g} d, {meta['crown_rump_length_mm']:g} mm")
         lms = json.loads((folder / entry["landmarks"]).read_text())["landmarks"]
         points.append({d["name"]: np.array(d["position"]) for d in lms} if args.landmarks else {})
-    view = (0.2, 0.3, 1.0) if args.limbs else (1.0, 0.15, 0.1)
+    view = (0.2, 0.3, 1.0) if args.limbs else STRIP_VIEWS[args.view]
     render_strip(
         meshes,
         labels,
@@ -310,6 +314,12 @@ def add_strip(sub: Any, common: argparse.ArgumentParser, building: argparse.Argu
     p.add_argument("--limbs", action="store_true", help="the stage 18 and 23 upper limbs")
     p.add_argument("--landmarks", action="store_true", help="show the landmarks")
     p.add_argument("--columns", type=int, default=6, help="models per row (default 6)")
+    p.add_argument(
+        "--view",
+        choices=sorted(STRIP_VIEWS),
+        default="lateral",
+        help="seen from the left side (lateral, the default) or from the front (frontal)",
+    )
     p.set_defaults(func=cmd_strip)
 
 
