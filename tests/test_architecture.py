@@ -122,6 +122,7 @@ DOCUMENT = (
     "embryo_viewer.app.measures",
     "embryo_viewer.app.framing",
     "embryo_viewer.app.view_state",
+    "embryo_viewer.app.tools",
 )
 
 
