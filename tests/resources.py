@@ -21,6 +21,8 @@ PAIR_FILES = (
 
 
 SERIES = Path(__file__).resolve().parents[1] / "resources" / "embryo"
+#: the bundled chain of stages 13 -> 23
+CHAIN = SERIES / "chain_13_23.evc.json"
 
 
 def copy_pair(folder: Path) -> Path:

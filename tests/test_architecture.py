@@ -123,6 +123,7 @@ DOCUMENT = (
     "embryo_viewer.app.framing",
     "embryo_viewer.app.view_state",
     "embryo_viewer.app.tools",
+    "embryo_viewer.app.chain_time",
 )
 
 

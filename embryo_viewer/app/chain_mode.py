@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable
 
+from embryo_viewer.app.chain_time import ChainTime
 from embryo_viewer.app.fit_control import FitControl
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.status import StatusArea
@@ -26,9 +27,7 @@ class ChainMode:
     """The chain open in the window, if any.
 
     Attributes:
-        chain: the chain (None: a single project is open).
-        pairs: the pairs read so far, by index: (project, morphs by method).
-        index: the pair shown (-1 before the first is ready).
+        timeline_at: where the chain's timeline is (None: a single project is open).
         worker: the thread reading the pairs.
         keep_camera: the pair shown is the next of a chain: the panes keep their view
             direction (read by the window while it shows the new meshes).
@@ -46,9 +45,7 @@ class ChainMode:
     ) -> None:
         self.state, self.status, self.timeline = state, status, timeline
         self.fits, self.true_size, self.moved = fits, true_size, moved
-        self.chain: Chain | None = None
-        self.pairs: dict[int, tuple[Project, dict]] = {}
-        self.index = -1
+        self.timeline_at: ChainTime | None = None
         self.worker: ChainWorker | None = None
         self.keep_camera = False
 
@@ -57,9 +54,7 @@ class ChainMode:
         its pairs."""
         chain = load_chain(path)
         self.leave()
-        self.chain = chain
-        self.pairs = {}
-        self.index = -1
+        self.timeline_at = ChainTime(chain)
         self.true_size.start(chain)
         self.timeline.set_slider_quietly(0, round(chain.span * SLIDER_STEPS))
         self.timeline.ruler.set_ticks([str(s.stage) for s in chain.stages])
@@ -81,9 +76,8 @@ class ChainMode:
             self.worker.cancel()
             self.worker.wait(60_000)
         self.worker = None
-        if self.chain is not None:
-            self.chain = None
-            self.pairs = {}
+        if self.timeline_at is not None:
+            self.timeline_at = None
             self.true_size.stop()
             self.timeline.ruler.hide()
             self.timeline.set_slider_quietly(self.timeline.slider.value(), SLIDER_STEPS)
@@ -100,9 +94,10 @@ class ChainMode:
             self.status.say("Every pair of the chain is fitted", 10000)
 
     def _on_pair_ready(self, k: int, project: Project, morphs: dict) -> None:
-        self.pairs[k] = (project, morphs)
+        assert self.timeline_at is not None
+        show = self.timeline_at.read(k, project, morphs)
         self.true_size.pair_read(k, project)
-        if self.index < 0 or k == self.index:
+        if show:
             self.show_pair(k)
         elif self.true_size.on:
             self.true_size.frame()  # the chain's frame grows with the pairs read
@@ -110,31 +105,45 @@ class ChainMode:
 
     def show_pair(self, k: int) -> None:
         """Show pair ``k`` of the chain (its meshes and its fitted morphs)."""
-        project, morphs = self.pairs[k]
-        first = self.index < 0
-        self.index = k
+        assert self.timeline_at is not None
+        project, morphs = self.timeline_at.pairs[k]
+        first = self.timeline_at.index < 0
+        self.timeline_at.index = k
         self.keep_camera = not first
         self.state.set_project(project)
         self.state.set_morphs(morphs)
         self.keep_camera = False
 
+    @property
+    def chain(self) -> Chain | None:
+        """The chain open (None: a single project)."""
+        return None if self.timeline_at is None else self.timeline_at.chain
+
+    @property
+    def pairs(self) -> dict[int, tuple[Project, dict]]:
+        """The pairs read so far, by index: (project, morphs by method)."""
+        return {} if self.timeline_at is None else self.timeline_at.pairs
+
+    @property
+    def index(self) -> int:
+        """The pair shown (-1 before the first is ready, or without a chain)."""
+        return -1 if self.timeline_at is None else self.timeline_at.index
+
     def time(self) -> float:
         """The chain's time T in [0, number of pairs] (the pair shown plus its t)."""
-        return max(self.index, 0) + self.state.t
+        assert self.timeline_at is not None
+        return self.timeline_at.time(self.state.t)
 
     def set_time(self, T: float) -> None:
         """Move the chain's timeline to T (switching pairs when one is ready)."""
-        assert self.chain is not None
-        k, t = self.chain.locate(T)
-        if k != self.index:
-            if k not in self.pairs:
-                stages = self.chain.stages
-                self.status.say(
-                    f"Stages {stages[k].stage} → {stages[k + 1].stage} are still being fitted",
-                    3000,
-                )
-                self.moved()  # the slider goes back to where the view is
-                return
+        assert self.timeline_at is not None
+        found = self.timeline_at.locate(T)
+        if found is None:
+            self.status.say(self.timeline_at.waiting(T), 3000)
+            self.moved()  # the slider goes back to where the view is
+            return
+        k, t = found
+        if k != self.timeline_at.index:
             self.show_pair(k)
         if t != self.state.t:
             self.state.set_t(t)
@@ -143,7 +152,5 @@ class ChainMode:
 
     def step(self, dt: float) -> None:
         """Play on by ``dt`` of chain time, as far as pairs are ready, looping."""
-        assert self.chain is not None
-        T = self.time() + dt
-        ready = max(self.pairs, default=0) + 1
-        self.set_time(T if T <= min(self.chain.span, ready) else 0.0)
+        assert self.timeline_at is not None
+        self.set_time(self.timeline_at.played(self.state.t, dt))
