@@ -49,6 +49,9 @@ def _failure(exc: Exception) -> str:
 
 _running = 0  # workers started and not yet finished
 _running_lock = threading.Lock()
+#: the workers started whose end the GUI thread has not seen yet: kept alive until then,
+#: so that a worker dropped by its owner as it ends still counts itself out
+_alive: set[Worker] = set()
 
 
 def _collect_later() -> None:
@@ -75,6 +78,7 @@ class Worker(QThread):
         with _running_lock:
             _running += 1
             self._counted = True
+            _alive.add(self)
             gc.disable()
         super().start()
 
@@ -85,6 +89,7 @@ class Worker(QThread):
                 return
             self._counted = False
             _running -= 1
+            _alive.discard(self)
         QTimer.singleShot(0, _collect_later)
 
 

@@ -18,7 +18,9 @@ class _Probe(Worker):
 
 
 def test_the_cyclic_collector_is_off_while_workers_run_and_on_after(qtbot) -> None:  # type: ignore[no-untyped-def]
-    assert gc.isenabled()
+    # on at the start once the workers of earlier tests have finished (the collector
+    # comes back on in a queued call of the event loop)
+    qtbot.waitUntil(gc.isenabled, timeout=30_000)
     first, second = _Probe(), _Probe()
     first.start()
     second.start()
@@ -27,3 +29,13 @@ def test_the_cyclic_collector_is_off_while_workers_run_and_on_after(qtbot) -> No
         w.wait(10_000)
     qtbot.waitUntil(gc.isenabled, timeout=10_000)  # on again once both have finished
     assert first.seen == [False] and second.seen == [False]
+
+
+def test_a_worker_dropped_by_its_owner_as_it_ends_still_counts_itself_out(qtbot) -> None:  # type: ignore[no-untyped-def]
+    """An owner that waits for its worker and lets go of it at once (leaving a chain)."""
+    qtbot.waitUntil(gc.isenabled, timeout=30_000)
+    probe = _Probe()
+    probe.start()
+    probe.wait(10_000)
+    del probe  # the GUI thread has not yet seen it finish
+    qtbot.waitUntil(gc.isenabled, timeout=10_000)
