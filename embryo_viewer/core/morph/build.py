@@ -20,24 +20,7 @@ from embryo_viewer.core.warp.fit import fit_landmarks
 from embryo_viewer.core.warp.landmarks import shape_sample
 from embryo_viewer.errors import InputError
 
-__all__ = ["build_morphs", "correspondence"]
-
-
-def correspondence(source: Mesh, target: Mesh) -> np.ndarray:
-    """Target position of every source vertex, (n, 3) float64.
-
-    Raises:
-        InputError: the target has its own connectivity (different vertex
-            count or faces); that needs the harmonic-map fitting.
-    """
-    if source.same_connectivity(target):
-        return np.array(target.V)
-    raise InputError(
-        f"target {target.name!r} does not share the source's connectivity "
-        f"({target.n_vertices} vertices / {target.n_faces} faces vs {source.n_vertices} / "
-        f"{source.n_faces}); morphing between meshes with their own connectivity needs the "
-        "harmonic-map correspondence, which this version does not have yet"
-    )
+__all__ = ["build_morphs"]
 
 
 def build_morphs(
@@ -82,7 +65,7 @@ def build_morphs(
             mend_folds,
             correction,
         )
-    h = correspondence(source, target)
+    h = np.array(target.V)  # the same connectivity: each vertex's target is its twin
     V = np.array(source.V)
     out: dict[str, Morph] = {}
     for method in methods:
