@@ -110,22 +110,24 @@ def stage_apply(kind: str, p: np.ndarray, x: np.ndarray, k: int | None = None) -
     return _bend_local(p, *_local(p, x))
 
 
-def _penalty_groups(order: Sequence[str]) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Groups of penalised parameters as (indices, weights).
+def _penalty_groups(order: Sequence[str]) -> np.ndarray:
+    """The groups of penalised parameters, (g, 3) int64 indices (a group of one
+    parameter padded with ``n``, the index of a zero appended to the parameters).
 
     Affine: the rotation vector, and the log principal stretches; twist: theta;
     bend: k. The translation is motion, not deformation; the rigid frames and the
     stretch's axes are free.
     """
+    n = sum(NPARAM[kind] for kind in order)
     groups, i = [], 0
     for kind in order:
         if kind == "affine":
-            groups.append((np.arange(i + 3, i + 6), np.ones(3)))
-            groups.append((np.arange(i + 9, i + 12), np.ones(3)))
+            groups.append([i + 3, i + 4, i + 5])
+            groups.append([i + 9, i + 10, i + 11])
         else:
-            groups.append((np.array([i + 6]), np.ones(1)))
+            groups.append([i + 6, n, n])
         i += NPARAM[kind]
-    return groups
+    return np.array(groups, dtype=np.int64).reshape(-1, 3)
 
 
 #: smoothing of the group-L1 penalty near zero (normalised units)
@@ -157,6 +159,19 @@ MAX_SWEEP = np.pi
 FOLD_WEIGHT = 10.0
 
 
+def _rotations(order: Sequence[str], params: np.ndarray) -> list[np.ndarray]:
+    """Every rotation matrix of one evaluation, from one call: per stage (B, 3, 3) the
+    affine's Q and U, a twist's or bend's frame."""
+    vecs, i = [], 0
+    for kind in order:
+        vecs.append(params[:, i + 3 : i + 6])
+        if kind == "affine":
+            vecs.append(params[:, i + 6 : i + 9])
+        i += NPARAM[kind]
+    mats = rodrigues(np.stack(vecs, axis=1))  # (B, r, 3, 3)
+    return [mats[:, j] for j in range(len(vecs))]
+
+
 def limits(
     order: Sequence[str], params: np.ndarray, x: np.ndarray, k: int
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -164,12 +179,18 @@ def limits(
     after all stages at t = 1, and (B, f) residuals that grow when a bend or a twist
     leaves its limits over the shape (:data:`BEND_LIMIT`, :data:`MAX_SWEEP`)."""
     cur = np.broadcast_to(x, (len(params), *x.shape))
+    rots = iter(_rotations(order, params))
     limits = []
     for kind, p in zip(order, split_params(order, params), strict=True):
         if kind == "affine":
-            cur = affine_apply(p, cur, k)[0]
+            q, u = next(rots), next(rots)
+            stretch = (u * np.exp(p[:, 9:12])[:, None, :]) @ u.transpose(0, 2, 1)
+            centre = cur[:, :k].mean(axis=1)
+            xc = cur - centre[:, None, :]
+            cur = xc @ (q @ stretch).transpose(0, 2, 1) + (centre + p[:, :3])[:, None, :]
             continue
-        loc, m = _local(p, cur)
+        m = next(rots)
+        loc = (cur - p[:, None, :3]) @ m
         rate = p[:, 6:7]
         span = loc[..., 1].max(axis=1, keepdims=True) - loc[..., 1].min(axis=1, keepdims=True)
         limits.append(FOLD_WEIGHT * np.maximum(np.abs(rate) * span - MAX_SWEEP, 0.0))
@@ -228,22 +249,21 @@ class Problem:
         A (smoothed) group-L1 penalty: among exact fits it prefers the one with
         fewer and smaller deformations, not a spread of small ones.
         """
-        out = np.empty(len(self.groups))
-        for j, (idx, w) in enumerate(self.groups):
-            norm = np.sqrt(np.sum((w * p[idx]) ** 2) + _DELTA**2)
-            out[j] = self.penalty * np.sqrt(2.0 * (norm - _DELTA))
-        return out
+        g = np.append(p, 0.0)[self.groups]
+        norm = np.sqrt(np.sum(g * g, axis=1) + _DELTA**2)
+        return self.penalty * np.sqrt(2.0 * (norm - _DELTA))
 
     def _penalty_jac(self, p: np.ndarray) -> np.ndarray:
-        jp = np.zeros((len(self.groups), self.n))
-        for j, (idx, w) in enumerate(self.groups):
-            g = w * p[idx]
-            norm = np.sqrt(np.sum(g * g) + _DELTA**2)
-            f = 2.0 * (norm - _DELTA)
-            if f <= 0.0:
-                continue
-            jp[j, idx] = self.penalty * w * g / (np.sqrt(f) * norm)
-        return jp
+        g = np.append(p, 0.0)[self.groups]
+        norm = np.sqrt(np.sum(g * g, axis=1) + _DELTA**2)
+        f = 2.0 * (norm - _DELTA)
+        on = f > 0.0
+        jp = np.zeros((len(self.groups), self.n + 1))
+        rows = np.flatnonzero(on)
+        jp[rows[:, None], self.groups[on]] = (self.penalty * g[on]) / (np.sqrt(f[on]) * norm[on])[
+            :, None
+        ]
+        return jp[:, : self.n]
 
     def jac(self, p: np.ndarray) -> np.ndarray:
         h = 1e-7 * np.maximum(1.0, np.abs(p))
