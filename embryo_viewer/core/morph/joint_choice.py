@@ -5,7 +5,7 @@ mean of their partitions' paths."""
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -18,9 +18,9 @@ from embryo_viewer.core.evaluate.criterion import (
     edge_rates,
     monotone_mask,
 )
+from embryo_viewer.core.evaluate.quality import path_triangles
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.candidates import (
-    SAMPLE_STEPS,
     Choice,
     Scored,
     candidates_of,
@@ -38,7 +38,87 @@ from embryo_viewer.core.warp.fit import (
     FitResult,
 )
 
-__all__ = ["SHORTLIST", "choose_trajectories"]
+__all__ = ["SHORTLIST", "Junctions", "choose_trajectories", "settle"]
+
+
+@dataclass(frozen=True)
+class Junctions:
+    """What the pieces' choices are settled on: the followed vertices (junction
+    vertices and the corners of the triangles at the junctions), each piece's
+    ``slots`` among them (j_i,) (in the order of its candidates' paths), ``count``
+    (v,) the pieces each is in, the sampled junction ``edges`` (e, 2) and the
+    junction ``faces`` (f, 3) in slot indices, ``scale`` the junction edges per
+    sampled one and ``interior`` (p,) each piece's interior edges."""
+
+    slots: list[np.ndarray]
+    count: np.ndarray
+    edges: np.ndarray
+    faces: np.ndarray
+    scale: float
+    interior: list[int]
+
+    def mean_paths(self, paths: Sequence[np.ndarray]) -> np.ndarray:
+        """(S + 1, v, 3) the followed vertices' paths from each piece's (S + 1, j_i, 3),
+        a junction vertex's the mean of its pieces'."""
+        acc = np.zeros((len(paths[0]), len(self.count), 3))
+        for slots, path in zip(self.slots, paths, strict=True):
+            acc[:, slots] += path
+        acc /= self.count[None, :, None]
+        return acc
+
+    def monotone(self, paths: Sequence[np.ndarray], ratios: Sequence[float]) -> float:
+        """The monotone edges of the whole morph: each piece's interior ones (its ratio
+        times its interior edges) and the junction ones on the mean paths."""
+        acc = self.mean_paths(paths)
+        e = self.edges
+        lengths = np.linalg.norm(acc[:, e[:, 0]] - acc[:, e[:, 1]], axis=2)
+        mono = monotone_mask(edge_rates(lengths))
+        inner = sum(r * n for r, n in zip(ratios, self.interior, strict=True))
+        return inner + self.scale * float(np.count_nonzero(mono))
+
+    def flips(self, paths: Sequence[np.ndarray]) -> int:
+        """The most triangles at the junctions turned over at a step of the mean paths."""
+        if not len(self.faces):
+            return 0
+        acc = self.mean_paths(paths)
+        steps = len(acc) - 1
+        return path_triangles(lambda t: acc[round(t * steps)], self.faces, steps, quality=False)[0]
+
+
+def settle(
+    options: Sequence[Sequence[Scored]], paths: Sequence[Sequence[np.ndarray]], junctions: Junctions
+) -> list[int]:
+    """Which of its ``options`` each piece takes (their ``paths`` of the piece's followed
+    vertices): from each piece's first, one piece at a time takes the option that keeps
+    the most edges monotone in all, but never one that turns more triangles over at
+    the junctions (where the pieces' paths are averaged, which no piece's own check
+    sees) than the assignment it replaces; an assignment that turns some over gives
+    way to one that turns fewer."""
+
+    def judged(assign: list[int]) -> tuple[float, list[np.ndarray]]:
+        chosen = [p[a] for p, a in zip(paths, assign, strict=True)]
+        ratios = [c[a].ratio for c, a in zip(options, assign, strict=True)]
+        return junctions.monotone(chosen, ratios), chosen
+
+    assign = [0] * len(options)
+    best, chosen = judged(assign)
+    worst = junctions.flips(chosen)
+    for _ in range(2):
+        changed = False
+        for i, cands in enumerate(options):
+            for j in range(len(cands)):
+                if j == assign[i]:
+                    continue
+                trial = assign.copy()
+                trial[i] = j
+                value, chosen = judged(trial)
+                if value > best + 0.5 or worst:
+                    turned = junctions.flips(chosen)
+                    if turned < worst or (turned == worst and value > best + 0.5):
+                        best, worst, assign, changed = value, turned, trial, True
+        if not changed:
+            break
+    return assign
 
 
 def _shortlist_job(
@@ -99,14 +179,18 @@ def choose_trajectories(
     # the junction edges, and the paths of their vertices under each shortlisted
     # candidate (walked in the jobs)
     junction = sample_edges(source.edges[shared[source.edges].any(axis=1)])
-    jv, jlocal = np.unique(junction, return_inverse=True)
-    jlocal = jlocal.reshape(-1, 2)
+    # and the triangles at the junctions (a corner on one): they follow the mean
+    # paths too, which no piece's own flip check sees
+    ring = source.F[shared[source.F].any(axis=1)]
+    jv, inverse = np.unique(np.concatenate([junction.ravel(), ring.ravel()]), return_inverse=True)
+    jlocal = inverse[: junction.size].reshape(-1, 2)
+    jfaces = inverse[junction.size :].reshape(-1, 3)
     slot = np.full(source.n_vertices, -1, dtype=np.int64)
     slot[jv] = np.arange(len(jv))
-    where: list[tuple[np.ndarray, np.ndarray]] = []
+    slots: list[np.ndarray] = []
     for p, job in zip(pieces, jobs, strict=True):
         mine = np.flatnonzero(slot[p.verts] >= 0)
-        where.append((mine, slot[p.verts[mine]]))
+        slots.append(slot[p.verts[mine]])
         job.append(mine)
         job.append(p.correspondence.turned if p.correspondence is not None else None)
     # the largest pieces first, so that the last job to finish is a small one
@@ -120,35 +204,11 @@ def choose_trajectories(
         assert all(c.path is not None for c in cands)  # walked with their junction vertices
         options.append(cands)
         paths.append([c.path for c in cands])
-    jcount = np.maximum(np.bincount(np.concatenate([w[1] for w in where]), minlength=len(jv)), 1)
+    count = np.maximum(np.bincount(np.concatenate(slots), minlength=len(jv)), 1)
     n_junction = int(np.count_nonzero(shared[source.edges].any(axis=1)))
-    jscale = n_junction / max(len(junction), 1)
-
-    def total(assign: list[int]) -> float:
-        acc = np.zeros((SAMPLE_STEPS + 1, len(jv), 3))
-        for (_, slots), path, a in zip(where, paths, assign, strict=True):
-            acc[:, slots] += path[a]
-        acc /= jcount[None, :, None]
-        lengths = np.linalg.norm(acc[:, jlocal[:, 0]] - acc[:, jlocal[:, 1]], axis=2)
-        mono = monotone_mask(edge_rates(lengths))
-        inner = sum(c[a].ratio * n for c, a, n in zip(options, assign, subs, strict=True))
-        return inner + jscale * float(np.count_nonzero(mono))
-
-    assign = [0] * len(pieces)
-    best = total(assign)
-    for _ in range(2):
-        changed = False
-        for i, cands in enumerate(options):
-            for j in range(len(cands)):
-                if j == assign[i]:
-                    continue
-                trial = assign.copy()
-                trial[i] = j
-                value = total(trial)
-                if value > best + 0.5:
-                    best, assign, changed = value, trial, True
-        if not changed:
-            break
+    scale = n_junction / max(len(junction), 1)
+    junctions = Junctions(slots, count, jlocal, jfaces, scale, subs)
+    assign = settle(options, paths, junctions)
     out = []
     for p, (scored, listed), cands, a, faces in zip(
         pieces, results, options, assign, piece_faces, strict=True
