@@ -116,3 +116,42 @@ def test_arap_is_a_method_of_build_morphs() -> None:
     morphs = build_morphs(BODY, Mesh(H, BODY.F), lm, ROT.apply(lm, 1.0), methods=("arap",))
     assert set(morphs) == {"arap"}
     assert _ratio(morphs["arap"].evaluate) == 1.0
+
+
+def _turned_over() -> tuple[np.ndarray, np.ndarray, np.ndarray, Trajectory]:
+    """A flat strip turned upside down (half a turn about x): the linear morph's
+    straight lines take every triangle through zero area and over; the rotation keeps
+    them all."""
+    x, y = np.meshgrid(np.arange(4.0), np.arange(2.0))
+    V = np.c_[x.ravel(), y.ravel(), np.zeros(8)]
+    F = np.array([[0, 1, 5], [0, 5, 4], [1, 2, 6], [1, 6, 5], [2, 3, 7], [2, 7, 6]])
+    turn = Composite((PolarAffine(np.zeros(3), np.zeros(3), [np.pi, 0.0, 0.0], np.eye(3)),))
+    return V, turn.apply(V, 1.0), F, Trajectory(turn, "additive", "affine")
+
+
+@pytest.mark.parametrize(("count", "taken"), [(985, "affine"), (970, "linear")])
+def test_a_path_that_keeps_its_triangles_may_be_a_little_less_monotone_than_linear(
+    count: int, taken: str
+) -> None:
+    """Where the linear morph turns triangles over that the trajectory H was mended for
+    keeps, a fitted candidate up to FLIP_SLACK (0.02) less monotone on the sample is
+    taken; further below, the linear morph stays."""
+    from embryo_viewer.core.morph.candidates import Scored
+    from embryo_viewer.core.morph.choice import FLIP_SLACK, _flips, shortlist
+
+    V, H, F, turn = _turned_over()
+    assert _flips(LINEAR, V, H, F)[0] == len(F)
+    assert _flips(turn, V, H, F)[0] == 0
+    ranked = [Scored(LINEAR, 0.0, 0.0, 1000, 1000), Scored(turn, 0.0, 1.0, count, 1000)]
+    assert (1000 - count) / 1000 <= FLIP_SLACK or taken == "linear"
+    assert shortlist(V, H, ranked, F, turn)[0].trajectory.label == taken
+
+
+def test_the_linear_morph_stays_when_it_turns_nothing_over() -> None:
+    from embryo_viewer.core.morph.candidates import Scored
+    from embryo_viewer.core.morph.choice import shortlist
+
+    V, _, F, turn = _turned_over()
+    H = V + np.array([0.5, 0.0, 0.0])  # a slide: nothing turns over on either path
+    ranked = [Scored(LINEAR, 0.0, 0.0, 1000, 1000), Scored(turn, 0.0, 1.0, 990, 1000)]
+    assert shortlist(V, H, ranked, F, turn)[0].trajectory.label == "linear"

@@ -9,7 +9,9 @@ the paper's additive form to the body form and both to the ARAP form, then the l
 deformation. Only candidates at least as monotone as the linear morph on the sample
 may be taken, and of those the first that turns no more triangles over on the way
 than the trajectory H was mended for (or, when none does, than the linear morph): the
-chosen W(t) is never less monotone on the sample than the linear morph.
+chosen W(t) is never less monotone on the sample than the linear morph, but where the
+linear morph itself turns more triangles over than H was mended for: then a fitted
+candidate at most :data:`FLIP_SLACK` less monotone that keeps them is taken instead.
 """
 
 from __future__ import annotations
@@ -42,6 +44,7 @@ from embryo_viewer.core.warp.fit import FitResult
 
 __all__ = [
     "FLIP_CHECKS",
+    "FLIP_SLACK",
     "FLIP_STEPS",
     "choose_trajectory",
     "explain",
@@ -57,6 +60,12 @@ FLIP_STEPS = 100
 
 #: at most this many candidates are checked for flips (each a walk over the piece)
 FLIP_CHECKS = 3
+
+
+#: when the linear morph turns more triangles over than the trajectory H was mended
+#: for, a candidate that turns no more over may be up to this much less monotone than
+#: the linear morph on the sample (about two standard errors of a ratio on 2,000 edges)
+FLIP_SLACK = 0.02
 
 
 class _Recorder:
@@ -126,8 +135,10 @@ def shortlist(
     Only candidates at least as monotone as the linear morph are considered. Of
     those, the first ``keep`` that turn no more triangles ``faces`` (f, 3) over on
     the way than ``reference`` (the trajectory H was mended for) may be taken;
-    when none does, the first that turns no more over than the linear morph or the
-    reference (the linear morph is always one). With ``follow`` (j,) the candidates
+    when none does and the linear morph turns more over than the reference, a fitted
+    candidate at most :data:`FLIP_SLACK` less monotone that turns no more over than
+    the reference; else the first that turns no more over than the linear morph or
+    the reference (the linear morph is always one). With ``follow`` (j,) the candidates
     that may be taken carry the path of those vertices (``Scored.path``).
     ``allowed``: the reference's count when known (the mending reports it), else it
     is walked. ``with_linear``: the linear morph is one of those that may be taken
@@ -168,6 +179,18 @@ def shortlist(
         return out + refused
     if linear is None:
         return [with_path(s, V, H, faces, follow) for s in fair[:1]]
+    # the linear morph turns more over than H was mended for: a candidate that keeps
+    # them is taken though a little less monotone (at most FLIP_SLACK on the sample)
+    linear_turns = any(r.trajectory is linear.trajectory for r in refused) or (
+        _flips(linear.trajectory, V, H, faces, limit=allowed)[0] > allowed
+    )
+    near = [
+        s for s in ranked if floor - FLIP_SLACK <= s.ratio < floor and s.trajectory.warp is not None
+    ]
+    for cand in near[:FLIP_CHECKS] if linear_turns else []:
+        flips, path = _flips(cand.trajectory, V, H, faces, follow, limit=allowed)
+        if flips <= allowed:
+            return [replace(cand, path=path), *refused]
     worst = max(allowed, _flips(linear.trajectory, V, H, faces)[0])
     for cand in fair[:FLIP_CHECKS]:
         if cand is linear:
