@@ -1,12 +1,16 @@
 """The synthetic embryo's anatomy as a function of the Carnegie stage.
 
-Synthetic, anatomically inspired geometry; not medical data. Moore & Persaud's
-stage descriptions are the reference for what appears when; the numbers only
-have to be plausible and consistent. Every schedule is monotone in the stage
-except the tail, which grows until stage 17 and then regresses (gone by 20).
+Synthetic, anatomically inspired geometry; not medical data. The staging criteria of
+O'Rahilly & Müller (Developmental Stages in Human Embryos) and Moore & Persaud's stage
+descriptions say what appears when; the numbers only have to be plausible and
+consistent. Every schedule is monotone in the stage except the tail, which grows
+until stage 17 and then regresses (gone by 20).
 
-Coordinates before normalisation ("raw units"): x lateral (left +x), y
-cranial, z ventral; the trunk is a C-shaped arc in the y-z plane.
+The body is one curve (:mod:`~embryo_viewer.models.spine`) from the forebrain over the
+crown (the midbrain at 13) down the back into the tail, with the brain's vesicles,
+the face, the pharyngeal arches, the heart, the liver, the umbilical cord and the
+limbs placed along it. Coordinates before normalisation ("raw units"): x lateral
+(left +x), y cranial, z ventral.
 """
 
 from __future__ import annotations
@@ -15,12 +19,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from embryo_viewer.models.sdf import Capsule, Ellipsoid, Primitive
+from embryo_viewer.models.limbs import LimbAxes, limb
+from embryo_viewer.models.sdf import Capsule, Ellipsoid, Primitive, Squashed
+from embryo_viewer.models.spine import Region, Spine
 
-__all__ = ["AGE_DAYS", "CRL_MM", "STAGES", "Skeleton", "build_skeleton"]
+__all__ = ["AGE_DAYS", "CRL_MM", "STAGES", "Skeleton", "build_skeleton", "sched"]
 
 STAGES = tuple(range(13, 24))
-#: approximate age (days after fertilisation) and crown-rump length (mm) per stage
+#: approximate age (days after fertilisation) and greatest length (mm) per stage, within
+#: the ranges O'Rahilly & Müller give
 AGE_DAYS = {
     13: 30.0,
     14: 33.0,
@@ -47,9 +54,20 @@ CRL_MM = {
     22: 26.0,
     23: 30.0,
 }
-
-TRUNK_LENGTH = 2.0
-U_UPPER, U_LOWER = 0.22, 0.80
+#: the published range of the greatest length per stage, mm (O'Rahilly & Müller)
+GL_RANGE_MM = {
+    13: (4.0, 6.0),
+    14: (5.0, 7.0),
+    15: (7.0, 9.0),
+    16: (8.0, 11.0),
+    17: (10.0, 13.0),
+    18: (13.0, 17.0),
+    19: (16.0, 18.0),
+    20: (18.0, 22.0),
+    21: (22.0, 24.0),
+    22: (23.0, 28.0),
+    23: (27.0, 31.0),
+}
 
 
 def sched(stage: float, anchors: dict[float, float]) -> float:
@@ -58,73 +76,83 @@ def sched(stage: float, anchors: dict[float, float]) -> float:
     return float(np.interp(stage, keys, [anchors[k] for k in keys]))
 
 
-# --- the schedules (raw units; about 1 raw unit between the limb roots) ----------------
-TRUNK_ANGLE = {13: 215.0, 16: 190.0, 18: 165.0, 20: 135.0, 23: 100.0}  # degrees of the C
-TRUNK_RADIUS = {13: 0.22, 18: 0.28, 23: 0.34}
-HEAD_RADIUS = {13: 0.40, 18: 0.50, 23: 0.58}
-HEAD_FLEXION = {13: 75.0, 18: 55.0, 23: 30.0}  # degrees towards ventral
-EYE_RADIUS = {13: 0.06, 18: 0.09, 23: 0.11}
-ARCH_RADIUS = {13: 0.05, 15: 0.045, 17: 0.025, 18: 0.0}  # pharyngeal arches, fade by 18
-HEART = {13: 1.0, 17: 0.8, 23: 0.55}  # heart/liver prominence, relative
-# limbs (upper; the lower limb follows one stage behind)
-ARM = {
-    12: 0.05,
-    13: 0.10,
-    14: 0.15,
-    15: 0.20,
-    16: 0.27,
-    17: 0.34,
-    18: 0.42,
-    19: 0.48,
-    20: 0.54,
-    21: 0.60,
-    22: 0.66,
-    23: 0.72,
-}  # shoulder to wrist
-HAND = {
-    12: 0.03,
-    13: 0.04,
-    14: 0.06,
-    15: 0.09,
-    16: 0.12,
-    17: 0.15,
-    18: 0.18,
-    19: 0.21,
-    20: 0.23,
-    21: 0.25,
-    22: 0.27,
-    23: 0.29,
-}  # wrist to fingertip
-LIMB_RADIUS = {12: 0.05, 13: 0.075, 16: 0.095, 18: 0.105, 23: 0.12}
-HAND_WIDTH = {12: 0.05, 13: 0.065, 16: 0.11, 18: 0.13, 23: 0.15}  # half width of the plate
-ELBOW = {17: 0.0, 18: 35.0, 20: 55.0, 23: 85.0}  # flexion, degrees
-LIMB_VENTRAL = {13: 10.0, 18: 20.0, 23: 30.0}  # tilt of the upper segment towards ventral
-LIMB_CAUDAL = {13: 15.0, 23: 30.0}
-PALM = {19: 0.5, 21: 0.42, 23: 0.30}  # palm length / hand length: the web regresses
-TAIL = {13: 0.30, 14: 0.36, 15: 0.41, 16: 0.45, 17: 0.48, 18: 0.36, 19: 0.20, 20: 0.0}
-FINGER_RADIUS = 0.021
-DIGIT_SPREAD = (-36.0, -14.0, 0.0, 13.0, 26.0)  # thumb first
-DIGIT_OFFSET = (-0.9, -0.45, 0.0, 0.45, 0.9)
-
-
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.linalg.norm(v)
-
-
-@dataclass
-class LimbAxes:
-    """Key points of one limb (raw units)."""
-
-    root: np.ndarray
-    shoulder: np.ndarray
-    elbow: np.ndarray | None
-    wrist: np.ndarray
-    tips: list[np.ndarray]  # fingertips (5) or the hand tip (1)
-    palm: np.ndarray
-    dorsal: np.ndarray  # unit vector to the dorsal side of the limb
-    directions: dict[str, np.ndarray] = field(default_factory=dict)
-    radius: float = 0.1
-    cut: float = 0.0  # the limb partition starts this far from the root along "upper"
+# --- the body axis, region by region: length, turn (degrees), radius at start and end
+REGIONS: dict[str, dict[str, dict[float, float]]] = {
+    "forebrain": {
+        "length": {13: 0.32, 18: 0.30, 23: 0.25},
+        "turn": {13: 70.0, 18: 65.0, 23: 60.0},
+        "r0": {13: 0.21, 18: 0.28, 23: 0.36},
+        "r1": {13: 0.26, 18: 0.33, 23: 0.42},
+    },
+    "midbrain": {
+        "length": {13: 0.42, 18: 0.36, 23: 0.30},
+        "turn": {13: 95.0, 18: 80.0, 23: 70.0},
+        "r0": {13: 0.27, 18: 0.34, 23: 0.43},
+        "r1": {13: 0.27, 18: 0.33, 23: 0.41},
+    },
+    "hindbrain": {
+        "length": {13: 0.42, 18: 0.36, 23: 0.30},
+        "turn": {13: 25.0, 18: 25.0, 23: 25.0},
+        "r0": {13: 0.25, 18: 0.30, 23: 0.36},
+        "r1": {13: 0.21, 18: 0.24, 23: 0.27},
+    },
+    "neck": {
+        "length": {13: 0.25, 18: 0.27, 23: 0.28},
+        "turn": {13: 40.0, 18: 28.0, 23: 15.0},
+        "r0": {13: 0.20, 18: 0.21, 23: 0.22},
+        "r1": {13: 0.21, 18: 0.23, 23: 0.26},
+    },
+    "thorax": {
+        "length": {13: 0.55, 18: 0.62, 23: 0.70},
+        "turn": {13: 40.0, 18: 28.0, 23: 15.0},
+        "r0": {13: 0.22, 18: 0.25, 23: 0.29},
+        "r1": {13: 0.23, 18: 0.27, 23: 0.32},
+    },
+    "abdomen": {
+        "length": {13: 0.50, 18: 0.60, 23: 0.66},
+        "turn": {13: 40.0, 18: 32.0, 23: 25.0},
+        "r0": {13: 0.23, 18: 0.27, 23: 0.32},
+        "r1": {13: 0.20, 18: 0.25, 23: 0.30},
+    },
+    "sacrum": {
+        "length": {13: 0.34, 18: 0.34, 23: 0.34},
+        "turn": {13: 55.0, 18: 55.0, 23: 55.0},
+        "r0": {13: 0.19, 18: 0.23, 23: 0.28},
+        "r1": {13: 0.12, 18: 0.15, 23: 0.18},
+    },
+}
+#: the tail's length (raw units): grows until 17, regresses, gone by 20; it curls
+#: ventrally through TAIL_TURN degrees per unit of length
+TAIL = {13: 0.40, 14: 0.44, 15: 0.48, 16: 0.52, 17: 0.60, 18: 0.40, 19: 0.20, 20: 0.0}
+TAIL_TURN = 150.0
+#: the body's tilt beyond crown-over-rump, degrees (towards ventral)
+START = {13: 0.0, 18: 0.0, 23: 0.0}
+#: the body's width over its depth (compressed sideways), head and trunk
+HEAD_WIDTH = {13: 0.80, 23: 0.88}
+TRUNK_WIDTH = {13: 0.72, 23: 0.80}
+HEAD_REGIONS = ("forebrain", "midbrain", "hindbrain")
+TRUNK_REGIONS = ("neck", "thorax", "abdomen", "sacrum")
+#: the heart's semi-axes (lateral, cranio-caudal, ventral) as a share of the thorax's
+#: radius: largest 13-16, smaller relative to the body after
+HEART = {13: (1.1, 1.2, 1.2), 16: (1.05, 1.15, 1.1), 18: (0.9, 1.0, 0.8), 23: (0.6, 0.7, 0.45)}
+#: where along the thorax the heart lies (it descends as the neck forms)
+HEART_AT = {13: 0.35, 17: 0.3, 18: 0.2, 23: 0.4}
+#: how far its centre lies ventral of the body axis, in body radii, and how smoothly
+#: it joins the body (a groove round it while it is large)
+HEART_OFFSET = {13: 1.66, 17: 1.5, 18: 1.38, 23: 1.17}
+HEART_BLEND = {13: 0.05, 17: 0.05, 18: 0.12}
+LIVER_BLEND = {15: 0.07, 17: 0.07, 18: 0.12}
+#: the liver's (from 15)
+LIVER = {14: (0.0, 0.0, 0.0), 15: (0.65, 0.7, 0.45), 18: (0.78, 0.95, 0.6), 23: (0.8, 1.0, 0.65)}
+#: the umbilical cord's radius and length (raw units); the herniation's size (from 17)
+CORD_RADIUS = {13: 0.075, 23: 0.11}
+CORD_LENGTH = {13: 0.16, 23: 0.2}
+HERNIA = {16: 0.0, 17: 0.05, 19: 0.10, 23: 0.13}
+#: the pharyngeal arches: how far they stand out (raw units), gone into the face by 18
+ARCH = {13: 0.045, 15: 0.04, 17: 0.02, 18: 0.0}
+#: the eye: the optic bulge (13-15), then the eye flush with a pigmented ring
+EYE_RADIUS = {13: 0.07, 18: 0.09, 23: 0.10}
+EYE_RAISE = {13: 0.35, 16: 0.25, 23: 0.15}  # of its radius, above the head's surface
 
 
 @dataclass
@@ -134,267 +162,264 @@ class Skeleton:
     stage: float
     primitives: list[Primitive]
     limbs: dict[str, LimbAxes]
+    spine: Spine
     tail_root: np.ndarray | None
     tail_tip: np.ndarray | None
-    arc_centre: np.ndarray
-    arc_radius: float
-    arc_range: tuple[float, float]  # phi at neck and rump (radians)
     tail_base: np.ndarray | None = None  # where the tail partition starts
     tail_dir: np.ndarray | None = None
-    #: the head: "centre", "dir" (crown-ward), "face" (ventral), "radius" (as a 1-array)
+    #: the head: "centre", "dir" (crown-ward), "face" (ventral), "radius" (as a 1-array),
+    #: and the points its landmarks are snapped from: "crown", "front", "occiput"
     head: dict[str, np.ndarray] = field(default_factory=dict)
-
-    def centreline(self, phi: np.ndarray) -> np.ndarray:
-        """Trunk centreline points (m, 3) at angles ``phi`` (m,)."""
-        return self.arc_centre + self.arc_radius * np.column_stack(
-            [np.zeros_like(phi), np.cos(phi), -np.sin(phi)]
-        )
+    #: named points of the body (raw units): the heart's and the liver's centres, ...
+    marks: dict[str, np.ndarray] = field(default_factory=dict)
 
 
-class _Arc:
-    def __init__(self, stage: float) -> None:
-        self.theta = np.radians(sched(stage, TRUNK_ANGLE))
-        self.R = TRUNK_LENGTH / self.theta
-        self.phi_a = np.pi / 2 - self.theta / 2
-        self.phi_b = np.pi / 2 + self.theta / 2
-
-    def phi(self, u: float) -> float:
-        return self.phi_a + u * self.theta
-
-    def point(self, phi: float, radius: float | None = None) -> np.ndarray:
-        r = self.R if radius is None else radius
-        return r * np.array([0.0, np.cos(phi), -np.sin(phi)])
-
-    def tangent(self, phi: float) -> np.ndarray:
-        """Unit tangent towards caudal (increasing phi)."""
-        return np.array([0.0, -np.sin(phi), -np.cos(phi)])
-
-    def inward(self, phi: float) -> np.ndarray:
-        """Unit normal towards the centre of the C: ventral."""
-        return -self.point(phi) / self.R
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v)
 
 
-def _trunk_radius(stage: float, u: float) -> float:
-    return sched(stage, TRUNK_RADIUS) * (0.78 + 0.42 * np.sin(np.pi * np.clip(u, 0.0, 1.0)))
-
-
-def _limb(
-    stage: float,
-    arc: _Arc,
-    u: float,
-    side: float,
-    label: str,
-    upper: bool,
-    trunk: list[Primitive],
-) -> tuple[list[Primitive], LimbAxes]:
-    s = stage if upper else stage - 1.0
-    phi = arc.phi(u)
-    c = arc.point(phi)
-    rt = _trunk_radius(stage, u)
-    x = np.array([side, 0.0, 0.0])
-    n_in = arc.inward(phi)
-    tan = arc.tangent(phi)
-    ventral = np.radians(sched(stage, LIMB_VENTRAL))
-    caudal = np.radians(sched(stage, LIMB_CAUDAL))
-    d = _unit(np.cos(ventral) * x + np.sin(ventral) * n_in + np.tan(caudal) * tan)
-    root = c + x * (0.85 * rt)
-    arm = sched(s, ARM)
-    hand = sched(s, HAND)
-    r0 = sched(s, LIMB_RADIUS)
-    width = sched(s, HAND_WIDTH)
-    # the plane in which the elbow flexes: the limb direction and ventral
-    b = n_in - (n_in @ d) * d
-    b = _unit(_unit(b) + 0.55 * x - (0.55 * x @ d) * d)  # ventral, kept lateral
-    prims: list[Primitive] = []
-    flex = np.radians(sched(s, ELBOW))
-    if s >= 18:
-        elbow = root + d * (0.5 * arm)
-        d2 = _unit(np.cos(flex) * d + np.sin(flex) * b)
-        wrist = elbow + d2 * (0.5 * arm)
-        prims.append(Capsule(label, 0.06, tuple(root), tuple(elbow), r0, 0.85 * r0))
-        prims.append(Capsule(label, 0.05, tuple(elbow), tuple(wrist), 0.85 * r0, 0.7 * r0))
-    else:
-        elbow = None
-        d2 = d
-        wrist = root + d * arm
-        prims.append(Capsule(label, 0.06, tuple(root), tuple(wrist), r0, 0.8 * r0))
-    hand_dir = d2
-    w_dir = _unit(np.cross(hand_dir, b))
-    thick_dir = np.cross(w_dir, hand_dir)
-    tips: list[np.ndarray] = []
-    # the hand: a rounded bud that flattens into a plate, then digital rays, then fingers
-    palm_frac = sched(s, PALM) if s >= 19 else 0.5
-    plen = palm_frac * hand
-    palm = wrist + hand_dir * plen
-    thickness = float(np.interp(s, [13.0, 16.0], [0.8 * width, max(0.6 * r0, 0.04)]))
-    prims.append(
-        Ellipsoid(
-            label,
-            0.05,
-            tuple(palm),
-            (plen + 0.02, width, thickness),
-            (tuple(hand_dir), tuple(w_dir), tuple(thick_dir)),
-        )
-    )
-    if s >= 17.5:
-        for spread, off in zip(DIGIT_SPREAD, DIGIT_OFFSET, strict=True):
-            a = np.radians(spread if s >= 21 else 0.45 * spread)
-            ddir = _unit(np.cos(a) * hand_dir + np.sin(a) * w_dir)
-            base = palm + w_dir * (off * 0.65 * width)
-            length = max(hand - plen - FINGER_RADIUS, 0.02) + 0.4 * plen
-            if spread == DIGIT_SPREAD[0]:
-                length *= 0.8  # the thumb is shorter
-            rr = FINGER_RADIUS if s >= 21 else min(FINGER_RADIUS, 0.9 * thickness)
-            tip = base + ddir * length
-            prims.append(
-                Capsule(label, 0.012 if s >= 21 else 0.03, tuple(base), tuple(tip), rr, rr)
+def _spine(stage: float) -> Spine:
+    regions = []
+    for name, s in REGIONS.items():
+        regions.append(
+            Region(
+                name,
+                sched(stage, s["length"]),
+                sched(stage, s["turn"]),
+                sched(stage, s["r0"]),
+                sched(stage, s["r1"]),
             )
-            tips.append(tip + ddir * rr)
-    else:
-        tips.append(palm + hand_dir * (plen + 0.02))
-    dorsal = _unit(-n_in + (n_in @ d) * d) if abs(n_in @ d) < 0.999 else thick_dir
-    # the limb partition starts a little beyond where the axis leaves the trunk
-    ts = np.linspace(0.0, arm + hand, 200)
-    inside = np.min([p.distance(root + ts[:, None] * d) for p in trunk], axis=0) < 0.0
-    exit_at = float(ts[np.argmin(inside)]) if not inside.all() else arm
-    cut = min(exit_at + 0.3 * r0, 0.5 * (exit_at + arm + hand))
-    shoulder = root + d * (cut + 0.1 * max(arm - cut, 0.0))
-    axes = LimbAxes(
-        root,
-        shoulder,
-        elbow,
-        wrist,
-        tips,
-        palm,
-        dorsal,
-        {
-            "upper": d,
-            "fore": d2,
-            "hand": hand_dir,
-            "width": w_dir,
-            "flex": b,
-            "hinge": _unit(np.cross(d, b)),
-            "flex_angle": np.array([flex if s >= 18 else 0.0]),
-        },
-        r0,
-        cut,
+        )
+    tail = sched(stage, TAIL)
+    if tail > 0.02:
+        r_end = regions[-1].r1
+        regions.append(Region("tail", tail, TAIL_TURN * tail, r_end, 0.025))
+    # the crown above the rump and the body's ventral side towards +z: the curve turned
+    # about x so that their line is vertical, seen from the side where it opens to +z
+    first = Spine(regions, 0.0, mirror=True)
+    v = _rump(first) - _crown(first)
+    tilt = np.degrees(np.arctan2(v[2], -v[1]))
+    turned = [Spine(regions, a, mirror=True) for a in (tilt, -tilt)]
+    best = min(turned, key=lambda sp: abs((_rump(sp) - _crown(sp))[2]))
+    return Spine(regions, (tilt if best is turned[0] else -tilt) + sched(stage, START), mirror=True)
+
+
+def _crown(spine: Spine) -> np.ndarray:
+    """The top of the head: the dorsal side of the midbrain (3,)."""
+    p, _, n, r = spine.at(spine.where("midbrain", 0.45))
+    return p - n * r
+
+
+def _rump(spine: Spine) -> np.ndarray:
+    """The caudal end of the body: the dorsal side of the sacrum's end (3,)."""
+    p, _, n, r = spine.at(spine.where("sacrum", 0.6))
+    return p - n * r
+
+
+def _body(stage: float, spine: Spine) -> list[Primitive]:
+    """The body along the axis: capsules about 0.06 long, squashed sideways."""
+    out: list[Primitive] = []
+    head_w, trunk_w = sched(stage, HEAD_WIDTH), sched(stage, TRUNK_WIDTH)
+    for region in spine.regions:
+        a, b = spine.bounds[region.name]
+        n = max(int(np.ceil((b - a) / 0.06)), 1)
+        label = "head" if region.name in HEAD_REGIONS else region.name
+        if region.name in TRUNK_REGIONS:
+            label = "trunk"
+        width = head_w if region.name in HEAD_REGIONS else trunk_w
+        if region.name == "tail":
+            width = 1.0
+        for k in range(n):
+            s0, s1 = a + (b - a) * k / n, a + (b - a) * (k + 1) / n
+            p0, _, _, r0 = spine.at(s0)
+            p1, _, _, r1 = spine.at(s1)
+            cap = Capsule(label, 0.04, tuple(p0), tuple(p1), r0, r1)
+            out.append(cap if width == 1.0 else Squashed(label, 0.04, cap, width))
+    return out
+
+
+def _brain(stage: float, spine: Spine) -> tuple[list[Primitive], dict[str, np.ndarray]]:
+    """The brain's outline (forebrain, midbrain and hindbrain vesicles bulging the head,
+    the isthmus a groove between the last two), the face, the eyes and the arches."""
+    out: list[Primitive] = []
+    head_w = sched(stage, HEAD_WIDTH)
+    x = np.array([1.0, 0.0, 0.0])
+    for name, frac, grow in (
+        ("forebrain", 0.62, 1.06),
+        ("midbrain", 0.45, 1.07),
+        ("hindbrain", 0.3, 1.02),
+    ):
+        p, t, n, r = spine.at(spine.where(name, frac))
+        centre = p - n * (0.05 * r)
+        out.append(
+            Ellipsoid(
+                "head",
+                0.06,
+                tuple(centre),
+                (head_w * grow * r, 1.05 * r, grow * r),
+                (tuple(x), tuple(t), tuple(n)),
+            )
+        )
+    # the face: the frontonasal prominence at the forebrain's rostral end
+    p, t, n, r = spine.at(spine.where("forebrain", 0.12))
+    face = p + n * (0.45 * r) - t * (0.1 * r)
+    front = face + n * (0.55 * r + 0.05)  # the face's surface, for its landmark
+    out.append(
+        Ellipsoid(
+            "head",
+            0.06,
+            tuple(face),
+            (0.75 * head_w * r, 0.6 * r, 0.55 * r),
+            (tuple(x), tuple(t), tuple(n)),
+        )
     )
-    return prims, axes
+    # the eyes on the sides of the forebrain
+    p, t, n, r = spine.at(spine.where("forebrain", 0.45))
+    re = sched(stage, EYE_RADIUS)
+    raise_ = sched(stage, EYE_RAISE)
+    for side in (1.0, -1.0):
+        eye = p + x * side * (head_w * r + (raise_ - 1.0) * re) + n * (0.35 * r)
+        out.append(Ellipsoid("head", 0.03, tuple(eye), (re, re, re)))
+    # the pharyngeal region: the solid neck between the face, the hindbrain and the
+    # heart, on which the arches stand
+    p, t, n, r = spine.at(spine.where("hindbrain", 0.75))
+    floor = p + n * (0.9 * r)
+    centre = 0.5 * (floor + face)
+    span = float(np.linalg.norm(floor - face))
+    down = _unit(floor - face)
+    side = np.cross(down, x)
+    out.append(
+        Ellipsoid(
+            "head",
+            0.08,
+            tuple(centre),
+            (0.7 * head_w * r, 0.5 * span + 0.2 * r, 0.75 * r),
+            (tuple(x), tuple(down), tuple(_unit(side))),
+        )
+    )
+    # the pharyngeal arches: bars down the sides of the neck below the hindbrain,
+    # one behind the other (four at 13), standing out as ridges with grooves between
+    ra = sched(stage, ARCH)
+    if ra > 0.005:
+        for i in range(4):
+            p, t, n, r = spine.at(spine.where("hindbrain", 0.55 + 0.16 * i))
+            size = 1.0 - 0.18 * i
+            for side in (1.0, -1.0):
+                top = p + x * side * (0.8 * head_w * r) + n * (0.2 * r)
+                bottom = p + x * side * (0.45 * head_w * r) + n * (1.05 * r)
+                out.append(
+                    Capsule(
+                        "head", 0.015, tuple(top), tuple(bottom), ra * size + 0.02, ra * size + 0.03
+                    )
+                )
+    p, t, n, r = spine.at(spine.where("midbrain", 0.45))
+    centre = p
+    return out, {"crown": p - n * r, "face": face, "front": front, "centre": centre}
+
+
+def _ventral_organs(stage: float, spine: Spine) -> tuple[list[Primitive], dict[str, np.ndarray]]:
+    """The heart and liver prominences, the umbilical cord and its herniation."""
+    out: list[Primitive] = []
+    marks: dict[str, np.ndarray] = {}
+    x = np.array([1.0, 0.0, 0.0])
+    trunk_w = sched(stage, TRUNK_WIDTH)
+    keys = sorted(HEART)
+    heart = [float(np.interp(stage, keys, [HEART[k][i] for k in keys])) for i in range(3)]
+    p, t, n, r = spine.at(spine.where("thorax", sched(stage, HEART_AT)))
+    # in the hollow of the C under the face, standing out of the ventral body wall
+    c = p + n * (sched(stage, HEART_OFFSET) * r)
+    out.append(
+        Ellipsoid(
+            "trunk",
+            sched(stage, HEART_BLEND),
+            tuple(c),
+            tuple(v * r for v in heart),
+            (tuple(x), tuple(t), tuple(n)),
+        )
+    )
+    marks["heart"] = c
+    keys = sorted(LIVER)
+    liver = [float(np.interp(stage, keys, [LIVER[k][i] for k in keys])) for i in range(3)]
+    if liver[0] > 0:
+        p, t, n, r = spine.at(spine.where("thorax", 0.85))
+        c = p + n * (0.6 * r + 0.5 * liver[2] * r)
+        out.append(
+            Ellipsoid(
+                "trunk",
+                sched(stage, LIVER_BLEND),
+                tuple(c),
+                tuple(v * r for v in liver),
+                (tuple(x), tuple(t), tuple(n)),
+            )
+        )
+        marks["liver"] = c
+    p, t, n, r = spine.at(spine.where("abdomen", 0.6))
+    rc, lc = sched(stage, CORD_RADIUS), sched(stage, CORD_LENGTH)
+    d = _unit(n + 0.45 * t)
+    base = p + n * (0.6 * r)
+    tip = base + d * (0.4 * r + lc)
+    out.append(Capsule("trunk", 0.06, tuple(base), tuple(tip), 1.1 * rc, rc))
+    hernia = sched(stage, HERNIA)
+    if hernia > 0:
+        c = base + d * (0.4 * r + 0.5 * lc)
+        out.append(
+            Ellipsoid(
+                "trunk",
+                0.04,
+                tuple(c),
+                (hernia * 1.1, hernia, hernia * 1.2),
+                (tuple(x), tuple(t), tuple(d)),
+            )
+        )
+    marks["cord"] = tip
+    del trunk_w
+    return out, marks
 
 
 def build_skeleton(stage: float) -> Skeleton:
     """The primitives and key points of the synthetic embryo at ``stage`` (13-23)."""
     if not 13.0 <= stage <= 23.0:
         raise ValueError(f"stage must be within 13-23, got {stage}")
-    arc = _Arc(stage)
-    prims: list[Primitive] = []
-    # trunk: a chain of capsules along the C
-    n = 14
-    us = np.linspace(0.0, 1.0, n + 1)
-    for u0, u1 in zip(us[:-1], us[1:], strict=True):
-        prims.append(
-            Capsule(
-                "trunk",
-                0.05,
-                tuple(arc.point(arc.phi(u0))),
-                tuple(arc.point(arc.phi(u1))),
-                _trunk_radius(stage, u0),
-                _trunk_radius(stage, u1),
-            )
-        )
-    # heart and liver prominence
-    ph = arc.phi(0.36)
-    rt = _trunk_radius(stage, 0.36)
-    k = sched(stage, HEART)
-    prims.append(
-        Ellipsoid(
-            "trunk",
-            0.15,
-            tuple(arc.point(ph) + arc.inward(ph) * (0.55 * rt)),
-            (0.8 * rt, 0.75 * rt * k + 0.2 * rt, 0.65 * rt * k + 0.1 * rt),
-            ((1.0, 0.0, 0.0), tuple(arc.tangent(ph)), tuple(arc.inward(ph))),
-        )
-    )
-    # head, flexed ventrally over the heart
-    neck = arc.point(arc.phi_a)
-    t_n = -arc.tangent(arc.phi_a)
-    n_in = arc.inward(arc.phi_a)
-    beta = np.radians(sched(stage, HEAD_FLEXION))
-    hdir = _unit(np.cos(beta) * t_n + np.sin(beta) * n_in)
-    face = _unit(np.cross(np.array([1.0, 0.0, 0.0]), hdir))  # ventral side of the head
-    if face @ n_in < 0:
-        face = -face
-    rh = sched(stage, HEAD_RADIUS)
-    hc = neck + hdir * (0.8 * rh)
-    prims.append(
-        Ellipsoid(
-            "head",
-            0.12,
-            tuple(hc),
-            (0.88 * rh, rh, 0.9 * rh),
-            ((1.0, 0.0, 0.0), tuple(hdir), tuple(face)),
-        )
-    )
-    prims.append(
-        Ellipsoid(
-            "head",
-            0.1,
-            tuple(hc + face * (0.35 * rh) + hdir * (0.15 * rh)),
-            (0.62 * rh, 0.6 * rh, 0.55 * rh),
-            ((1.0, 0.0, 0.0), tuple(hdir), tuple(face)),
-        )
-    )
-    re = sched(stage, EYE_RADIUS)
-    for side in (1.0, -1.0):
-        eye = hc + np.array([side, 0.0, 0.0]) * (0.78 * rh) + face * (0.3 * rh) + hdir * (0.1 * rh)
-        prims.append(Ellipsoid("head", 0.04, tuple(eye), (re, re, re)))
-    ra = sched(stage, ARCH_RADIUS)
-    if ra > 0.012:  # pharyngeal arches: ridges across the ventral neck
-        for i in range(3):
-            centre = neck + t_n * (0.05 + 0.09 * i) + n_in * (0.8 * _trunk_radius(stage, 0.0))
-            half = np.array([0.14 + 0.02 * i, 0.0, 0.0])
-            prims.append(Capsule("head", 0.03, tuple(centre - half), tuple(centre + half), ra, ra))
-    limbs: dict[str, LimbAxes] = {}
+    spine = _spine(stage)
+    prims = _body(stage, spine)
+    brain, head_marks = _brain(stage, spine)
+    organs, marks = _ventral_organs(stage, spine)
+    prims += brain + organs
     trunk = [p for p in prims if p.label == "trunk"]
+    trunk_w = sched(stage, TRUNK_WIDTH)
+    limbs: dict[str, LimbAxes] = {}
     for side, tag in ((1.0, "l"), (-1.0, "r")):
-        p, axes = _limb(stage, arc, U_UPPER, side, f"upper_limb_{tag}", upper=True, trunk=trunk)
-        prims += p
-        limbs[f"upper_limb_{tag}"] = axes
-        p, axes = _limb(stage, arc, U_LOWER, side, f"lower_limb_{tag}", upper=False, trunk=trunk)
-        prims += p
-        limbs[f"lower_limb_{tag}"] = axes
-    tail_len = sched(stage, TAIL)
-    tail_root = tail_tip = None
-    rump = _trunk_radius(stage, 1.0)
-    if tail_len > 0.02:
-        # the tail continues the C with a tighter curl
-        r_tail = 0.75 * arc.R
-        start = arc.point(arc.phi_b)
-        centre = start - arc.point(arc.phi_b) / arc.R * r_tail
-        m = 6
-        pts = [
-            centre + arc.point(arc.phi_b + tail_len / r_tail * i / m, r_tail) for i in range(m + 1)
-        ]
-        radii = np.linspace(0.7 * rump, 0.03, m + 1)
-        for i in range(m):
-            prims.append(
-                Capsule("tail", 0.03, tuple(pts[i]), tuple(pts[i + 1]), radii[i], radii[i + 1])
-            )
-        tail_root = pts[0] - arc.inward(arc.phi_b) * (0.7 * rump)
-        tail_tip = pts[-1] + arc.tangent(arc.phi_b + tail_len / r_tail) * 0.03
-        tail_base, tail_dir = pts[0], arc.tangent(arc.phi_b)
-    else:
-        tail_base = tail_dir = None
+        for upper, where in (
+            (True, spine.where("thorax", 0.45)),
+            (False, spine.where("sacrum", 0.15)),
+        ):
+            label = f"{'upper' if upper else 'lower'}_limb_{tag}"
+            p, axes = limb(stage, spine, where, side, label, upper, trunk, trunk_w)
+            prims += p
+            limbs[label] = axes
+    tail_root = tail_tip = tail_base = tail_dir = None
+    if "tail" in spine.bounds:
+        a, b = spine.bounds["tail"]
+        p, t, n, r = spine.at(a)
+        tail_base, tail_dir = p, t
+        tail_root = p - n * r  # on its dorsal side
+        q, tq, _, rq = spine.at(b)
+        tail_tip = q + tq * rq
+    centre = head_marks["centre"]
+    up = _unit(head_marks["crown"] - centre)
+    face = spine.at(spine.where("forebrain", 0.3))[2]
+    face = _unit(face - (face @ up) * up)
+    rh = float(np.linalg.norm(head_marks["crown"] - centre))
+    p, _, n, r = spine.at(spine.where("hindbrain", 0.45))
+    head = {
+        "centre": centre,
+        "dir": up,
+        "face": face,
+        "radius": np.array([rh]),
+        "crown": head_marks["crown"],
+        "front": head_marks["front"],
+        "occiput": p - n * r,
+    }
     return Skeleton(
-        stage,
-        prims,
-        limbs,
-        tail_root,
-        tail_tip,
-        np.zeros(3),
-        arc.R,
-        (arc.phi_a, arc.phi_b),
-        tail_base,
-        tail_dir,
-        {"centre": hc, "dir": hdir, "face": face, "radius": np.array([rh])},
+        stage, prims, limbs, spine, tail_root, tail_tip, tail_base, tail_dir, head, marks
     )

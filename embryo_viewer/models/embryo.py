@@ -103,9 +103,17 @@ def _raw_landmarks(sk: Skeleton) -> dict[str, np.ndarray]:
     return out
 
 
-#: the partition each body landmark belongs to (see PARTITION_NAMES)
+#: the landmarks on the median plane, and how far from it (model units) they may lie
+MIDLINE = ("crown", "face", "occiput")
+MIDLINE_BAND = 0.03
+#: the partition each landmark is snapped into (see PARTITION_NAMES)
 BODY_LANDMARK_PARTS = {
     **{k: 0 for k in ("crown", "face", "l_head", "r_head", "occiput")},
+    **{
+        f"{side}_{k}": pid
+        for side, pid in (("l", 3), ("r", 4))
+        for k in ("shoulder", "elbow", "wrist", "fingertip")
+    },
     "l_ankle": 5,
     "l_toetip": 5,
     "r_ankle": 6,
@@ -122,11 +130,11 @@ def _body_landmarks(sk: Skeleton) -> dict[str, np.ndarray]:
     if h:
         c, up, face, r = h["centre"], h["dir"], h["face"], float(h["radius"][0])
         x = np.array([1.0, 0.0, 0.0])
-        out["crown"] = c + up * (1.6 * r)
-        out["face"] = c + face * (1.6 * r) + up * (0.15 * r)
+        out["crown"] = h["crown"] + up * (0.3 * r)
+        out["face"] = h["front"]
         out["l_head"] = c + x * (1.6 * r) - up * (0.2 * r)
         out["r_head"] = c - x * (1.6 * r) - up * (0.2 * r)
-        out["occiput"] = c - face * (1.6 * r)
+        out["occiput"] = h["occiput"] - face * (0.3 * r)
     for tag in ("l", "r"):
         limb = sk.limbs[f"lower_limb_{tag}"]
         out[f"{tag}_ankle"] = limb.wrist + limb.dorsal * (0.7 * limb.radius)
@@ -148,27 +156,31 @@ TRUNK_LANDMARKS = {
 def _trunk_landmarks(
     mesh: Mesh, parts: np.ndarray, sk: Skeleton, centre: np.ndarray, scale: float
 ) -> dict[str, np.ndarray]:
-    """Midline points of the trunk: on the dorsal partition the face centroid farthest from
-    the centre of the C at a given angle along the trunk, on the ventral one the nearest.
-    Chosen from the partitions themselves (3 face rings inside), so they stay in their
-    partition however the head and tail curl over them."""
+    """Midline points of the trunk: on the dorsal partition the face centroid most dorsal
+    of the body axis at a given share of the trunk's length, on the ventral one the most
+    ventral. Chosen from the partitions themselves (3 face rings inside), so they stay in
+    their partition however the head and tail curl over them."""
     adj = mesh.face_neighbours
     cen = mesh.V[mesh.F].mean(axis=1)
-    rel = cen - (sk.arc_centre - centre) * scale
-    phi = np.arctan2(-rel[:, 2], rel[:, 1])
-    rad = np.hypot(rel[:, 1], rel[:, 2])
-    lo, hi = sk.arc_range
+    raw = cen / scale + centre
+    lo, hi = _trunk_span(sk)
+    s, off = sk.spine.locate(raw, (lo, hi))
     out: dict[str, np.ndarray] = {}
     for name, (pid, u) in TRUNK_LANDMARKS.items():
         inside = _interior(adj, parts == pid, 3)
         target = lo + u * (hi - lo)
-        ok = inside & (np.abs(phi - target) < 0.06) & (np.abs(rel[:, 0]) < 0.08)
+        ok = inside & (np.abs(s - target) < 0.03) & (np.abs(raw[:, 0]) < 0.08)
         if not ok.any():
             continue
         idx = np.flatnonzero(ok)
-        pick = idx[np.argmax(rad[idx])] if pid == 1 else idx[np.argmin(rad[idx])]
+        pick = idx[np.argmin(off[idx])] if pid == 1 else idx[np.argmax(off[idx])]
         out[name] = cen[pick]
     return out
+
+
+def _trunk_span(sk: Skeleton) -> tuple[float, float]:
+    """The arc lengths of the body axis from the neck to the rump."""
+    return sk.spine.bounds["neck"][0], sk.spine.bounds["sacrum"][1]
 
 
 def _interior(adj, faces: np.ndarray, rings: int) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -185,7 +197,8 @@ def snap_landmarks(
 ) -> dict[str, np.ndarray]:
     """Snap to the nearest surface point; the landmarks of :data:`BODY_LANDMARK_PARTS` to
     the nearest point of their own partition, at least 3 face rings inside it (in a C-shaped
-    early embryo the head lies over the belly, and the nearest point could be the wrong part)."""
+    early embryo the head lies over the belly, and the nearest point could be the wrong
+    part), those of :data:`MIDLINE` on the median plane."""
     if not points:
         return {}
     names = list(points)
@@ -199,6 +212,9 @@ def snap_landmarks(
         if pid is None:
             continue
         inside = _interior(adj, parts == pid, 3)
+        if n in MIDLINE:  # on the median plane (a mirror-symmetric body has two nearest)
+            middle = inside & (np.abs(mesh.V[mesh.F].mean(axis=1)[:, 0]) < MIDLINE_BAND)
+            inside = middle if middle.any() else inside
         faces = np.flatnonzero(inside if inside.any() else parts == pid)
         q, _, _ = closest_points(mesh.V, mesh.F[faces], points[n][None])
         out[n] = q[0]
@@ -213,7 +229,7 @@ def _partitions(mesh_raw: Mesh, sk: Skeleton) -> np.ndarray:
     for name, pid in _PART_OF_LABEL.items():
         parts[labels == name] = pid
     trunk = labels == "trunk"
-    # dorsal / ventral: outside or inside the C of the trunk's centreline arc
+    # dorsal / ventral: either side of the trunk's axis
     p = cen[trunk]
     radial = _radial(sk, p)
     # near a limb, move the split so that it runs through the middle of the limb's root
@@ -228,14 +244,22 @@ def _partitions(mesh_raw: Mesh, sk: Skeleton) -> np.ndarray:
 
 
 def _radial(sk: Skeleton, points: np.ndarray) -> np.ndarray:
-    """Signed distance from the trunk's centreline circle in the sagittal view (< 0: ventral)."""
-    rel = points - sk.arc_centre
-    return np.linalg.norm(rel[:, 1:], axis=1) - sk.arc_radius
+    """Signed distance (m,) of ``points`` (m, 3) from the trunk's axis along its ventral
+    normal, in the median view (< 0: ventral)."""
+    return -sk.spine.locate(points, _trunk_span(sk))[1]
+
+
+#: how much nearer than they are the head's parts count when the surface is divided
+#: into partitions (of the head's radius)
+HEAD_REACH = 0.25
 
 
 def _anatomical_labels(sk: Skeleton, points: np.ndarray) -> np.ndarray:
     """Nearest anatomical part of each point; limbs and tail cut by a plane at their root."""
-    labels = label_points(sk.primitives, points)
+    # the head reaches a little past the crease under the chin, so that its junction
+    # with the trunk runs down the front of the neck, not along the crease
+    reach = {"head": HEAD_REACH * float(sk.head["radius"][0])} if sk.head else None
+    labels = label_points(sk.primitives, points, reach)
     for name, limb in sk.limbs.items():
         start = limb.root + limb.directions["upper"] * limb.cut
         behind = (points - start) @ limb.directions["upper"] < 0.0

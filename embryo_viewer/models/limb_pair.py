@@ -18,7 +18,7 @@ from embryo_viewer.models.embryo import (
     snap_landmarks,
     stage_metadata,
 )
-from embryo_viewer.models.mesher import clip_plane, decimate_open, polygonise
+from embryo_viewer.models.mesher import clip_plane, decimate_open, drop_rim_ears, polygonise
 from embryo_viewer.models.sdf import label_points
 
 __all__ = ["LIMB_FACES", "LIMB_STAGES", "generate_limb", "limb_landmarks_18"]
@@ -93,7 +93,7 @@ def generate_limb(stage: int, faces: int = LIMB_FACES) -> StageModel:
         limb.directions["upper"],
         name=f"stage {stage} right upper limb",
     )
-    cut = decimate_open(cut, faces)
+    cut = drop_rim_ears(decimate_open(cut, faces))
     centre, scale = normalisation(sk)
     mesh = Mesh((cut.V - centre) * scale, cut.F, name=cut.name)
     lms = snap_landmarks(mesh, {k: (v - centre) * scale for k, v in limb_landmarks_18(sk).items()})

@@ -151,3 +151,27 @@ def clip_plane(mesh: Mesh, origin: np.ndarray, normal: np.ndarray, name: str) ->
     F = np.asarray(kept.faces).reshape(-1, 4)[:, 1:].astype(np.int64)
     used, inverse = np.unique(F, return_inverse=True)
     return Mesh(np.asarray(kept.points, dtype=np.float64)[used], inverse.reshape(-1, 3), name=name)
+
+
+def drop_rim_ears(mesh: Mesh) -> Mesh:
+    """``mesh`` (an open surface) without the triangles that have two edges on its
+    rim and a corner on no other triangle (ears of the cut), repeated until none is
+    left.
+
+    An ear's three corners all lie on the rim; a correspondence that sends the rim
+    onto another rim puts them on one straight segment of it when the other rim is
+    coarser there, and the ear ends flat. Without ears every rim triangle keeps a
+    corner off the rim.
+    """
+    V, F = np.asarray(mesh.V), np.asarray(mesh.F)
+    while True:
+        E = np.sort(np.stack([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]], axis=1), axis=2)
+        _, inv, count = np.unique(E.reshape(-1, 2), axis=0, return_inverse=True, return_counts=True)
+        rim = (count[inv] == 1).reshape(-1, 3)
+        uses = np.bincount(F.ravel(), minlength=len(V))
+        ear = (rim.sum(axis=1) >= 2) & (uses[F] == 1).any(axis=1)
+        if not ear.any():
+            break
+        F = F[~ear]
+    used, inverse = np.unique(F, return_inverse=True)
+    return Mesh(V[used], inverse.reshape(-1, 3), name=mesh.name)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Capsule", "Ellipsoid", "Primitive", "evaluate_field", "smooth_min"]
+__all__ = ["Capsule", "Ellipsoid", "Primitive", "Squashed", "evaluate_field", "smooth_min"]
 
 
 def smooth_min(a: np.ndarray, b: np.ndarray, k: float) -> np.ndarray:
@@ -123,11 +123,39 @@ def evaluate_field(
     return field
 
 
-def label_points(primitives: list[Primitive], points: np.ndarray) -> np.ndarray:
-    """For each point (m, 3), the label of the nearest primitive (smallest distance)."""
+def label_points(
+    primitives: list[Primitive], points: np.ndarray, reach: dict[str, float] | None = None
+) -> np.ndarray:
+    """For each point (m, 3), the label of the nearest primitive (smallest distance);
+    a label's primitives count ``reach[label]`` nearer than they are."""
     labels = sorted({p.label for p in primitives})
     best = np.full((len(labels), len(points)), np.inf)
     for prim in primitives:
         j = labels.index(prim.label)
         best[j] = np.minimum(best[j], prim.distance(points))
+    for label, extra in (reach or {}).items():
+        if label in labels:
+            best[labels.index(label)] -= extra
     return np.array(labels)[np.argmin(best, axis=0)]
+
+
+@dataclass(frozen=True)
+class Squashed(Primitive):
+    """``inner`` narrowed across the median plane: x scaled by ``width`` (< 1) about
+    x = 0 (approximate SDF: distances are at most ``width`` times too short, which
+    only thickens the blends a little)."""
+
+    inner: Primitive | None = None
+    width: float = 1.0
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        assert self.inner is not None
+        lo, hi = self.inner.bounds()
+        scale = np.array([self.width, 1.0, 1.0])
+        return lo * scale, hi * scale
+
+    def distance(self, p: np.ndarray) -> np.ndarray:
+        assert self.inner is not None
+        q = np.array(p, dtype=np.float64, copy=True)
+        q[..., 0] /= self.width
+        return self.inner.distance(q) * self.width

@@ -1,0 +1,220 @@
+"""The limbs of the synthetic embryo, stage by stage: a flat ridge on the flank (13-15),
+a paddle with a hand or foot plate (16-17) directed ventro-caudally, digital rays then
+free digits with an elbow or knee (18-23); the lower limb about one stage behind, with
+short toes close together. Raw units, as :mod:`~embryo_viewer.models.anatomy`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from embryo_viewer.models.sdf import Capsule, Ellipsoid, Primitive
+from embryo_viewer.models.spine import Spine
+
+__all__ = ["LimbAxes", "limb"]
+
+
+def _sched(stage: float, anchors: dict[float, float]) -> float:
+    keys = sorted(anchors)
+    return float(np.interp(stage, keys, [anchors[k] for k in keys]))
+
+
+# the upper limb's schedules (the lower limb follows one stage behind)
+ARM = {
+    12: 0.04,
+    13: 0.06,
+    14: 0.10,
+    15: 0.15,
+    16: 0.24,
+    17: 0.32,
+    18: 0.42,
+    19: 0.48,
+    20: 0.54,
+    21: 0.60,
+    22: 0.66,
+    23: 0.72,
+}  # shoulder to wrist
+HAND = {
+    12: 0.03,
+    13: 0.04,
+    14: 0.06,
+    15: 0.09,
+    16: 0.12,
+    17: 0.15,
+    18: 0.18,
+    19: 0.21,
+    20: 0.23,
+    21: 0.25,
+    22: 0.27,
+    23: 0.29,
+}  # wrist to fingertip
+LIMB_RADIUS = {12: 0.05, 13: 0.06, 16: 0.09, 18: 0.10, 23: 0.115}
+HAND_WIDTH = {12: 0.05, 13: 0.065, 16: 0.11, 18: 0.13, 23: 0.15}  # half width of the plate
+#: the bud's half length along the body (a ridge elongated cranio-caudally) and its
+#: half thickness (dorso-ventral), 13-15
+RIDGE_LENGTH = {12: 0.15, 13: 0.19, 15: 0.2, 16: 0.16}
+RIDGE_THICKNESS = {12: 0.05, 13: 0.06, 15: 0.08, 16: 0.09}
+ELBOW = {17: 0.0, 18: 35.0, 20: 55.0, 23: 85.0}  # flexion, degrees
+LIMB_VENTRAL = {13: 5.0, 16: 22.0, 18: 22.0, 23: 30.0}  # towards ventral, degrees
+LIMB_CAUDAL = {13: 0.0, 16: 20.0, 23: 30.0}  # towards caudal
+PALM = {19: 0.5, 21: 0.42, 23: 0.30}  # palm length / hand length: the web regresses
+FINGER_RADIUS = 0.021
+DIGIT_SPREAD = (-36.0, -14.0, 0.0, 13.0, 26.0)  # thumb first
+DIGIT_OFFSET = (-0.9, -0.45, 0.0, 0.45, 0.9)
+#: the toes against the fingers: length, spread, and the foot's width
+TOE_LENGTH, TOE_SPREAD, FOOT_WIDTH = 0.45, 0.25, 0.85
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v)
+
+
+@dataclass
+class LimbAxes:
+    """Key points of one limb (raw units)."""
+
+    root: np.ndarray
+    shoulder: np.ndarray
+    elbow: np.ndarray | None
+    wrist: np.ndarray
+    tips: list[np.ndarray]  # fingertips (5) or the hand tip (1)
+    palm: np.ndarray
+    dorsal: np.ndarray  # unit vector to the dorsal side of the limb
+    directions: dict[str, np.ndarray] = field(default_factory=dict)
+    radius: float = 0.1
+    cut: float = 0.0  # the limb partition starts this far from the root along "upper"
+
+
+def limb(
+    stage: float,
+    spine: Spine,
+    where: float,
+    side: float,
+    label: str,
+    upper: bool,
+    trunk: list[Primitive],
+    width: float,
+) -> tuple[list[Primitive], LimbAxes]:
+    """The primitives and key points of one limb, its root at arc length ``where`` of
+    the body axis on the ``side`` (+1 left, -1 right) of a body ``width`` times as wide
+    as deep; ``trunk``: the trunk's primitives (where the limb leaves them)."""
+    s = stage if upper else stage - 1.0
+    c, tan, n_in, rb = spine.at(where)
+    rt = width * rb
+    x = np.array([side, 0.0, 0.0])
+    ventral = np.radians(_sched(s, LIMB_VENTRAL))
+    caudal = np.radians(_sched(s, LIMB_CAUDAL))
+    d = _unit(np.cos(ventral) * x + np.sin(ventral) * n_in + np.tan(caudal) * tan)
+    root = c + x * (0.85 * rt) - n_in * (0.25 * rb if upper else 0.1 * rb)
+    arm, hand = _sched(s, ARM), _sched(s, HAND)
+    r0, plate = _sched(s, LIMB_RADIUS), _sched(s, HAND_WIDTH)
+    if not upper:
+        plate *= FOOT_WIDTH
+    # the plane in which the elbow flexes: the limb direction and ventral
+    b = n_in - (n_in @ d) * d
+    b = _unit(_unit(b) + 0.55 * x - (0.55 * x @ d) * d)  # ventral, kept lateral
+    along = _unit(tan - (tan @ d) * d)  # the body's axis across the limb
+    prims: list[Primitive] = []
+    flex = np.radians(_sched(s, ELBOW))
+    tips: list[np.ndarray] = []
+    if s < 16.0:
+        # a flat ridge on the flank, elongated along the body, that grows out
+        elbow = None
+        d2 = d
+        half = _sched(s, RIDGE_LENGTH)
+        thick = _sched(s, RIDGE_THICKNESS)
+        reach = 0.5 * (arm + hand) + 0.5 * thick
+        wrist = root + d * (0.65 * (arm + hand))
+        palm = root + d * (0.5 * (arm + hand))
+        prims.append(
+            Ellipsoid(
+                label,
+                0.06,
+                tuple(root + d * (0.5 * (arm + hand))),
+                (reach, half, thick),
+                (tuple(d), tuple(along), tuple(_unit(np.cross(d, along)))),
+            )
+        )
+        hand_dir = d
+        tips.append(root + d * (0.5 * (arm + hand) + reach))
+        thick_dir = _unit(np.cross(d, along))
+    else:
+        if s >= 18:
+            elbow = root + d * (0.5 * arm)
+            d2 = _unit(np.cos(flex) * d + np.sin(flex) * b)
+            wrist = elbow + d2 * (0.5 * arm)
+            prims.append(Capsule(label, 0.06, tuple(root), tuple(elbow), r0, 0.85 * r0))
+            prims.append(Capsule(label, 0.05, tuple(elbow), tuple(wrist), 0.85 * r0, 0.7 * r0))
+        else:
+            elbow = None
+            d2 = d
+            wrist = root + d * arm
+            prims.append(Capsule(label, 0.06, tuple(root), tuple(wrist), r0, 0.8 * r0))
+        hand_dir = d2
+        w_dir = _unit(np.cross(hand_dir, b))
+        thick_dir = np.cross(w_dir, hand_dir)
+        palm_frac = _sched(s, PALM) if s >= 19 else 0.5
+        plen = palm_frac * hand
+        palm = wrist + hand_dir * plen
+        thickness = max(0.6 * r0, 0.04)
+        prims.append(
+            Ellipsoid(
+                label,
+                0.05,
+                tuple(palm),
+                (plen + 0.02, plate, thickness),
+                (tuple(hand_dir), tuple(w_dir), tuple(thick_dir)),
+            )
+        )
+        if s >= 17.5:
+            spread_k = 1.0 if upper else TOE_SPREAD
+            for spread, off in zip(DIGIT_SPREAD, DIGIT_OFFSET, strict=True):
+                a = np.radians(spread_k * (spread if s >= 21 else 0.45 * spread))
+                ddir = _unit(np.cos(a) * hand_dir + np.sin(a) * w_dir)
+                base = palm + w_dir * (off * 0.65 * plate)
+                length = max(hand - plen - FINGER_RADIUS, 0.02) + 0.4 * plen
+                if not upper:
+                    length *= TOE_LENGTH
+                if spread == DIGIT_SPREAD[0]:
+                    length *= 0.8 if upper else 1.1  # a short thumb, a big toe
+                rr = FINGER_RADIUS if s >= 21 else min(FINGER_RADIUS, 0.9 * thickness)
+                if not upper and spread == DIGIT_SPREAD[0]:
+                    rr *= 1.25
+                tip = base + ddir * length
+                prims.append(
+                    Capsule(label, 0.012 if s >= 21 else 0.03, tuple(base), tuple(tip), rr, rr)
+                )
+                tips.append(tip + ddir * rr)
+        else:
+            tips.append(palm + hand_dir * (plen + 0.02))
+    dorsal = _unit(-n_in + (n_in @ d) * d) if abs(n_in @ d) < 0.999 else thick_dir
+    # the limb partition starts a little beyond where the axis leaves the trunk
+    ts = np.linspace(0.0, arm + hand + 0.3, 240)
+    inside = np.min([p.distance(root + ts[:, None] * d) for p in trunk], axis=0) < 0.0
+    exit_at = float(ts[np.argmin(inside)]) if not inside.all() else arm
+    reach_all = float(np.max([(t - root) @ d for t in tips]))
+    cut = min(exit_at + 0.3 * r0, 0.5 * (exit_at + reach_all))
+    shoulder = root + d * (cut + 0.1 * max(arm - cut, 0.0))
+    axes = LimbAxes(
+        root,
+        shoulder,
+        elbow,
+        wrist,
+        tips,
+        palm,
+        dorsal,
+        {
+            "upper": d,
+            "fore": d2,
+            "hand": hand_dir,
+            "width": _unit(np.cross(hand_dir, b)),
+            "flex": b,
+            "hinge": _unit(np.cross(d, b)),
+            "flex_angle": np.array([flex if s >= 18 else 0.0]),
+        },
+        r0,
+        cut,
+    )
+    return prims, axes

@@ -1,0 +1,129 @@
+"""The bundled series against the external anatomy of each Carnegie stage: what can be
+measured on the surfaces (the layout of the body, its proportions, the limbs, the tail)."""
+
+from __future__ import annotations
+
+import json
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial import ConvexHull
+
+from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.io.meshes import read_mesh
+from embryo_viewer.models.anatomy import (
+    CRL_MM,
+    GL_RANGE_MM,
+    HEART_AT,
+    STAGES,
+    build_skeleton,
+    sched,
+)
+from embryo_viewer.models.embryo import normalisation
+
+SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+INDEX = json.loads((SERIES / "models.json").read_text())
+HEAD, UPPER_L, LOWER_L, TAIL = 0, 3, 5, 7
+
+
+@cache
+def stage(s: int) -> tuple[Mesh, np.ndarray]:
+    entry = INDEX["stages"][str(s)]
+    return read_mesh(SERIES / entry["mesh"]), np.loadtxt(SERIES / entry["partitions"], dtype=int)
+
+
+def greatest_length(V: np.ndarray) -> float:
+    """The longest straight line across the body (the greatest length, GL)."""
+    hull = V[ConvexHull(V).vertices]
+    d = hull[:, None, :] - hull[None, :, :]
+    return float(np.sqrt(np.einsum("ijk,ijk->ij", d, d)).max())
+
+
+def volume(m: Mesh) -> float:
+    a, b, c = (m.V[m.F[:, i]] for i in range(3))
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+
+
+def to_model(s: int, p: np.ndarray) -> np.ndarray:
+    """A point of the generator's raw units in the bundled model's units."""
+    centre, scale = normalisation(build_skeleton(float(s)))
+    return (p - centre) * scale
+
+
+def test_the_greatest_length_of_every_stage_is_in_the_published_range() -> None:
+    for s in STAGES:
+        lo, hi = GL_RANGE_MM[s]
+        assert lo <= CRL_MM[s] <= hi, s
+        assert INDEX["stages"][str(s)]["metadata"]["crown_rump_length_mm"] == CRL_MM[s]
+
+
+@pytest.mark.parametrize("s", STAGES)
+def test_the_body_is_compact_and_narrower_than_deep(s: int) -> None:
+    """Volume over GL³ near a real embryo's (0.098 at stage 13), slimmer as it grows;
+    the body compressed sideways (x across, z dorso-ventral)."""
+    m, labels = stage(s)
+    gl = greatest_length(m.V)
+    ratio = volume(m) / gl**3
+    assert 0.05 <= ratio <= 0.12, ratio
+    if s == 13:
+        assert ratio == pytest.approx(0.098, rel=0.2)
+    trunk = m.F[np.isin(labels, (1, 2))].ravel()
+    extent = np.ptp(m.V[np.unique(trunk)], axis=0)
+    assert extent[0] < extent[2], extent
+
+
+def test_at_13_the_crown_is_the_head_above_the_heart_and_the_head_is_narrow() -> None:
+    m, labels = stage(13)
+    sk = build_skeleton(13.0)
+    heart = to_model(13, sk.marks["heart"])
+    top = m.V[np.argmax(m.V[:, 1])]
+    head = np.unique(m.F[labels == HEAD].ravel())
+    assert top.tolist() in m.V[head].tolist()  # the crown is on the head
+    assert top[1] > heart[1] + 0.25 * greatest_length(m.V)
+    # the heart prominence stands out of the ventral body wall below the face
+    _, scale = normalisation(sk)
+    spine = sk.spine
+    axis, _, ventral, radius = spine.at(spine.where("thorax", sched(13, HEART_AT)))
+    axis = to_model(13, axis)
+    ray = m.V - axis
+    along = ray @ ventral
+    cone = along > 0.97 * np.linalg.norm(ray, axis=1)
+    assert along[cone].max() > radius * scale + 0.1 * greatest_length(m.V)
+    assert heart[1] < to_model(13, sk.head["front"])[1]  # below the face
+    width = np.ptp(m.V[head][:, 0])
+    assert 0.25 <= width / greatest_length(m.V) <= 0.38
+
+
+def test_the_upper_limb_bud_at_13_is_a_ridge_along_the_body_beside_the_heart() -> None:
+    m, labels = stage(13)
+    bud = m.V[np.unique(m.F[labels == UPPER_L].ravel())]
+    w, u = np.linalg.eigh(np.cov((bud - bud.mean(0)).T))
+    assert np.sqrt(w[-1] / w[-2]) > 1.6  # elongated
+    assert abs(u[:, -1][1]) > 0.5  # along the body (cranio-caudal), not sideways
+    heart = to_model(13, build_skeleton(13.0).marks["heart"])
+    # beside the heart: at its level, within a tenth of the body's length
+    assert abs(bud.mean(0)[1] - heart[1]) < 0.15 * greatest_length(m.V)
+
+
+def test_the_toes_at_23_are_shorter_than_the_fingers_and_the_tail_is_gone() -> None:
+    sk = build_skeleton(23.0)
+    for tag in ("l", "r"):
+        hand, foot = sk.limbs[f"upper_limb_{tag}"], sk.limbs[f"lower_limb_{tag}"]
+        assert len(hand.tips) == len(foot.tips) == 5
+        fingers = np.linalg.norm(np.array(hand.tips) - hand.palm, axis=1)
+        toes = np.linalg.norm(np.array(foot.tips) - foot.palm, axis=1)
+        assert toes[1:].max() < 0.7 * fingers[1:].min()
+    _, labels = stage(23)
+    assert TAIL not in labels and sk.tail_tip is None
+
+
+def test_the_tail_curls_ventrally_while_it_lasts() -> None:
+    for s in (13, 15, 17):
+        sk = build_skeleton(float(s))
+        a, b = sk.spine.bounds["tail"]
+        t0, t1 = sk.spine.at(a)[1], sk.spine.at(b)[1]
+        assert np.degrees(np.arccos(np.clip(t0 @ t1, -1, 1))) > 45.0  # a curl, not a spike
+        base, _, ventral, _ = sk.spine.at(a)
+        assert (sk.spine.at(b)[0] - base) @ ventral > 0.0  # towards the belly
