@@ -155,3 +155,20 @@ def test_the_linear_morph_stays_when_it_turns_nothing_over() -> None:
     H = V + np.array([0.5, 0.0, 0.0])  # a slide: nothing turns over on either path
     ranked = [Scored(LINEAR, 0.0, 0.0, 1000, 1000), Scored(turn, 0.0, 1.0, 990, 1000)]
     assert shortlist(V, H, ranked, F, turn)[0].trajectory.label == "linear"
+
+
+def test_a_path_that_still_turns_some_over_is_no_reason_to_leave_linear() -> None:
+    """A twist about the strip's long axis turns fewer triangles over than the linear
+    morph (which turns all six), but still some: the linear morph stays, the more
+    monotone one (on real limb-bud growth such a trade lost 0.03 of the edges)."""
+    from embryo_viewer.core.morph.candidates import Scored
+    from embryo_viewer.core.morph.choice import _flips, shortlist
+    from embryo_viewer.core.warp.deform import Frame, Twist
+
+    V, H, F, _ = _turned_over()
+    # local y (the twist axis) along the strip's x axis
+    twist = Composite((Twist(Frame(np.zeros(3), np.array([0.0, 0.0, -np.pi / 2])), 0.7),))
+    partial = Trajectory(twist, "additive", "twist")
+    assert 0 < _flips(partial, V, H, F)[0] < _flips(LINEAR, V, H, F)[0]
+    ranked = [Scored(LINEAR, 0.0, 0.0, 1000, 1000), Scored(partial, 0.0, 1.0, 990, 1000)]
+    assert shortlist(V, H, ranked, F, partial)[0].trajectory.label == "linear"

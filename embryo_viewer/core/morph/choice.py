@@ -11,7 +11,8 @@ may be taken, and of those the first that turns no more triangles over on the wa
 than the trajectory H was mended for (or, when none does, than the linear morph): the
 chosen W(t) is never less monotone on the sample than the linear morph, but where the
 linear morph itself turns more triangles over than H was mended for: then a fitted
-candidate at most :data:`FLIP_SLACK` less monotone that keeps them is taken instead.
+candidate at most :data:`FLIP_SLACK` less monotone that turns none over is taken
+instead.
 """
 
 from __future__ import annotations
@@ -63,8 +64,8 @@ FLIP_CHECKS = 3
 
 
 #: when the linear morph turns more triangles over than the trajectory H was mended
-#: for, a candidate that turns no more over may be up to this much less monotone than
-#: the linear morph on the sample (about two standard errors of a ratio on 2,000 edges)
+#: for, a candidate that turns none over may be up to this much less monotone than the
+#: linear morph on the sample (about two standard errors of a ratio on 2,000 edges)
 FLIP_SLACK = 0.02
 
 
@@ -136,10 +137,10 @@ def shortlist(
     those, the first ``keep`` that turn no more triangles ``faces`` (f, 3) over on
     the way than ``reference`` (the trajectory H was mended for) may be taken;
     when none does and the linear morph turns more over than the reference, a fitted
-    candidate at most :data:`FLIP_SLACK` less monotone that turns no more over than
-    the reference; else the first that turns no more over than the linear morph or
-    the reference (the linear morph is always one). With ``follow`` (j,) the candidates
-    that may be taken carry the path of those vertices (``Scored.path``).
+    candidate at most :data:`FLIP_SLACK` less monotone that turns none over; else the
+    first that turns no more over than the linear morph or the reference (the linear
+    morph is always one). With ``follow`` (j,) the candidates that may be taken carry
+    the path of those vertices (``Scored.path``).
     ``allowed``: the reference's count when known (the mending reports it), else it
     is walked. ``with_linear``: the linear morph is one of those that may be taken
     whenever it turns no more over than the reference (a choice made with the
@@ -179,8 +180,8 @@ def shortlist(
         return out + refused
     if linear is None:
         return [with_path(s, V, H, faces, follow) for s in fair[:1]]
-    # the linear morph turns more over than H was mended for: a candidate that keeps
-    # them is taken though a little less monotone (at most FLIP_SLACK on the sample)
+    # the linear morph turns more over than H was mended for: a candidate that turns
+    # none over is taken though a little less monotone (at most FLIP_SLACK on the sample)
     linear_turns = any(r.trajectory is linear.trajectory for r in refused) or (
         _flips(linear.trajectory, V, H, faces, limit=allowed)[0] > allowed
     )
@@ -188,8 +189,8 @@ def shortlist(
         s for s in ranked if floor - FLIP_SLACK <= s.ratio < floor and s.trajectory.warp is not None
     ]
     for cand in near[:FLIP_CHECKS] if linear_turns else []:
-        flips, path = _flips(cand.trajectory, V, H, faces, follow, limit=allowed)
-        if flips <= allowed:
+        flips, path = _flips(cand.trajectory, V, H, faces, follow, limit=0)
+        if flips == 0:
             return [replace(cand, path=path), *refused]
     worst = max(allowed, _flips(linear.trajectory, V, H, faces)[0])
     for cand in fair[:FLIP_CHECKS]:
