@@ -172,6 +172,9 @@ class Skeleton:
     head: dict[str, np.ndarray] = field(default_factory=dict)
     #: named points of the body (raw units): the heart's and the liver's centres, ...
     marks: dict[str, np.ndarray] = field(default_factory=dict)
+    #: the small surface features of the stage (:mod:`~embryo_viewer.models.features`),
+    #: each one's primitives (also in ``primitives``) by name
+    features: dict[str, list[Primitive]] = field(default_factory=dict)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -397,6 +400,11 @@ def build_skeleton(stage: float) -> Skeleton:
             p, axes = limb(stage, spine, where, side, label, upper, trunk, trunk_w)
             prims += p
             limbs[label] = axes
+    # the small features last: the limbs are placed on the trunk without them
+    from embryo_viewer.models.features import surface_features
+
+    features = surface_features(stage, spine, list(prims))
+    prims += [prim for group in features.values() for prim in group]
     tail_root = tail_tip = tail_base = tail_dir = None
     if "tail" in spine.bounds:
         a, b = spine.bounds["tail"]
@@ -421,5 +429,5 @@ def build_skeleton(stage: float) -> Skeleton:
         "occiput": p - n * r,
     }
     return Skeleton(
-        stage, prims, limbs, spine, tail_root, tail_tip, tail_base, tail_dir, head, marks
+        stage, prims, limbs, spine, tail_root, tail_tip, tail_base, tail_dir, head, marks, features
     )

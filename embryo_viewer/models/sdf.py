@@ -105,7 +105,10 @@ def evaluate_field(
     """
     field = np.full(shape, 1.0e3)
     axes = [origin[d] + spacing * np.arange(shape[d]) for d in range(3)]
-    for prim in primitives:
+    # the union first, then the pits carved out of it
+    ordered = [p for p in primitives if not isinstance(p, Pit)]
+    ordered += [p for p in primitives if isinstance(p, Pit)]
+    for prim in ordered:
         lo, hi = prim.bounds()
         lo = lo - prim.blend - 2 * spacing
         hi = hi + prim.blend + 2 * spacing
@@ -119,7 +122,22 @@ def evaluate_field(
         gx, gy, gz = np.meshgrid(axes[0][idx[0]], axes[1][idx[1]], axes[2][idx[2]], indexing="ij")
         p = np.stack([gx, gy, gz], axis=-1)
         block = field[idx[0], idx[1], idx[2]]
-        field[idx[0], idx[1], idx[2]] = smooth_min(block, prim.distance(p), prim.blend)
+        if isinstance(prim, Pit):  # smooth subtraction: max(field, -d)
+            carved = -smooth_min(-block, prim.distance(p), prim.blend)
+            field[idx[0], idx[1], idx[2]] = carved
+        else:
+            field[idx[0], idx[1], idx[2]] = smooth_min(block, prim.distance(p), prim.blend)
+    return field
+
+
+def field_at(primitives: list[Primitive], points: np.ndarray) -> np.ndarray:
+    """The field of :func:`evaluate_field` at ``points`` (m, 3) -> (m,) (the same smooth
+    union, then the pits carved)."""
+    field = np.full(len(points), 1.0e3)
+    for prim in [p for p in primitives if not isinstance(p, Pit)]:
+        field = smooth_min(field, prim.distance(points), prim.blend)
+    for prim in [p for p in primitives if isinstance(p, Pit)]:
+        field = -smooth_min(-field, prim.distance(points), prim.blend)
     return field
 
 
@@ -128,6 +146,7 @@ def label_points(
 ) -> np.ndarray:
     """For each point (m, 3), the label of the nearest primitive (smallest distance);
     a label's primitives count ``reach[label]`` nearer than they are."""
+    primitives = [p for p in primitives if not isinstance(p, Pit)]  # they add no surface
     labels = sorted({p.label for p in primitives})
     best = np.full((len(labels), len(points)), np.inf)
     for prim in primitives:
@@ -159,3 +178,21 @@ class Squashed(Primitive):
         q = np.array(p, dtype=np.float64, copy=True)
         q[..., 0] /= self.width
         return self.inner.distance(q) * self.width
+
+
+@dataclass(frozen=True)
+class Pit(Primitive):
+    """``inner`` carved out of the smooth union of the other primitives (a smooth
+    subtraction with blend radius ``blend``): a dent in the surface where ``inner``
+    crosses it. :func:`evaluate_field` carves the pits after the union;
+    :func:`label_points` does not count them."""
+
+    inner: Primitive | None = None
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        assert self.inner is not None
+        return self.inner.bounds()
+
+    def distance(self, p: np.ndarray) -> np.ndarray:
+        assert self.inner is not None
+        return self.inner.distance(p)

@@ -127,3 +127,50 @@ def test_the_tail_curls_ventrally_while_it_lasts() -> None:
         assert np.degrees(np.arccos(np.clip(t0 @ t1, -1, 1))) > 45.0  # a curl, not a spike
         base, _, ventral, _ = sk.spine.at(a)
         assert (sk.spine.at(b)[0] - base) @ ventral > 0.0  # towards the belly
+
+
+def _outside(s: int, name: str) -> tuple[np.ndarray, float]:
+    """The field of the body without the feature ``name`` (raw units; > 0 outside it)
+    at the vertices of the bundled stage ``s`` near the feature's primitives, and the
+    feature's size (empty, 0 when the stage has none)."""
+    from embryo_viewer.models.features import FEATURES
+    from embryo_viewer.models.sdf import Pit, field_at
+
+    sk = build_skeleton(float(s))
+    mine = sk.features.get(name, [])
+    anchors = FEATURES[name]
+    size = float(np.interp(s, sorted(anchors), [anchors[k] for k in sorted(anchors)]))
+    if not mine:
+        return np.zeros(0), size
+    m, _ = stage(s)
+    centre, scale = normalisation(sk)
+    raw = m.V / scale + centre
+    centres = np.array([(p.inner if isinstance(p, Pit) else p).centre for p in mine])
+    near = np.min(np.linalg.norm(raw[:, None] - centres[None], axis=2), axis=1) < 3.0 * size
+    rest = [p for p in sk.primitives if all(p is not q for q in mine)]
+    return field_at(rest, raw[near]), size
+
+
+@pytest.mark.parametrize(
+    ("name", "present", "absent"), [("otic_pit", 13, 17), ("nasal_pits", 17, 21)]
+)
+def test_the_pits_are_carved_into_the_surface(name: str, present: int, absent: int) -> None:
+    """Where a pit is, the surface lies well inside the body without it; the pit is gone
+    by the later stage."""
+    field, size = _outside(present, name)
+    assert size > 0 and len(field) and field.min() < -0.3 * size
+    assert _outside(absent, name)[1] == 0.0
+
+
+@pytest.mark.parametrize(
+    ("name", "present", "absent"),
+    [("somites", 13, 17), ("auricle", 20, 15), ("genital_tubercle", 23, 15), ("nose", 23, 18)],
+)
+def test_the_bumps_stand_out_of_the_surface(name: str, present: int, absent: int) -> None:
+    """Where a bump is, the surface stands out of the body without it (by a tenth of its
+    size at least: the smoothing and the decimation round the small ones off; elsewhere
+    the surface lies within a hundredth of it of the body's field); not at a stage
+    before (or after) it."""
+    field, size = _outside(present, name)
+    assert size > 0 and len(field) and field.max() > 0.1 * size
+    assert _outside(absent, name)[1] == 0.0
