@@ -137,14 +137,17 @@ def test_a_path_that_keeps_its_triangles_may_be_a_little_less_monotone_than_line
     keeps, a fitted candidate up to FLIP_SLACK (0.02) less monotone on the sample is
     taken; further below, the linear morph stays."""
     from embryo_viewer.core.morph.candidates import Scored
-    from embryo_viewer.core.morph.choice import FLIP_SLACK, _flips, shortlist
+    from embryo_viewer.core.morph.choice import FLIP_SLACK, _flips, explain, shortlist
 
     V, H, F, turn = _turned_over()
     assert _flips(LINEAR, V, H, F)[0] == len(F)
     assert _flips(turn, V, H, F)[0] == 0
     ranked = [Scored(LINEAR, 0.0, 0.0, 1000, 1000), Scored(turn, 0.0, 1.0, count, 1000)]
     assert (1000 - count) / 1000 <= FLIP_SLACK or taken == "linear"
-    assert shortlist(V, H, ranked, F, turn)[0].trajectory.label == taken
+    chosen = shortlist(V, H, ranked, F, turn)[0]
+    assert chosen.trajectory.label == taken
+    # and the reason says why it is less monotone than the linear morph
+    assert ("turns triangles over that it keeps" in explain(chosen, ranked)) == (taken != "linear")
 
 
 def test_the_linear_morph_stays_when_it_turns_nothing_over() -> None:

@@ -9,10 +9,10 @@ the paper's additive form to the body form and both to the ARAP form, then the l
 deformation. Only candidates at least as monotone as the linear morph on the sample
 may be taken, and of those the first that turns no more triangles over on the way
 than the trajectory H was mended for (or, when none does, than the linear morph): the
-chosen W(t) is never less monotone on the sample than the linear morph, but where the
-linear morph itself turns more triangles over than H was mended for: then a fitted
-candidate at most :data:`FLIP_SLACK` less monotone that turns none over is taken
-instead.
+chosen W(t) is never less monotone on the sample than the linear morph, except where
+the linear morph itself turns more triangles over than H was mended for: there a
+fitted candidate at most :data:`FLIP_SLACK` less monotone that turns none over is
+taken instead.
 """
 
 from __future__ import annotations
@@ -273,11 +273,13 @@ def explain(chosen: Scored, scored: Sequence[Scored]) -> str:
         f"{chosen.trajectory.label}: monotone on {chosen.ratio:.3f} of {chosen.judged} "
         f"sampled edges (linear {linear.ratio:.3f}"
     )
-    if top is not chosen:
+    if top is not chosen and top is not linear:
         why += f", {top.trajectory.label} {top.ratio:.3f}"
     why += ")"
     if chosen.trajectory.warp is None:
         why += "; no fitted W' keeps more edges monotone"
+    elif chosen.ratio < linear.ratio:
+        why += "; taken over the linear morph, which turns triangles over that it keeps"
     n_refused = sum(1 for s in scored if s.refused)
     if n_refused:
         why += f"; {n_refused} could not be undone on H"
