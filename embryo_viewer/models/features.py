@@ -19,6 +19,7 @@ __all__ = ["FEATURES", "surface_features"]
 def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
 
+
 #: the features' sizes by stage (raw units; 0: not there), each a piecewise-linear
 #: schedule {stage: size}
 FEATURES: dict[str, dict[float, float]] = {
@@ -34,8 +35,8 @@ FEATURES: dict[str, dict[float, float]] = {
     "genital_tubercle": {16: 0.0, 17: 0.03, 23: 0.05},
 }
 
-#: somites along the back (their count on each side) and where (share of the trunk
-#: from the neck)
+#: somites along the back (their count on each side) and where (shares of the body
+#: curve from the thorax's start to the sacrum's end)
 SOMITES, SOMITE_SPAN = 12, (0.15, 0.85)
 
 
