@@ -19,7 +19,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from embryo_viewer.models.features import surface_features
 from embryo_viewer.models.limbs import LimbAxes, limb
+from embryo_viewer.models.schedule import sched
 from embryo_viewer.models.sdf import Capsule, Ellipsoid, Primitive, Squashed
 from embryo_viewer.models.spine import Region, Spine
 
@@ -68,12 +70,6 @@ GL_RANGE_MM = {
     22: (23.0, 28.0),
     23: (27.0, 31.0),
 }
-
-
-def sched(stage: float, anchors: dict[float, float]) -> float:
-    """Piecewise-linear schedule through ``anchors`` {stage: value}."""
-    keys = sorted(anchors)
-    return float(np.interp(stage, keys, [anchors[k] for k in keys]))
 
 
 # --- the body axis, region by region: length, turn (degrees), radius at start and end
@@ -401,8 +397,6 @@ def build_skeleton(stage: float) -> Skeleton:
             prims += p
             limbs[label] = axes
     # the small features last: the limbs are placed on the trunk without them
-    from embryo_viewer.models.features import surface_features
-
     features = surface_features(stage, spine, list(prims))
     prims += [prim for group in features.values() for prim in group]
     tail_root = tail_tip = tail_base = tail_dir = None

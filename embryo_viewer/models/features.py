@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from embryo_viewer.models.schedule import sched
 from embryo_viewer.models.sdf import Ellipsoid, Pit, Primitive
 from embryo_viewer.models.spine import Spine
 
@@ -57,12 +58,6 @@ def _surface(prims: list[Primitive], start: np.ndarray, direction: np.ndarray) -
     return start + hi * d
 
 
-def _size(stage: float, name: str) -> float:
-    anchors = FEATURES[name]
-    keys = sorted(anchors)
-    return float(np.interp(stage, keys, [anchors[k] for k in keys]))
-
-
 def surface_features(
     stage: float, spine: Spine, body: list[Primitive]
 ) -> dict[str, list[Primitive]]:
@@ -71,7 +66,7 @@ def surface_features(
     x = np.array([1.0, 0.0, 0.0])
     found: dict[str, list[Primitive]] = {}
     sides = (1.0, -1.0)
-    size = _size(stage, "otic_pit")
+    size = sched(stage, FEATURES["otic_pit"])
     if size > 0:
         out = found.setdefault("otic_pit", [])
         p, t, n, r = spine.at(spine.where("hindbrain", 0.45))
@@ -79,7 +74,7 @@ def surface_features(
             ray = _unit(x * side - 0.1 * n)
             at = _surface(body, p, ray) + ray * (0.45 * size)
             out.append(Pit("head", 0.01, Ellipsoid("head", 0.0, tuple(at), (size,) * 3)))
-    size = _size(stage, "somites")
+    size = sched(stage, FEATURES["somites"])
     if size > 0:
         out = found.setdefault("somites", [])
         a, b = spine.bounds["thorax"][0], spine.bounds["sacrum"][1]
@@ -100,19 +95,19 @@ def surface_features(
                 )
     p, t, n, r = spine.at(spine.where("forebrain", 0.12))
     face = p + n * (0.45 * r) - t * (0.1 * r)
-    size = _size(stage, "nasal_pits")
+    size = sched(stage, FEATURES["nasal_pits"])
     if size > 0:
         out = found.setdefault("nasal_pits", [])
         for side in sides:
             ray = _unit(n + x * side * 0.35)
             at = _surface(body, face, ray) + ray * (0.3 * size)
             out.append(Pit("head", 0.01, Ellipsoid("head", 0.0, tuple(at), (size,) * 3)))
-    size = _size(stage, "nose")
+    size = sched(stage, FEATURES["nose"])
     if size > 0:
         out = found.setdefault("nose", [])
         at = _surface(body, face, n) - n * (0.3 * size)
         out.append(Ellipsoid("head", 0.03, tuple(at), (0.9 * size, size, 0.8 * size)))
-    size = _size(stage, "auricle")
+    size = sched(stage, FEATURES["auricle"])
     if size > 0:
         out = found.setdefault("auricle", [])
         p, t, n, r = spine.at(spine.where("hindbrain", 0.7))
@@ -128,7 +123,7 @@ def surface_features(
                     (tuple(x), tuple(t), tuple(n)),
                 )
             )
-    size = _size(stage, "genital_tubercle")
+    size = sched(stage, FEATURES["genital_tubercle"])
     if size > 0:
         out = found.setdefault("genital_tubercle", [])
         p, t, n, r = spine.at(spine.where("sacrum", 0.3))

@@ -10,15 +10,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from embryo_viewer.models.schedule import sched
 from embryo_viewer.models.sdf import Capsule, Ellipsoid, Primitive
 from embryo_viewer.models.spine import Spine
 
 __all__ = ["LimbAxes", "limb"]
-
-
-def _sched(stage: float, anchors: dict[float, float]) -> float:
-    keys = sorted(anchors)
-    return float(np.interp(stage, keys, [anchors[k] for k in keys]))
 
 
 # the upper limb's schedules (the lower limb follows one stage behind)
@@ -104,12 +100,12 @@ def limb(
     c, tan, n_in, rb = spine.at(where)
     rt = width * rb
     x = np.array([side, 0.0, 0.0])
-    ventral = np.radians(_sched(s, LIMB_VENTRAL))
-    caudal = np.radians(_sched(s, LIMB_CAUDAL))
+    ventral = np.radians(sched(s, LIMB_VENTRAL))
+    caudal = np.radians(sched(s, LIMB_CAUDAL))
     d = _unit(np.cos(ventral) * x + np.sin(ventral) * n_in + np.tan(caudal) * tan)
     root = c + x * (0.85 * rt) - n_in * (0.25 * rb if upper else 0.1 * rb)
-    arm, hand = _sched(s, ARM), _sched(s, HAND)
-    r0, plate = _sched(s, LIMB_RADIUS), _sched(s, HAND_WIDTH)
+    arm, hand = sched(s, ARM), sched(s, HAND)
+    r0, plate = sched(s, LIMB_RADIUS), sched(s, HAND_WIDTH)
     if not upper:
         plate *= FOOT_WIDTH
     # the plane in which the elbow flexes: the limb direction and ventral
@@ -117,14 +113,14 @@ def limb(
     b = _unit(_unit(b) + 0.55 * x - (0.55 * x @ d) * d)  # ventral, kept lateral
     along = _unit(tan - (tan @ d) * d)  # the body's axis across the limb
     prims: list[Primitive] = []
-    flex = np.radians(_sched(s, ELBOW))
+    flex = np.radians(sched(s, ELBOW))
     tips: list[np.ndarray] = []
     if s < 16.0:
         # a flat ridge on the flank, elongated along the body, that grows out
         elbow = None
         d2 = d
-        half = _sched(s, RIDGE_LENGTH)
-        thick = _sched(s, RIDGE_THICKNESS)
+        half = sched(s, RIDGE_LENGTH)
+        thick = sched(s, RIDGE_THICKNESS)
         reach = 0.5 * (arm + hand) + 0.5 * thick
         wrist = root + d * (0.65 * (arm + hand))
         palm = root + d * (0.5 * (arm + hand))
@@ -155,7 +151,7 @@ def limb(
         hand_dir = d2
         w_dir = _unit(np.cross(hand_dir, b))
         thick_dir = np.cross(w_dir, hand_dir)
-        palm_frac = _sched(s, PALM) if s >= 19 else 0.5
+        palm_frac = sched(s, PALM) if s >= 19 else 0.5
         plen = palm_frac * hand
         palm = wrist + hand_dir * plen
         thickness = max(0.6 * r0, 0.04)

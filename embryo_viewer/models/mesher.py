@@ -154,9 +154,9 @@ def clip_plane(mesh: Mesh, origin: np.ndarray, normal: np.ndarray, name: str) ->
 
 
 def drop_rim_ears(mesh: Mesh) -> Mesh:
-    """``mesh`` (an open surface) without the triangles that have two edges on its
-    rim and a corner on no other triangle (ears of the cut), repeated until none is
-    left.
+    """``mesh`` (an open manifold surface) without the triangles that have two edges on
+    its rim (ears of the cut: a corner on no other triangle, whose two edges then lie
+    on no other triangle either), repeated until none is left.
 
     An ear's three corners all lie on the rim; a correspondence that sends the rim
     onto another rim puts them on one straight segment of it when the other rim is
@@ -165,11 +165,8 @@ def drop_rim_ears(mesh: Mesh) -> Mesh:
     """
     V, F = np.asarray(mesh.V), np.asarray(mesh.F)
     while True:
-        E = np.sort(np.stack([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]], axis=1), axis=2)
-        _, inv, count = np.unique(E.reshape(-1, 2), axis=0, return_inverse=True, return_counts=True)
-        rim = (count[inv] == 1).reshape(-1, 3)
         uses = np.bincount(F.ravel(), minlength=len(V))
-        ear = (rim.sum(axis=1) >= 2) & (uses[F] == 1).any(axis=1)
+        ear = (uses[F] == 1).any(axis=1)
         if not ear.any():
             break
         F = F[~ear]

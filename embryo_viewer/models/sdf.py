@@ -11,7 +11,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Capsule", "Ellipsoid", "Primitive", "Squashed", "evaluate_field", "smooth_min"]
+__all__ = [
+    "Capsule",
+    "Ellipsoid",
+    "Pit",
+    "Primitive",
+    "Squashed",
+    "evaluate_field",
+    "field_at",
+    "label_points",
+    "smooth_min",
+]
 
 
 def smooth_min(a: np.ndarray, b: np.ndarray, k: float) -> np.ndarray:
@@ -105,10 +115,7 @@ def evaluate_field(
     """
     field = np.full(shape, 1.0e3)
     axes = [origin[d] + spacing * np.arange(shape[d]) for d in range(3)]
-    # the union first, then the pits carved out of it
-    ordered = [p for p in primitives if not isinstance(p, Pit)]
-    ordered += [p for p in primitives if isinstance(p, Pit)]
-    for prim in ordered:
+    for prim in _union_then_pits(primitives):
         lo, hi = prim.bounds()
         lo = lo - prim.blend - 2 * spacing
         hi = hi + prim.blend + 2 * spacing
@@ -122,11 +129,7 @@ def evaluate_field(
         gx, gy, gz = np.meshgrid(axes[0][idx[0]], axes[1][idx[1]], axes[2][idx[2]], indexing="ij")
         p = np.stack([gx, gy, gz], axis=-1)
         block = field[idx[0], idx[1], idx[2]]
-        if isinstance(prim, Pit):  # smooth subtraction: max(field, -d)
-            carved = -smooth_min(-block, prim.distance(p), prim.blend)
-            field[idx[0], idx[1], idx[2]] = carved
-        else:
-            field[idx[0], idx[1], idx[2]] = smooth_min(block, prim.distance(p), prim.blend)
+        field[idx[0], idx[1], idx[2]] = _combine(block, prim, p)
     return field
 
 
@@ -134,11 +137,24 @@ def field_at(primitives: list[Primitive], points: np.ndarray) -> np.ndarray:
     """The field of :func:`evaluate_field` at ``points`` (m, 3) -> (m,) (the same smooth
     union, then the pits carved)."""
     field = np.full(len(points), 1.0e3)
-    for prim in [p for p in primitives if not isinstance(p, Pit)]:
-        field = smooth_min(field, prim.distance(points), prim.blend)
-    for prim in [p for p in primitives if isinstance(p, Pit)]:
-        field = -smooth_min(-field, prim.distance(points), prim.blend)
+    for prim in _union_then_pits(primitives):
+        field = _combine(field, prim, points)
     return field
+
+
+def _union_then_pits(primitives: list[Primitive]) -> list[Primitive]:
+    """The primitives of the union first, then the pits carved out of it."""
+    return [p for p in primitives if not isinstance(p, Pit)] + [
+        p for p in primitives if isinstance(p, Pit)
+    ]
+
+
+def _combine(field: np.ndarray, prim: Primitive, points: np.ndarray) -> np.ndarray:
+    """``field`` with ``prim`` at ``points`` joined (smooth union) or, a pit, carved
+    out (smooth subtraction: max(field, -d))."""
+    if isinstance(prim, Pit):
+        return -smooth_min(-field, prim.distance(points), prim.blend)
+    return smooth_min(field, prim.distance(points), prim.blend)
 
 
 def label_points(

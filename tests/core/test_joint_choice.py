@@ -49,13 +49,13 @@ def _two_pieces() -> tuple[list[list[Scored]], list[list[np.ndarray]], Junctions
 
 def test_the_more_monotone_option_is_refused_when_it_turns_a_junction_triangle_over() -> None:
     options, paths, junctions = _two_pieces()
+    first = junctions.mean_paths([paths[0][0], paths[1][0]])
+    second = junctions.mean_paths([paths[0][0], paths[1][1]])
     # B's first option alone would win on the criterion (90 against 60 monotone edges)...
-    assert junctions.monotone([paths[0][0], paths[1][0]], [0.5, 0.9]) > junctions.monotone(
-        [paths[0][0], paths[1][1]], [0.5, 0.6]
-    )
+    assert junctions.monotone(first, [0.5, 0.9]) > junctions.monotone(second, [0.5, 0.6])
     # ...but the mean path of the shared corner turns A's triangle over
-    assert junctions.flips([paths[0][0], paths[1][0]]) == 1
-    assert junctions.flips([paths[0][0], paths[1][1]]) == 0
+    assert junctions.flips(first) == 1
+    assert junctions.flips(second) == 0
     assert settle(options, paths, junctions) == [0, 1]
 
 
@@ -66,5 +66,5 @@ def test_without_a_turned_triangle_the_most_monotone_option_is_taken() -> None:
     paths[1][0] = _still([[0.0, 0.0, 0.0], [0.0, 3.0, 0.0]]) + t * np.array(
         [[0.0, 0.5, 0.0], [0.0, 0.0, 0.0]]
     )
-    assert junctions.flips([paths[0][0], paths[1][0]]) == 0
+    assert junctions.flips(junctions.mean_paths([paths[0][0], paths[1][0]])) == 0
     assert settle(options, paths, junctions) == [0, 0]

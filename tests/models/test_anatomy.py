@@ -138,8 +138,7 @@ def _outside(s: int, name: str) -> tuple[np.ndarray, float]:
 
     sk = build_skeleton(float(s))
     mine = sk.features.get(name, [])
-    anchors = FEATURES[name]
-    size = float(np.interp(s, sorted(anchors), [anchors[k] for k in sorted(anchors)]))
+    size = sched(s, FEATURES[name])
     if not mine:
         return np.zeros(0), size
     m, _ = stage(s)

@@ -180,19 +180,17 @@ def shortlist(
         return out + refused
     if linear is None:
         return [with_path(s, V, H, faces, follow) for s in fair[:1]]
+    linear_turns = _flips(linear.trajectory, V, H, faces)[0]
     # the linear morph turns more over than H was mended for: a candidate that turns
     # none over is taken though a little less monotone (at most FLIP_SLACK on the sample)
-    linear_turns = any(r.trajectory is linear.trajectory for r in refused) or (
-        _flips(linear.trajectory, V, H, faces, limit=allowed)[0] > allowed
-    )
     near = [
         s for s in ranked if floor - FLIP_SLACK <= s.ratio < floor and s.trajectory.warp is not None
     ]
-    for cand in near[:FLIP_CHECKS] if linear_turns else []:
+    for cand in near[:FLIP_CHECKS] if linear_turns > allowed else []:
         flips, path = _flips(cand.trajectory, V, H, faces, follow, limit=0)
         if flips == 0:
             return [replace(cand, path=path), *refused]
-    worst = max(allowed, _flips(linear.trajectory, V, H, faces)[0])
+    worst = max(allowed, linear_turns)
     for cand in fair[:FLIP_CHECKS]:
         if cand is linear:
             break

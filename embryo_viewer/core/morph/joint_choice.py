@@ -66,21 +66,21 @@ class Junctions:
         acc /= self.count[None, :, None]
         return acc
 
-    def monotone(self, paths: Sequence[np.ndarray], ratios: Sequence[float]) -> float:
+    def monotone(self, acc: np.ndarray, ratios: Sequence[float]) -> float:
         """The monotone edges of the whole morph: each piece's interior ones (its ratio
-        times its interior edges) and the junction ones on the mean paths."""
-        acc = self.mean_paths(paths)
+        times its interior edges) and the junction ones on the mean paths ``acc``
+        (:meth:`mean_paths`)."""
         e = self.edges
         lengths = np.linalg.norm(acc[:, e[:, 0]] - acc[:, e[:, 1]], axis=2)
         mono = monotone_mask(edge_rates(lengths))
         inner = sum(r * n for r, n in zip(ratios, self.interior, strict=True))
         return inner + self.scale * float(np.count_nonzero(mono))
 
-    def flips(self, paths: Sequence[np.ndarray]) -> int:
-        """The most triangles at the junctions turned over at a step of the mean paths."""
+    def flips(self, acc: np.ndarray) -> int:
+        """The most triangles at the junctions turned over at a step of the mean paths
+        ``acc`` (:meth:`mean_paths`)."""
         if not len(self.faces):
             return 0
-        acc = self.mean_paths(paths)
         steps = len(acc) - 1
         return path_triangles(lambda t: acc[round(t * steps)], self.faces, steps, quality=False)[0]
 
@@ -95,14 +95,15 @@ def settle(
     sees) than the assignment it replaces; an assignment that turns some over gives
     way to one that turns fewer."""
 
-    def judged(assign: list[int]) -> tuple[float, list[np.ndarray]]:
-        chosen = [p[a] for p, a in zip(paths, assign, strict=True)]
+    def judged(assign: list[int]) -> tuple[float, np.ndarray]:
+        """The assignment's monotone edges in all, and its mean paths."""
+        acc = junctions.mean_paths([p[a] for p, a in zip(paths, assign, strict=True)])
         ratios = [c[a].ratio for c, a in zip(options, assign, strict=True)]
-        return junctions.monotone(chosen, ratios), chosen
+        return junctions.monotone(acc, ratios), acc
 
     assign = [0] * len(options)
-    best, chosen = judged(assign)
-    worst = junctions.flips(chosen)
+    best, acc = judged(assign)
+    worst = junctions.flips(acc)
     for _ in range(2):
         changed = False
         for i, cands in enumerate(options):
@@ -111,9 +112,9 @@ def settle(
                     continue
                 trial = assign.copy()
                 trial[i] = j
-                value, chosen = judged(trial)
+                value, acc = judged(trial)
                 if value > best + 0.5 or worst:
-                    turned = junctions.flips(chosen)
+                    turned = junctions.flips(acc)
                     if turned < worst or (turned == worst and value > best + 0.5):
                         best, worst, assign, changed = value, turned, trial, True
         if not changed:

@@ -57,31 +57,34 @@ MAX_RATE = 0.8
 STRETCH_RANGE = (0.1, 10.0)
 
 
-def stretch_matrix(p: np.ndarray) -> np.ndarray:
-    """p (B, 12) -> S (B, 3, 3) = U diag(exp(l)) U^T."""
-    u = rodrigues(p[:, 6:9])
+def stretch_matrix(p: np.ndarray, u: np.ndarray | None = None) -> np.ndarray:
+    """p (B, 12) -> S (B, 3, 3) = U diag(exp(l)) U^T (``u``: U when already made)."""
+    u = rodrigues(p[:, 6:9]) if u is None else u
     return (u * np.exp(p[:, 9:12])[:, None, :]) @ u.transpose(0, 2, 1)
 
 
-def _affine_linear(p: np.ndarray) -> np.ndarray:
-    """p (B, 12) -> L (B, 3, 3) = rot(q) S."""
-    return rodrigues(p[:, 3:6]) @ stretch_matrix(p)
-
-
 def affine_apply(
-    p: np.ndarray, x: np.ndarray, k: int | None = None
+    p: np.ndarray,
+    x: np.ndarray,
+    k: int | None = None,
+    q: np.ndarray | None = None,
+    u: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """p (B, 12), x (B, n, 3) -> (B, n, 3), centres (B, 3): the centre is the mean of
-    the first ``k`` points (the landmarks; all when None)."""
+    the first ``k`` points (the landmarks; all when None). ``q``, ``u`` (B, 3, 3): the
+    rotation Q and the stretch's axes U when already made."""
     centre = x[:, :k].mean(axis=1)
-    lin = _affine_linear(p)
+    lin = (rodrigues(p[:, 3:6]) if q is None else q) @ stretch_matrix(p, u)
     xc = x - centre[:, None, :]
     out = xc @ lin.transpose(0, 2, 1) + (centre + p[:, :3])[:, None, :]
     return out, centre
 
 
-def _local(p: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    m = rodrigues(p[:, 3:6])
+def _local(
+    p: np.ndarray, x: np.ndarray, m: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Points ``x`` in a twist's or bend's frame, and its rotation (``m`` when made)."""
+    m = rodrigues(p[:, 3:6]) if m is None else m
     return (x - p[:, None, :3]) @ m, m
 
 
@@ -184,13 +187,9 @@ def limits(
     for kind, p in zip(order, split_params(order, params), strict=True):
         if kind == "affine":
             q, u = next(rots), next(rots)
-            stretch = (u * np.exp(p[:, 9:12])[:, None, :]) @ u.transpose(0, 2, 1)
-            centre = cur[:, :k].mean(axis=1)
-            xc = cur - centre[:, None, :]
-            cur = xc @ (q @ stretch).transpose(0, 2, 1) + (centre + p[:, :3])[:, None, :]
+            cur = affine_apply(p, cur, k, q, u)[0]
             continue
-        m = next(rots)
-        loc = (cur - p[:, None, :3]) @ m
+        loc, m = _local(p, cur, next(rots))
         rate = p[:, 6:7]
         span = loc[..., 1].max(axis=1, keepdims=True) - loc[..., 1].min(axis=1, keepdims=True)
         limits.append(FOLD_WEIGHT * np.maximum(np.abs(rate) * span - MAX_SWEEP, 0.0))
@@ -249,13 +248,16 @@ class Problem:
         A (smoothed) group-L1 penalty: among exact fits it prefers the one with
         fewer and smaller deformations, not a spread of small ones.
         """
-        g = np.append(p, 0.0)[self.groups]
-        norm = np.sqrt(np.sum(g * g, axis=1) + _DELTA**2)
+        _, norm = self._groups_of(p)
         return self.penalty * np.sqrt(2.0 * (norm - _DELTA))
 
-    def _penalty_jac(self, p: np.ndarray) -> np.ndarray:
+    def _groups_of(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The penalised groups' values (g, 3) and their smoothed norms (g,)."""
         g = np.append(p, 0.0)[self.groups]
-        norm = np.sqrt(np.sum(g * g, axis=1) + _DELTA**2)
+        return g, np.sqrt(np.sum(g * g, axis=1) + _DELTA**2)
+
+    def _penalty_jac(self, p: np.ndarray) -> np.ndarray:
+        g, norm = self._groups_of(p)
         f = 2.0 * (norm - _DELTA)
         on = f > 0.0
         jp = np.zeros((len(self.groups), self.n + 1))
