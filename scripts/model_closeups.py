@@ -41,7 +41,7 @@ def main(out: str) -> None:
             if centre is not None:  # the distal part: the hand or the foot
                 marks = json.loads((SERIES / entry["landmarks"]).read_text())["landmarks"]
                 tip = np.array(next(m["position"] for m in marks if m["name"] == centre))
-                mid = mesh.V[mesh.F].mean(axis=1)
+                mid = mesh.face_centroids
                 extent = float(np.ptp(mid[faces], axis=0).max())
                 faces &= np.linalg.norm(mid - tip, axis=1) < share * extent
             piece, _ = submesh(mesh, faces)

@@ -213,7 +213,7 @@ def snap_landmarks(
             continue
         inside = _interior(adj, parts == pid, 3)
         if n in MIDLINE:  # on the median plane (a mirror-symmetric body has two nearest)
-            middle = inside & (np.abs(mesh.V[mesh.F].mean(axis=1)[:, 0]) < MIDLINE_BAND)
+            middle = inside & (np.abs(mesh.face_centroids[:, 0]) < MIDLINE_BAND)
             inside = middle if middle.any() else inside
         faces = np.flatnonzero(inside if inside.any() else parts == pid)
         q, _, _ = closest_points(mesh.V, mesh.F[faces], points[n][None])
