@@ -1,6 +1,7 @@
-"""Close-ups of the bundled series for docs/models.md: the head, the right hand and the
-right foot at stages 13, 17 and 23 (each partition cut out of its stage and rendered
-from the side it is best seen from).
+"""Close-ups of the bundled series for docs/models.md: the head from the side, the right
+hand and the right foot at stages 13, 17 and 23, and the face from where it looks at 21,
+22 and 23 (each partition cut out of its stage and rendered from the side it is best
+seen from).
 
     .venv/bin/python scripts/model_closeups.py docs/img/closeups.png
 """
@@ -15,25 +16,39 @@ import numpy as np
 
 from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.io.meshes import read_mesh
+from embryo_viewer.models.anatomy import build_skeleton
+from embryo_viewer.models.features import face_frame
 from embryo_viewer.render import render_strip
 
 SERIES = Path(__file__).resolve().parents[1] / "resources" / "embryo"
 STAGES = (13, 17, 23)
+#: the face looks at the chest before 20 (hidden by the heart at 13): seen once it has lifted
+FACE_STAGES = (21, 22, 23)
 #: partition, title, view direction, the landmark the close-up is centred on (None:
 #: the whole partition) and how far around it (of the partition's extent)
 PARTS = (
     (0, "head", (1.0, 0.1, 0.35), None, 1.0),
+    (0, "face", None, None, 1.0),
     (4, "right hand", (-1.0, 0.1, 0.25), "r_fingertip", 0.45),
     (6, "right foot", (-1.0, 0.0, 0.0), "r_toetip", 0.4),
 )
 
 
+def _strip(meshes: list, labels: list[str], view: tuple[float, ...], path: Path) -> np.ndarray:
+    """One row of tiles (h, w, 4) float, rendered through ``path`` (removed after)."""
+    from matplotlib.image import imread
+
+    render_strip(meshes, labels, path, tile=(300, 300), view=view)
+    image = imread(str(path))
+    path.unlink()
+    return image
+
+
 def main(out: str) -> None:
     index = json.loads((SERIES / "models.json").read_text())
     meshes, labels = [], []
-    views = []
-    for pid, title, view, centre, share in PARTS:
-        for stage in STAGES:
+    for pid, title, _view, centre, share in PARTS:
+        for stage in FACE_STAGES if title == "face" else STAGES:
             entry = index["stages"][str(stage)]
             mesh = read_mesh(SERIES / entry["mesh"])
             parts = np.loadtxt(SERIES / entry["partitions"], dtype=np.int64)
@@ -47,20 +62,22 @@ def main(out: str) -> None:
             piece, _ = submesh(mesh, faces)
             meshes.append(piece)
             labels.append(f"{title}, stage {stage}")
-            views.append(view)
-    # one strip per row: each row has its own view
-    rows = []
-    for r in range(len(PARTS)):
-        path = Path(out).with_suffix(f".row{r}.png")
-        sl = slice(r * len(STAGES), (r + 1) * len(STAGES))
-        render_strip(meshes[sl], labels[sl], path, tile=(300, 300), view=views[sl][0])
-        rows.append(path)
-    from matplotlib.image import imread, imsave
+    # one strip per row: each row has its own view (the face's: one per stage)
+    from matplotlib.image import imsave
 
-    stacked = np.concatenate([imread(str(p)) for p in rows], axis=0)
-    imsave(out, stacked)
-    for p in rows:
-        p.unlink()
+    rows = []
+    for r, (_, _, view, _, _) in enumerate(PARTS):
+        sl = slice(r * len(STAGES), (r + 1) * len(STAGES))
+        if view is not None:
+            rows.append(_strip(meshes[sl], labels[sl], view, Path(out).with_suffix(f".row{r}.png")))
+            continue
+        tiles = []
+        for k, stage in enumerate(FACE_STAGES):
+            looks = face_frame(build_skeleton(float(stage)).spine)[1]
+            path = Path(out).with_suffix(f".row{r}.{k}.png")
+            tiles.append(_strip([meshes[sl][k]], [labels[sl][k]], tuple(looks), path))
+        rows.append(np.concatenate(tiles, axis=1))
+    imsave(out, np.concatenate(rows, axis=0))
     print(f"wrote {out}")
 
 

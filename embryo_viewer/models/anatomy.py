@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from embryo_viewer.models.features import surface_features
+from embryo_viewer.models.features import place_eyes, surface_features
 from embryo_viewer.models.limbs import LimbAxes, limb
 from embryo_viewer.models.schedule import sched
 from embryo_viewer.models.sdf import Capsule, Ellipsoid, Primitive, Squashed
@@ -76,13 +76,14 @@ GL_RANGE_MM = {
 REGIONS: dict[str, dict[str, dict[float, float]]] = {
     "forebrain": {
         "length": {13: 0.32, 18: 0.30, 23: 0.25},
-        "turn": {13: 70.0, 18: 65.0, 23: 60.0},
+        # the face rises off the chest by 19, its mouth clear of it
+        "turn": {13: 70.0, 18: 65.0, 19: 57.0, 20: 52.6, 23: 34.0},
         "r0": {13: 0.21, 18: 0.28, 23: 0.36},
         "r1": {13: 0.26, 18: 0.33, 23: 0.42},
     },
     "midbrain": {
         "length": {13: 0.42, 18: 0.36, 23: 0.30},
-        "turn": {13: 95.0, 18: 80.0, 23: 70.0},
+        "turn": {13: 95.0, 18: 80.0, 23: 49.0},
         "r0": {13: 0.27, 18: 0.34, 23: 0.43},
         "r1": {13: 0.27, 18: 0.33, 23: 0.41},
     },
@@ -94,13 +95,13 @@ REGIONS: dict[str, dict[str, dict[float, float]]] = {
     },
     "neck": {
         "length": {13: 0.25, 18: 0.27, 23: 0.28},
-        "turn": {13: 40.0, 18: 28.0, 23: 15.0},
+        "turn": {13: 40.0, 18: 28.0, 23: 0.0},
         "r0": {13: 0.20, 18: 0.21, 23: 0.22},
         "r1": {13: 0.21, 18: 0.23, 23: 0.26},
     },
     "thorax": {
         "length": {13: 0.55, 18: 0.62, 23: 0.70},
-        "turn": {13: 40.0, 18: 28.0, 23: 15.0},
+        "turn": {13: 40.0, 18: 28.0, 23: 17.0},
         "r0": {13: 0.22, 18: 0.25, 23: 0.29},
         "r1": {13: 0.23, 18: 0.27, 23: 0.32},
     },
@@ -146,9 +147,11 @@ CORD_LENGTH = {13: 0.16, 23: 0.2}
 HERNIA = {16: 0.0, 17: 0.05, 19: 0.10, 23: 0.13}
 #: the pharyngeal arches: how far they stand out (raw units), gone into the face by 18
 ARCH = {13: 0.045, 15: 0.04, 17: 0.02, 18: 0.0}
-#: the eye: the optic bulge (13-15), then the eye flush with a pigmented ring
-EYE_RADIUS = {13: 0.07, 18: 0.09, 23: 0.10}
-EYE_RAISE = {13: 0.35, 16: 0.25, 23: 0.15}  # of its radius, above the head's surface
+#: the face (the frontonasal, maxillary and mandibular prominences as one): how far it
+#: stands out of the forebrain's rostral end and how far it reaches down towards the
+#: neck, in forebrain radii; it grows out from under the brain as the jaws form
+FACE_OUT = {13: 0.1, 17: 0.15, 20: 0.3, 23: 0.4}
+FACE_DOWN = {13: 0.55, 18: 0.6, 23: 0.7}
 
 
 @dataclass
@@ -164,7 +167,8 @@ class Skeleton:
     tail_base: np.ndarray | None = None  # where the tail partition starts
     tail_dir: np.ndarray | None = None
     #: the head: "centre", "dir" (crown-ward), "face" (ventral), "radius" (as a 1-array),
-    #: and the points its landmarks are snapped from: "crown", "front", "occiput"
+    #: the points its landmarks are snapped from: "crown", "front", "occiput", and the
+    #: eyes' centres "eye_l", "eye_r"
     head: dict[str, np.ndarray] = field(default_factory=dict)
     #: named points of the body (raw units): the heart's and the liver's centres, ...
     marks: dict[str, np.ndarray] = field(default_factory=dict)
@@ -261,24 +265,17 @@ def _brain(stage: float, spine: Spine) -> tuple[list[Primitive], dict[str, np.nd
         )
     # the face: the frontonasal prominence at the forebrain's rostral end
     p, t, n, r = spine.at(spine.where("forebrain", 0.12))
-    face = p + n * (0.45 * r) - t * (0.1 * r)
+    face = p + n * (0.45 * r) - t * (sched(stage, FACE_OUT) * r)
     front = face + n * (0.55 * r + 0.05)  # the face's surface, for its landmark
     out.append(
         Ellipsoid(
             "head",
             0.06,
             tuple(face),
-            (0.75 * head_w * r, 0.6 * r, 0.55 * r),
+            (0.75 * head_w * r, 0.6 * r, sched(stage, FACE_DOWN) * r),
             (tuple(x), tuple(t), tuple(n)),
         )
     )
-    # the eyes on the sides of the forebrain
-    p, t, n, r = spine.at(spine.where("forebrain", 0.45))
-    re = sched(stage, EYE_RADIUS)
-    raise_ = sched(stage, EYE_RAISE)
-    for side in (1.0, -1.0):
-        eye = p + x * side * (head_w * r + (raise_ - 1.0) * re) + n * (0.35 * r)
-        out.append(Ellipsoid("head", 0.03, tuple(eye), (re, re, re)))
     # the pharyngeal region: the solid neck between the face, the hindbrain and the
     # heart, on which the arches stand
     p, t, n, r = spine.at(spine.where("hindbrain", 0.75))
@@ -384,6 +381,9 @@ def build_skeleton(stage: float) -> Skeleton:
     brain, head_marks = _brain(stage, spine)
     organs, marks = _ventral_organs(stage, spine)
     prims += brain + organs
+    eyes, eye_marks = place_eyes(stage, spine, prims)
+    prims += eyes
+    head_marks.update(eye_marks)
     trunk = [p for p in prims if p.label == "trunk"]
     trunk_w = sched(stage, TRUNK_WIDTH)
     limbs: dict[str, LimbAxes] = {}
@@ -397,7 +397,7 @@ def build_skeleton(stage: float) -> Skeleton:
             prims += p
             limbs[label] = axes
     # the small features last: the limbs are placed on the trunk without them
-    features = surface_features(stage, spine, list(prims))
+    features = surface_features(stage, spine, list(prims), head_marks)
     prims += [prim for group in features.values() for prim in group]
     tail_root = tail_tip = tail_base = tail_dir = None
     if "tail" in spine.bounds:
@@ -421,6 +421,8 @@ def build_skeleton(stage: float) -> Skeleton:
         "crown": head_marks["crown"],
         "front": head_marks["front"],
         "occiput": p - n * r,
+        "eye_l": head_marks["eye_l"],
+        "eye_r": head_marks["eye_r"],
     }
     return Skeleton(
         stage, prims, limbs, spine, tail_root, tail_tip, tail_base, tail_dir, head, marks, features

@@ -1,9 +1,13 @@
-"""The small surface features of the staging criteria, placed along the body curve:
-the otic pit, the somites, the nasal pits, the auricular hillocks and the auricle,
-the nose and the genital tubercle. Raw units, as :mod:`~embryo_viewer.models.anatomy`.
+"""The small surface features of the staging criteria, placed along the body curve and
+on the face: the otic pit, the somites, the cervical sinus, the lens pit, the eye's
+pigment ring and the eyelids, the nasal pits, the nose, the mouth, the lips and the
+chin, the auricular hillocks and the auricle, and the genital tubercle. Raw units, as
+:mod:`~embryo_viewer.models.anatomy`.
 
 Each is a small bump (a primitive of the smooth union) or a pit (:class:`~embryo_viewer.
-models.sdf.Pit`, carved out of it), scheduled by stage; a size of 0 leaves it out.
+models.sdf.Pit`, carved out of it), scheduled by stage; a size of 0 leaves it out. The
+face's features are laid out in the face's own frame (:func:`face_frame`): out of the
+neural tube's rostral end, down from the forebrain towards the neck, and sideways.
 """
 
 from __future__ import annotations
@@ -11,10 +15,10 @@ from __future__ import annotations
 import numpy as np
 
 from embryo_viewer.models.schedule import sched
-from embryo_viewer.models.sdf import Ellipsoid, Pit, Primitive
+from embryo_viewer.models.sdf import Capsule, Ellipsoid, Pit, Primitive, Torus
 from embryo_viewer.models.spine import Spine
 
-__all__ = ["FEATURES", "surface_features"]
+__all__ = ["FEATURES", "face_frame", "place_eyes", "surface_features"]
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -28,20 +32,46 @@ FEATURES: dict[str, dict[float, float]] = {
     "otic_pit": {13: 0.035, 15: 0.03, 16: 0.0},
     # segmental ridges along the back, on each side of the dorsal midline
     "somites": {13: 0.05, 15: 0.045, 16: 0.0},
+    # the depression in the neck into which the third and fourth arches sink, 15-17
+    "cervical_sinus": {14: 0.0, 15: 0.035, 16: 0.045, 17: 0.03, 18: 0.0},
+    # the lens pit in the optic bulge (14-16), closing into the lens vesicle
+    "lens_pit": {13: 0.0, 14: 0.03, 15: 0.035, 16: 0.02, 17: 0.0},
+    # the ring of retinal pigment round the flush eye (16-18), seen as a shallow groove
+    "pigment_ring": {15: 0.0, 16: 0.012, 18: 0.012, 19: 0.0},
+    # the eyelid folds above and below the eye, growing over it from 19 (their radius)
+    "eyelids": {18: 0.0, 19: 0.014, 21: 0.022, 23: 0.028},
     # two pits on the frontonasal prominence, deepening, then closed into the nose
     "nasal_pits": {15: 0.0, 16: 0.03, 17: 0.035, 19: 0.03, 20: 0.0},
     # the hillocks round the first groove (16-17) grow into the auricle (18-23)
     "auricle": {15: 0.0, 16: 0.025, 18: 0.04, 23: 0.055},
     "nose": {19: 0.0, 20: 0.03, 23: 0.05},
+    # the stomodeum, then the mouth: a slit across the face (its half width)
+    "mouth": {13: 0.07, 18: 0.09, 23: 0.12},
+    # the upper and lower lips round the mouth (their radius), and the chin below
+    "lips": {20: 0.0, 21: 0.014, 23: 0.022},
+    "chin": {20: 0.0, 21: 0.035, 23: 0.055},
     "genital_tubercle": {16: 0.0, 17: 0.03, 23: 0.05},
 }
+
+#: the eye: its radius, how far it stands out of the head (of its radius: the optic
+#: bulge 13-15, then flush), how far down the side of the forebrain it lies (forebrain
+#: radii) and how far it has turned from looking sideways towards the front (degrees):
+#: the eyes come forward as the face grows out from under the brain
+EYE_RADIUS = {13: 0.07, 18: 0.09, 23: 0.10}
+EYE_RAISE = {13: 0.35, 16: 0.25, 23: 0.15}
+EYE_DOWN = {13: 0.35, 18: 0.25, 23: 0.05}
+EYE_FORWARD = {13: 0.0, 17: 10.0, 20: 25.0, 23: 40.0}
+
+#: where the face's features lie down the face from the forebrain's rostral end, in
+#: forebrain radii: the nose and the nasal pits, the mouth, the chin
+FACE_HEIGHTS = {"nose": 0.3, "mouth": 0.8, "chin": 1.1}
 
 #: somites along the back (their count on each side) and where (shares of the body
 #: curve from the thorax's start to the sacrum's end)
 SOMITES, SOMITE_SPAN = 12, (0.15, 0.85)
 
 
-def _surface(prims: list[Primitive], start: np.ndarray, direction: np.ndarray) -> np.ndarray:
+def surface_point(prims: list[Primitive], start: np.ndarray, direction: np.ndarray) -> np.ndarray:
     """Where the ray from ``start`` (inside the body) along ``direction`` first leaves
     the union of ``prims`` (3,) (the plain minimum of their distances, to 1e-4)."""
     d = direction / np.linalg.norm(direction)
@@ -58,23 +88,59 @@ def _surface(prims: list[Primitive], start: np.ndarray, direction: np.ndarray) -
     return start + hi * d
 
 
-def surface_features(
+def place_eyes(
     stage: float, spine: Spine, body: list[Primitive]
+) -> tuple[list[Primitive], dict[str, np.ndarray]]:
+    """The eyes on the surface of ``body`` (the head without them), on the sides of the
+    forebrain: their primitives, their centres ("eye_l", "eye_r", raw units), the unit
+    directions they look in ("eye_look_l", "eye_look_r") and "eye_radius" (a 1-array)."""
+    x = np.array([1.0, 0.0, 0.0])
+    p, t, n, r = spine.at(spine.where("forebrain", 0.45))
+    _, out_dir, _, _ = face_frame(spine)
+    re, lift = sched(stage, EYE_RADIUS), sched(stage, EYE_RAISE)
+    turn = np.radians(sched(stage, EYE_FORWARD))
+    inside = p + n * (sched(stage, EYE_DOWN) * r)
+    prims: list[Primitive] = []
+    marks: dict[str, np.ndarray] = {"eye_radius": np.array([re])}
+    for side, tag in ((1.0, "l"), (-1.0, "r")):
+        look = _unit(np.cos(turn) * x * side + np.sin(turn) * out_dir)
+        eye = surface_point(body, inside, look) + look * ((lift - 1.0) * re)
+        prims.append(Ellipsoid("head", 0.03, tuple(eye), (re, re, re)))
+        marks[f"eye_{tag}"] = eye
+        marks[f"eye_look_{tag}"] = look
+    return prims, marks
+
+
+def face_frame(spine: Spine) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """The face's frame: the neural tube's rostral end (3,), the unit direction out of the
+    face (3,), the unit direction down the face towards the neck (3,), and the
+    forebrain's radius there."""
+    p, t, n, r = spine.at(spine.where("forebrain", 0.0))
+    return p, -t, n, spine.at(spine.where("forebrain", 0.12))[3]
+
+
+def surface_features(
+    stage: float, spine: Spine, body: list[Primitive], marks: dict[str, np.ndarray]
 ) -> dict[str, list[Primitive]]:
     """The features of ``stage`` on the surface of ``body`` (the other primitives),
-    placed along ``spine``: each feature's primitives by name (those of ``stage``)."""
+    placed along ``spine`` and round the eyes of ``marks`` ("eye_l", "eye_r",
+    "eye_radius"): each feature's primitives by name (those of ``stage``)."""
     x = np.array([1.0, 0.0, 0.0])
     found: dict[str, list[Primitive]] = {}
     sides = (1.0, -1.0)
-    size = sched(stage, FEATURES["otic_pit"])
+
+    def size_of(name: str) -> float:
+        return sched(stage, FEATURES[name])
+
+    size = size_of("otic_pit")
     if size > 0:
         out = found.setdefault("otic_pit", [])
         p, t, n, r = spine.at(spine.where("hindbrain", 0.45))
         for side in sides:
             ray = _unit(x * side - 0.1 * n)
-            at = _surface(body, p, ray) + ray * (0.45 * size)
+            at = surface_point(body, p, ray) + ray * (0.45 * size)
             out.append(Pit("head", 0.01, Ellipsoid("head", 0.0, tuple(at), (size,) * 3)))
-    size = sched(stage, FEATURES["somites"])
+    size = size_of("somites")
     if size > 0:
         out = found.setdefault("somites", [])
         a, b = spine.bounds["thorax"][0], spine.bounds["sacrum"][1]
@@ -83,7 +149,7 @@ def surface_features(
             p, t, n, r = spine.at(s)
             for side in sides:
                 ray = _unit(-n + x * side * 0.6)
-                at = _surface(body, p, ray) - ray * (0.5 * size)
+                at = surface_point(body, p, ray) - ray * (0.5 * size)
                 out.append(
                     Ellipsoid(
                         "trunk",
@@ -93,27 +159,117 @@ def surface_features(
                         (tuple(x), tuple(t), tuple(n)),
                     )
                 )
-    p, t, n, r = spine.at(spine.where("forebrain", 0.12))
-    face = p + n * (0.45 * r) - t * (0.1 * r)
-    size = sched(stage, FEATURES["nasal_pits"])
+    size = size_of("cervical_sinus")
+    if size > 0:
+        # behind the second arch, where the third and the fourth stand
+        out = found.setdefault("cervical_sinus", [])
+        p, t, n, r = spine.at(spine.where("hindbrain", 0.92))
+        for side in sides:
+            ray = _unit(x * side + 0.2 * n)
+            at = surface_point(body, p + n * (0.55 * r), ray) + ray * (0.5 * size)
+            out.append(
+                Pit(
+                    "head",
+                    0.015,
+                    Ellipsoid(
+                        "head",
+                        0.0,
+                        tuple(at),
+                        (size, 1.4 * size, 0.9 * size),
+                        (tuple(x), tuple(t), tuple(n)),
+                    ),
+                )
+            )
+    origin, out_dir, down, rf = face_frame(spine)
+    re = float(marks["eye_radius"][0])
+    for tag in ("l", "r"):
+        eye = marks[f"eye_{tag}"]
+        look = marks[f"eye_look_{tag}"]
+        top = surface_point(body, eye, look)
+        size = size_of("lens_pit")
+        if size > 0:
+            out = found.setdefault("lens_pit", [])
+            out.append(
+                Pit(
+                    "head",
+                    0.01,
+                    Ellipsoid("head", 0.0, tuple(top + look * (0.4 * size)), (size,) * 3),
+                )
+            )
+        size = size_of("pigment_ring")
+        if size > 0:
+            out = found.setdefault("pigment_ring", [])
+            out.append(
+                Pit("head", 0.006, Torus("head", 0.0, tuple(top), tuple(look), 0.55 * re, size))
+            )
+        size = size_of("eyelids")
+        if size > 0:
+            # two folds along the eye's long axis (forwards), above and below it, nearer
+            # each other as they grow over it
+            out = found.setdefault("eyelids", [])
+            lift = 1.1 - 8.0 * (size - FEATURES["eyelids"][19])  # how far apart they are
+            along = _unit(out_dir - (out_dir @ look) * look)
+            for sign in (-1.0, 1.0):
+                pts = [
+                    surface_point(body, eye, _unit(look + sign * lift * down + k * along))
+                    - look * (0.4 * size)
+                    for k in (-0.9, 0.0, 0.9)
+                ]
+                for a, b in zip(pts[:-1], pts[1:], strict=True):
+                    out.append(Capsule("head", 0.01, tuple(a), tuple(b), size, size))
+
+    def face_ellipsoid(blend: float, at: np.ndarray, semi: tuple[float, float, float]) -> Ellipsoid:
+        """An ellipsoid of the head at ``at`` (3,), its semi-axes ``semi`` across the face,
+        down it and out of it."""
+        return Ellipsoid("head", blend, tuple(at), semi, (tuple(x), tuple(down), tuple(out_dir)))
+
+    def on_face(height: float, lateral: float = 0.0) -> np.ndarray:
+        start = origin + down * (height * rf) + x * (lateral * rf)
+        return surface_point(body, start, out_dir)
+
+    size = size_of("nasal_pits")
     if size > 0:
         out = found.setdefault("nasal_pits", [])
         for side in sides:
-            ray = _unit(n + x * side * 0.35)
-            at = _surface(body, face, ray) + ray * (0.3 * size)
+            at = on_face(FACE_HEIGHTS["nose"], 0.3 * side) + out_dir * (0.3 * size)
             out.append(Pit("head", 0.01, Ellipsoid("head", 0.0, tuple(at), (size,) * 3)))
-    size = sched(stage, FEATURES["nose"])
+    size = size_of("nose")
     if size > 0:
         out = found.setdefault("nose", [])
-        at = _surface(body, face, n) - n * (0.3 * size)
-        out.append(Ellipsoid("head", 0.03, tuple(at), (0.9 * size, size, 0.8 * size)))
-    size = sched(stage, FEATURES["auricle"])
+        at = on_face(FACE_HEIGHTS["nose"]) - out_dir * (0.3 * size)
+        out.append(face_ellipsoid(0.03, at, (0.9 * size, size, 0.8 * size)))
+    mouth = on_face(FACE_HEIGHTS["mouth"])
+    size = size_of("mouth")
+    if size > 0:
+        out = found.setdefault("mouth", [])
+        out.append(
+            Pit(
+                "head",
+                0.01,
+                face_ellipsoid(0.0, mouth + out_dir * (0.02 * rf), (size, 0.06 * rf, 0.12 * rf)),
+            )
+        )
+        lips = size_of("lips")
+        if lips > 0:
+            out = found.setdefault("lips", [])
+            for sign in (-1.0, 1.0):  # each lip thickest in the middle, on the face's curve
+                h = FACE_HEIGHTS["mouth"] + sign * (0.06 + 0.6 * lips / rf)
+                mid = on_face(h) - out_dir * (0.5 * lips)
+                for end in (-1.0, 1.0):
+                    tip = on_face(h, end * 0.8 * size / rf) - out_dir * (0.8 * lips)
+                    out.append(Capsule("head", 0.012, tuple(mid), tuple(tip), lips, 0.4 * lips))
+    size = size_of("chin")
+    if size > 0:
+        out = found.setdefault("chin", [])
+        at = on_face(FACE_HEIGHTS["chin"]) - out_dir * (0.5 * size)
+        out.append(face_ellipsoid(0.03, at, (1.3 * size, 0.8 * size, size)))
+    size = size_of("auricle")
     if size > 0:
         out = found.setdefault("auricle", [])
         p, t, n, r = spine.at(spine.where("hindbrain", 0.7))
         for side in sides:
             ray = _unit(x * side + 0.25 * n)
-            at = _surface(body, p, ray)
+            at = surface_point(body, p, ray)
             out.append(
                 Ellipsoid(
                     "head",
@@ -123,10 +279,10 @@ def surface_features(
                     (tuple(x), tuple(t), tuple(n)),
                 )
             )
-    size = sched(stage, FEATURES["genital_tubercle"])
+    size = size_of("genital_tubercle")
     if size > 0:
         out = found.setdefault("genital_tubercle", [])
         p, t, n, r = spine.at(spine.where("sacrum", 0.3))
-        at = _surface(body, p, n) - n * (0.3 * size)
+        at = surface_point(body, p, n) - n * (0.3 * size)
         out.append(Ellipsoid("trunk", 0.025, tuple(at), (size, size, 1.2 * size)))
     return found

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from embryo_viewer.models.schedule import sched
-from embryo_viewer.models.sdf import Capsule, Ellipsoid, Primitive
+from embryo_viewer.models.sdf import Capsule, Ellipsoid, Pit, Primitive
 from embryo_viewer.models.spine import Spine
 
 __all__ = ["LimbAxes", "limb"]
@@ -56,11 +56,19 @@ ELBOW = {17: 0.0, 18: 35.0, 20: 55.0, 23: 85.0}  # flexion, degrees
 LIMB_VENTRAL = {13: 5.0, 16: 22.0, 18: 22.0, 23: 30.0}  # towards ventral, degrees
 LIMB_CAUDAL = {13: 0.0, 16: 20.0, 23: 30.0}  # towards caudal
 PALM = {19: 0.5, 21: 0.42, 23: 0.30}  # palm length / hand length: the web regresses
-FINGER_RADIUS = 0.021
+FINGER_RADIUS = 0.022
 DIGIT_SPREAD = (-36.0, -14.0, 0.0, 13.0, 26.0)  # thumb first
 DIGIT_OFFSET = (-0.9, -0.45, 0.0, 0.45, 0.9)
 #: the toes against the fingers: length, spread, and the foot's width
 TOE_LENGTH, TOE_SPREAD, FOOT_WIDTH = 0.45, 0.25, 0.85
+#: how far the toes stand free of the foot plate (raw units; rays inside it before)
+TOE_FREE = {17.5: -0.01, 19.0: 0.0, 20.0: 0.02, 22.0: 0.04}
+#: the toes' radius against the fingers', and how far apart they stand (of the plate)
+TOE_RADIUS, TOE_OFFSET = 1.3, 0.8
+#: the notches between the digital rays at the plate's rim (their size; 0: none):
+#: on the hand before the fingers are free, on the foot until the end of the series
+NOTCH = {18.0: 0.0, 18.5: 0.018, 20.0: 0.025, 21.0: 0.0}
+TOE_NOTCH = {18.5: 0.0, 19.0: 0.018, 20.0: 0.025, 22.0: 0.025}
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -81,6 +89,7 @@ class LimbAxes:
     directions: dict[str, np.ndarray] = field(default_factory=dict)
     radius: float = 0.1
     cut: float = 0.0  # the limb partition starts this far from the root along "upper"
+    rim: float = 0.0  # how far the hand or foot plate reaches from the palm along "hand"
 
 
 def limb(
@@ -135,6 +144,7 @@ def limb(
         )
         hand_dir = d
         tips.append(root + d * (0.5 * (arm + hand) + reach))
+        rim = reach
         thick_dir = _unit(np.cross(d, along))
     else:
         if s >= 18:
@@ -149,18 +159,21 @@ def limb(
             wrist = root + d * arm
             prims.append(Capsule(label, 0.06, tuple(root), tuple(wrist), r0, 0.8 * r0))
         hand_dir = d2
-        w_dir = _unit(np.cross(hand_dir, b))
+        # across the plate towards its preaxial (cranial, radial or tibial) border, where
+        # the thumb and the big toe are: a mirror image on the right, not a left hand
+        w_dir = side * _unit(np.cross(hand_dir, b))
         thick_dir = np.cross(w_dir, hand_dir)
         palm_frac = sched(s, PALM) if s >= 19 else 0.5
         plen = palm_frac * hand
         palm = wrist + hand_dir * plen
+        rim = plen + 0.02
         thickness = max(0.6 * r0, 0.04)
         prims.append(
             Ellipsoid(
                 label,
                 0.05,
                 tuple(palm),
-                (plen + 0.02, plate, thickness),
+                (rim, plate, thickness),
                 (tuple(hand_dir), tuple(w_dir), tuple(thick_dir)),
             )
         )
@@ -172,17 +185,25 @@ def limb(
                 base = palm + w_dir * (off * 0.65 * plate)
                 length = max(hand - plen - FINGER_RADIUS, 0.02) + 0.4 * plen
                 if not upper:
-                    length *= TOE_LENGTH
+                    # short toes from the plate's distal half, just free of its rim
+                    base = palm + w_dir * (off * TOE_OFFSET * plate) + hand_dir * (0.35 * plen)
+                    length = 0.65 * plen + 0.02 + sched(s, TOE_FREE)
+                    length = max(length, TOE_LENGTH * 0.5 * plen)
                 if spread == DIGIT_SPREAD[0]:
                     length *= 0.8 if upper else 1.1  # a short thumb, a big toe
                 rr = FINGER_RADIUS if s >= 21 else min(FINGER_RADIUS, 0.9 * thickness)
-                if not upper and spread == DIGIT_SPREAD[0]:
-                    rr *= 1.25
+                if not upper:
+                    rr *= TOE_RADIUS * (1.25 if spread == DIGIT_SPREAD[0] else 1.0)
                 tip = base + ddir * length
                 prims.append(
                     Capsule(label, 0.012 if s >= 21 else 0.03, tuple(base), tuple(tip), rr, rr)
                 )
                 tips.append(tip + ddir * rr)
+            notch = sched(s, NOTCH if upper else TOE_NOTCH)
+            if notch > 0:  # between the rays, at the plate's rim
+                for a, b in zip(tips[:-1], tips[1:], strict=True):
+                    at = 0.5 * (a + b) - hand_dir * (0.3 * notch)
+                    prims.append(Pit(label, 0.008, Ellipsoid(label, 0.0, tuple(at), (notch,) * 3)))
         else:
             tips.append(palm + hand_dir * (plen + 0.02))
     dorsal = _unit(-n_in + (n_in @ d) * d) if abs(n_in @ d) < 0.999 else thick_dir
@@ -205,12 +226,13 @@ def limb(
             "upper": d,
             "fore": d2,
             "hand": hand_dir,
-            "width": _unit(np.cross(hand_dir, b)),
+            "width": side * _unit(np.cross(hand_dir, b)),
             "flex": b,
             "hinge": _unit(np.cross(d, b)),
             "flex_angle": np.array([flex if s >= 18 else 0.0]),
         },
         r0,
         cut,
+        rim,
     )
     return prims, axes

@@ -17,6 +17,7 @@ __all__ = [
     "Pit",
     "Primitive",
     "Squashed",
+    "Torus",
     "evaluate_field",
     "field_at",
     "label_points",
@@ -102,6 +103,29 @@ class Ellipsoid(Primitive):
         with np.errstate(invalid="ignore", divide="ignore"):
             d = np.where(k1 > 0, k0 * (k0 - 1.0) / k1, -min(self.radii))
         return d
+
+
+@dataclass(frozen=True)
+class Torus(Primitive):
+    """A ring: the circle of radius ``ring`` about ``centre`` in the plane normal to
+    ``axis`` (a unit vector), swept by a tube of radius ``tube`` (exact SDF)."""
+
+    centre: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    axis: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    ring: float = 0.1
+    tube: float = 0.02
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        c = np.array(self.centre)
+        r = self.ring + self.tube
+        return c - r, c + r
+
+    def distance(self, p: np.ndarray) -> np.ndarray:
+        q = p - np.array(self.centre)
+        a = np.array(self.axis)
+        h = q @ a
+        rho = np.linalg.norm(q - h[..., None] * a, axis=-1)
+        return np.sqrt((rho - self.ring) ** 2 + h**2) - self.tube
 
 
 def evaluate_field(

@@ -21,7 +21,7 @@ pytestmark = pytest.mark.slow
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 #: triangles of W(1) folded against a neighbour by the disk maps, measured with the
 #: mending switched off (2026-12-20, AMD EPYC); the mending may mend some, never add any
-FOLDS_BEFORE_MENDING = {"stage17_18": 211, "stage18_19": 218, "stage19_20": 165, "stage20_21": 172}
+FOLDS_BEFORE_MENDING = {"stage17_18": 137, "stage18_19": 232, "stage19_20": 110, "stage20_21": 65}
 
 
 @pytest.mark.parametrize("pair", ["stage17_18", "stage18_19", "stage19_20", "stage20_21"])

@@ -107,13 +107,33 @@ def test_the_upper_limb_bud_at_13_is_a_ridge_along_the_body_beside_the_heart() -
     assert abs(bud.mean(0)[1] - heart[1]) < 0.15 * greatest_length(m.V)
 
 
+@pytest.mark.parametrize("s", [20, 21, 23])
+def test_the_right_hand_and_foot_are_mirror_images_with_the_thumb_and_big_toe_cranial(
+    s: int,
+) -> None:
+    """The digits of each right limb mirror the left's (a right hand, not a second left
+    one), and the thumb and the big toe lie on the plate's preaxial border, cranial to
+    the little finger and the little toe, on both sides."""
+    sk = build_skeleton(float(s))
+    mirror = np.diag([-1.0, 1.0, 1.0])
+    for kind in ("upper", "lower"):
+        left = np.array(sk.limbs[f"{kind}_limb_l"].tips)
+        right = np.array(sk.limbs[f"{kind}_limb_r"].tips)
+        np.testing.assert_allclose(right, left @ mirror, atol=1e-9)
+        assert len(left) == 5  # five rays or digits
+        for tips in (left, right):
+            assert tips[0][1] > tips[-1][1], (kind, tips[0], tips[-1])
+
+
 def test_the_toes_at_23_are_shorter_than_the_fingers_and_the_tail_is_gone() -> None:
     sk = build_skeleton(23.0)
     for tag in ("l", "r"):
         hand, foot = sk.limbs[f"upper_limb_{tag}"], sk.limbs[f"lower_limb_{tag}"]
         assert len(hand.tips) == len(foot.tips) == 5
-        fingers = np.linalg.norm(np.array(hand.tips) - hand.palm, axis=1)
-        toes = np.linalg.norm(np.array(foot.tips) - foot.palm, axis=1)
+        # how far each digit stands free of its plate (the big toe and thumb left out)
+        fingers = (np.array(hand.tips) - hand.palm) @ hand.directions["hand"] - hand.rim
+        toes = (np.array(foot.tips) - foot.palm) @ foot.directions["hand"] - foot.rim
+        assert toes[1:].min() > 0.0  # the toes are free at 23, not rays in the plate
         assert toes[1:].max() < 0.7 * fingers[1:].min()
     _, labels = stage(23)
     assert TAIL not in labels and sk.tail_tip is None
@@ -127,6 +147,13 @@ def test_the_tail_curls_ventrally_while_it_lasts() -> None:
         assert np.degrees(np.arccos(np.clip(t0 @ t1, -1, 1))) > 45.0  # a curl, not a spike
         base, _, ventral, _ = sk.spine.at(a)
         assert (sk.spine.at(b)[0] - base) @ ventral > 0.0  # towards the belly
+
+
+def _centre(p: object) -> np.ndarray:
+    """A primitive's centre (a capsule's: the middle of its segment)."""
+    if hasattr(p, "centre"):
+        return np.array(p.centre)
+    return 0.5 * (np.array(p.a) + np.array(p.b))  # type: ignore[attr-defined]
 
 
 def _outside(s: int, name: str) -> tuple[np.ndarray, float]:
@@ -144,14 +171,21 @@ def _outside(s: int, name: str) -> tuple[np.ndarray, float]:
     m, _ = stage(s)
     centre, scale = normalisation(sk)
     raw = m.V / scale + centre
-    centres = np.array([(p.inner if isinstance(p, Pit) else p).centre for p in mine])
+    centres = np.array([_centre(p.inner if isinstance(p, Pit) else p) for p in mine])
     near = np.min(np.linalg.norm(raw[:, None] - centres[None], axis=2), axis=1) < 3.0 * size
     rest = [p for p in sk.primitives if all(p is not q for q in mine)]
     return field_at(rest, raw[near]), size
 
 
 @pytest.mark.parametrize(
-    ("name", "present", "absent"), [("otic_pit", 13, 17), ("nasal_pits", 17, 21)]
+    ("name", "present", "absent"),
+    [
+        ("otic_pit", 13, 17),
+        ("nasal_pits", 17, 21),
+        ("lens_pit", 15, 18),
+        ("cervical_sinus", 16, 19),
+        ("pigment_ring", 17, 20),
+    ],
 )
 def test_the_pits_are_carved_into_the_surface(name: str, present: int, absent: int) -> None:
     """Where a pit is, the surface lies well inside the body without it; the pit is gone
@@ -163,7 +197,15 @@ def test_the_pits_are_carved_into_the_surface(name: str, present: int, absent: i
 
 @pytest.mark.parametrize(
     ("name", "present", "absent"),
-    [("somites", 13, 17), ("auricle", 20, 15), ("genital_tubercle", 23, 15), ("nose", 23, 18)],
+    [
+        ("somites", 13, 17),
+        ("auricle", 20, 15),
+        ("genital_tubercle", 23, 15),
+        ("nose", 23, 18),
+        ("eyelids", 23, 17),
+        ("lips", 23, 19),
+        ("chin", 23, 19),
+    ],
 )
 def test_the_bumps_stand_out_of_the_surface(name: str, present: int, absent: int) -> None:
     """Where a bump is, the surface stands out of the body without it (by a tenth of its
@@ -173,3 +215,76 @@ def test_the_bumps_stand_out_of_the_surface(name: str, present: int, absent: int
     field, size = _outside(present, name)
     assert size > 0 and len(field) and field.max() > 0.1 * size
     assert _outside(absent, name)[1] == 0.0
+
+
+@pytest.mark.parametrize("s", STAGES)
+def test_the_mouth_is_a_slit_carved_into_the_face_at_every_stage(s: int) -> None:
+    """The stomodeum (13) and then the mouth: a pit across the face, deeper than a voxel
+    of the mesher."""
+    from embryo_viewer.models.embryo import SPACING
+
+    field, size = _outside(s, "mouth")
+    assert size > 0 and len(field) and field.min() < -SPACING
+
+
+FACE_FEATURES = ("nasal_pits", "nose", "mouth", "lips", "chin", "eyelids", "lens_pit")
+
+
+@pytest.mark.parametrize("s", STAGES)
+def test_the_face_features_lie_on_the_face(s: int) -> None:
+    """The nose, the nasal pits, the mouth, the lips, the chin and the eyes' features are
+    in front of the head (out of the face, from the head's centre), the mouth and the
+    chin below the nose, and the eyes on either side of the median plane."""
+    from embryo_viewer.models.features import face_frame
+    from embryo_viewer.models.sdf import Pit
+
+    sk = build_skeleton(float(s))
+    _, out, down, _ = face_frame(sk.spine)
+    centre = sk.head["centre"]
+    heights = {}
+    for name in FACE_FEATURES:
+        for prim in sk.features.get(name, []):
+            c = _centre(prim.inner if isinstance(prim, Pit) else prim)
+            assert (c - centre) @ out > 0.0, (name, s)
+            heights.setdefault(name, []).append(float((c - centre) @ down))
+    assert "mouth" in heights
+    for low in ("mouth", "chin"):
+        for high in ("nose", "nasal_pits"):
+            if low in heights and high in heights:
+                assert min(heights[low]) > max(heights[high]), (low, high, s)
+    assert sk.head["eye_l"][0] > 0.0 > sk.head["eye_r"][0]
+
+
+def test_the_head_lifts_and_the_face_comes_to_look_forwards() -> None:
+    """At 13 the face looks down and back at the heart; by 23 the head has lifted, the
+    face looking forwards (within 45 degrees of the chest's ventral direction)."""
+    from embryo_viewer.models.features import face_frame
+
+    def look(s: int) -> float:
+        sk = build_skeleton(float(s))
+        _, out, _, _ = face_frame(sk.spine)
+        ventral = sk.spine.at(sk.spine.where("thorax", 0.3))[2]
+        return float(np.degrees(np.arccos(np.clip(out @ ventral, -1.0, 1.0))))
+
+    angles = [look(s) for s in STAGES]
+    assert angles[0] > 100.0 and angles[-1] < 45.0, angles
+    assert all(b <= a + 1.0 for a, b in zip(angles, angles[1:], strict=False)), angles
+
+
+def test_the_notches_between_the_rays_cut_the_hand_plate_at_20() -> None:
+    """At 20 the hand plate's rim is notched between the finger rays (the surface lies
+    inside the plate without the notches); the fingers are free by 23, with no notches."""
+    from embryo_viewer.models.sdf import Pit, field_at
+
+    sk = build_skeleton(20.0)
+    notches = [p for p in sk.primitives if isinstance(p, Pit) and p.label == "upper_limb_r"]
+    assert len(notches) == 4
+    m, _ = stage(20)
+    centre, scale = normalisation(sk)
+    raw = m.V / scale + centre
+    centres = np.array([p.inner.centre for p in notches])  # type: ignore[union-attr]
+    near = np.min(np.linalg.norm(raw[:, None] - centres[None], axis=2), axis=1) < 0.05
+    rest = [p for p in sk.primitives if all(p is not q for q in notches)]
+    assert near.any() and field_at(rest, raw[near]).min() < -0.01
+    late = build_skeleton(23.0)
+    assert not [p for p in late.primitives if isinstance(p, Pit) and p.label == "upper_limb_r"]

@@ -205,12 +205,14 @@ def _search_places(ed: Editor, faces: np.ndarray, grow: int) -> np.ndarray:
     return trial
 
 
-def _mend_folds(ed: Editor, rounds: int = 2, relax: int = 2) -> None:
-    """Pleats mended on ``ed`` (:func:`mend_on_surface` with ``folds``): each cluster
-    of triangles folded against a neighbour (sharing corners; :meth:`Editor.folded`)
-    has its free corners moved ``relax`` times to the mean of their neighbours;
-    failing that, with the free vertices one ring around too (twice as many times);
-    failing that, searched for places (:func:`_search_places`). A trial is kept when
+def _mend_folds(ed: Editor, rounds: int = 4, relax: int = 2, wider: bool = True) -> None:
+    """Pleats mended on ``ed`` (:func:`mend_on_surface` with ``folds``), in at most
+    ``rounds`` rounds: each cluster of triangles folded against a neighbour (sharing
+    corners; :meth:`Editor.folded`) has its free corners moved ``relax`` times to the
+    mean of their neighbours; failing that, with the free vertices one ring around too
+    (twice as many times); failing that, searched for places (:func:`_search_places`);
+    failing that (unless not ``wider``), relaxed with two rings around (three times as
+    many), then searched with one ring around. A trial is kept when
     fewer triangles around it are folded and nothing else breaks
     (:meth:`Editor.judge`: no triangle newly turned over on the path, no sliver, no
     target vertex uncovered)."""
@@ -229,6 +231,8 @@ def _mend_folds(ed: Editor, rounds: int = 2, relax: int = 2) -> None:
         partial(relaxed, grow=1),
         partial(_search_places, ed, grow=0),
     ]
+    if wider:
+        proposals += [partial(relaxed, grow=2), partial(_search_places, ed, grow=1)]
     _mend_rounds(ed, lambda: ed.folds_of(every), proposals, rounds, False, fewer_folds)
 
 
