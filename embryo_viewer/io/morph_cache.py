@@ -33,6 +33,7 @@ import json
 import os
 import re
 import zipfile
+import zlib
 from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
@@ -229,6 +230,7 @@ def _entries(path: Path) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
         ValueError,
         KeyError,
         zipfile.BadZipFile,
+        zlib.error,  # a compressed entry damaged inside
         MemoryError,
         RecursionError,
     ) as exc:

@@ -76,7 +76,7 @@ GL_RANGE_MM = {
 REGIONS: dict[str, dict[str, dict[float, float]]] = {
     "forebrain": {
         "length": {13: 0.32, 18: 0.30, 23: 0.25},
-        # the face rises off the chest by 19, its mouth clear of it
+        # the face rises off the chest by 19, its mouth clear of it (20 on the line 18-23)
         "turn": {13: 70.0, 18: 65.0, 19: 57.0, 20: 52.6, 23: 34.0},
         "r0": {13: 0.21, 18: 0.28, 23: 0.36},
         "r1": {13: 0.26, 18: 0.33, 23: 0.42},

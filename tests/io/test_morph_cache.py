@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import struct
 import zipfile
 from pathlib import Path
 
@@ -112,8 +113,14 @@ def _correction(p):  # type: ignore[no-untyped-def]
 
 @pytest.mark.parametrize(
     "edit",
-    [_moved_landmark, _renamed_landmark, _one_more_partition, _moved_vertex, _mend_folds,
-     _correction],
+    [
+        _moved_landmark,
+        _renamed_landmark,
+        _one_more_partition,
+        _moved_vertex,
+        _mend_folds,
+        _correction,
+    ],
 )
 def test_every_input_of_the_build_is_in_the_key(edit) -> None:  # type: ignore[no-untyped-def]
     project = load_project(DEMO)
@@ -156,15 +163,24 @@ def _corrupt_ways(path: Path) -> dict[str, bytes]:
     data = path.read_bytes()
     flipped = bytearray(data)
     flipped[len(data) // 2] ^= 0xFF
+    # the first block of the largest entry's deflate stream made of the reserved type,
+    # which zlib reports as its own error (not as a bad zip file)
+    with zipfile.ZipFile(path) as z:
+        info = max(z.infolist(), key=lambda i: i.compress_size)
+    assert info.compress_type == zipfile.ZIP_DEFLATED
+    name_len, extra_len = struct.unpack_from("<HH", data, info.header_offset + 26)
+    deflated = bytearray(data)
+    deflated[info.header_offset + 30 + name_len + extra_len] |= 0b110
     return {
         "truncated": data[: len(data) // 2],
         "empty": b"",
         "flipped": bytes(flipped),
+        "deflate": bytes(deflated),
         "text": b"not a zip file at all\n",
     }
 
 
-@pytest.mark.parametrize("how", ["truncated", "empty", "flipped", "text"])
+@pytest.mark.parametrize("how", ["truncated", "empty", "flipped", "deflate", "text"])
 def test_a_corrupt_cache_is_noted_and_rebuilt(beside_project: Path, how: str) -> None:
     first = cached_morphs(load_project(beside_project))
     assert first.cached and first.path is not None
@@ -221,7 +237,9 @@ def _missing_array(meta, arrays) -> None:  # type: ignore[no-untyped-def]
     ],
 )
 def test_a_cache_that_is_not_this_projects_is_never_used(
-    tmp_path: Path, change, said: str  # type: ignore[no-untyped-def]
+    tmp_path: Path,
+    change,
+    said: str,  # type: ignore[no-untyped-def]
 ) -> None:
     """Even with the right key, a record that does not fit the meshes is refused."""
     project = load_project(_shipped_pair(tmp_path / "pair"))
