@@ -21,6 +21,10 @@ from embryo_viewer.models.spine import Spine
 __all__ = ["FEATURES", "face_frame", "place_eyes", "surface_features"]
 
 
+#: across the body (the models' left)
+_ACROSS = np.array([1.0, 0.0, 0.0])
+
+
 def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
 
@@ -69,6 +73,24 @@ FACE_HEIGHTS = {"nose": 0.3, "mouth": 0.8, "chin": 1.1}
 #: somites along the back (their count on each side) and where (shares of the body
 #: curve from the thorax's start to the sacrum's end)
 SOMITES, SOMITE_SPAN = 12, (0.15, 0.85)
+
+
+def _on_axis(
+    label: str,
+    blend: float,
+    at: np.ndarray,
+    semi: tuple[float, float, float],
+    t: np.ndarray,
+    n: np.ndarray,
+) -> Ellipsoid:
+    """An ellipsoid at ``at`` (3,) with semi-axes ``semi`` across the body, along the body
+    curve's tangent ``t`` (3,) and along its ventral normal ``n`` (3,) there."""
+    return Ellipsoid(label, blend, tuple(at), semi, (tuple(_ACROSS), tuple(t), tuple(n)))
+
+
+def _round_pit(at: np.ndarray, radius: float) -> Pit:
+    """A round pit of ``radius`` centred at ``at`` (3,), carved out of the head."""
+    return Pit("head", 0.01, Ellipsoid("head", 0.0, tuple(at), (radius,) * 3))
 
 
 def surface_point(prims: list[Primitive], start: np.ndarray, direction: np.ndarray) -> np.ndarray:
@@ -132,14 +154,23 @@ def surface_features(
     def size_of(name: str) -> float:
         return sched(stage, FEATURES[name])
 
+    def beside_hindbrain(
+        where: float, tilt: float, inset: float | None = None
+    ) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
+        """On each side of the head: where the ray from the hindbrain's axis at share
+        ``where`` (moved ``inset`` radii ventrally), sideways and ``tilt`` ventrally, leaves
+        the body (3,); the ray (3,); the axis's tangent and ventral normal there (3,)."""
+        p, t, n, r = spine.at(spine.where("hindbrain", where))
+        start = p if inset is None else p + n * (inset * r)
+        rays = [_unit(x * side + tilt * n) for side in sides]
+        return [(surface_point(body, start, ray), ray, t, n) for ray in rays]
+
     size = size_of("otic_pit")
     if size > 0:
         out = found.setdefault("otic_pit", [])
-        p, t, n, r = spine.at(spine.where("hindbrain", 0.45))
-        for side in sides:
-            ray = _unit(x * side - 0.1 * n)
-            at = surface_point(body, p, ray) + ray * (0.45 * size)
-            out.append(Pit("head", 0.01, Ellipsoid("head", 0.0, tuple(at), (size,) * 3)))
+        for at, ray, _, _ in beside_hindbrain(0.45, -0.1):
+            at = at + ray * (0.45 * size)
+            out.append(_round_pit(at, size))
     size = size_of("somites")
     if size > 0:
         out = found.setdefault("somites", [])
@@ -150,35 +181,15 @@ def surface_features(
             for side in sides:
                 ray = _unit(-n + x * side * 0.6)
                 at = surface_point(body, p, ray) - ray * (0.5 * size)
-                out.append(
-                    Ellipsoid(
-                        "trunk",
-                        0.02,
-                        tuple(at),
-                        (size, 0.6 * size, 0.8 * size),
-                        (tuple(x), tuple(t), tuple(n)),
-                    )
-                )
+                out.append(_on_axis("trunk", 0.02, at, (size, 0.6 * size, 0.8 * size), t, n))
     size = size_of("cervical_sinus")
     if size > 0:
         # behind the second arch, where the third and the fourth stand
         out = found.setdefault("cervical_sinus", [])
-        p, t, n, r = spine.at(spine.where("hindbrain", 0.92))
-        for side in sides:
-            ray = _unit(x * side + 0.2 * n)
-            at = surface_point(body, p + n * (0.55 * r), ray) + ray * (0.5 * size)
+        for at, ray, t, n in beside_hindbrain(0.92, 0.2, inset=0.55):
+            at = at + ray * (0.5 * size)
             out.append(
-                Pit(
-                    "head",
-                    0.015,
-                    Ellipsoid(
-                        "head",
-                        0.0,
-                        tuple(at),
-                        (size, 1.4 * size, 0.9 * size),
-                        (tuple(x), tuple(t), tuple(n)),
-                    ),
-                )
+                Pit("head", 0.015, _on_axis("head", 0.0, at, (size, 1.4 * size, 0.9 * size), t, n))
             )
     origin, out_dir, down, rf = face_frame(spine)
     re = float(marks["eye_radius"][0])
@@ -189,13 +200,7 @@ def surface_features(
         size = size_of("lens_pit")
         if size > 0:
             out = found.setdefault("lens_pit", [])
-            out.append(
-                Pit(
-                    "head",
-                    0.01,
-                    Ellipsoid("head", 0.0, tuple(top + look * (0.4 * size)), (size,) * 3),
-                )
-            )
+            out.append(_round_pit(top + look * (0.4 * size), size))
         size = size_of("pigment_ring")
         if size > 0:
             out = found.setdefault("pigment_ring", [])
@@ -232,7 +237,7 @@ def surface_features(
         out = found.setdefault("nasal_pits", [])
         for side in sides:
             at = on_face(FACE_HEIGHTS["nose"], 0.3 * side) + out_dir * (0.3 * size)
-            out.append(Pit("head", 0.01, Ellipsoid("head", 0.0, tuple(at), (size,) * 3)))
+            out.append(_round_pit(at, size))
     size = size_of("nose")
     if size > 0:
         out = found.setdefault("nose", [])
@@ -266,19 +271,8 @@ def surface_features(
     size = size_of("auricle")
     if size > 0:
         out = found.setdefault("auricle", [])
-        p, t, n, r = spine.at(spine.where("hindbrain", 0.7))
-        for side in sides:
-            ray = _unit(x * side + 0.25 * n)
-            at = surface_point(body, p, ray)
-            out.append(
-                Ellipsoid(
-                    "head",
-                    0.02,
-                    tuple(at),
-                    (0.5 * size, 1.4 * size, size),
-                    (tuple(x), tuple(t), tuple(n)),
-                )
-            )
+        for at, _, t, n in beside_hindbrain(0.7, 0.25):
+            out.append(_on_axis("head", 0.02, at, (0.5 * size, 1.4 * size, size), t, n))
     size = size_of("genital_tubercle")
     if size > 0:
         out = found.setdefault("genital_tubercle", [])
