@@ -58,6 +58,11 @@ def _labels(value: Any, path: Path, side: str) -> np.ndarray:
             arr = np.load(f, allow_pickle=False)
         except (ValueError, OSError, EOFError) as exc:
             raise ProjectError(f"{where}: {f} is not a numpy array file of labels") from exc
+        if not isinstance(arr, np.ndarray):  # an .npz archive under the .npy name
+            arr.close()
+            raise ProjectError(f"{where}: {f} is not a numpy array file of labels")
+        if arr.dtype.kind not in "biuf":
+            raise ProjectError(f"{where}: {f} must hold integers (one partition id per face)")
     else:
         arr = _text_labels(f, where)
     arr = np.asarray(arr).ravel()

@@ -12,6 +12,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 ROOT = Path(__file__).resolve().parents[2]
 DEMO = ROOT / "resources" / "demo" / "limb"
 SERIES = ROOT / "resources" / "embryo"
@@ -187,6 +189,27 @@ def _(tmp: Path) -> list[str]:
     (tmp / "labels.txt").write_text("0\n0\nsecret words here\n")
     p = edit(
         p, lambda d: d.__setitem__("partitions", {"source": "labels.txt", "target": "labels.txt"})
+    )
+    return ["evaluate", str(p)]
+
+
+@case("project: labels .npy that is an .npz archive")
+def _(tmp: Path) -> list[str]:
+    p = demo(tmp)
+    np.savez(tmp / "labels.npz", labels=np.zeros(10))
+    (tmp / "labels.npz").rename(tmp / "labels.npy")
+    p = edit(
+        p, lambda d: d.__setitem__("partitions", {"source": "labels.npy", "target": "labels.npy"})
+    )
+    return ["evaluate", str(p)]
+
+
+@case("project: labels .npy of text")
+def _(tmp: Path) -> list[str]:
+    p = demo(tmp)
+    np.save(tmp / "labels.npy", np.array(["head", "trunk"]))
+    p = edit(
+        p, lambda d: d.__setitem__("partitions", {"source": "labels.npy", "target": "labels.npy"})
     )
     return ["evaluate", str(p)]
 
