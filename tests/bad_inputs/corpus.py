@@ -183,35 +183,33 @@ _project_edit(
 )
 
 
+def _with_labels(tmp: Path, name: str, write: Callable[[Path], object]) -> list[str]:
+    """``evaluate`` on the demo project with both partitions read from the labels file
+    ``name``, which ``write`` makes."""
+    p = demo(tmp)
+    write(tmp / name)
+    p = edit(p, lambda d: d.__setitem__("partitions", {"source": name, "target": name}))
+    return ["evaluate", str(p)]
+
+
+def _npz_as_npy(path: Path) -> None:
+    np.savez(path.with_suffix(".npz"), labels=np.zeros(10))
+    path.with_suffix(".npz").rename(path)
+
+
 @case("project: labels file holding text")
 def _(tmp: Path) -> list[str]:
-    p = demo(tmp)
-    (tmp / "labels.txt").write_text("0\n0\nsecret words here\n")
-    p = edit(
-        p, lambda d: d.__setitem__("partitions", {"source": "labels.txt", "target": "labels.txt"})
-    )
-    return ["evaluate", str(p)]
+    return _with_labels(tmp, "labels.txt", lambda f: f.write_text("0\n0\nsecret words here\n"))
 
 
 @case("project: labels .npy that is an .npz archive")
 def _(tmp: Path) -> list[str]:
-    p = demo(tmp)
-    np.savez(tmp / "labels.npz", labels=np.zeros(10))
-    (tmp / "labels.npz").rename(tmp / "labels.npy")
-    p = edit(
-        p, lambda d: d.__setitem__("partitions", {"source": "labels.npy", "target": "labels.npy"})
-    )
-    return ["evaluate", str(p)]
+    return _with_labels(tmp, "labels.npy", _npz_as_npy)
 
 
 @case("project: labels .npy of text")
 def _(tmp: Path) -> list[str]:
-    p = demo(tmp)
-    np.save(tmp / "labels.npy", np.array(["head", "trunk"]))
-    p = edit(
-        p, lambda d: d.__setitem__("partitions", {"source": "labels.npy", "target": "labels.npy"})
-    )
-    return ["evaluate", str(p)]
+    return _with_labels(tmp, "labels.npy", lambda f: np.save(f, np.array(["head", "trunk"])))
 
 
 @case("project: a folder")
