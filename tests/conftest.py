@@ -6,6 +6,9 @@ from pathlib import Path
 
 import pytest
 
+# first, before any test module imports numpy: the package pins numpy's and OpenBLAS's
+# kernels, so that the builds tested are those of every machine (reproducible.py)
+import embryo_viewer  # noqa: F401
 from tests.resources import DEMO
 
 
@@ -22,5 +25,3 @@ def _morph_caches(
 @pytest.fixture
 def demo_project_path() -> Path:
     return DEMO
-
-

@@ -51,6 +51,7 @@ from embryo_viewer.core.morph.morph_record import (
 )
 from embryo_viewer.io.atomic import atomic_write_bytes
 from embryo_viewer.io.project import Project
+from embryo_viewer.reproducible import pinned
 
 __all__ = [
     "CACHE_FORMAT",
@@ -124,6 +125,8 @@ def morph_key(project: Project) -> str:
         "mend_folds": project.mend_folds,
         "correction": project.correction,
         "partitions": None if spec is None else sorted(spec.names.items()),
+        # the kernels' last bits are the build's (embryo_viewer.reproducible)
+        "kernels": "pinned" if pinned() else "chosen by the processor",
     }
     h.update(json.dumps(settings, sort_keys=True).encode())
     if spec is not None:

@@ -13,9 +13,14 @@ from embryo_viewer.core.evaluate.quality import (
     path_triangles,
     unit_normals,
 )
-from embryo_viewer.core.geometry.locate import SurfaceProjector, closest_points_fast
+from embryo_viewer.core.geometry.locate import (
+    SurfaceProjector,
+    closest_points_fast,
+    may_come_within,
+)
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.repair import reach as reach_module
+from embryo_viewer.core.repair.coverage import Coverage
 from embryo_viewer.core.repair.editor import Editor
 from embryo_viewer.core.repair.mend import mend_on_surface
 from embryo_viewer.core.repair.path import path_flipped, path_walk, triangles_to_mend
@@ -254,3 +259,45 @@ def test_a_place_is_searched_where_the_fan_turns_over_least_and_stays_thickest()
     assert not triangles_to_mend(frames, trial, source.F)[fan].any()
     assert not _folds(source, trial).any()
     assert path_walk(frames, trial, source.F[fan])[2] > 0.1
+
+
+def test_may_come_within_never_rules_out_a_point_that_is_within() -> None:
+    rng = np.random.default_rng(7)
+    sheet = grid(12)
+    V = sheet.V + 0.03 * rng.normal(size=sheet.V.shape)
+    pts = rng.uniform(-0.3, 1.3, size=(400, 3))
+    d = closest_points_fast(V, sheet.F, pts)[1]
+    limit = rng.uniform(0.0, 0.4, size=len(pts))
+    maybe = may_come_within(V, sheet.F, pts, limit)
+    assert maybe[d <= limit].all()  # never a false "no"
+    assert not maybe.all()  # and it rules out most of the far ones
+    assert np.mean(maybe[d > 2.0 * limit + 0.2]) < 0.5
+
+
+def test_coverage_within_is_the_distance_to_the_trial_where_it_is_near() -> None:
+    """The judge's question of the target vertices an edit takes further from its own
+    triangles: how far the rest of the trial is, exactly where within the limit, on
+    search trees built before earlier kept edits moved some triangles."""
+    rng = np.random.default_rng(8)
+    sheet = grid(16)  # 450 triangles: the search trees, not all pairs
+    H = sheet.V + 0.02 * rng.normal(size=sheet.V.shape)
+    target = Mesh(sheet.V + 0.01, sheet.F)
+    cov = Coverage(target, sheet.F)
+    pts = rng.uniform(-0.1, 1.1, size=(200, 3)) * [1.0, 1.0, 0.1]
+    cov.of(H, np.arange(target.n_vertices))  # the trees built on H as it is now
+    # an edit kept since: two corners moved, their triangles marked
+    kept = H.copy()
+    kept[[40, 41]] += [0.0, 0.0, 0.2]
+    cov.kept(np.flatnonzero(np.isin(sheet.F, [40, 41]).any(axis=1)), np.zeros(0, int), np.zeros(0))
+    # the trial moves one more corner; its triangles are left to the caller
+    trial = kept.copy()
+    trial[100] += [0.05, 0.0, 0.1]
+    skip = np.flatnonzero((sheet.F == 100).any(axis=1))
+    limit = rng.uniform(0.0, 0.15, size=len(pts))
+    got = cov.within(kept, trial, pts, limit, skip)
+    rest = np.setdiff1d(np.arange(len(sheet.F)), skip)
+    truth = closest_points_fast(trial, sheet.F[rest], pts)[1]
+    near = truth <= limit
+    assert near.any() and (~near).any()
+    np.testing.assert_array_equal(got[near], truth[near])
+    assert np.isinf(got[~near]).all()

@@ -129,6 +129,17 @@ def test_every_input_of_the_build_is_in_the_key(edit) -> None:  # type: ignore[n
     assert morph_key(project) != before
 
 
+def test_a_build_on_the_kernels_the_processor_chooses_has_its_own_key(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """Unpinned kernels give other last bits (embryo_viewer/reproducible.py): a cache
+    built on the pinned ones is not theirs."""
+    import embryo_viewer.io.morph_cache as morph_cache
+
+    project = load_project(DEMO)
+    before = morph_key(project)
+    monkeypatch.setattr(morph_cache, "pinned", lambda: False)
+    assert morph_key(project) != before
+
+
 def test_what_the_build_does_not_read_keeps_the_key() -> None:
     project = load_project(DEMO)
     before = morph_key(project)

@@ -12,12 +12,14 @@ from itertools import chain
 
 import numpy as np
 from scipy.spatial import cKDTree
+from scipy.spatial.distance import cdist
 
 __all__ = [
     "SurfaceProjector",
     "TriangleLocator",
     "closest_faces",
     "closest_points_fast",
+    "may_come_within",
     "points_near",
 ]
 
@@ -249,3 +251,25 @@ def points_near(tree: cKDTree, points: np.ndarray, r: float | np.ndarray) -> np.
     (q,) one per point) of any of ``points`` (q, 3)."""
     hits = tree.query_ball_point(points, r)
     return np.unique(np.concatenate([np.asarray(h, dtype=np.int64) for h in hits]))
+
+
+def may_come_within(
+    V: np.ndarray, F: np.ndarray, points: np.ndarray, limit: np.ndarray
+) -> np.ndarray:
+    """(q,) bool: the ``points`` (q, 3) that may lie within ``limit`` (q,) of a triangle
+    ``F`` (m, 3) of ``V``: False only where every triangle's centroid is further than
+    ``limit`` plus its centroid-to-corner radius (and a rounding margin), so that the
+    point is certainly further than ``limit`` from all of them."""
+    points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    out = np.zeros(len(points), dtype=bool)
+    if len(F) == 0 or len(points) == 0:
+        return out
+    tri = np.asarray(V, dtype=np.float64)[F]
+    cen = tri.mean(axis=1)
+    radius = np.max(np.linalg.norm(tri - cen[:, None, :], axis=2), axis=1)
+    margin = 1e-9 * (1.0 + float(radius.max()) + float(np.abs(points).max()))
+    step = max(1, 1_000_000 // len(F))
+    for s0 in range(0, len(points), step):
+        d = cdist(points[s0 : s0 + step], cen) - radius[None, :]
+        out[s0 : s0 + step] = d.min(axis=1) <= limit[s0 : s0 + step] + margin
+    return out

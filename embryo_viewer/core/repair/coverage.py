@@ -4,9 +4,12 @@ before it lets an edit uncover a target vertex."""
 
 from __future__ import annotations
 
+from itertools import chain
+
 import numpy as np
 from scipy.spatial import cKDTree
 
+from embryo_viewer.core.geometry.closest import _closest_on_triangles_batch
 from embryo_viewer.core.geometry.locate import (
     BRUTE_FORCE_PAIRS,
     SurfaceProjector,
@@ -51,10 +54,7 @@ class Coverage:
         F = self.F
         if len(F) * len(points) <= BRUTE_FORCE_PAIRS:
             return closest_points_fast(H, F, points)[1]
-        if self._search is None:
-            self._search = SurfaceProjector(H, F)
-            self._moved[:] = False
-        _, d, face = self._search.closest(points)
+        _, d, face = self._searched(H).closest(points)
         stale = self._moved[face]
         if stale.any():
             d[stale] = closest_points_fast(H, F, points[stale])[1]
@@ -63,6 +63,68 @@ class Coverage:
             fresh = ~stale
             d[fresh] = np.minimum(d[fresh], closest_points_fast(H, F[moved], points[fresh])[1])
         return d
+
+    def _searched(self, H: np.ndarray) -> SurfaceProjector:
+        """The search trees, built on ``H`` (n, 3) when first needed."""
+        if self._search is None:
+            self._search = SurfaceProjector(H, self.F)
+            self._moved[:] = False
+        return self._search
+
+    def within(
+        self,
+        H: np.ndarray,
+        trial: np.ndarray,
+        points: np.ndarray,
+        limit: np.ndarray,
+        skip: np.ndarray,
+    ) -> np.ndarray:
+        """(j,) how far ``points`` (j, 3) are from the triangles of ``trial`` (n, 3), H
+        with some corners moved, leaving out the triangles ``skip`` (s,) int64 (all that
+        moved among them, measured by the caller): exact where at most ``limit`` (j,),
+        inf where further.
+
+        Only the triangles that can come within ``limit`` are looked at: on the search
+        trees (built on ``H`` if not yet), by their centroids and radii as they were,
+        and those moved since, apart. The judge of an edit asks this of the few target
+        vertices an edit takes further from its own triangles, where a search of all
+        the triangles of the trial would need its trees built afresh.
+        """
+        F = self.F
+        use = np.ones(len(F), dtype=bool)
+        use[skip] = False
+        far = np.full(len(points), np.inf)
+        if len(points) == 0 or not use.any():
+            return far
+        if len(F) * len(points) <= BRUTE_FORCE_PAIRS:
+            d = closest_points_fast(trial, F[use], points)[1]
+            return np.where(d <= limit, d, far)
+        search = self._searched(H)
+        as_built = use & ~self._moved  # the triangles as the trees hold them
+        rows = np.arange(len(points))
+        qis, fis = [], []
+        for group, gtree, rmax in search.groups:
+            cand = gtree.query_ball_point(points, limit + rmax)
+            counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
+            qis.append(np.repeat(rows, counts))
+            fis.append(
+                group[
+                    np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
+                ]
+            )
+        qi, fi = np.concatenate(qis), np.concatenate(fis)
+        low = np.linalg.norm(points[qi] - search.centroids[fi], axis=1) - search.radius[fi]
+        keep = as_built[fi] & (low <= limit[qi] * (1.0 + 1e-9) + search.margin)
+        qi, fi = qi[keep], fi[keep]
+        best = far.copy()
+        if len(qi):
+            t = search.tri[fi]
+            q = _closest_on_triangles_batch(points[qi], t[:, 0], t[:, 1], t[:, 2])
+            np.minimum.at(best, qi, np.linalg.norm(q - points[qi], axis=1))
+        moved = np.flatnonzero(use & self._moved)
+        if len(moved):
+            best = np.minimum(best, closest_points_fast(trial, F[moved], points)[1])
+        return np.where(best <= limit, best, far)
 
     def kept(self, around: np.ndarray, near_targets: np.ndarray, cover: np.ndarray) -> None:
         """An edit was kept: the triangles ``around`` (a,) moved, and the target vertices

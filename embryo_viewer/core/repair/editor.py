@@ -15,6 +15,7 @@ from embryo_viewer.core.evaluate.quality import triangle_quality, unit_normals
 from embryo_viewer.core.geometry.locate import (
     SurfaceProjector,
     closest_points_fast,
+    may_come_within,
     points_near,
 )
 from embryo_viewer.core.geometry.mesh import Mesh, vertices_around
@@ -192,21 +193,35 @@ class Editor:
         new_cover = np.zeros(0)
         if len(near_t):
             # measured on the triangles within two rings of the moved corners
-            faces_near = F[vertices_around(self.ring, moved, 2)[F].any(axis=1)]
+            near_idx = np.flatnonzero(vertices_around(self.ring, moved, 2)[F].any(axis=1))
+            faces_near = F[near_idx]
             tv = self.target.V[near_t]
             was = self.cover_of(near_t)
-            before = closest_points_fast(H, faces_near, tv)[1]
-            after = closest_points_fast(trial, faces_near, tv)[1]
-            # one covered by triangles further away (between digits, say) keeps that
-            local = before <= was * (1.0 + 1e-9)
-            worse = local & (after > np.maximum(1.01 * before, self.lenient))
-            # the distances to the trial: the unchanged triangles are as far as before
-            new_cover = np.where(local, after, np.minimum(was, after))
-            if worse.any():
-                now = closest_points_fast(trial, F, tv[worse])[1]
-                if np.any(now > np.maximum(1.01 * was[worse], self.lenient)):
-                    return None
-                new_cover[worse] = now
+            new_cover = was.copy()
+            # only those that the triangles near the moved corners may reach as near as
+            # their cover (before or after) can change: the others keep it
+            limit = was * (1.0 + 1e-9)
+            sub = np.flatnonzero(
+                may_come_within(H, faces_near, tv, limit)
+                | may_come_within(trial, faces_near, tv, limit)
+            )
+            if len(sub):
+                tv, was = tv[sub], was[sub]
+                before = closest_points_fast(H, faces_near, tv)[1]
+                after = closest_points_fast(trial, faces_near, tv)[1]
+                # one covered by triangles further away (between digits, say) keeps that
+                local = before <= was * (1.0 + 1e-9)
+                worse = local & (after > np.maximum(1.01 * before, self.lenient))
+                # the distances to the trial: the unchanged triangles are as far as before
+                new_cover[sub] = np.where(local, after, np.minimum(was, after))
+                if worse.any():
+                    # the rest of the trial's triangles may still cover them, as near as H did
+                    limit = np.maximum(1.01 * was[worse], self.lenient)
+                    rest = self.coverage.within(H, trial, tv[worse], limit, near_idx)
+                    now = np.minimum(after[worse], rest)
+                    if np.any(now > limit):
+                        return None
+                    new_cover[sub[worse]] = now
         return Verdict(
             trial_bad, near_t, new_cover, around, trial_state, trial_qpath, touched, trial_folds
         )

@@ -1,0 +1,116 @@
+"""The cost of the mending judge's cover test, run by hand: the head's mending of stage
+18 -> 19 (the bundled pair at 30,000 faces, and the same stages generated at 40,000)
+with the judge measuring only the target vertices that the triangles near an edit may
+reach (``core/geometry/locate.may_come_within``, ``core/repair/coverage.Coverage.within``)
+and, as before them, all target vertices near the edit against all triangles;
+alternately in one process (the machine's speed drifts; the ratio of runs side by side
+is what counts)::
+
+    .venv/bin/python benchmarks/reach_cover.py
+
+Prints a Markdown table (docs/benchmarks.md shows one) and checks that both give the
+same H bit for bit. Nothing of the product changes.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+import embryo_viewer.core.morph.partitioned as partitioned  # noqa: E402
+import embryo_viewer.core.repair.editor as editor  # noqa: E402
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec  # noqa: E402
+from embryo_viewer.core.geometry.locate import closest_points_fast  # noqa: E402
+from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
+from embryo_viewer.core.repair.across import mend_job  # noqa: E402
+from embryo_viewer.core.repair.coverage import Coverage  # noqa: E402
+from embryo_viewer.io.project import load_project  # noqa: E402
+from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage  # noqa: E402
+
+SERIES = Path(__file__).resolve().parent.parent / "resources" / "embryo"
+PRUNED = (editor.may_come_within, Coverage.within)
+
+
+def _all_near(V: np.ndarray, F: np.ndarray, points: np.ndarray, limit: np.ndarray) -> np.ndarray:
+    return np.ones(len(points), dtype=bool)
+
+
+def _all_triangles(
+    self: Coverage, H: np.ndarray, trial: np.ndarray, points: np.ndarray, *_: Any
+) -> np.ndarray:
+    return closest_points_fast(trial, self.F, points)[1]
+
+
+def use(pruned: bool) -> None:
+    editor.may_come_within, Coverage.within = PRUNED if pruned else (_all_near, _all_triangles)
+
+
+class _Captured(Exception):
+    """The arguments of the head's mending are in: the rest of the build is not needed."""
+
+
+def head_mend_args(source, target, la, lb, names, spec) -> tuple[Any, ...]:  # type: ignore[no-untyped-def]
+    """The arguments of the head's mending job in a build of ``source`` onto ``target``
+    (in this process, stopped there)."""
+    seen: list[tuple[Any, ...]] = []
+
+    def record(*args: Any) -> Any:
+        if args[4] == 0:
+            seen.append(args)
+            raise _Captured
+        return mend_job(*args)
+
+    partitioned.mend_job = record
+    workers = os.environ.get("EMBRYO_VIEWER_WORKERS")
+    os.environ["EMBRYO_VIEWER_WORKERS"] = "1"
+    try:
+        build_morphs(source, target, la, lb, names, partitions=spec)
+    except _Captured:
+        pass
+    finally:
+        partitioned.mend_job = mend_job
+        if workers is None:
+            del os.environ["EMBRYO_VIEWER_WORKERS"]
+        else:
+            os.environ["EMBRYO_VIEWER_WORKERS"] = workers
+    return seen[0]
+
+
+def main(repeat: int = 2) -> None:
+    p = load_project(SERIES / "stage18_19.evp.json")
+    src, dst = p.landmark_arrays()
+    cases = {"30,000 faces (bundled)": (p.source, p.target, src, dst, p.paired_names, p.partitions)}
+    a, b = generate_stage(18, faces=40_000), generate_stage(19, faces=40_000)
+    names = sorted(set(a.landmarks) & set(b.landmarks))
+    la = np.array([a.landmarks[n] for n in names])
+    lb = np.array([b.landmarks[n] for n in names])
+    spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
+    cases["40,000 faces"] = (a.mesh, b.mesh, la, lb, names, spec)
+    print("| stage 18 -> 19, head | cover test | seconds |")
+    print("|---|---|---:|")
+    for label, case in cases.items():
+        use(True)
+        args = head_mend_args(*case)
+        results = {}
+        for _ in range(repeat):
+            for pruned in (False, True):
+                use(pruned)
+                start = time.perf_counter()
+                results[pruned] = mend_job(*args)
+                seconds = time.perf_counter() - start
+                how = "near vertices only (default)" if pruned else "all near the edit"
+                print(f"| {label} | {how} | {seconds:.1f} |", flush=True)
+        same = all(np.array_equal(x, y) for x, y in zip(results[False], results[True], strict=True))
+        print(f"\n{label}: the same H and faces left to mend: {same}\n")
+    use(True)
+
+
+if __name__ == "__main__":
+    main()
