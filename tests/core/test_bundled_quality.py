@@ -20,7 +20,7 @@ pytestmark = pytest.mark.slow
 
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 #: triangles of W(1) folded against a neighbour by the disk maps, measured with the
-#: mending switched off (2026-12-20, AMD EPYC); the mending may mend some, never add any
+#: mending switched off (2026-12-21, the pinned kernels); the mending may mend some, never add any
 FOLDS_BEFORE_MENDING = {"stage17_18": 137, "stage18_19": 232, "stage19_20": 110, "stage20_21": 65}
 
 

@@ -131,6 +131,29 @@ class SurfaceProjector:
             if len(group):
                 self.groups.append((group, cKDTree(cen[group]), float(self.radius[group].max())))
 
+    def faces_within(self, points: np.ndarray, bound: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The pairs (point, face), (p,) int64 each, of ``points`` (q, 3) and the faces
+        that may hold a point within ``bound`` (q,) of them: those whose centroid lies
+        within the bound plus their centroid-to-corner radius (a rounding margin more,
+        so that every face that could tie is kept); of both groups in one batch."""
+        rows = np.arange(len(points))
+        qis, fis = [], []
+        for group, gtree, rmax in self.groups:
+            cand = gtree.query_ball_point(points, bound + rmax)
+            counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
+            qis.append(np.repeat(rows, counts))
+            fis.append(
+                group[
+                    np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
+                ]
+            )
+        qi, fi = np.concatenate(qis), np.concatenate(fis)
+        # only the faces whose own bound (centroid distance less radius) lets them be
+        # that near (the ball used the group's largest radius)
+        low = np.linalg.norm(points[qi] - self.centroids[fi], axis=1) - self.radius[fi]
+        keep = low <= bound[qi] * (1.0 + 1e-9) + self.margin
+        return qi[keep], fi[keep]
+
     def closest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Closest points (q, 3), distances (q,) and faces (q,) int64 of ``points`` (q, 3)."""
         from embryo_viewer.core.geometry.closest import _closest_on_triangles_batch
@@ -153,24 +176,8 @@ class SurfaceProjector:
         j = np.argmin(d, axis=1)  # the first of equals, as a scan in order keeps it
         out, best = q.reshape(*near.shape, 3)[rows, j], d[rows, j]
         face = near[rows, j]
-        # every face that could be nearer, of both groups in one batch
-        qis, fis = [], []
-        for group, gtree, rmax in self.groups:
-            cand = gtree.query_ball_point(points, best + rmax)
-            counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
-            qis.append(np.repeat(rows, counts))
-            fis.append(
-                group[
-                    np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
-                ]
-            )
-        qi, fi = np.concatenate(qis), np.concatenate(fis)
-        # only the faces whose own bound (centroid distance less radius) lets them be
-        # nearer than the guess (the ball used the group's largest radius); the
-        # margin keeps every face that rounding could make tie
-        low = np.linalg.norm(points[qi] - self.centroids[fi], axis=1) - self.radius[fi]
-        keep = low <= best[qi] * (1.0 + 1e-9) + self.margin
-        qi, fi = qi[keep], fi[keep]
+        # every face that could be nearer than the guess
+        qi, fi = self.faces_within(points, best)
         for s0 in range(0, len(qi), 500_000):
             qq, ff = qi[s0 : s0 + 500_000], fi[s0 : s0 + 500_000]
             t = tri[ff]

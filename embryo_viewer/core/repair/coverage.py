@@ -4,8 +4,6 @@ before it lets an edit uncover a target vertex."""
 
 from __future__ import annotations
 
-from itertools import chain
-
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -101,20 +99,8 @@ class Coverage:
             return np.where(d <= limit, d, far)
         search = self._searched(H)
         as_built = use & ~self._moved  # the triangles as the trees hold them
-        rows = np.arange(len(points))
-        qis, fis = [], []
-        for group, gtree, rmax in search.groups:
-            cand = gtree.query_ball_point(points, limit + rmax)
-            counts = np.fromiter((len(c) for c in cand), dtype=np.int64, count=len(points))
-            qis.append(np.repeat(rows, counts))
-            fis.append(
-                group[
-                    np.fromiter(chain.from_iterable(cand), dtype=np.int64, count=int(counts.sum()))
-                ]
-            )
-        qi, fi = np.concatenate(qis), np.concatenate(fis)
-        low = np.linalg.norm(points[qi] - search.centroids[fi], axis=1) - search.radius[fi]
-        keep = as_built[fi] & (low <= limit[qi] * (1.0 + 1e-9) + search.margin)
+        qi, fi = search.faces_within(points, limit)
+        keep = as_built[fi]  # the others as they are now, below
         qi, fi = qi[keep], fi[keep]
         best = far.copy()
         if len(qi):
