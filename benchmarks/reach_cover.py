@@ -20,9 +20,14 @@ import time
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+# isort: off
+# the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
+import embryo_viewer  # noqa: E402, F401
+import numpy as np  # noqa: E402
+
+# isort: on
 
 import embryo_viewer.core.morph.partitioned as partitioned  # noqa: E402
 import embryo_viewer.core.repair.editor as editor  # noqa: E402

@@ -17,9 +17,14 @@ import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+# isort: off
+# the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
+import embryo_viewer  # noqa: E402, F401
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+# isort: on
 
 from embryo_viewer.core.evaluate.criterion import evaluate_trajectory  # noqa: E402
 from embryo_viewer.core.morph.morph import Morph  # noqa: E402

@@ -116,7 +116,6 @@ def place_eyes(
     """The eyes on the surface of ``body`` (the head without them), on the sides of the
     forebrain: their primitives, their centres ("eye_l", "eye_r", raw units), the unit
     directions they look in ("eye_look_l", "eye_look_r") and "eye_radius" (a 1-array)."""
-    x = np.array([1.0, 0.0, 0.0])
     p, t, n, r = spine.at(spine.where("forebrain", 0.45))
     _, out_dir, _, _ = face_frame(spine)
     re, lift = sched(stage, EYE_RADIUS), sched(stage, EYE_RAISE)
@@ -125,7 +124,7 @@ def place_eyes(
     prims: list[Primitive] = []
     marks: dict[str, np.ndarray] = {"eye_radius": np.array([re])}
     for side, tag in ((1.0, "l"), (-1.0, "r")):
-        look = _unit(np.cos(turn) * x * side + np.sin(turn) * out_dir)
+        look = _unit(np.cos(turn) * _ACROSS * side + np.sin(turn) * out_dir)
         eye = surface_point(body, inside, look) + look * ((lift - 1.0) * re)
         prims.append(Ellipsoid("head", 0.03, tuple(eye), (re, re, re)))
         marks[f"eye_{tag}"] = eye
@@ -147,7 +146,6 @@ def surface_features(
     """The features of ``stage`` on the surface of ``body`` (the other primitives),
     placed along ``spine`` and round the eyes of ``marks`` ("eye_l", "eye_r",
     "eye_radius"): each feature's primitives by name (those of ``stage``)."""
-    x = np.array([1.0, 0.0, 0.0])
     found: dict[str, list[Primitive]] = {}
     sides = (1.0, -1.0)
 
@@ -162,7 +160,7 @@ def surface_features(
         the body (3,); the ray (3,); the axis's tangent and ventral normal there (3,)."""
         p, t, n, r = spine.at(spine.where("hindbrain", where))
         start = p if inset is None else p + n * (inset * r)
-        rays = [_unit(x * side + tilt * n) for side in sides]
+        rays = [_unit(_ACROSS * side + tilt * n) for side in sides]
         return [(surface_point(body, start, ray), ray, t, n) for ray in rays]
 
     size = size_of("otic_pit")
@@ -179,7 +177,7 @@ def surface_features(
             s = a + (b - a) * (SOMITE_SPAN[0] + (SOMITE_SPAN[1] - SOMITE_SPAN[0]) * k / SOMITES)
             p, t, n, r = spine.at(s)
             for side in sides:
-                ray = _unit(-n + x * side * 0.6)
+                ray = _unit(-n + _ACROSS * side * 0.6)
                 at = surface_point(body, p, ray) - ray * (0.5 * size)
                 out.append(_on_axis("trunk", 0.02, at, (size, 0.6 * size, 0.8 * size), t, n))
     size = size_of("cervical_sinus")
@@ -226,10 +224,12 @@ def surface_features(
     def face_ellipsoid(blend: float, at: np.ndarray, semi: tuple[float, float, float]) -> Ellipsoid:
         """An ellipsoid of the head at ``at`` (3,), its semi-axes ``semi`` across the face,
         down it and out of it."""
-        return Ellipsoid("head", blend, tuple(at), semi, (tuple(x), tuple(down), tuple(out_dir)))
+        return Ellipsoid(
+            "head", blend, tuple(at), semi, (tuple(_ACROSS), tuple(down), tuple(out_dir))
+        )
 
     def on_face(height: float, lateral: float = 0.0) -> np.ndarray:
-        start = origin + down * (height * rf) + x * (lateral * rf)
+        start = origin + down * (height * rf) + _ACROSS * (lateral * rf)
         return surface_point(body, start, out_dir)
 
     size = size_of("nasal_pits")
