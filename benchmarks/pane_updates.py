@@ -31,13 +31,19 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-import pyvista as pv
 from PySide6.QtWidgets import QApplication, QVBoxLayout, QWidget
-from pyvistaqt import QtInteractor
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+
+# isort: off
+# the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
+import embryo_viewer  # noqa: E402, F401
+import numpy as np  # noqa: E402
+
+# isort: on
+import pyvista as pv  # noqa: E402
+from pyvistaqt import QtInteractor  # noqa: E402
 
 from embryo_viewer.app.main_window import MainWindow  # noqa: E402
 from embryo_viewer.core.geometry.mesh import vertex_normals  # noqa: E402

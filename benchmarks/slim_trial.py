@@ -21,9 +21,14 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+# isort: off
+# the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
+import embryo_viewer  # noqa: E402, F401
+import numpy as np  # noqa: E402
+
+# isort: on
 
 import embryo_viewer.core.correspond.correspondence as correspondence  # noqa: E402
 from embryo_viewer.builds import build_project  # noqa: E402

@@ -10,12 +10,18 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
 from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QApplication
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+
+# isort: off
+# the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
+import embryo_viewer  # noqa: E402, F401
+import numpy as np  # noqa: E402
+
+# isort: on
 
 from embryo_viewer.app.main_window import MainWindow  # noqa: E402
 

@@ -12,8 +12,12 @@ import json
 import sys
 from pathlib import Path
 
+# isort: off
+# the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
+import embryo_viewer  # noqa: F401
 import numpy as np
 
+# isort: on
 from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.io.meshes import read_mesh
 from embryo_viewer.models.anatomy import build_skeleton

@@ -11,11 +11,16 @@ import argparse
 import sys
 from pathlib import Path
 
-import numpy as np
-from scipy.spatial import cKDTree
-
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+
+# isort: off
+# the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
+import embryo_viewer  # noqa: E402, F401
+import numpy as np  # noqa: E402
+
+# isort: on
+from scipy.spatial import cKDTree  # noqa: E402
 
 from embryo_viewer.builds import build_project  # noqa: E402
 from embryo_viewer.core.evaluate.quality import folded_on  # noqa: E402
