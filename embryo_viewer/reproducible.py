@@ -30,13 +30,15 @@ NUMPY_OFF = (
 )
 
 
+def _x86() -> bool:
+    return platform.machine().lower() in ("x86_64", "amd64")
+
+
 def pin_kernels() -> bool:
     """Set ``OPENBLAS_CORETYPE`` and ``NPY_DISABLE_CPU_FEATURES`` (where not set) on an
     x86-64 machine before numpy is imported; False when numpy was imported already
     (its kernels are chosen then) or the machine is not x86-64."""
-    if platform.machine().lower() not in ("x86_64", "amd64"):
-        return False
-    if "numpy" in sys.modules:
+    if not _x86() or "numpy" in sys.modules:
         return False
     os.environ.setdefault("OPENBLAS_CORETYPE", OPENBLAS_CORE)
     if "NPY_ENABLE_CPU_FEATURES" not in os.environ:  # numpy refuses both set
@@ -47,7 +49,7 @@ def pin_kernels() -> bool:
 def pinned() -> bool:
     """True when this process runs numpy without its AVX-512 loops and OpenBLAS on its
     Haswell kernels (or the machine is not x86-64)."""
-    if platform.machine().lower() not in ("x86_64", "amd64"):
+    if not _x86():
         return True
     try:
         from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__

@@ -17,8 +17,8 @@ PROBE = (
 
 
 def _fresh(**env: str) -> list[str]:
-    clean = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_CORETYPE",)}
-    clean.pop("NPY_DISABLE_CPU_FEATURES", None)
+    pins = ("OPENBLAS_CORETYPE", "NPY_DISABLE_CPU_FEATURES")
+    clean = {k: v for k, v in os.environ.items() if k not in pins}
     clean.update(env)
     out = subprocess.run(
         [sys.executable, "-c", PROBE], env=clean, capture_output=True, text=True, check=True

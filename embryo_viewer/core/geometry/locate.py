@@ -106,6 +106,12 @@ class TriangleLocator:
         return best_face, best_bary
 
 
+def _bounding_spheres(tri: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Triangles (m, 3, 3) -> their centroids (m, 3) and centroid-to-corner radii (m,)."""
+    cen = tri.mean(axis=1)
+    return cen, np.max(np.linalg.norm(tri - cen[:, None, :], axis=2), axis=1)
+
+
 class SurfaceProjector:
     """Exact closest points on the surface (V (n, 3), F (m, 3)), its search trees
     built once for many calls of :meth:`closest`.
@@ -119,10 +125,10 @@ class SurfaceProjector:
 
     def __init__(self, V: np.ndarray, F: np.ndarray, k: int = 3) -> None:
         self.tri = np.asarray(V, dtype=np.float64)[F]
-        self.centroids = cen = self.tri.mean(axis=1)
+        self.centroids, self.radius = _bounding_spheres(self.tri)
+        cen = self.centroids
         self.k = min(k, len(F))
         self.tree = cKDTree(cen)
-        self.radius = np.max(np.linalg.norm(self.tri - cen[:, None, :], axis=2), axis=1)
         self.margin = 1e-9 * float(self.radius.max()) if len(F) else 0.0
         split = 2.0 * float(np.median(self.radius))
         # faces grouped by radius: a few large ones would widen every query
@@ -271,9 +277,7 @@ def may_come_within(
     out = np.zeros(len(points), dtype=bool)
     if len(F) == 0 or len(points) == 0:
         return out
-    tri = np.asarray(V, dtype=np.float64)[F]
-    cen = tri.mean(axis=1)
-    radius = np.max(np.linalg.norm(tri - cen[:, None, :], axis=2), axis=1)
+    cen, radius = _bounding_spheres(np.asarray(V, dtype=np.float64)[F])
     margin = 1e-9 * (1.0 + float(radius.max()) + float(np.abs(points).max()))
     step = max(1, 1_000_000 // len(F))
     for s0 in range(0, len(points), step):

@@ -200,17 +200,17 @@ class Editor:
             new_cover = was.copy()
             # only those that the triangles near the moved corners may reach as near as
             # their cover (before or after) can change: the others keep it
-            limit = was * (1.0 + 1e-9)
+            as_near = was * (1.0 + 1e-9)
             sub = np.flatnonzero(
-                may_come_within(H, faces_near, tv, limit)
-                | may_come_within(trial, faces_near, tv, limit)
+                may_come_within(H, faces_near, tv, as_near)
+                | may_come_within(trial, faces_near, tv, as_near)
             )
             if len(sub):
                 tv, was = tv[sub], was[sub]
                 before = closest_points_fast(H, faces_near, tv)[1]
                 after = closest_points_fast(trial, faces_near, tv)[1]
                 # one covered by triangles further away (between digits, say) keeps that
-                local = before <= was * (1.0 + 1e-9)
+                local = before <= as_near[sub]
                 worse = local & (after > np.maximum(1.01 * before, self.lenient))
                 # the distances to the trial: the unchanged triangles are as far as before
                 new_cover[sub] = np.where(local, after, np.minimum(was, after))
