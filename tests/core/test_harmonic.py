@@ -10,6 +10,8 @@ import pytest
 from embryo_viewer.core.correspond.correspondence import harmonic_correspondence
 from embryo_viewer.core.correspond.harmonic import (
     DiskMap,
+    boundary_arc_lengths,
+    boundary_curve,
     boundary_loop,
     circle_by_arc_length,
     cotangent_laplacian,
@@ -44,11 +46,44 @@ def test_disk_map_agrees_with_libigl(which: str) -> None:
     )
     dm = DiskMap(m)
     bnd = dm.loop
-    bc = igl.map_vertices_to_circle(m.V, bnd)
+    # the circle by the arc length of the curve the boundary follows (its staircase of
+    # mesh edges smoothed out): libigl's circle of that curve
+    curve = boundary_curve(m.V[bnd])
+    bc = igl.map_vertices_to_circle(curve, np.arange(len(bnd)))
     ours_bc = circle_by_arc_length(m.V, bnd)
     np.testing.assert_allclose(ours_bc, bc, atol=1e-12)
     expected = igl.harmonic(m.V, m.F, bnd, bc, 1)
     np.testing.assert_allclose(dm.solve(bc), expected, atol=1e-8)
+
+
+def test_arc_length_follows_the_curve_not_its_staircase() -> None:
+    """A boundary of mesh edges zigzags round the curve it follows; measured raw, a
+    zigzagging stretch takes more of the circle than its share of the curve."""
+    k = 240
+    ang = np.linspace(0.0, 2.0 * np.pi, k, endpoint=False)
+    # the upper half zigzags (out and in by one edge length), the lower half is smooth
+    r = 1.0 + np.where(ang < np.pi, 0.026 * (-1.0) ** np.arange(k), 0.0)
+    P = np.column_stack([r * np.cos(ang), r * np.sin(ang), np.zeros(k)])
+    raw = np.linalg.norm(np.roll(P, -1, axis=0) - P, axis=1)
+    assert raw[: k // 2].sum() / raw.sum() > 0.6  # the staircase's share, raw
+    seg = boundary_arc_lengths(P)
+    assert seg.shape == (k,)
+    np.testing.assert_allclose(seg[: k // 2].sum() / seg.sum(), 0.5, atol=0.01)
+    # the vertex half-way round the curve goes half-way round the circle
+    uv = circle_by_arc_length(P, np.arange(k))
+    assert np.linalg.norm(uv[k // 2] - [-1.0, 0.0]) < 0.02  # within about a degree
+    # an open polyline keeps its ends: steps up the diagonal to (10, 10) (20 edges),
+    # then the diagonal itself to (20, 20) (20 edges): the curve is a straight line
+    # and vertex 20 its middle, though the steps are 1.4x as long as their stretch
+    steps = [[i // 2 + i % 2, i // 2, 0.0] for i in range(21)]
+    line = [[10.0 + 0.5 * j, 10.0 + 0.5 * j, 0.0] for j in range(1, 21)]
+    Q = np.array(steps + line, dtype=float)
+    raw = np.linalg.norm(np.diff(Q, axis=0), axis=1)
+    assert raw[:20].sum() / raw.sum() > 0.58
+    seg = boundary_arc_lengths(Q, closed=False)
+    assert seg.shape == (40,)
+    np.testing.assert_array_equal(boundary_curve(Q, closed=False)[[0, -1]], Q[[0, -1]])
+    np.testing.assert_allclose(seg[:20].sum() / seg.sum(), 0.5, atol=0.02)
 
 
 def test_boundary_loop_errors() -> None:

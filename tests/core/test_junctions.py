@@ -3,6 +3,8 @@ so the averaged junctions of W(1) lie on the target surface."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from embryo_viewer.core.correspond.junctions import OUTSIDE, match_boundaries, partition_loop
@@ -10,6 +12,7 @@ from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.quality import morph_quality, path_triangles
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
+from embryo_viewer.io.project import load_project
 from tests.shapes import grid, tube, tube_labels, tube_pair
 
 
@@ -101,3 +104,29 @@ def test_flips_are_tracked_along_the_path() -> None:
     assert flipped.any()
     np.testing.assert_array_equal(flipped, upside_down)
     assert worst >= int(upside_down.sum()) and qmin < 0.05
+
+
+def test_the_boundary_match_keeps_the_midline_of_the_bundled_series_on_its_midline() -> None:
+    """The bundled bodies are mirror images about x = 0 at every stage; the boundaries
+    of head and ventral trunk cross the midline under the chin and on the back. A
+    point of a source boundary on the midline goes to the target's midline: its
+    staircase of mesh edges does not pull it aside (by arc length of the raw edges it
+    went up to 0.12 aside, a sixth of the head's width; see boundary_arc_lengths)."""
+    series = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+    worst = 0.0
+    for stage in range(13, 23):
+        p = load_project(series / f"stage{stage}_{stage + 1}.evp.json")
+        assert p.partitions is not None
+        ls, lt = p.partitions.source, p.partitions.target
+        for pid in (0, 2):  # the head, the ventral trunk
+            match = match_boundaries(p.source, p.target, ls, lt, pid)
+            assert match is not None
+            s_loop, _ = partition_loop(p.source, ls, pid)
+            t_loop, _ = partition_loop(p.target, lt, pid)
+            a = p.target.V[t_loop[match.pos]]
+            b = p.target.V[t_loop[(match.pos + 1) % len(t_loop)]]
+            image = (1 - match.lam)[:, None] * a + match.lam[:, None] * b
+            on_midline = np.abs(p.source.V[s_loop, 0]) < 0.01
+            assert on_midline.any()
+            worst = max(worst, float(np.abs(image[on_midline, 0]).max()))
+    assert worst < 0.035

@@ -38,6 +38,7 @@ import numpy as np
 
 from embryo_viewer.core.correspond.guided import guided_map, nearest_to_folds
 from embryo_viewer.core.correspond.harmonic import (
+    boundary_arc_lengths,
     boundary_loop,
     circle_by_arc_length,
     signed_areas_2d,
@@ -216,7 +217,7 @@ def _matched_boundary(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Target circle (k_t, 2) by arc length, the source boundary on it (k_s, 2) and the
     source boundary's target points (k_s, 3) from a boundary match."""
-    seg = np.linalg.norm(target.V[np.roll(tloop, -1)] - target.V[tloop], axis=1)
+    seg = boundary_arc_lengths(target.V[tloop])
     frac = seg / seg.sum()
     theta_t = 2.0 * np.pi * np.concatenate([[0.0], np.cumsum(frac)[:-1]])
     theta = theta_t[match.pos] + match.lam * 2.0 * np.pi * frac[match.pos]

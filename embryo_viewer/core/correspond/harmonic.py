@@ -2,6 +2,8 @@
 
 - :func:`cotangent_laplacian`: the (n, n) sparse cotangent Laplacian.
 - :func:`boundary_loop`: the ordered boundary of a disk, oriented with the faces.
+- :func:`boundary_curve`, :func:`boundary_arc_lengths`: a boundary as the curve it
+  follows, not its staircase of mesh edges, and the lengths along it.
 - :func:`circle_by_arc_length`: boundary vertices onto the unit circle.
 - :class:`DirichletSystem`: the interior of a Laplacian system with some vertices
   fixed, the one harmonic solve behind the disk maps (:class:`DiskMap`, and each
@@ -25,6 +27,8 @@ from embryo_viewer.errors import InputError
 __all__ = [
     "DirichletSystem",
     "DiskMap",
+    "boundary_arc_lengths",
+    "boundary_curve",
     "boundary_loop",
     "circle_by_arc_length",
     "corner_cotangents",
@@ -116,12 +120,51 @@ def boundary_loop(F: np.ndarray) -> np.ndarray:
     return np.asarray(loop, dtype=np.int64)
 
 
+#: rounds of [1/4, 1/2, 1/4] smoothing of a boundary before its arc length is measured
+#: (:func:`boundary_curve`): they take out zigzags up to about 8 edges long and keep
+#: the course of the curve over a few tens of edges (docs/method.md, "Matching the
+#: boundaries", has the measurements behind 15)
+ARC_SMOOTHING = 15
+
+
+def boundary_curve(P: np.ndarray, closed: bool = True) -> np.ndarray:
+    """(b, 3) the curve that the polyline ``P`` (b, 3) of mesh edges follows: its
+    vertices after :data:`ARC_SMOOTHING` rounds of [1/4, 1/2, 1/4] smoothing (an open
+    polyline keeps its ends).
+
+    A partition's boundary runs along mesh edges, a staircase round the curve it
+    follows: its raw length can be twice the curve's, and unevenly so along the way
+    (on the stage-19 head at 40,000 faces the raw arc length put the chin 0.44 of the
+    loop from the back of the neck, the curve 0.50).
+    """
+    Q = np.array(P, dtype=np.float64)
+    if len(Q) < 3:
+        return Q
+    for _ in range(ARC_SMOOTHING):
+        if closed:
+            Q = 0.5 * Q + 0.25 * (np.roll(Q, 1, axis=0) + np.roll(Q, -1, axis=0))
+        else:
+            Q[1:-1] = 0.5 * Q[1:-1] + 0.25 * (Q[:-2] + Q[2:])
+    return Q
+
+
+def boundary_arc_lengths(P: np.ndarray, closed: bool = True) -> np.ndarray:
+    """Edge lengths of the polyline ``P`` (b, 3) measured along the curve it follows
+    (:func:`boundary_curve`): (b,) for a closed loop (``P[b-1] -> P[0]`` last),
+    (b - 1,) for an open one."""
+    Q = boundary_curve(P, closed)
+    if closed:
+        return np.linalg.norm(np.roll(Q, -1, axis=0) - Q, axis=1)
+    return np.linalg.norm(Q[1:] - Q[:-1], axis=1)
+
+
 def circle_by_arc_length(V: np.ndarray, loop: np.ndarray, start_angle: float = 0.0) -> np.ndarray:
-    """(b, 2) positions on the unit circle, spaced by the boundary's arc length.
+    """(b, 2) positions on the unit circle, spaced by the boundary's arc length
+    (:func:`boundary_arc_lengths`).
 
     ``loop[0]`` goes to angle ``start_angle``; angles increase along the loop.
     """
-    seg = np.linalg.norm(V[np.roll(loop, -1)] - V[loop], axis=1)
+    seg = boundary_arc_lengths(V[loop])
     s = np.concatenate([[0.0], np.cumsum(seg)[:-1]]) / seg.sum()
     ang = start_angle + 2.0 * np.pi * s
     return np.column_stack([np.cos(ang), np.sin(ang)])

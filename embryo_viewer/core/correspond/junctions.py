@@ -23,7 +23,7 @@ from typing import Protocol
 
 import numpy as np
 
-from embryo_viewer.core.correspond.harmonic import boundary_loop
+from embryo_viewer.core.correspond.harmonic import boundary_arc_lengths, boundary_loop
 from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.core.geometry.mesh import Mesh
 
@@ -102,8 +102,9 @@ def _keys(nbrs: np.ndarray) -> list[tuple[int, int, int]]:
 
 
 def _arc(V: np.ndarray, verts: np.ndarray) -> np.ndarray:
-    """Normalised cumulative arc length (m,) along the polyline ``verts``, 0 to 1."""
-    seg = np.linalg.norm(np.diff(V[verts], axis=0), axis=1)
+    """Normalised cumulative arc length (m,) along the polyline ``verts``, 0 to 1, of the
+    curve it follows (:func:`~embryo_viewer.core.correspond.harmonic.boundary_arc_lengths`)."""
+    seg = boundary_arc_lengths(V[verts], closed=False)
     c = np.concatenate([[0.0], np.cumsum(seg)])
     return c / c[-1] if c[-1] > 0 else np.linspace(0.0, 1.0, len(verts))
 

@@ -1,0 +1,106 @@
+"""Boundary arc length of the raw staircase of mesh edges against the curve it follows
+(``core/correspond/harmonic.boundary_arc_lengths``), run by hand: the whole-embryo
+build of stage 18 -> 19 (the bundled pair at 30,000 faces, and the same stages
+generated at 40,000), alternately in one process (the machine's speed drifts; the
+ratio of runs side by side is what counts)::
+
+    .venv/bin/python benchmarks/boundary_arc.py
+
+``ARC_SMOOTHING = 0`` measures the raw edges. Prints a Markdown table (docs/benchmarks.md
+shows one): the build's seconds and the target vertices of the head left further than
+0.8% of the head's diagonal from H before the mending (what the mending's reach has to
+fetch). Nothing of the product changes.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+# isort: off
+# the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
+import embryo_viewer  # noqa: E402, F401
+import numpy as np  # noqa: E402
+
+# isort: on
+
+import embryo_viewer.core.correspond.harmonic as harmonic  # noqa: E402
+import embryo_viewer.core.morph.partitioned as partitioned  # noqa: E402
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec  # noqa: E402
+from embryo_viewer.core.geometry.closest import closest_points  # noqa: E402
+from embryo_viewer.core.geometry.mesh import Mesh  # noqa: E402
+from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
+from embryo_viewer.io.project import load_project  # noqa: E402
+from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage  # noqa: E402
+
+SERIES = Path(__file__).resolve().parent.parent / "resources" / "embryo"
+CURVE = harmonic.ARC_SMOOTHING
+
+
+def head_far(*case: Any) -> int:
+    """Target vertices of the head beyond 0.8% of its diagonal from H, before mending
+    (one process, the build stopped once the head's H is in)."""
+    seen: list[int] = []
+    orig = partitioned.harmonic_correspondence
+
+    class Done(Exception):
+        pass
+
+    def record(moved: Mesh, sub_t: Mesh, *rest: Any) -> Any:
+        corr = orig(moved, sub_t, *rest)
+        q = closest_points(corr.H, moved.F, sub_t.V)[0]
+        diag = float(np.linalg.norm(np.ptp(sub_t.V, axis=0)))
+        seen.append(int(np.count_nonzero(np.linalg.norm(q - sub_t.V, axis=1) > 0.008 * diag)))
+        raise Done
+
+    partitioned.harmonic_correspondence = record
+    workers = os.environ.get("EMBRYO_VIEWER_WORKERS")
+    os.environ["EMBRYO_VIEWER_WORKERS"] = "1"  # the head's correspondence comes first
+    try:
+        build_morphs(*case[:5], partitions=case[5])
+    except Done:
+        pass
+    finally:
+        partitioned.harmonic_correspondence = orig
+        if workers is None:
+            del os.environ["EMBRYO_VIEWER_WORKERS"]
+        else:
+            os.environ["EMBRYO_VIEWER_WORKERS"] = workers
+    return seen[0]
+
+
+def main(repeat: int = 2) -> None:
+    p = load_project(SERIES / "stage18_19.evp.json")
+    src, dst = p.landmark_arrays()
+    cases = {"30,000 faces (bundled)": (p.source, p.target, src, dst, p.paired_names, p.partitions)}
+    a, b = generate_stage(18, faces=40_000), generate_stage(19, faces=40_000)
+    names = sorted(set(a.landmarks) & set(b.landmarks))
+    la = np.array([a.landmarks[n] for n in names])
+    lb = np.array([b.landmarks[n] for n in names])
+    spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
+    cases["40,000 faces"] = (a.mesh, b.mesh, la, lb, names, spec)
+    print("| stage 18 -> 19 | arc length | head's far target vertices | build, s |")
+    print("|---|---|---:|---:|")
+    try:
+        for label, case in cases.items():
+            for _ in range(repeat):
+                for rounds in (0, CURVE):
+                    harmonic.ARC_SMOOTHING = rounds
+                    far = head_far(*case)
+                    fresh = [Mesh(m.V.copy(), m.F.copy()) for m in case[:2]]
+                    start = time.perf_counter()
+                    build_morphs(*fresh, *case[2:5], partitions=case[5])
+                    seconds = time.perf_counter() - start
+                    how = "of the curve (default)" if rounds else "of the raw edges"
+                    print(f"| {label} | {how} | {far} | {seconds:.1f} |", flush=True)
+    finally:
+        harmonic.ARC_SMOOTHING = CURVE
+
+
+if __name__ == "__main__":
+    main()
