@@ -14,7 +14,6 @@ fetch). Nothing of the product changes.
 
 from __future__ import annotations
 
-import os
 import sys
 import time
 from pathlib import Path
@@ -31,14 +30,11 @@ import numpy as np  # noqa: E402
 
 import embryo_viewer.core.correspond.harmonic as harmonic  # noqa: E402
 import embryo_viewer.core.morph.partitioned as partitioned  # noqa: E402
-from embryo_viewer.core.correspond.partition_spec import PartitionSpec  # noqa: E402
+from benchmarks.stage18_19 import in_this_process, whole_embryo_cases  # noqa: E402
 from embryo_viewer.core.geometry.closest import closest_points  # noqa: E402
 from embryo_viewer.core.geometry.mesh import Mesh  # noqa: E402
 from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
-from embryo_viewer.io.project import load_project  # noqa: E402
-from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage  # noqa: E402
 
-SERIES = Path(__file__).resolve().parent.parent / "resources" / "embryo"
 CURVE = harmonic.ARC_SMOOTHING
 
 
@@ -59,31 +55,18 @@ def head_far(*case: Any) -> int:
         raise Done
 
     partitioned.harmonic_correspondence = record
-    workers = os.environ.get("EMBRYO_VIEWER_WORKERS")
-    os.environ["EMBRYO_VIEWER_WORKERS"] = "1"  # the head's correspondence comes first
     try:
-        build_morphs(*case[:5], partitions=case[5])
+        with in_this_process():  # the head's correspondence comes first
+            build_morphs(*case[:5], partitions=case[5])
     except Done:
         pass
     finally:
         partitioned.harmonic_correspondence = orig
-        if workers is None:
-            del os.environ["EMBRYO_VIEWER_WORKERS"]
-        else:
-            os.environ["EMBRYO_VIEWER_WORKERS"] = workers
     return seen[0]
 
 
 def main(repeat: int = 2) -> None:
-    p = load_project(SERIES / "stage18_19.evp.json")
-    src, dst = p.landmark_arrays()
-    cases = {"30,000 faces (bundled)": (p.source, p.target, src, dst, p.paired_names, p.partitions)}
-    a, b = generate_stage(18, faces=40_000), generate_stage(19, faces=40_000)
-    names = sorted(set(a.landmarks) & set(b.landmarks))
-    la = np.array([a.landmarks[n] for n in names])
-    lb = np.array([b.landmarks[n] for n in names])
-    spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
-    cases["40,000 faces"] = (a.mesh, b.mesh, la, lb, names, spec)
+    cases = whole_embryo_cases()
     print("| stage 18 -> 19 | arc length | head's far target vertices | build, s |")
     print("|---|---|---:|---:|")
     try:

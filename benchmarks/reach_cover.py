@@ -14,7 +14,6 @@ same H bit for bit. Nothing of the product changes.
 
 from __future__ import annotations
 
-import os
 import sys
 import time
 from pathlib import Path
@@ -31,15 +30,12 @@ import numpy as np  # noqa: E402
 
 import embryo_viewer.core.morph.partitioned as partitioned  # noqa: E402
 import embryo_viewer.core.repair.editor as editor  # noqa: E402
-from embryo_viewer.core.correspond.partition_spec import PartitionSpec  # noqa: E402
+from benchmarks.stage18_19 import in_this_process, whole_embryo_cases  # noqa: E402
 from embryo_viewer.core.geometry.locate import closest_points_fast  # noqa: E402
 from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
 from embryo_viewer.core.repair.across import mend_job  # noqa: E402
 from embryo_viewer.core.repair.coverage import Coverage  # noqa: E402
-from embryo_viewer.io.project import load_project  # noqa: E402
-from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage  # noqa: E402
 
-SERIES = Path(__file__).resolve().parent.parent / "resources" / "embryo"
 PRUNED = (editor.may_come_within, Coverage.within)
 
 
@@ -73,31 +69,18 @@ def head_mend_args(source, target, la, lb, names, spec) -> tuple[Any, ...]:  # t
         return mend_job(*args)
 
     partitioned.mend_job = record
-    workers = os.environ.get("EMBRYO_VIEWER_WORKERS")
-    os.environ["EMBRYO_VIEWER_WORKERS"] = "1"
     try:
-        build_morphs(source, target, la, lb, names, partitions=spec)
+        with in_this_process():
+            build_morphs(source, target, la, lb, names, partitions=spec)
     except _Captured:
         pass
     finally:
         partitioned.mend_job = mend_job
-        if workers is None:
-            del os.environ["EMBRYO_VIEWER_WORKERS"]
-        else:
-            os.environ["EMBRYO_VIEWER_WORKERS"] = workers
     return seen[0]
 
 
 def main(repeat: int = 2) -> None:
-    p = load_project(SERIES / "stage18_19.evp.json")
-    src, dst = p.landmark_arrays()
-    cases = {"30,000 faces (bundled)": (p.source, p.target, src, dst, p.paired_names, p.partitions)}
-    a, b = generate_stage(18, faces=40_000), generate_stage(19, faces=40_000)
-    names = sorted(set(a.landmarks) & set(b.landmarks))
-    la = np.array([a.landmarks[n] for n in names])
-    lb = np.array([b.landmarks[n] for n in names])
-    spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
-    cases["40,000 faces"] = (a.mesh, b.mesh, la, lb, names, spec)
+    cases = whole_embryo_cases()
     print("| stage 18 -> 19, head | cover test | seconds |")
     print("|---|---|---:|")
     for label, case in cases.items():

@@ -1,0 +1,48 @@
+"""The whole-embryo cases the build benchmarks share: stage 18 -> 19 as bundled
+(30,000 faces) and the same stages generated at 40,000 faces; and a switch that runs
+a build in this process (so that hooks set here see its jobs)."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec
+from embryo_viewer.io.project import load_project
+from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage
+
+SERIES = Path(__file__).resolve().parent.parent / "resources" / "embryo"
+
+
+def whole_embryo_cases() -> dict[str, tuple[Any, ...]]:
+    """By label, the arguments of ``build_morphs`` for stage 18 -> 19: (source, target,
+    source landmarks, target landmarks, names, partitions)."""
+    p = load_project(SERIES / "stage18_19.evp.json")
+    src, dst = p.landmark_arrays()
+    cases = {"30,000 faces (bundled)": (p.source, p.target, src, dst, p.paired_names, p.partitions)}
+    a, b = generate_stage(18, faces=40_000), generate_stage(19, faces=40_000)
+    names = sorted(set(a.landmarks) & set(b.landmarks))
+    la = np.array([a.landmarks[n] for n in names])
+    lb = np.array([b.landmarks[n] for n in names])
+    spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
+    cases["40,000 faces"] = (a.mesh, b.mesh, la, lb, names, spec)
+    return cases
+
+
+@contextmanager
+def in_this_process() -> Iterator[None]:
+    """Builds inside run every job in this process (``EMBRYO_VIEWER_WORKERS=1``)."""
+    workers = os.environ.get("EMBRYO_VIEWER_WORKERS")
+    os.environ["EMBRYO_VIEWER_WORKERS"] = "1"
+    try:
+        yield
+    finally:
+        if workers is None:
+            del os.environ["EMBRYO_VIEWER_WORKERS"]
+        else:
+            os.environ["EMBRYO_VIEWER_WORKERS"] = workers
