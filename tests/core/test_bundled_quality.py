@@ -78,11 +78,10 @@ def test_every_other_bundled_morph_lands_covers_and_turns_no_triangle_over(name:
     assert q.hausdorff_target_to_result < 0.01
     # the limb's W' for H is a twist and a bend (bends bounded over the whole mesh);
     # its mending leaves 1-3 triangles on the thin digits, which every candidate
-    # trajectory turns over too, and one there nearly turned over on the way (quality
-    # 0.95 at the start, 0.023 at the end, 4.7e-4 at t = 0.82; the mending judges the
-    # path of the additive correction, not the trajectory chosen later); how many and
-    # how thin depends on the last bits of the fit and of the boundary's arc length
-    # (see docs/method.md, section 5)
+    # trajectory turns over too; how many depends on the last bits of the fit, which
+    # differ between processors (see docs/method.md, section 5). A triangle there that
+    # only nearly turns over on the way (quality 4.7e-4 at t = 0.82, 0.95 and 0.023 at
+    # the ends) is mended like a turned one
     limb = name == "limb_18_23"
     assert q.flipped_faces <= (3 if limb else 0)
-    assert q.min_triangle_quality > (4e-4 if limb else 1e-3)
+    assert q.min_triangle_quality > 1e-3

@@ -88,6 +88,20 @@ def test_a_triangle_turned_over_and_back_on_the_way_is_to_mend() -> None:
     assert path_walk(still, H, F)[0] == 1  # evaluate's flipped_faces counts it
 
 
+def test_a_triangle_nearly_degenerate_on_the_way_is_to_mend() -> None:
+    F = np.array([[0, 1, 2]])
+    V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    t = np.linspace(0.0, 1.0, 101)
+    for squeeze, to_mend in ((0.9995, True), (0.99, False)):
+        # W'(t) flattens the triangle towards its y axis and back; H = W'(1) = V
+        frames = (
+            V[None] * np.stack([1.0 - squeeze * np.sin(np.pi * t), *[np.ones(101)] * 2], 1)[:, None]
+        )
+        assert not path_flipped(frames, V, F).any()  # never turned over
+        # quality 9e-4 at t = 0.5 (below DEGENERATE_QUALITY), or 0.017
+        assert triangles_to_mend(frames, V, F).tolist() == [to_mend]
+
+
 def _folds(mesh: Mesh, P: np.ndarray) -> np.ndarray:
     """(m,) bool: triangles of ``mesh`` at P facing more than FOLD_ANGLE from a neighbour."""
     pairs = mesh.face_neighbours.tocoo()

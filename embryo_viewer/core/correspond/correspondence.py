@@ -22,8 +22,8 @@ showed to be needed (docs/method.md §5):
    in the disk (``_untangle``).
 6. Mending (:mod:`embryo_viewer.core.repair.mend`, called by
    :mod:`embryo_viewer.core.morph.partitioned` once every partition has its H, on the
-   whole morph's path). Triangles turned over on the path, or ending it
-   degenerate, are mended on the target surface, where the disk cannot: a free corner
+   whole morph's path). Triangles turned over on the path, or degenerate at its end
+   or on the way, are mended on the target surface, where the disk cannot: a free corner
    behind a boundary chord goes in front of it; and target vertices left far
    from H (tips smaller than a source edge) are reached for.
 
@@ -67,8 +67,8 @@ class Correspondence:
         turned: source triangles left turned over: from :func:`harmonic_correspondence`,
             those that land against their W'(1) orientation after ``_untangle``;
             in a morph's pieces (:mod:`embryo_viewer.core.morph.partitioned`), those still
-            turned over at some step of the whole path, or ending it degenerate,
-            after the mending step (:func:`triangles_to_mend`).
+            turned over at some step of the whole path, or degenerate at its end or
+            on the way, after the mending step (:func:`triangles_to_mend`).
         spread_rounds: re-weighting rounds of the source and target spread maps.
     """
 

@@ -75,7 +75,8 @@ def mend_pieces(
     mend_folds: bool = False,
 ) -> list[PieceT]:
     """The pieces with H mended where the proposed path turns a triangle over, or
-    ends it degenerate, and where it leaves target vertices uncovered
+    makes it degenerate (at its end or on the way), and where it leaves target vertices
+    uncovered
     (:mod:`~embryo_viewer.core.repair.mend`); with ``mend_folds``, where W(1) folds a
     triangle against a neighbour too (most pleats touch a junction, so these are
     mended across junctions, after the partitions).

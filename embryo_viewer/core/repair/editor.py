@@ -22,7 +22,7 @@ from embryo_viewer.core.geometry.mesh import Mesh, vertices_around
 from embryo_viewer.core.repair.coverage import Coverage
 from embryo_viewer.core.repair.folds import Folds
 from embryo_viewer.core.repair.moves import Moves
-from embryo_viewer.core.repair.path import DEGENERATE_QUALITY, path_states
+from embryo_viewer.core.repair.path import path_states, to_mend
 
 __all__ = ["MEND_COVER", "MEND_QUALITY", "Editor", "Verdict"]
 
@@ -89,13 +89,13 @@ class Editor:
         self.ring = source.vertex_neighbours
         face_ring = source.face_neighbours  # triangles sharing an edge
         self.face_ring = face_ring
-        # each triangle's turns on the path under H, and its least quality there (nan
-        # until a judge needs it); both kept up to date
-        self.state, _ = path_states(frames, self.H, F, quality=False)
-        self._qpath = np.full(len(F), np.nan)
+        # each triangle's turns on the path under H, and its least quality there; both
+        # kept up to date
+        self.state, self._qpath = path_states(frames, self.H, F)
         # the triangles to mend: turned over at some step of the path, or degenerate
+        # at its end or on the way
         if bad is None:
-            bad = self.state.any(axis=1) | (triangle_quality(self.H, F) < DEGENERATE_QUALITY)
+            bad = to_mend(self.state, self._qpath, triangle_quality(self.H, F))
         self.bad = bad.copy()
         self.target = target
         self.lenient = MEND_COVER * target.bbox_diagonal if lenient is None else lenient
@@ -121,9 +121,6 @@ class Editor:
 
     def qpath(self, faces: np.ndarray) -> np.ndarray:
         """(j,) the least quality of the triangles ``faces`` on the path under H."""
-        todo = faces[np.isnan(self._qpath[faces])]
-        if len(todo):
-            self._qpath[todo] = path_states(self.frames, self.H, self.F[todo])[1]
         return self._qpath[faces]
 
     def folds_of(self, faces: np.ndarray) -> np.ndarray:
@@ -163,7 +160,7 @@ class Editor:
         q_new = triangle_quality(trial, F[around])
         trial_state, trial_qpath = path_states(self.frames, trial, F[around])
         trial_bad = self.bad.copy()
-        trial_bad[around] = trial_state.any(axis=1) | (q_new < DEGENERATE_QUALITY)
+        trial_bad[around] = to_mend(trial_state, trial_qpath, q_new)
         if fewer and trial_bad.sum() >= self.bad.sum():
             return None
         if not fewer and np.any(trial_bad[around] & ~self.bad[around]):

@@ -3,8 +3,8 @@
 The disk maps of :mod:`embryo_viewer.core.correspond.correspondence` leave two kinds of defect
 that only the target surface can see:
 
-* triangles that end the morph's path turned over, or degenerate
-  (:func:`mend_on_surface`): a chord of the target's junction curve cuts a
+* triangles turned over on the morph's path, or degenerate at its end or on the
+  way (:func:`mend_on_surface`): a chord of the target's junction curve cuts a
   corner, or a digit's tip is reached through too few source vertices;
 * target vertices left far from every triangle of H, the tips of features
   smaller than a source edge (:func:`reach_on_surface`).
@@ -66,8 +66,9 @@ def mend_on_surface(
     lenient: float | None = None,
     folds: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """H (k, 3) with the triangles whose path ends turned over, or that end degenerate,
-    mended on the target surface; and the (m,) bool triangles left to mend
+    """H (k, 3) with the triangles turned over on the path, or degenerate at its end
+    or on the way (:func:`~embryo_viewer.core.repair.path.to_mend`), mended on the
+    target surface; and the (m,) bool triangles left to mend
     (``bad``: those triangles before, if known).
 
     What the disk cannot mend: next to a junction, where the target's junction

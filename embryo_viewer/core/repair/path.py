@@ -14,6 +14,7 @@ __all__ = [
     "path_flipped",
     "path_states",
     "path_walk",
+    "to_mend",
     "triangles_to_mend",
 ]
 
@@ -100,10 +101,18 @@ def path_states(
     return states, qmin
 
 
+def to_mend(state: np.ndarray, qpath: np.ndarray, q_end: np.ndarray) -> np.ndarray:
+    """(m,) bool: the triangles to mend, from their path states (m, K) and least
+    qualities on the path (m,) (:func:`path_states`) and their qualities at t = 1 (m,):
+    turned over at some step, or degenerate (quality below :data:`DEGENERATE_QUALITY`)
+    at the end or on the way (a triangle that nearly turns over and back)."""
+    return state.any(axis=1) | (q_end < DEGENERATE_QUALITY) | (qpath < DEGENERATE_QUALITY)
+
+
 def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
     """(m,) bool: triangles F turned over at some step of the path (see
     :func:`path_flipped`; at its end, or turned and back on the way, which
-    ``evaluate``'s ``flipped_faces`` counts too) or degenerate at t = 1 (quality
-    below :data:`DEGENERATE_QUALITY`)."""
-    state, _ = path_states(frames, H, F, quality=False)
-    return state.any(axis=1) | (triangle_quality(H, F) < DEGENERATE_QUALITY)
+    ``evaluate``'s ``flipped_faces`` counts too) or degenerate at t = 1 or on the way
+    (:func:`to_mend`)."""
+    state, qpath = path_states(frames, H, F)
+    return to_mend(state, qpath, triangle_quality(H, F))
