@@ -23,7 +23,7 @@ from embryo_viewer.core.repair import reach as reach_module
 from embryo_viewer.core.repair.coverage import Coverage
 from embryo_viewer.core.repair.editor import Editor
 from embryo_viewer.core.repair.mend import mend_on_surface
-from embryo_viewer.core.repair.path import path_flipped, path_walk, triangles_to_mend
+from embryo_viewer.core.repair.path import path_flipped, path_walk, to_mend, triangles_to_mend
 from embryo_viewer.core.repair.reach import reach_on_surface
 from tests.shapes import grid
 
@@ -92,14 +92,26 @@ def test_a_triangle_nearly_degenerate_on_the_way_is_to_mend() -> None:
     F = np.array([[0, 1, 2]])
     V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
     t = np.linspace(0.0, 1.0, 101)
-    for squeeze, to_mend in ((0.9995, True), (0.99, False)):
+    for squeeze, expected in ((0.9995, True), (0.99, False)):
         # W'(t) flattens the triangle towards its y axis and back; H = W'(1) = V
         frames = (
             V[None] * np.stack([1.0 - squeeze * np.sin(np.pi * t), *[np.ones(101)] * 2], 1)[:, None]
         )
         assert not path_flipped(frames, V, F).any()  # never turned over
         # quality 9e-4 at t = 0.5 (below DEGENERATE_QUALITY), or 0.017
-        assert triangles_to_mend(frames, V, F).tolist() == [to_mend]
+        assert triangles_to_mend(frames, V, F).tolist() == [expected]
+    # a sliver of the source itself (quality 1.7e-4) that H makes whole at the end is
+    # as thin on the way as the source made it: not the path's to mend; one that W'(t)
+    # squeezes thinner still on the way is
+    thin = V * [1e-4, 1.0, 1.0]
+    still = np.repeat(thin[None], 101, axis=0)
+    assert path_walk(still, V, F)[2] < 1e-3
+    assert not triangles_to_mend(still, V, F).any()
+    # the rule itself: thinner on the way than at the start, and below the threshold
+    never = np.zeros((3, 100), dtype=bool)
+    q_way = np.array([1.7e-5, 1.7e-4, 5e-3])
+    q_end, q_start = np.full(3, 0.5), np.array([1.7e-4, 1.7e-4, 0.9])
+    assert to_mend(never, q_way, q_end, q_start).tolist() == [True, False, False]
 
 
 def _folds(mesh: Mesh, P: np.ndarray) -> np.ndarray:

@@ -92,10 +92,11 @@ class Editor:
         # each triangle's turns on the path under H, and its least quality there; both
         # kept up to date
         self.state, self._qpath = path_states(frames, self.H, F)
+        self._q0 = triangle_quality(frames[0], F)  # the source's own
         # the triangles to mend: turned over at some step of the path, or degenerate
         # at its end or on the way
         if bad is None:
-            bad = to_mend(self.state, self._qpath, triangle_quality(self.H, F))
+            bad = to_mend(self.state, self._qpath, triangle_quality(self.H, F), self._q0)
         self.bad = bad.copy()
         self.target = target
         self.lenient = MEND_COVER * target.bbox_diagonal if lenient is None else lenient
@@ -160,7 +161,7 @@ class Editor:
         q_new = triangle_quality(trial, F[around])
         trial_state, trial_qpath = path_states(self.frames, trial, F[around])
         trial_bad = self.bad.copy()
-        trial_bad[around] = to_mend(trial_state, trial_qpath, q_new)
+        trial_bad[around] = to_mend(trial_state, trial_qpath, q_new, self._q0[around])
         if fewer and trial_bad.sum() >= self.bad.sum():
             return None
         if not fewer and np.any(trial_bad[around] & ~self.bad[around]):

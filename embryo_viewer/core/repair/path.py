@@ -101,12 +101,17 @@ def path_states(
     return states, qmin
 
 
-def to_mend(state: np.ndarray, qpath: np.ndarray, q_end: np.ndarray) -> np.ndarray:
+def to_mend(
+    state: np.ndarray, qpath: np.ndarray, q_end: np.ndarray, q_start: np.ndarray
+) -> np.ndarray:
     """(m,) bool: the triangles to mend, from their path states (m, K) and least
-    qualities on the path (m,) (:func:`path_states`) and their qualities at t = 1 (m,):
-    turned over at some step, or degenerate (quality below :data:`DEGENERATE_QUALITY`)
-    at the end or on the way (a triangle that nearly turns over and back)."""
-    return state.any(axis=1) | (q_end < DEGENERATE_QUALITY) | (qpath < DEGENERATE_QUALITY)
+    qualities on the path (m,) (:func:`path_states`) and their qualities at t = 1 and
+    t = 0 (m,): turned over at some step, or degenerate (quality below
+    :data:`DEGENERATE_QUALITY`) at the end, or on the way and thinner there than the
+    source's own triangle (one that nearly turns over and back; a sliver of the source
+    mesh that stays as thin is not the path's to mend)."""
+    on_way = (qpath < DEGENERATE_QUALITY) & (qpath < q_start)
+    return state.any(axis=1) | (q_end < DEGENERATE_QUALITY) | on_way
 
 
 def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.ndarray:
@@ -115,4 +120,4 @@ def triangles_to_mend(frames: np.ndarray, H: np.ndarray, F: np.ndarray) -> np.nd
     ``evaluate``'s ``flipped_faces`` counts too) or degenerate at t = 1 or on the way
     (:func:`to_mend`)."""
     state, qpath = path_states(frames, H, F)
-    return to_mend(state, qpath, triangle_quality(H, F))
+    return to_mend(state, qpath, triangle_quality(H, F), triangle_quality(frames[0], F))
