@@ -101,8 +101,7 @@ def test_a_triangle_nearly_degenerate_on_the_way_is_to_mend() -> None:
         # quality 9e-4 at t = 0.5 (below DEGENERATE_QUALITY), or 0.017
         assert triangles_to_mend(frames, V, F).tolist() == [expected]
     # a sliver of the source itself (quality 1.7e-4) that H makes whole at the end is
-    # as thin on the way as the source made it: not the path's to mend; one that W'(t)
-    # squeezes thinner still on the way is
+    # no thinner on the way than the source made it: not the path's to mend
     thin = V * [1e-4, 1.0, 1.0]
     still = np.repeat(thin[None], 101, axis=0)
     assert path_walk(still, V, F)[2] < 1e-3
