@@ -30,7 +30,7 @@ import numpy as np  # noqa: E402
 
 import embryo_viewer.core.correspond.harmonic as harmonic  # noqa: E402
 import embryo_viewer.core.morph.partitioned as partitioned  # noqa: E402
-from benchmarks.stage18_19 import in_this_process, whole_embryo_cases  # noqa: E402
+from benchmarks.stage18_19 import Stop, build_until_stopped, whole_embryo_cases  # noqa: E402
 from embryo_viewer.core.geometry.closest import closest_points  # noqa: E402
 from embryo_viewer.core.geometry.mesh import Mesh  # noqa: E402
 from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
@@ -40,28 +40,18 @@ CURVE = harmonic.ARC_SMOOTHING
 
 def head_far(*case: Any) -> int:
     """Target vertices of the head beyond 0.8% of its diagonal from H, before mending
-    (one process, the build stopped once the head's H is in)."""
+    (one process, the build stopped once the head's H is in: it comes first)."""
     seen: list[int] = []
-    orig = partitioned.harmonic_correspondence
-
-    class Done(Exception):
-        pass
+    correspond = partitioned.harmonic_correspondence
 
     def record(moved: Mesh, sub_t: Mesh, *rest: Any) -> Any:
-        corr = orig(moved, sub_t, *rest)
+        corr = correspond(moved, sub_t, *rest)
         q = closest_points(corr.H, moved.F, sub_t.V)[0]
         diag = float(np.linalg.norm(np.ptp(sub_t.V, axis=0)))
         seen.append(int(np.count_nonzero(np.linalg.norm(q - sub_t.V, axis=1) > 0.008 * diag)))
-        raise Done
+        raise Stop
 
-    partitioned.harmonic_correspondence = record
-    try:
-        with in_this_process():  # the head's correspondence comes first
-            build_morphs(*case[:5], partitions=case[5])
-    except Done:
-        pass
-    finally:
-        partitioned.harmonic_correspondence = orig
+    build_until_stopped(case, partitioned, "harmonic_correspondence", record)
     return seen[0]
 
 

@@ -30,9 +30,8 @@ import numpy as np  # noqa: E402
 
 import embryo_viewer.core.morph.partitioned as partitioned  # noqa: E402
 import embryo_viewer.core.repair.editor as editor  # noqa: E402
-from benchmarks.stage18_19 import in_this_process, whole_embryo_cases  # noqa: E402
+from benchmarks.stage18_19 import Stop, build_until_stopped, whole_embryo_cases  # noqa: E402
 from embryo_viewer.core.geometry.locate import closest_points_fast  # noqa: E402
-from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
 from embryo_viewer.core.repair.across import mend_job  # noqa: E402
 from embryo_viewer.core.repair.coverage import Coverage  # noqa: E402
 
@@ -53,29 +52,18 @@ def use(pruned: bool) -> None:
     editor.may_come_within, Coverage.within = PRUNED if pruned else (_all_near, _all_triangles)
 
 
-class _Captured(Exception):
-    """The arguments of the head's mending are in: the rest of the build is not needed."""
-
-
-def head_mend_args(source, target, la, lb, names, spec) -> tuple[Any, ...]:  # type: ignore[no-untyped-def]
-    """The arguments of the head's mending job in a build of ``source`` onto ``target``
-    (in this process, stopped there)."""
+def head_mend_args(*case: Any) -> tuple[Any, ...]:
+    """The arguments of the head's mending job in a build of ``case`` (in this process,
+    stopped there)."""
     seen: list[tuple[Any, ...]] = []
 
     def record(*args: Any) -> Any:
         if args[4] == 0:
             seen.append(args)
-            raise _Captured
+            raise Stop
         return mend_job(*args)
 
-    partitioned.mend_job = record
-    try:
-        with in_this_process():
-            build_morphs(source, target, la, lb, names, partitions=spec)
-    except _Captured:
-        pass
-    finally:
-        partitioned.mend_job = mend_job
+    build_until_stopped(case, partitioned, "mend_job", record)
     return seen[0]
 
 

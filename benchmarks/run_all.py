@@ -196,66 +196,39 @@ def bench_harmonic() -> list[str]:
 
 
 def bench_whole_embryo() -> list[str]:
-    from embryo_viewer.core.correspond.partition_spec import PartitionSpec
+    from typing import Any
+
+    from benchmarks.stage18_19 import whole_embryo_cases
     from embryo_viewer.core.geometry.mesh import Mesh
     from embryo_viewer.core.morph.build import build_morphs
     from embryo_viewer.core.parallel import workers
-    from embryo_viewer.io.project import load_project
-    from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage
 
-    path = Path(__file__).resolve().parent.parent / "resources" / "embryo" / "stage18_19.evp.json"
-    p = load_project(path)
-    src, dst = p.landmark_arrays()
+    bundled, generated = whole_embryo_cases().values()
 
-    def fresh(m: Mesh) -> Mesh:  # no cached edges or adjacency from an earlier run
-        return Mesh(m.V.copy(), m.F.copy())
+    def build(case: tuple[Any, ...], mend_folds: bool = False) -> None:
+        # fresh meshes: no cached edges or adjacency from an earlier run
+        fresh = [Mesh(m.V.copy(), m.F.copy()) for m in case[:2]]
+        build_morphs(*fresh, *case[2:5], partitions=case[5], mend_folds=mend_folds)
 
-    t = best_of(
-        lambda: build_morphs(
-            fresh(p.source), fresh(p.target), src, dst, p.paired_names, partitions=p.partitions
-        ),
-        2,
-    )
+    src, a = bundled[0], generated[0]
+    t = best_of(lambda: build(bundled), 2)
     rows = [
-        f"- whole-embryo morph, stage 18 -> 19 ({p.source.n_faces:,} / {p.target.n_faces:,} "
+        f"- whole-embryo morph, stage 18 -> 19 ({src.n_faces:,} / {bundled[1].n_faces:,} "
         f"faces, 8 partitions: fits, disk maps, junctions; {workers()} worker processes): "
         f"**{t:.1f} s**"
     ]
     # the same stages generated at 40,000 faces
-    a, b = generate_stage(18, faces=40_000), generate_stage(19, faces=40_000)
-    names = sorted(set(a.landmarks) & set(b.landmarks))
-    la = np.array([a.landmarks[n] for n in names])
-    lb = np.array([b.landmarks[n] for n in names])
-    spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
-    t40 = best_of(
-        lambda: build_morphs(fresh(a.mesh), fresh(b.mesh), la, lb, names, partitions=spec), 2
-    )
+    t40 = best_of(lambda: build(generated), 2)
     rows.append(
-        f"- the same stages generated at {a.mesh.n_faces:,} / {b.mesh.n_faces:,} faces: "
+        f"- the same stages generated at {a.n_faces:,} / {generated[1].n_faces:,} faces: "
         f"**{t40:.1f} s**"
     )
     # with the pleats mended too (as the bundled stage pairs ask)
-    t_folds = best_of(
-        lambda: build_morphs(
-            fresh(p.source),
-            fresh(p.target),
-            src,
-            dst,
-            p.paired_names,
-            partitions=p.partitions,
-            mend_folds=True,
-        ),
-        2,
-    )
-    t40_folds = best_of(
-        lambda: build_morphs(
-            fresh(a.mesh), fresh(b.mesh), la, lb, names, partitions=spec, mend_folds=True
-        ),
-        2,
-    )
+    t_folds = best_of(lambda: build(bundled, mend_folds=True), 2)
+    t40_folds = best_of(lambda: build(generated, mend_folds=True), 2)
     rows.append(
         f"- both with the pleats mended too (`mend_folds`): **{t_folds:.1f} s** at "
-        f"{p.source.n_faces:,} faces, **{t40_folds:.1f} s** at {a.mesh.n_faces:,}"
+        f"{src.n_faces:,} faces, **{t40_folds:.1f} s** at {a.n_faces:,}"
     )
     return rows
 

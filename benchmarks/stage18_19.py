@@ -1,11 +1,12 @@
 """The whole-embryo cases the build benchmarks share: stage 18 -> 19 as bundled
-(30,000 faces) and the same stages generated at 40,000 faces; and a switch that runs
-a build in this process (so that hooks set here see its jobs)."""
+(30,000 faces) and the same stages generated at 40,000 faces; a switch that runs a
+build in this process (so that hooks set here see its jobs); and a build run in this
+process with one function replaced by a hook, until the hook has what it needs."""
 
 from __future__ import annotations
 
 import os
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -13,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
+from embryo_viewer.core.morph.build import build_morphs
 from embryo_viewer.io.project import load_project
 from embryo_viewer.models.embryo import PARTITION_NAMES, generate_stage
 
@@ -46,3 +48,24 @@ def in_this_process() -> Iterator[None]:
             del os.environ["EMBRYO_VIEWER_WORKERS"]
         else:
             os.environ["EMBRYO_VIEWER_WORKERS"] = workers
+
+
+class Stop(Exception):
+    """Raised by a hook of :func:`build_until_stopped` once it has what it needs."""
+
+
+def build_until_stopped(
+    case: tuple[Any, ...], module: Any, name: str, hook: Callable[..., Any]
+) -> None:
+    """Build ``case`` (from :func:`whole_embryo_cases`) in this process with
+    ``module.name`` replaced by ``hook``, until the hook raises :class:`Stop` (or the
+    build ends); ``module.name`` is put back."""
+    original = getattr(module, name)
+    setattr(module, name, hook)
+    try:
+        with in_this_process():
+            build_morphs(*case[:5], partitions=case[5])
+    except Stop:
+        pass
+    finally:
+        setattr(module, name, original)
