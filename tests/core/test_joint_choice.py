@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from embryo_viewer.core.evaluate.quality import degenerate_below, flip_history, path_triangles
 from embryo_viewer.core.morph.candidates import Scored
 from embryo_viewer.core.morph.joint_choice import Junctions, settle
 from embryo_viewer.core.morph.trajectory import LINEAR
@@ -68,3 +69,117 @@ def test_without_a_turned_triangle_the_most_monotone_option_is_taken() -> None:
     )
     assert junctions.flips(junctions.mean_paths([paths[0][0], paths[1][0]])) == 0
     assert settle(options, paths, junctions) == [0, 0]
+
+
+def _reference_settle(
+    options: list[list[Scored]], paths: list[list[np.ndarray]], junctions: Junctions
+) -> list[int]:
+    """The rule of ``settle`` computed on the whole mean paths at every trial."""
+
+    def judged(assign: list[int]) -> tuple[float, np.ndarray]:
+        acc = junctions.mean_paths([p[a] for p, a in zip(paths, assign, strict=True)])
+        ratios = [c[a].ratio for c, a in zip(options, assign, strict=True)]
+        return junctions.monotone(acc, ratios), acc
+
+    assign = [0] * len(options)
+    best, acc = judged(assign)
+    worst = junctions.flips(acc)
+    for _ in range(2):
+        changed = False
+        for i, cands in enumerate(options):
+            for j in range(len(cands)):
+                if j == assign[i]:
+                    continue
+                trial = assign.copy()
+                trial[i] = j
+                value, acc = judged(trial)
+                if value > best + 0.5 or worst:
+                    turned = junctions.flips(acc)
+                    if turned < worst or (turned == worst and value > best + 0.5):
+                        best, worst, assign, changed = value, turned, trial, True
+        if not changed:
+            break
+    return assign
+
+
+def _random_pieces(
+    seed: int,
+) -> tuple[list[list[Scored]], list[list[np.ndarray]], Junctions]:
+    """Four pieces sharing junction vertices of a jittered grid, three options each whose
+    paths wobble (some edges not monotone, some triangles turned over)."""
+    rng = np.random.default_rng(seed)
+    side = 6
+    grid = np.stack(np.meshgrid(np.arange(side), np.arange(side), indexing="ij"), -1)
+    base = np.concatenate([grid.reshape(-1, 2), np.zeros((side * side, 1))], axis=1)
+    idx = np.arange(side * side).reshape(side, side)
+    faces = np.concatenate(
+        [
+            np.stack([idx[:-1, :-1], idx[1:, :-1], idx[1:, 1:]], -1).reshape(-1, 3),
+            np.stack([idx[:-1, :-1], idx[1:, 1:], idx[:-1, 1:]], -1).reshape(-1, 3),
+        ]
+    )
+    edges = np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0)
+    # each piece follows a block of the grid; the blocks overlap in bands
+    slots = [
+        idx[: side // 2 + 1, : side // 2 + 1].ravel(),
+        idx[: side // 2 + 1, side // 2 - 1 :].ravel(),
+        idx[side // 2 - 1 :, : side // 2 + 1].ravel(),
+        idx[side // 2 - 1 :, side // 2 - 1 :].ravel(),
+    ]
+    count = np.bincount(np.concatenate(slots), minlength=side * side).astype(np.float64)
+    t = np.linspace(0.0, 1.0, STEPS + 1)[:, None, None]
+    options, paths = [], []
+    for s in slots:
+        opts, ps = [], []
+        for _ in range(3):
+            end = rng.normal(scale=0.6, size=(len(s), 3))
+            wobble = rng.normal(scale=0.5, size=(len(s), 3))
+            ps.append(base[s][None] + t * end + np.sin(np.pi * t) * wobble)
+            opts.append(_option(int(rng.integers(40, 100))))
+        options.append(opts)
+        paths.append(ps)
+    junctions = Junctions(slots, count, edges, faces, 1.5, [100] * 4)
+    return options, paths, junctions
+
+
+def test_settle_agrees_with_the_rule_computed_on_the_whole_mean_paths() -> None:
+    taken = set()
+    for seed in range(12):
+        options, paths, junctions = _random_pieces(seed)
+        chosen = settle(options, paths, junctions)
+        assert chosen == _reference_settle(options, paths, junctions)
+        taken.add(tuple(chosen))
+    assert len(taken) > 3  # the cases do not all settle the same way
+
+
+def test_flip_history_counts_as_the_path_walk_does() -> None:
+    """Each row of the history holds the triangles flipped at that step: its most is the
+    walk's worst, its last row the walk's flipped at t = 1, for any subset of triangles."""
+    for seed in range(6):
+        options, paths, junctions = _random_pieces(seed)
+        acc = junctions.mean_paths([p[0] for p in paths])
+        F = junctions.faces
+        worst, _, at_end = path_triangles(
+            lambda t, a=acc: a[round(t * STEPS)], F, STEPS, quality=False
+        )
+        history = flip_history(acc, F, degenerate_below(acc[0]))
+        assert history.shape == (STEPS, len(F))
+        assert int(history.sum(axis=1).max()) == worst > 0
+        assert np.array_equal(history[-1], at_end)
+        part = np.arange(0, len(F), 3)
+        assert np.array_equal(
+            flip_history(acc, F[part], degenerate_below(acc[0])), history[:, part]
+        )
+
+
+def test_a_single_piece_without_junctions_takes_its_most_monotone_option() -> None:
+    empty = np.zeros((STEPS + 1, 0, 3))
+    junctions = Junctions(
+        slots=[np.zeros(0, dtype=np.int64)],
+        count=np.ones(0),
+        edges=np.zeros((0, 2), dtype=np.int64),
+        faces=np.zeros((0, 3), dtype=np.int64),
+        scale=1.0,
+        interior=[100],
+    )
+    assert settle([[_option(50), _option(90)]], [[empty, empty]], junctions) == [1]

@@ -24,6 +24,8 @@ __all__ = [
     "FOLD_ANGLE",
     "MorphQuality",
     "folded_on",
+    "degenerate_below",
+    "flip_history",
     "folded_triangles",
     "morph_quality",
     "normals_under",
@@ -147,6 +149,35 @@ def triangle_quality(P: np.ndarray, F: np.ndarray) -> np.ndarray:
     return _normals(P, F)[1]
 
 
+def _corner_normals(P: np.ndarray, corners: np.ndarray) -> np.ndarray:
+    """(3, m) the normals of the triangles ``corners`` (3, m) at P (n, 3), by coordinate
+    (one gather per coordinate and corner: much cheaper than a cross product of
+    gathered (m, 3) rows)."""
+    x, y, z = (np.ascontiguousarray(P[:, i]) for i in range(3))
+    a, b, c = corners
+    ux, uy, uz = x[b] - x[a], y[b] - y[a], z[b] - z[a]
+    vx, vy, vz = x[c] - x[a], y[c] - y[a], z[c] - z[a]
+    return np.stack([uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx])
+
+
+def degenerate_below(P0: np.ndarray) -> float:
+    """|n|^2 under which a triangle of a path that starts at P0 (n, 3) is degenerate."""
+    return 1e-24 * float(np.ptp(P0, axis=0).max()) ** 4
+
+
+def _turn(n: np.ndarray, ref: np.ndarray, tiny: float) -> np.ndarray:
+    """(m,) bool: the triangles whose normal ``n`` (3, m) reverses against ``ref``; the
+    proper ones' normals become the reference (``ref`` updated in place): a triangle
+    degenerate at this step keeps its last proper normal."""
+    ok = np.einsum("ij,ij->j", n, n) > tiny
+    turned = ok & (np.einsum("ij,ij->j", n, ref) <= 0)
+    if ok.all():
+        ref[:] = n
+    else:
+        ref[:, ok] = n[:, ok]
+    return turned
+
+
 def path_triangles(
     evaluate: Callable[[float], np.ndarray],
     F: np.ndarray,
@@ -162,36 +193,38 @@ def path_triangles(
 
     corners = np.ascontiguousarray(np.asarray(F, dtype=np.int64).T)  # (3, m)
 
-    def normals(P: np.ndarray) -> tuple[np.ndarray, float]:
-        """(3, m) the triangles' normals by coordinate (one gather per coordinate and
-        corner: much cheaper than a cross product of gathered (m, 3) rows)."""
-        q = float(_normals(P, F)[1].min()) if quality else float("nan")
-        x, y, z = (np.ascontiguousarray(P[:, i]) for i in range(3))
-        a, b, c = corners
-        ux, uy, uz = x[b] - x[a], y[b] - y[a], z[b] - z[a]
-        vx, vy, vz = x[c] - x[a], y[c] - y[a], z[c] - z[a]
-        return np.stack([uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx]), q
+    def quality_of(P: np.ndarray) -> float:
+        return float(_normals(P, F)[1].min()) if quality else float("nan")
 
     P0 = evaluate(0.0)
-    ref, qmin = normals(P0)
-    tiny = 1e-24 * float(np.ptp(P0, axis=0).max()) ** 4  # |n|^2 of a degenerate triangle
+    ref, qmin = _corner_normals(P0, corners), quality_of(P0)
+    tiny = degenerate_below(P0)
     flipped = np.zeros(len(F), dtype=bool)
     worst = 0
     for k in range(1, steps + 1):
-        n, q = normals(evaluate(k / steps))
-        # a triangle degenerate at this step keeps its last proper normal as reference
-        ok = np.einsum("ij,ij->j", n, n) > tiny
-        turned = ok & (np.einsum("ij,ij->j", n, ref) <= 0)
-        flipped ^= turned
-        if ok.all():
-            ref = n
-        else:
-            ref[:, ok] = n[:, ok]
+        P = evaluate(k / steps)
+        q = quality_of(P)
+        flipped ^= _turn(_corner_normals(P, corners), ref, tiny)
         worst = max(worst, int(np.count_nonzero(flipped)))
         qmin = min(qmin, q)
         if stop_above is not None and worst > stop_above:
             break
     return worst, qmin, flipped
+
+
+def flip_history(frames: np.ndarray, F: np.ndarray, tiny: float) -> np.ndarray:
+    """(S, m) bool: the triangles ``F`` (m, 3) flipped at each step k = 1..S of the path
+    ``frames`` (S + 1, n, 3), as :func:`path_triangles` counts them (its worst is the
+    most of a row); ``tiny`` from :func:`degenerate_below` of the path's start. Each
+    triangle's history depends on its own corners' paths alone."""
+    corners = np.ascontiguousarray(np.asarray(F, dtype=np.int64).reshape(-1, 3).T)
+    out = np.zeros((len(frames) - 1, corners.shape[1]), dtype=bool)
+    ref = _corner_normals(frames[0], corners)
+    flipped = np.zeros(corners.shape[1], dtype=bool)
+    for k in range(1, len(frames)):
+        flipped ^= _turn(_corner_normals(frames[k], corners), ref, tiny)
+        out[k - 1] = flipped
+    return out
 
 
 def morph_quality(

@@ -18,7 +18,7 @@ from embryo_viewer.core.evaluate.criterion import (
     edge_rates,
     monotone_mask,
 )
-from embryo_viewer.core.evaluate.quality import path_triangles
+from embryo_viewer.core.evaluate.quality import degenerate_below, flip_history, path_triangles
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.candidates import (
     Choice,
@@ -85,6 +85,88 @@ class Junctions:
         return path_triangles(lambda t: acc[round(t * steps)], self.faces, steps, quality=False)[0]
 
 
+class _Running:
+    """The whole morph's monotone edges and junction flips under one assignment of the
+    pieces' options, updated when one piece changes its option: only the followed
+    vertices of that piece, the junction edges and triangles on them are computed
+    again (each junction vertex's mean path summed in the pieces' order, as
+    :meth:`Junctions.mean_paths` sums it)."""
+
+    def __init__(
+        self,
+        junctions: Junctions,
+        options: Sequence[Sequence[Scored]],
+        paths: Sequence[Sequence[np.ndarray]],
+        assign: list[int],
+    ) -> None:
+        self.j, self.options, self.paths = junctions, options, paths
+        self.assign = list(assign)
+        self.acc = junctions.mean_paths([p[a] for p, a in zip(paths, assign, strict=True)])
+        e, f = junctions.edges, junctions.faces
+        # every option starts at the source (no junction: nothing to turn over)
+        self.tiny = degenerate_below(self.acc[0]) if self.acc.shape[1] else 0.0
+        self.mono = self._mono(self.acc, np.arange(len(e)))
+        self.turns = flip_history(self.acc, f, self.tiny)
+        n_vertices = len(junctions.count)
+        # per piece: its slots' junction edges and triangles, and every piece's
+        # followed vertices among its slots (their positions in both)
+        self.edges_of, self.faces_of, self.overlap = [], [], []
+        for slots in junctions.slots:
+            mine = np.zeros(n_vertices, dtype=bool)
+            mine[slots] = True
+            self.edges_of.append(np.flatnonzero(mine[e].any(axis=1)))
+            self.faces_of.append(np.flatnonzero(mine[f].any(axis=1)) if len(f) else f[:0, 0])
+            where = np.full(n_vertices, -1, dtype=np.int64)
+            where[slots] = np.arange(len(slots))
+            pairs = []
+            for other in junctions.slots:
+                at = where[other]
+                keep = np.flatnonzero(at >= 0)
+                pairs.append((keep, at[keep]))
+            self.overlap.append(pairs)
+
+    def _mono(self, acc: np.ndarray, which: np.ndarray) -> np.ndarray:
+        e = self.j.edges[which]
+        lengths = np.linalg.norm(acc[:, e[:, 0]] - acc[:, e[:, 1]], axis=2)
+        return monotone_mask(edge_rates(lengths))
+
+    def value(self, mono: np.ndarray, assign: Sequence[int]) -> float:
+        ratios = [c[a].ratio for c, a in zip(self.options, assign, strict=True)]
+        inner = sum(r * n for r, n in zip(ratios, self.j.interior, strict=True))
+        return inner + self.j.scale * float(np.count_nonzero(mono))
+
+    def worst(self, turns: np.ndarray) -> int:
+        return int(turns.sum(axis=1).max()) if turns.size else 0
+
+    def trial(self, i: int, option: int) -> tuple[list[int], np.ndarray, np.ndarray]:
+        """Piece ``i`` taking ``option``: the assignment, its mean paths and its
+        monotone junction edges (the triangles' flips are :meth:`turned`'s)."""
+        assign = self.assign.copy()
+        assign[i] = option
+        slots = self.j.slots[i]
+        mean = np.zeros((len(self.acc), len(slots), 3))
+        for k, (keep, at) in enumerate(self.overlap[i]):
+            if len(keep):
+                mean[:, at] += self.paths[k][assign[k]][:, keep]
+        mean /= self.j.count[slots][None, :, None]
+        acc = self.acc.copy()
+        acc[:, slots] = mean
+        mono = self.mono.copy()
+        mono[self.edges_of[i]] = self._mono(acc, self.edges_of[i])
+        return assign, acc, mono
+
+    def turned(self, i: int, acc: np.ndarray) -> np.ndarray:
+        """The junction triangles' flip history with piece ``i``'s vertices on ``acc``."""
+        turns = self.turns.copy()
+        which = self.faces_of[i]
+        if len(which):
+            turns[:, which] = flip_history(acc, self.j.faces[which], self.tiny)
+        return turns
+
+    def take(self, assign: list[int], acc: np.ndarray, mono: np.ndarray, turns: np.ndarray) -> None:
+        self.assign, self.acc, self.mono, self.turns = assign, acc, mono, turns
+
+
 def settle(
     options: Sequence[Sequence[Scored]], paths: Sequence[Sequence[np.ndarray]], junctions: Junctions
 ) -> list[int]:
@@ -94,32 +176,25 @@ def settle(
     the junctions (where the pieces' paths are averaged, which no piece's own check
     sees) than the assignment it replaces; an assignment that turns some over gives
     way to one that turns fewer."""
-
-    def judged(assign: list[int]) -> tuple[float, np.ndarray]:
-        """The assignment's monotone edges in all, and its mean paths."""
-        acc = junctions.mean_paths([p[a] for p, a in zip(paths, assign, strict=True)])
-        ratios = [c[a].ratio for c, a in zip(options, assign, strict=True)]
-        return junctions.monotone(acc, ratios), acc
-
-    assign = [0] * len(options)
-    best, acc = judged(assign)
-    worst = junctions.flips(acc)
+    run = _Running(junctions, options, paths, [0] * len(options))
+    best, worst = run.value(run.mono, run.assign), run.worst(run.turns)
     for _ in range(2):
         changed = False
         for i, cands in enumerate(options):
             for j in range(len(cands)):
-                if j == assign[i]:
+                if j == run.assign[i]:
                     continue
-                trial = assign.copy()
-                trial[i] = j
-                value, acc = judged(trial)
+                trial, acc, mono = run.trial(i, j)
+                value = run.value(mono, trial)
                 if value > best + 0.5 or worst:
-                    turned = junctions.flips(acc)
+                    turns = run.turned(i, acc)
+                    turned = run.worst(turns)
                     if turned < worst or (turned == worst and value > best + 0.5):
-                        best, worst, assign, changed = value, turned, trial, True
+                        best, worst, changed = value, turned, True
+                        run.take(trial, acc, mono, turns)
         if not changed:
             break
-    return assign
+    return run.assign
 
 
 def _shortlist_job(
