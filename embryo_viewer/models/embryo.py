@@ -16,6 +16,7 @@ import numpy as np
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.models.anatomy import AGE_DAYS, CRL_MM, STAGES, Skeleton, build_skeleton
+from embryo_viewer.models.limbs import DIGITS, FREE_DIGITS
 from embryo_viewer.models.mesher import polygonise
 from embryo_viewer.models.sdf import label_points
 
@@ -96,6 +97,12 @@ def _raw_landmarks(sk: Skeleton) -> dict[str, np.ndarray]:
         out[f"{tag}_wrist"] = limb.wrist + limb.dorsal * (0.7 * limb.radius)
         mid = limb.tips[len(limb.tips) // 2]
         out[f"{tag}_fingertip"] = mid  # the hand tip before the digits form
+        if sk.stage >= FREE_DIGITS and len(limb.tips) == len(DIGITS):
+            # each free finger's tip: a finger without its own landmark is left to the
+            # disk maps, which crowd the fingers and wrap a few long triangles round it
+            for name, tip in zip(DIGITS, limb.tips, strict=True):
+                if name != "middle":  # the middle finger's is the fingertip above
+                    out[f"{tag}_{name}_tip"] = tip
     if sk.tail_root is not None and sk.tail_tip is not None:
         out["tail_root"] = sk.tail_root
         out["tail_tip"] = sk.tail_tip
@@ -113,6 +120,12 @@ BODY_LANDMARK_PARTS = {
         f"{side}_{k}": pid
         for side, pid in (("l", 3), ("r", 4))
         for k in ("shoulder", "elbow", "wrist", "fingertip")
+    },
+    **{
+        f"{side}_{name}_tip": pid
+        for side, pid in (("l", 3), ("r", 4))
+        for name in DIGITS
+        if name != "middle"
     },
     "l_ankle": 5,
     "l_toetip": 5,

@@ -58,6 +58,11 @@ LIMB_CAUDAL = {13: 0.0, 16: 20.0, 23: 30.0}  # towards caudal
 PALM = {19: 0.5, 21: 0.42, 23: 0.30}  # palm length / hand length: the web regresses
 FINGER_RADIUS = 0.022
 DIGIT_SPREAD = (-36.0, -14.0, 0.0, 13.0, 26.0)  # thumb first
+#: the digits by name, in the order of DIGIT_SPREAD (and of ``LimbAxes.tips``)
+DIGITS = ("thumb", "index", "middle", "ring", "little")
+#: the limb stage from which the digits stand free of the plate (the upper limb's; the
+#: lower limb follows one stage behind)
+FREE_DIGITS = 21.0
 DIGIT_OFFSET = (-0.9, -0.45, 0.0, 0.45, 0.9)
 #: the toes against the fingers: length, spread, and the foot's width
 TOE_LENGTH, TOE_SPREAD, FOOT_WIDTH = 0.45, 0.25, 0.85
@@ -180,7 +185,7 @@ def limb(
         if s >= 17.5:
             spread_k = 1.0 if upper else TOE_SPREAD
             for spread, off in zip(DIGIT_SPREAD, DIGIT_OFFSET, strict=True):
-                a = np.radians(spread_k * (spread if s >= 21 else 0.45 * spread))
+                a = np.radians(spread_k * (spread if s >= FREE_DIGITS else 0.45 * spread))
                 ddir = _unit(np.cos(a) * hand_dir + np.sin(a) * w_dir)
                 base = palm + w_dir * (off * 0.65 * plate)
                 length = max(hand - plen - FINGER_RADIUS, 0.02) + 0.4 * plen
@@ -191,12 +196,14 @@ def limb(
                     length = max(length, TOE_LENGTH * 0.5 * plen)
                 if spread == DIGIT_SPREAD[0]:
                     length *= 0.8 if upper else 1.1  # a short thumb, a big toe
-                rr = FINGER_RADIUS if s >= 21 else min(FINGER_RADIUS, 0.9 * thickness)
+                rr = FINGER_RADIUS if s >= FREE_DIGITS else min(FINGER_RADIUS, 0.9 * thickness)
                 if not upper:
                     rr *= TOE_RADIUS * (1.25 if spread == DIGIT_SPREAD[0] else 1.0)
                 tip = base + ddir * length
                 prims.append(
-                    Capsule(label, 0.012 if s >= 21 else 0.03, tuple(base), tuple(tip), rr, rr)
+                    Capsule(
+                        label, 0.012 if s >= FREE_DIGITS else 0.03, tuple(base), tuple(tip), rr, rr
+                    )
                 )
                 tips.append(tip + ddir * rr)
             notch = sched(s, NOTCH if upper else TOE_NOTCH)

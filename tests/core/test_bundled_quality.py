@@ -20,12 +20,18 @@ pytestmark = pytest.mark.slow
 
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 #: triangles of W(1) folded against a neighbour by the disk maps, measured with the
-#: mending switched off (2026-12-21, the pinned kernels, boundary arc lengths of the curve);
-#: the mending may mend some, never add any
-FOLDS_BEFORE_MENDING = {"stage17_18": 69, "stage18_19": 84, "stage19_20": 30, "stage20_21": 40}
+#: mending switched off (2026-12-21, the pinned kernels, boundary arc lengths of the curve,
+#: each free finger's tip a landmark); the mending may mend some, never add any
+FOLDS_BEFORE_MENDING = {
+    "stage17_18": 69,
+    "stage18_19": 84,
+    "stage19_20": 30,
+    "stage20_21": 40,
+    "stage21_22": 59,
+}
 
 
-@pytest.mark.parametrize("pair", ["stage17_18", "stage18_19", "stage19_20", "stage20_21"])
+@pytest.mark.parametrize("pair", sorted(FOLDS_BEFORE_MENDING))
 def test_bundled_pair_lands_on_covers_and_keeps_its_triangles(pair: str) -> None:
     p = load_project(SERIES / f"{pair}.evp.json")
     src, dst = p.landmark_arrays()
@@ -60,12 +66,14 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
     assert q.hausdorff_target_to_result < 0.01
     assert q.min_triangle_quality > 1e-3
     assert q.flipped_faces == 0
-    assert q.folded_faces <= 20  # the pleats mended (the disk maps leave about 100)
+    # the pleats mended: the disk maps leave 29 (94 when only the middle finger's tip
+    # was a landmark, 20 of them left after the mending), 7 are left on the fingers
+    assert q.folded_faces <= 10
 
 
 @pytest.mark.parametrize(
     "name",
-    ["stage13_14", "stage14_15", "stage15_16", "stage16_17", "stage21_22", "limb_18_23"],
+    ["stage13_14", "stage14_15", "stage15_16", "stage16_17", "limb_18_23"],
 )
 def test_every_other_bundled_morph_lands_covers_and_turns_no_triangle_over(name: str) -> None:
     """The rest of the bundled projects (the pairs above are tested in more detail):

@@ -70,6 +70,25 @@ def test_landmark_presence_rules_and_on_surface(stage: int) -> None:
 
 
 @pytest.mark.parametrize("stage", STAGES)
+def test_each_free_finger_has_its_tip_on_its_own_limb(stage: int) -> None:
+    """From stage 21, when the fingers stand free, every fingertip is a landmark (the
+    middle finger's is ``fingertip``): on the upper limb's partition, one per finger."""
+    entry = INDEX["stages"][str(stage)]
+    lms = landmarks(entry)
+    m, labels = stage_mesh(stage), partitions(entry["partitions"])
+    for side, pid in (("l", 3), ("r", 4)):
+        names = [f"{side}_{d}_tip" for d in ("thumb", "index", "ring", "little")]
+        assert all((n in lms) == (stage >= 21) for n in names), stage
+        if stage < 21:
+            continue
+        tips = np.array([lms[n] for n in [*names, f"{side}_fingertip"]])
+        _, face, _ = closest_points(m.V, m.F, tips)
+        assert (labels[face] == pid).all()
+        gaps = np.linalg.norm(tips[:, None] - tips[None], axis=2) + np.eye(len(tips))
+        assert gaps.min() > 0.03  # five tips, each on its own finger
+
+
+@pytest.mark.parametrize("stage", STAGES)
 def test_default_partitions_are_disks(stage: int) -> None:
     entry = INDEX["stages"][str(stage)]
     labels = partitions(entry["partitions"])
