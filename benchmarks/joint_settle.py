@@ -41,7 +41,7 @@ def settle_on_whole_paths(
     junctions: Junctions,
 ) -> list[int]:
     """The baseline: the rule of ``settle`` with every trial judged on the whole mean
-    paths (all junction edges and triangles)."""
+    paths (all junction edges and triangles); the tests check ``settle`` against it."""
 
     def judged(assign: list[int]) -> tuple[float, np.ndarray]:
         acc = junctions.mean_paths([p[a] for p, a in zip(paths, assign, strict=True)])

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from benchmarks.joint_settle import settle_on_whole_paths
 from embryo_viewer.core.evaluate.quality import degenerate_below, flip_history, path_triangles
 from embryo_viewer.core.morph.candidates import Scored
 from embryo_viewer.core.morph.joint_choice import Junctions, settle
@@ -71,37 +72,6 @@ def test_without_a_turned_triangle_the_most_monotone_option_is_taken() -> None:
     assert settle(options, paths, junctions) == [0, 0]
 
 
-def _reference_settle(
-    options: list[list[Scored]], paths: list[list[np.ndarray]], junctions: Junctions
-) -> list[int]:
-    """The rule of ``settle`` computed on the whole mean paths at every trial."""
-
-    def judged(assign: list[int]) -> tuple[float, np.ndarray]:
-        acc = junctions.mean_paths([p[a] for p, a in zip(paths, assign, strict=True)])
-        ratios = [c[a].ratio for c, a in zip(options, assign, strict=True)]
-        return junctions.monotone(acc, ratios), acc
-
-    assign = [0] * len(options)
-    best, acc = judged(assign)
-    worst = junctions.flips(acc)
-    for _ in range(2):
-        changed = False
-        for i, cands in enumerate(options):
-            for j in range(len(cands)):
-                if j == assign[i]:
-                    continue
-                trial = assign.copy()
-                trial[i] = j
-                value, acc = judged(trial)
-                if value > best + 0.5 or worst:
-                    turned = junctions.flips(acc)
-                    if turned < worst or (turned == worst and value > best + 0.5):
-                        best, worst, assign, changed = value, turned, trial, True
-        if not changed:
-            break
-    return assign
-
-
 def _random_pieces(
     seed: int,
 ) -> tuple[list[list[Scored]], list[list[np.ndarray]], Junctions]:
@@ -147,7 +117,7 @@ def test_settle_agrees_with_the_rule_computed_on_the_whole_mean_paths() -> None:
     for seed in range(12):
         options, paths, junctions = _random_pieces(seed)
         chosen = settle(options, paths, junctions)
-        assert chosen == _reference_settle(options, paths, junctions)
+        assert chosen == settle_on_whole_paths(options, paths, junctions)
         taken.add(tuple(chosen))
     assert len(taken) > 3  # the cases do not all settle the same way
 
