@@ -43,6 +43,7 @@ docs-figures: $(STAMP)
 	$(BIN)/embryo-viewer fig5 resources/embryo/limb_18_23.evp.json -o docs/img/fig5.png
 	$(BIN)/embryo-viewer fig6 resources/embryo/stage18_19.evp.json -o docs/img/fig6.png
 	$(BIN)/python scripts/pleat_figure.py resources/embryo/stage14_15.evp.json -o docs/img/pleats.png
+	$(BIN)/python scripts/finger_figure.py resources/embryo/stage22_23.evp.json -o docs/img/fingers.png
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache
