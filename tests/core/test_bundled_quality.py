@@ -27,7 +27,7 @@ FOLDS_BEFORE_MENDING = {
     "stage18_19": 84,
     "stage19_20": 30,
     "stage20_21": 40,
-    "stage21_22": 59,
+    "stage21_22": 28,
 }
 
 

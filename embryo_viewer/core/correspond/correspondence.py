@@ -32,6 +32,7 @@ Every step keeps the source disk map free of folded triangles, so H is one-to-on
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -91,6 +92,44 @@ def _uv_of_points(mesh: Mesh, U: np.ndarray, points: np.ndarray) -> np.ndarray:
     return np.einsum("ij,ijk->ik", bary, U[mesh.F[face]])
 
 
+Field = Callable[[np.ndarray], np.ndarray]
+
+
+def _gaussian_field(p: np.ndarray, values: np.ndarray, width: float) -> Field:
+    """The Gaussian interpolant (width ``width``) of ``values`` (k, 2) at ``p`` (k, 2):
+    a function of points (n, 2) -> (n, 2)."""
+    phi = np.exp(-np.sum((p[:, None] - p[None]) ** 2, axis=2) / width**2)
+    coef = np.linalg.solve(phi + 1e-9 * np.eye(len(p)), values)
+    return lambda x: np.exp(-np.sum((x[:, None] - p[None]) ** 2, axis=2) / width**2) @ coef
+
+
+def _tps_kernel(d2: np.ndarray) -> np.ndarray:
+    """The thin-plate spline's r^2 log r, from squared distances."""
+    return 0.5 * d2 * np.log(np.where(d2 > 0.0, d2, 1.0))
+
+
+def _thin_plate_field(p: np.ndarray, values: np.ndarray, width: float) -> Field:
+    """The thin-plate spline through ``values`` (k, 2) at ``p`` (k, 2), with its affine
+    part (a constant one for fewer than 3 landmarks): the interpolant of least bending,
+    which moves a cluster of close landmarks together instead of oscillating between
+    them. ``width`` is not used (the Gaussian's signature)."""
+    k = len(p)
+    P = np.concatenate([np.ones((k, 1)), p], axis=1) if k >= 3 else np.ones((k, 1))
+    m = P.shape[1]
+    A = np.zeros((k + m, k + m))
+    A[:k, :k] = _tps_kernel(np.sum((p[:, None] - p[None]) ** 2, axis=2))
+    A[:k, k:], A[k:, :k] = P, P.T
+    rhs = np.concatenate([values, np.zeros((m, 2))])
+    sol = np.linalg.lstsq(A + 1e-12 * np.eye(k + m), rhs, rcond=None)[0]
+    w, a = sol[:k], sol[k:]
+
+    def field(x: np.ndarray) -> np.ndarray:
+        Px = np.concatenate([np.ones((len(x), 1)), x], axis=1)[:, :m]
+        return _tps_kernel(np.sum((x[:, None] - p[None]) ** 2, axis=2)) @ w + Px @ a
+
+    return field
+
+
 def _landmark_warp(
     F: np.ndarray,
     loop: np.ndarray,
@@ -103,10 +142,40 @@ def _landmark_warp(
     """Move the disk positions ``U`` (n, 2) of the triangles ``F`` so that ``verts`` (p,)
     reach ``goal`` (p, 2), never folding a triangle; the boundary ``loop`` stays put.
 
+    The warp of Gaussians (:func:`_warp_with`); where it leaves a landmark short (the
+    Gaussians of close landmarks oscillate between them, and the folds that makes
+    stop it), the warp of a thin-plate spline too, and the one that brings the
+    landmarks nearer their goals is kept.
+    """
+    out = _warp_with(_gaussian_field, F, loop, U, verts, goal, steps, width)
+    if len(verts) == 0:
+        return out
+    short = np.linalg.norm(out[verts] - goal, axis=1)
+    if short.max() <= 1e-9:
+        return out
+    other = _warp_with(_thin_plate_field, F, loop, U, verts, goal, steps, width)
+    if np.sum(np.linalg.norm(other[verts] - goal, axis=1) ** 2) < np.sum(short**2):
+        return other
+    return out
+
+
+def _warp_with(
+    interpolant: Callable[[np.ndarray, np.ndarray, float], Field],
+    F: np.ndarray,
+    loop: np.ndarray,
+    U: np.ndarray,
+    verts: np.ndarray,
+    goal: np.ndarray,
+    steps: int,
+    width: float,
+) -> np.ndarray:
+    """The landmark warp with one interpolant of the landmarks' displacements.
+
     In ``steps`` rounds each landmark vertex is moved by its remaining displacement over
     the rounds left. The displacement of the whole disk is a smooth field through the
-    landmarks' displacements: Gaussians of ``width`` (disk radius 1) centred on them,
-    times ``1 - |x|^2`` so that it vanishes on the circle. Each round is applied with the
+    landmarks' displacements (``interpolant(p, values, width)``: the Gaussians of
+    ``width`` (disk radius 1) centred on them, or the thin-plate spline), times
+    ``1 - |x|^2`` so that it vanishes on the circle. Each round is applied with the
     largest step in 1, 1/2, ..., 1/64 that folds nothing, so the warp is fold-free
     whatever the landmarks ask; a landmark that cannot get there (its pair would turn
     the disk over) stays short.
@@ -120,10 +189,8 @@ def _landmark_warp(
         falloff[loop] = 0.0
         p = cur[verts]
         want = (goal - p) / left
-        phi = np.exp(-np.sum((p[:, None] - p[None]) ** 2, axis=2) / width**2)
         bp = np.maximum(np.clip(1.0 - np.sum(p**2, axis=1), 0.0, None), 1e-3)
-        coef = np.linalg.solve(phi + 1e-9 * np.eye(len(p)), want / bp[:, None])
-        field = np.exp(-np.sum((cur[:, None] - p[None]) ** 2, axis=2) / width**2) @ coef
+        field = interpolant(p, want / bp[:, None], width)(cur)
         d = falloff[:, None] * field
         d[verts] = want
         step = 1.0
