@@ -28,6 +28,7 @@ from embryo_viewer.core.evaluate.quality import folded_on  # noqa: E402
 from embryo_viewer.core.geometry.closest import barycentric, closest_points  # noqa: E402
 from embryo_viewer.io.project import load_project  # noqa: E402
 from embryo_viewer.models.limbs import DIGITS  # noqa: E402
+from scripts.pleat_figure import look_at, save  # noqa: E402
 
 #: the landmarks that only the free fingers have (the middle one's is ``fingertip``)
 OTHER_TIPS = {f"{s}_{d}_tip" for s in "lr" for d in DIGITS if d != "middle"}
@@ -102,12 +103,8 @@ def main() -> None:
             font_size=11,
             color="black",
         )
-        pl.camera.focal_point = focus
-        pl.camera.position = focus + 0.28 * diagonal * out
-        pl.camera.view_angle = 30
-    pl.add_text("synthetic models - not medical data", position="lower_right", font_size=8)
-    pl.screenshot(args.output)
-    print(f"wrote {args.output}")
+        look_at(pl, focus, focus + 0.28 * diagonal * out)
+    save(pl, args.output)
 
 
 if __name__ == "__main__":

@@ -69,12 +69,22 @@ def main() -> None:
         if f.any():
             pl.add_mesh(_poly(V, F[f]), color="red")
         pl.add_text(f"{title}: {int(f.sum())} folded (whole embryo)", font_size=12, color="black")
-        pl.camera.focal_point = focus
-        pl.camera.position = focus + 0.3 * diagonal * out
-        pl.camera.view_angle = 30
+        look_at(pl, focus, focus + 0.3 * diagonal * out)
+    save(pl, args.output)
+
+
+def look_at(pl, focus: np.ndarray, position: np.ndarray) -> None:  # type: ignore[no-untyped-def]
+    """The current subplot's camera at ``position`` looking at ``focus`` (a 30° view)."""
+    pl.camera.focal_point = focus
+    pl.camera.position = position
+    pl.camera.view_angle = 30
+
+
+def save(pl, output: str) -> None:  # type: ignore[no-untyped-def]
+    """The figure with the synthetic-data notice, written to ``output``."""
     pl.add_text("synthetic models - not medical data", position="lower_right", font_size=8)
-    pl.screenshot(args.output)
-    print(f"wrote {args.output}")
+    pl.screenshot(output)
+    print(f"wrote {output}")
 
 
 if __name__ == "__main__":
