@@ -29,7 +29,7 @@ import numpy as np  # noqa: E402
 # isort: on
 
 import embryo_viewer.core.morph.joint_choice as joint_choice  # noqa: E402
-from benchmarks.stage18_19 import Stop, build_until_stopped, whole_embryo_cases  # noqa: E402
+from benchmarks.stage18_19 import first_call, whole_embryo_cases  # noqa: E402
 from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
 from embryo_viewer.core.morph.candidates import Scored  # noqa: E402
 from embryo_viewer.core.morph.joint_choice import Junctions, settle  # noqa: E402
@@ -71,14 +71,7 @@ def settle_on_whole_paths(
 
 def inputs_of(case: tuple[Any, ...]) -> tuple[Any, ...]:
     """The arguments ``settle`` is called with in the build of ``case``."""
-    seen: list[tuple[Any, ...]] = []
-
-    def hook(*args: Any) -> list[int]:
-        seen.append(args)
-        raise Stop
-
-    build_until_stopped(case, joint_choice, "settle", hook)
-    return seen[0]
+    return first_call(case, joint_choice, "settle")
 
 
 def main() -> None:

@@ -30,7 +30,7 @@ import numpy as np  # noqa: E402
 
 import embryo_viewer.core.morph.partitioned as partitioned  # noqa: E402
 import embryo_viewer.core.repair.editor as editor  # noqa: E402
-from benchmarks.stage18_19 import Stop, build_until_stopped, whole_embryo_cases  # noqa: E402
+from benchmarks.stage18_19 import first_call, whole_embryo_cases  # noqa: E402
 from embryo_viewer.core.geometry.locate import closest_points_fast  # noqa: E402
 from embryo_viewer.core.repair.across import mend_job  # noqa: E402
 from embryo_viewer.core.repair.coverage import Coverage  # noqa: E402
@@ -55,16 +55,7 @@ def use(pruned: bool) -> None:
 def head_mend_args(*case: Any) -> tuple[Any, ...]:
     """The arguments of the head's mending job in a build of ``case`` (in this process,
     stopped there)."""
-    seen: list[tuple[Any, ...]] = []
-
-    def record(*args: Any) -> Any:
-        if args[4] == 0:
-            seen.append(args)
-            raise Stop
-        return mend_job(*args)
-
-    build_until_stopped(case, partitioned, "mend_job", record)
-    return seen[0]
+    return first_call(case, partitioned, "mend_job", lambda *args: args[4] == 0)
 
 
 def main(repeat: int = 2) -> None:

@@ -69,3 +69,27 @@ def build_until_stopped(
         pass
     finally:
         setattr(module, name, original)
+
+
+def first_call(
+    case: tuple[Any, ...],
+    module: Any,
+    name: str,
+    when: Callable[..., bool] = lambda *args: True,
+) -> tuple[Any, ...]:
+    """The arguments of the first call of ``module.name`` for which ``when(*args)``
+    holds, in a build of ``case`` in this process (the calls before it run as usual;
+    the build stops there)."""
+    original = getattr(module, name)
+    seen: list[tuple[Any, ...]] = []
+
+    def hook(*args: Any) -> Any:
+        if when(*args):
+            seen.append(args)
+            raise Stop
+        return original(*args)
+
+    build_until_stopped(case, module, name, hook)
+    if not seen:
+        raise RuntimeError(f"the build of the case made no such call of {name}")
+    return seen[0]

@@ -66,15 +66,23 @@ class Junctions:
         acc /= self.count[None, :, None]
         return acc
 
-    def monotone(self, acc: np.ndarray, ratios: Sequence[float]) -> float:
-        """The monotone edges of the whole morph: each piece's interior ones (its ratio
-        times its interior edges) and the junction ones on the mean paths ``acc``
-        (:meth:`mean_paths`)."""
-        e = self.edges
+    def monotone_edges(self, acc: np.ndarray, which: np.ndarray | None = None) -> np.ndarray:
+        """(e,) bool: the sampled junction edges (those of ``which``, when given) that keep
+        one sign of change on the mean paths ``acc`` (:meth:`mean_paths`)."""
+        e = self.edges if which is None else self.edges[which]
         lengths = np.linalg.norm(acc[:, e[:, 0]] - acc[:, e[:, 1]], axis=2)
-        mono = monotone_mask(edge_rates(lengths))
+        return monotone_mask(edge_rates(lengths))
+
+    def total(self, ratios: Sequence[float], junction_monotone: int) -> float:
+        """The monotone edges of the whole morph: each piece's interior ones (its ratio
+        times its interior edges) and the junction ones (``junction_monotone`` of the
+        sample, scaled to all)."""
         inner = sum(r * n for r, n in zip(ratios, self.interior, strict=True))
-        return inner + self.scale * float(np.count_nonzero(mono))
+        return inner + self.scale * float(junction_monotone)
+
+    def monotone(self, acc: np.ndarray, ratios: Sequence[float]) -> float:
+        """:meth:`total` with the junction edges judged on the mean paths ``acc``."""
+        return self.total(ratios, int(np.count_nonzero(self.monotone_edges(acc))))
 
     def flips(self, acc: np.ndarray) -> int:
         """The most triangles at the junctions turned over at a step of the mean paths
@@ -105,7 +113,7 @@ class _Running:
         e, f = junctions.edges, junctions.faces
         # every option starts at the source (no junction: nothing to turn over)
         self.tiny = degenerate_below(self.acc[0]) if self.acc.shape[1] else 0.0
-        self.mono = self._mono(self.acc, np.arange(len(e)))
+        self.mono = junctions.monotone_edges(self.acc)
         self.turns = flip_history(self.acc, f, self.tiny)
         n_vertices = len(junctions.count)
         # per piece: its slots' junction edges and triangles, and every piece's
@@ -125,15 +133,9 @@ class _Running:
                 pairs.append((keep, at[keep]))
             self.overlap.append(pairs)
 
-    def _mono(self, acc: np.ndarray, which: np.ndarray) -> np.ndarray:
-        e = self.j.edges[which]
-        lengths = np.linalg.norm(acc[:, e[:, 0]] - acc[:, e[:, 1]], axis=2)
-        return monotone_mask(edge_rates(lengths))
-
     def value(self, mono: np.ndarray, assign: Sequence[int]) -> float:
         ratios = [c[a].ratio for c, a in zip(self.options, assign, strict=True)]
-        inner = sum(r * n for r, n in zip(ratios, self.j.interior, strict=True))
-        return inner + self.j.scale * float(np.count_nonzero(mono))
+        return self.j.total(ratios, int(np.count_nonzero(mono)))
 
     def worst(self, turns: np.ndarray) -> int:
         return int(turns.sum(axis=1).max()) if turns.size else 0
@@ -152,7 +154,7 @@ class _Running:
         acc = self.acc.copy()
         acc[:, slots] = mean
         mono = self.mono.copy()
-        mono[self.edges_of[i]] = self._mono(acc, self.edges_of[i])
+        mono[self.edges_of[i]] = self.j.monotone_edges(acc, self.edges_of[i])
         return assign, acc, mono
 
     def turned(self, i: int, acc: np.ndarray) -> np.ndarray:
