@@ -27,15 +27,12 @@ from embryo_viewer.builds import build_project  # noqa: E402
 from embryo_viewer.core.evaluate.quality import folded_on  # noqa: E402
 from embryo_viewer.core.geometry.closest import barycentric, closest_points  # noqa: E402
 from embryo_viewer.io.project import load_project  # noqa: E402
+from embryo_viewer.models.embryo import fingertip_name  # noqa: E402
 from embryo_viewer.models.limbs import DIGITS  # noqa: E402
 from scripts.pleat_figure import look_at, save  # noqa: E402
 
 #: the landmarks that only the free fingers have (the middle one's is ``fingertip``)
-OTHER_TIPS = {f"{s}_{d}_tip" for s in "lr" for d in DIGITS if d != "middle"}
-
-
-def _tips(side: str) -> list[str]:
-    return [f"{side}_{d}_tip" if d != "middle" else f"{side}_fingertip" for d in DIGITS]
+OTHER_TIPS = {fingertip_name(s, d) for s in "lr" for d in DIGITS if d != "middle"}
 
 
 def _run(path: Path, every: bool, side: str) -> tuple[np.ndarray, np.ndarray, dict, float]:
@@ -48,7 +45,7 @@ def _run(path: Path, every: bool, side: str) -> tuple[np.ndarray, np.ndarray, di
         p = replace(p, landmarks=[lm for lm in p.landmarks if lm.name not in OTHER_TIPS])
     end = build_project(p, ("proposed",))["proposed"].evaluate(1.0)
     V, F = p.source.V, p.source.F
-    names = _tips(side)
+    names = [fingertip_name(side, d) for d in DIGITS]
     src = np.array([full[n].source for n in names])
     dst = np.array([full[n].target for n in names])
     pts, face, _ = closest_points(V, F, src)

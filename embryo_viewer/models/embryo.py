@@ -24,6 +24,7 @@ __all__ = [
     "DEFAULT_FACES",
     "PARTITION_NAMES",
     "StageModel",
+    "fingertip_name",
     "generate_stage",
     "grow_faces",
     "normalisation",
@@ -85,6 +86,13 @@ def normalisation(sk: Skeleton) -> tuple[np.ndarray, float]:
     return np.mean(roots, axis=0), 1.0 / float(dist)
 
 
+def fingertip_name(side: str, digit: str) -> str:
+    """The landmark on the tip of ``digit`` (of :data:`~embryo_viewer.models.limbs.DIGITS`)
+    of the ``side`` ("l" or "r") hand: the middle finger's is ``fingertip``, the hand's
+    tip before the digits form."""
+    return f"{side}_fingertip" if digit == "middle" else f"{side}_{digit}_tip"
+
+
 def _raw_landmarks(sk: Skeleton) -> dict[str, np.ndarray]:
     """Named points near the surface (raw units), before snapping."""
     out: dict[str, np.ndarray] = {}
@@ -96,13 +104,12 @@ def _raw_landmarks(sk: Skeleton) -> dict[str, np.ndarray]:
             out[f"{tag}_elbow"] = limb.elbow + off
         out[f"{tag}_wrist"] = limb.wrist + limb.dorsal * (0.7 * limb.radius)
         mid = limb.tips[len(limb.tips) // 2]
-        out[f"{tag}_fingertip"] = mid  # the hand tip before the digits form
+        out[fingertip_name(tag, "middle")] = mid  # the hand tip before the digits form
         if sk.stage >= FREE_DIGITS and len(limb.tips) == len(DIGITS):
             # each free finger's tip: a finger without its own landmark is left to the
             # disk maps, which crowd the fingers and wrap a few long triangles round it
             for name, tip in zip(DIGITS, limb.tips, strict=True):
-                if name != "middle":  # the middle finger's is the fingertip above
-                    out[f"{tag}_{name}_tip"] = tip
+                out[fingertip_name(tag, name)] = tip
     if sk.tail_root is not None and sk.tail_tip is not None:
         out["tail_root"] = sk.tail_root
         out["tail_tip"] = sk.tail_tip
@@ -121,12 +128,7 @@ BODY_LANDMARK_PARTS = {
         for side, pid in (("l", 3), ("r", 4))
         for k in ("shoulder", "elbow", "wrist", "fingertip")
     },
-    **{
-        f"{side}_{name}_tip": pid
-        for side, pid in (("l", 3), ("r", 4))
-        for name in DIGITS
-        if name != "middle"
-    },
+    **{fingertip_name(side, name): pid for side, pid in (("l", 3), ("r", 4)) for name in DIGITS},
     "l_ankle": 5,
     "l_toetip": 5,
     "r_ankle": 6,
