@@ -72,26 +72,30 @@ GL_RANGE_MM = {
 }
 
 
-# --- the body axis, region by region: length, turn (degrees), radius at start and end
+# --- the body axis, region by region: length, turn (degrees), radius at start and end.
+# From 18 the body fills out towards a fetus's proportions: by 23 the head about a third
+# of the greatest length wide and the abdomen about as wide as deep (first-trimester
+# biparietal and abdominal diameters); the thorax only from 20, when the face has
+# risen off the chest (before, a wider chest would fill the mouth)
 REGIONS: dict[str, dict[str, dict[float, float]]] = {
     "forebrain": {
         "length": {13: 0.32, 18: 0.30, 23: 0.25},
         # the face rises off the chest by 19, its mouth clear of it (20 on the line 18-23)
         "turn": {13: 70.0, 18: 65.0, 19: 57.0, 20: 52.6, 23: 34.0},
-        "r0": {13: 0.21, 18: 0.28, 23: 0.36},
-        "r1": {13: 0.26, 18: 0.33, 23: 0.42},
+        "r0": {13: 0.21, 18: 0.28, 23: 0.38},
+        "r1": {13: 0.26, 18: 0.33, 23: 0.445},
     },
     "midbrain": {
         "length": {13: 0.42, 18: 0.36, 23: 0.30},
         "turn": {13: 95.0, 18: 80.0, 23: 49.0},
-        "r0": {13: 0.27, 18: 0.34, 23: 0.43},
-        "r1": {13: 0.27, 18: 0.33, 23: 0.41},
+        "r0": {13: 0.27, 18: 0.34, 23: 0.455},
+        "r1": {13: 0.27, 18: 0.33, 23: 0.435},
     },
     "hindbrain": {
         "length": {13: 0.42, 18: 0.36, 23: 0.30},
         "turn": {13: 25.0, 18: 25.0, 23: 25.0},
-        "r0": {13: 0.25, 18: 0.30, 23: 0.36},
-        "r1": {13: 0.21, 18: 0.24, 23: 0.27},
+        "r0": {13: 0.25, 18: 0.30, 23: 0.38},
+        "r1": {13: 0.21, 18: 0.24, 23: 0.285},
     },
     "neck": {
         "length": {13: 0.25, 18: 0.27, 23: 0.28},
@@ -102,14 +106,14 @@ REGIONS: dict[str, dict[str, dict[float, float]]] = {
     "thorax": {
         "length": {13: 0.55, 18: 0.62, 23: 0.70},
         "turn": {13: 40.0, 18: 28.0, 23: 17.0},
-        "r0": {13: 0.22, 18: 0.25, 23: 0.29},
-        "r1": {13: 0.23, 18: 0.27, 23: 0.32},
+        "r0": {13: 0.22, 18: 0.25, 20: 0.266, 23: 0.35},
+        "r1": {13: 0.23, 18: 0.27, 20: 0.29, 23: 0.385},
     },
     "abdomen": {
         "length": {13: 0.50, 18: 0.60, 23: 0.66},
         "turn": {13: 40.0, 18: 32.0, 23: 25.0},
-        "r0": {13: 0.23, 18: 0.27, 23: 0.32},
-        "r1": {13: 0.20, 18: 0.25, 23: 0.30},
+        "r0": {13: 0.23, 18: 0.27, 23: 0.385},
+        "r1": {13: 0.20, 18: 0.25, 23: 0.36},
     },
     "sacrum": {
         "length": {13: 0.34, 18: 0.34, 23: 0.34},
@@ -124,9 +128,10 @@ TAIL = {13: 0.40, 14: 0.44, 15: 0.48, 16: 0.52, 17: 0.60, 18: 0.40, 19: 0.20, 20
 TAIL_TURN = 150.0
 #: the body's tilt beyond crown-over-rump, degrees (towards ventral)
 START = {13: 0.0, 18: 0.0, 23: 0.0}
-#: the body's width over its depth (compressed sideways), head and trunk
-HEAD_WIDTH = {13: 0.80, 23: 0.88}
-TRUNK_WIDTH = {13: 0.72, 23: 0.80}
+#: the body's width over its depth, head and trunk: compressed sideways in the early
+#: embryo, rounder from 18
+HEAD_WIDTH = {13: 0.80, 18: 0.84, 23: 0.97}
+TRUNK_WIDTH = {13: 0.72, 18: 0.76, 23: 0.95}
 HEAD_REGIONS = ("forebrain", "midbrain", "hindbrain")
 TRUNK_REGIONS = ("neck", "thorax", "abdomen", "sacrum")
 #: the heart's semi-axes (lateral, cranio-caudal, ventral) as a share of the thorax's

@@ -61,8 +61,8 @@ def test_the_greatest_length_of_every_stage_is_in_the_published_range() -> None:
 
 @pytest.mark.parametrize("s", STAGES)
 def test_the_body_is_compact_and_narrower_than_deep(s: int) -> None:
-    """Volume over GL³ near a real embryo's (0.098 at stage 13), slimmer as it grows;
-    the body compressed sideways (x across, z dorso-ventral)."""
+    """Volume over GL³ near a real embryo's (0.098 at stage 13), slimmer as the limbs and
+    the body lengthen; the body compressed sideways (x across, z dorso-ventral)."""
     m, labels = stage(s)
     gl = greatest_length(m.V)
     ratio = volume(m) / gl**3
@@ -72,6 +72,27 @@ def test_the_body_is_compact_and_narrower_than_deep(s: int) -> None:
     trunk = m.F[np.isin(labels, (1, 2))].ravel()
     extent = np.ptp(m.V[np.unique(trunk)], axis=0)
     assert extent[0] < extent[2], extent
+
+
+def _proportions(s: int) -> tuple[float, float, float]:
+    """Volume / GL³, the head's width / GL and the trunk's width over its depth."""
+    m, labels = stage(s)
+    gl = greatest_length(m.V)
+    head = np.ptp(m.V[np.unique(m.F[labels == HEAD].ravel())][:, 0])
+    trunk = np.ptp(m.V[np.unique(m.F[np.isin(labels, (1, 2))].ravel())], axis=0)
+    return volume(m) / gl**3, head / gl, trunk[0] / trunk[2]
+
+
+def test_the_late_body_fills_out_with_a_wide_head_and_a_round_trunk() -> None:
+    """From 20 to 23 the fetus-like body fills out: more volume per GL³, the head wider
+    (towards the biparietal diameter of about a third of the length at the end of the
+    embryonic period), the trunk as wide as three quarters of its depth (the liver and
+    the cord's base make the depth)."""
+    v20, head20, trunk20 = _proportions(20)
+    v23, head23, trunk23 = _proportions(23)
+    assert v23 > v20 + 0.003
+    assert head23 > head20 + 0.02 and head23 >= 0.32
+    assert trunk23 > trunk20 and trunk23 >= 0.75
 
 
 def test_at_13_the_crown_is_the_head_above_the_heart_and_the_head_is_narrow() -> None:
