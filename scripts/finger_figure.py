@@ -91,8 +91,8 @@ def main() -> None:
             pl.add_mesh(pv.PolyData(end, sub), color="red")
         r = 0.004 * diagonal
         for a, b in zip(tips["target"], tips["carried"], strict=True):
-            pl.add_mesh(pv.Sphere(r, a), color="#1f4e9c")
-            pl.add_mesh(pv.Sphere(0.8 * r, b), color="#f2c200")
+            pl.add_mesh(pv.Sphere(radius=r, center=a), color="#1f4e9c")
+            pl.add_mesh(pv.Sphere(radius=0.8 * r, center=b), color="#f2c200")
             if np.linalg.norm(a - b) > r:
                 pl.add_mesh(pv.Line(a, b), color="black", line_width=3)
         pl.add_text(
