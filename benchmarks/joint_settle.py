@@ -48,25 +48,34 @@ def settle_on_whole_paths(
         ratios = [c[a].ratio for c, a in zip(options, assign, strict=True)]
         return junctions.monotone(acc, ratios), acc
 
-    assign = [0] * len(options)
-    best, acc = judged(assign)
-    worst = junctions.flips(acc)
-    for _ in range(2):
-        changed = False
-        for i, cands in enumerate(options):
-            for j in range(len(cands)):
-                if j == assign[i]:
-                    continue
-                trial = assign.copy()
-                trial[i] = j
-                value, acc = judged(trial)
-                if value > best + 0.5 or worst:
-                    turned = junctions.flips(acc)
-                    if turned < worst or (turned == worst and value > best + 0.5):
-                        best, worst, assign, changed = value, turned, trial, True
-        if not changed:
-            break
-    return assign
+    def walk(assign: list[int]) -> tuple[list[int], float, int]:
+        best, acc = judged(assign)
+        worst = junctions.flips(acc)
+        for _ in range(2):
+            changed = False
+            for i, cands in enumerate(options):
+                for j in range(len(cands)):
+                    if j == assign[i]:
+                        continue
+                    trial = assign.copy()
+                    trial[i] = j
+                    value, acc = judged(trial)
+                    if value > best + 0.5 or worst:
+                        turned = junctions.flips(acc)
+                        if turned < worst or (turned == worst and value > best + 0.5):
+                            best, worst, assign, changed = value, turned, trial, True
+            if not changed:
+                break
+        return assign, best, worst
+
+    first = walk([0] * len(options))
+    linear = [next((j for j, c in enumerate(cs) if c.trajectory.is_linear), -1) for cs in options]
+    if min(linear, default=-1) < 0 or linear == [0] * len(options):
+        return first[0]
+    other = walk(linear)
+    if other[2] < first[2] or (other[2] == first[2] and other[1] > first[1] + 0.5):
+        return other[0]
+    return first[0]
 
 
 def inputs_of(case: tuple[Any, ...]) -> tuple[Any, ...]:

@@ -130,7 +130,7 @@ TAIL_TURN = 150.0
 START = {13: 0.0, 18: 0.0, 23: 0.0}
 #: the body's width over its depth, head and trunk: compressed sideways in the early
 #: embryo, rounder from 18
-HEAD_WIDTH = {13: 0.80, 18: 0.84, 23: 0.97}
+HEAD_WIDTH = {13: 0.88, 18: 0.88, 23: 0.97}
 TRUNK_WIDTH = {13: 0.72, 18: 0.76, 23: 0.95}
 HEAD_REGIONS = ("forebrain", "midbrain", "hindbrain")
 TRUNK_REGIONS = ("neck", "thorax", "abdomen", "sacrum")

@@ -21,14 +21,14 @@ pytestmark = pytest.mark.slow
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 #: triangles of W(1) folded against a neighbour by the disk maps, measured with the
 #: mending switched off (2026-12-21, the pinned kernels, boundary arc lengths of the curve,
-#: each free finger's tip a landmark, the late body filled out); the mending may mend
-#: some, never add any
+#: each free finger's tip a landmark, the late body filled out, the heads widened); the
+#: mending may mend some, never add any
 FOLDS_BEFORE_MENDING = {
-    "stage17_18": 69,
-    "stage18_19": 131,
-    "stage19_20": 25,
-    "stage20_21": 64,
-    "stage21_22": 14,
+    "stage17_18": 35,
+    "stage18_19": 126,
+    "stage19_20": 26,
+    "stage20_21": 60,
+    "stage21_22": 17,
 }
 
 
@@ -67,7 +67,7 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
     assert q.hausdorff_target_to_result < 0.01
     assert q.min_triangle_quality > 1e-3
     assert q.flipped_faces == 0
-    # the pleats mended: the disk maps leave 71 (the fingers' among them), a tenth or
+    # the pleats mended: the disk maps leave 72 (the fingers' among them), a tenth or
     # less is left (none today; 20 when only the middle finger's tip was a landmark)
     assert q.folded_faces <= 7
 

@@ -9,7 +9,7 @@ from benchmarks.joint_settle import settle_on_whole_paths
 from embryo_viewer.core.evaluate.quality import degenerate_below, flip_history, path_triangles
 from embryo_viewer.core.morph.candidates import Scored
 from embryo_viewer.core.morph.joint_choice import Junctions, settle
-from embryo_viewer.core.morph.trajectory import LINEAR
+from embryo_viewer.core.morph.trajectory import ARAP, LINEAR
 
 STEPS = 10
 
@@ -110,6 +110,38 @@ def _random_pieces(
         paths.append(ps)
     junctions = Junctions(slots, count, edges, faces, 1.5, [100] * 4)
     return options, paths, junctions
+
+
+def test_where_one_change_at_a_time_cannot_reach_the_all_linear_morph_it_is_tried_too() -> None:
+    """Two pieces share the junction edge s-u. Each piece's fitted option (90 of its 100
+    interior edges monotone, against 80 linear) sends its copy of u out and back, so the
+    junction edge, on the mean of the copies, grows and then shrinks whenever one piece
+    or both take the fitted option; it counts for 100 edges. Both fitted: 180 edges
+    monotone in all; one piece linear: 170; both linear: 260. From each piece's best,
+    no one change gains; the walk from the all-linear assignment finds the most."""
+    t = np.linspace(0.0, 1.0, STEPS + 1)[:, None]
+    s = np.zeros((STEPS + 1, 3))
+    u_linear = np.concatenate([1.0 + t, np.zeros((STEPS + 1, 2))], axis=1)
+    u_fitted = u_linear + np.concatenate([3.0 * np.sin(np.pi * t), np.zeros((STEPS + 1, 2))], 1)
+    fitted = Scored(ARAP, 0.0, 1.0, count=90, judged=100)
+    linear = Scored(LINEAR, 0.0, 0.0, count=80, judged=100)
+    options = [[fitted, linear], [fitted, linear]]
+    paths = [[np.stack([s, u], axis=1) for u in (u_fitted, u_linear)] for _ in range(2)]
+    junctions = Junctions(
+        slots=[np.array([0, 1]), np.array([0, 1])],
+        count=np.array([2.0, 2.0]),
+        edges=np.array([[0, 1]]),
+        faces=np.zeros((0, 3), dtype=np.int64),
+        scale=100.0,
+        interior=[100, 100],
+    )
+    value = {}
+    for a in ([0, 0], [0, 1], [1, 0], [1, 1]):
+        acc = junctions.mean_paths([paths[i][a[i]] for i in range(2)])
+        value[tuple(a)] = junctions.monotone(acc, [options[i][a[i]].ratio for i in range(2)])
+    assert value == {(0, 0): 180.0, (0, 1): 170.0, (1, 0): 170.0, (1, 1): 260.0}
+    assert settle(options, paths, junctions) == [1, 1]
+    assert settle_on_whole_paths(options, paths, junctions) == [1, 1]
 
 
 def test_settle_agrees_with_the_rule_computed_on_the_whole_mean_paths() -> None:

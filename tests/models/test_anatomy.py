@@ -95,7 +95,9 @@ def test_the_late_body_fills_out_with_a_wide_head_and_a_round_trunk() -> None:
     assert trunk23 > trunk20 and trunk23 >= 0.75
 
 
-def test_at_13_the_crown_is_the_head_above_the_heart_and_the_head_is_narrow() -> None:
+def test_at_13_the_crown_is_the_head_above_the_heart_and_the_head_as_wide_as_a_real_one() -> (
+    None
+):
     m, labels = stage(13)
     sk = build_skeleton(13.0)
     heart = to_model(13, sk.marks["heart"])
@@ -113,8 +115,9 @@ def test_at_13_the_crown_is_the_head_above_the_heart_and_the_head_is_narrow() ->
     cone = along > 0.97 * np.linalg.norm(ray, axis=1)
     assert along[cone].max() > radius * scale + 0.1 * greatest_length(m.V)
     assert heart[1] < to_model(13, sk.head["front"])[1]  # below the face
+    # as wide as a real stage 13 embryo's head (about 0.31 GL)
     width = np.ptp(m.V[head][:, 0])
-    assert 0.25 <= width / greatest_length(m.V) <= 0.38
+    assert width / greatest_length(m.V) == pytest.approx(0.31, rel=0.06)
 
 
 def test_the_upper_limb_bud_at_13_is_a_ridge_along_the_body_beside_the_heart() -> None:

@@ -177,12 +177,35 @@ def settle(
     the most edges monotone in all, but never one that turns more triangles over at
     the junctions (where the pieces' paths are averaged, which no piece's own check
     sees) than the assignment it replaces; an assignment that turns some over gives
-    way to one that turns fewer."""
-    run = _Running(junctions, options, paths, [0] * len(options))
+    way to one that turns fewer.
+
+    Where every piece may take the linear morph, the same is done from all of them
+    linear too, and the better of the two ends is kept (fewer triangles turned over,
+    then more edges monotone; the first on a tie): one piece at a time cannot leave an
+    assignment whose junctions lose more than any one piece's change gains back, and
+    the whole linear morph is the one the method must never fall below.
+    """
+    starts = [[0] * len(options)]
+    linear = [
+        next((j for j, c in enumerate(cands) if c.trajectory.is_linear), -1) for cands in options
+    ]
+    if min(linear, default=-1) >= 0 and linear != starts[0]:
+        starts.append(linear)
+    ends = [_settle_from(_Running(junctions, options, paths, start)) for start in starts]
+    best = ends[0]
+    for end in ends[1:]:
+        if end[2] < best[2] or (end[2] == best[2] and end[1] > best[1] + 0.5):
+            best = end
+    return best[0]
+
+
+def _settle_from(run: _Running) -> tuple[list[int], float, int]:
+    """:func:`settle`'s walk from ``run``'s assignment: the assignment it ends on, its
+    monotone edges in all and the most junction triangles it turns over at a step."""
     best, worst = run.value(run.mono, run.assign), run.worst(run.turns)
     for _ in range(2):
         changed = False
-        for i, cands in enumerate(options):
+        for i, cands in enumerate(run.options):
             for j in range(len(cands)):
                 if j == run.assign[i]:
                     continue
@@ -196,7 +219,7 @@ def settle(
                         run.take(trial, acc, mono, turns)
         if not changed:
             break
-    return run.assign
+    return run.assign, best, worst
 
 
 def _shortlist_job(
