@@ -32,7 +32,12 @@ import embryo_viewer.core.morph.joint_choice as joint_choice  # noqa: E402
 from benchmarks.stage18_19 import first_call, whole_embryo_cases  # noqa: E402
 from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
 from embryo_viewer.core.morph.candidates import Scored  # noqa: E402
-from embryo_viewer.core.morph.joint_choice import Junctions, settle  # noqa: E402
+from embryo_viewer.core.morph.joint_choice import (  # noqa: E402
+    Junctions,
+    best_end,
+    settle,
+    settle_starts,
+)
 
 
 def settle_on_whole_paths(
@@ -40,8 +45,9 @@ def settle_on_whole_paths(
     paths: Sequence[Sequence[np.ndarray]],
     junctions: Junctions,
 ) -> list[int]:
-    """The baseline: the rule of ``settle`` with every trial judged on the whole mean
-    paths (all junction edges and triangles); the tests check ``settle`` against it."""
+    """The baseline: the rule of ``settle`` (its walk, from the same starts, the same
+    end kept) with every trial judged on the whole mean paths (all junction edges and
+    triangles); the tests check ``settle`` against it."""
 
     def judged(assign: list[int]) -> tuple[float, np.ndarray]:
         acc = junctions.mean_paths([p[a] for p, a in zip(paths, assign, strict=True)])
@@ -68,14 +74,7 @@ def settle_on_whole_paths(
                 break
         return assign, best, worst
 
-    first = walk([0] * len(options))
-    linear = [next((j for j, c in enumerate(cs) if c.trajectory.is_linear), -1) for cs in options]
-    if min(linear, default=-1) < 0 or linear == [0] * len(options):
-        return first[0]
-    other = walk(linear)
-    if other[2] < first[2] or (other[2] == first[2] and other[1] > first[1] + 0.5):
-        return other[0]
-    return first[0]
+    return best_end([walk(start) for start in settle_starts(options)])
 
 
 def inputs_of(case: tuple[Any, ...]) -> tuple[Any, ...]:

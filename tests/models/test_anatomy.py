@@ -59,21 +59,6 @@ def test_the_greatest_length_of_every_stage_is_in_the_published_range() -> None:
         assert INDEX["stages"][str(s)]["metadata"]["crown_rump_length_mm"] == CRL_MM[s]
 
 
-@pytest.mark.parametrize("s", STAGES)
-def test_the_body_is_compact_and_narrower_than_deep(s: int) -> None:
-    """Volume over GL³ near a real embryo's (0.098 at stage 13), slimmer as the limbs and
-    the body lengthen; the body compressed sideways (x across, z dorso-ventral)."""
-    m, labels = stage(s)
-    gl = greatest_length(m.V)
-    ratio = volume(m) / gl**3
-    assert 0.05 <= ratio <= 0.12, ratio
-    if s == 13:
-        assert ratio == pytest.approx(0.098, rel=0.2)
-    trunk = m.F[np.isin(labels, (1, 2))].ravel()
-    extent = np.ptp(m.V[np.unique(trunk)], axis=0)
-    assert extent[0] < extent[2], extent
-
-
 def _proportions(s: int) -> tuple[float, float, float]:
     """Volume / GL³, the head's width / GL and the trunk's width over its depth."""
     m, labels = stage(s)
@@ -81,6 +66,17 @@ def _proportions(s: int) -> tuple[float, float, float]:
     head = np.ptp(m.V[np.unique(m.F[labels == HEAD].ravel())][:, 0])
     trunk = np.ptp(m.V[np.unique(m.F[np.isin(labels, (1, 2))].ravel())], axis=0)
     return volume(m) / gl**3, head / gl, trunk[0] / trunk[2]
+
+
+@pytest.mark.parametrize("s", STAGES)
+def test_the_body_is_compact_and_narrower_than_deep(s: int) -> None:
+    """Volume over GL³ near a real embryo's (0.098 at stage 13), slimmer as the limbs and
+    the body lengthen; the body compressed sideways (x across, z dorso-ventral)."""
+    ratio, _, trunk = _proportions(s)
+    assert 0.05 <= ratio <= 0.12, ratio
+    if s == 13:
+        assert ratio == pytest.approx(0.098, rel=0.2)
+    assert trunk < 1.0, trunk
 
 
 def test_the_late_body_fills_out_with_a_wide_head_and_a_round_trunk() -> None:
@@ -116,8 +112,7 @@ def test_at_13_the_crown_is_the_head_above_the_heart_and_the_head_as_wide_as_a_r
     assert along[cone].max() > radius * scale + 0.1 * greatest_length(m.V)
     assert heart[1] < to_model(13, sk.head["front"])[1]  # below the face
     # as wide as a real stage 13 embryo's head (about 0.31 GL)
-    width = np.ptp(m.V[head][:, 0])
-    assert width / greatest_length(m.V) == pytest.approx(0.31, rel=0.06)
+    assert _proportions(13)[1] == pytest.approx(0.31, rel=0.06)
 
 
 def test_the_upper_limb_bud_at_13_is_a_ridge_along_the_body_beside_the_heart() -> None:

@@ -38,7 +38,14 @@ from embryo_viewer.core.warp.fit import (
     FitResult,
 )
 
-__all__ = ["SHORTLIST", "Junctions", "choose_trajectories", "settle"]
+__all__ = [
+    "SHORTLIST",
+    "Junctions",
+    "best_end",
+    "choose_trajectories",
+    "settle",
+    "settle_starts",
+]
 
 
 @dataclass(frozen=True)
@@ -185,13 +192,26 @@ def settle(
     assignment whose junctions lose more than any one piece's change gains back, and
     the whole linear morph is the one the method must never fall below.
     """
-    starts = [[0] * len(options)]
+    starts = settle_starts(options)
+    return best_end([_settle_from(_Running(junctions, options, paths, s)) for s in starts])
+
+
+def settle_starts(options: Sequence[Sequence[Scored]]) -> list[list[int]]:
+    """The assignments :func:`settle` walks from: each piece's first option, and every
+    piece's linear one when each piece has one (and that is not the same)."""
+    first = [0] * len(options)
     linear = [
         next((j for j, c in enumerate(cands) if c.trajectory.is_linear), -1) for cands in options
     ]
-    if min(linear, default=-1) >= 0 and linear != starts[0]:
-        starts.append(linear)
-    ends = [_settle_from(_Running(junctions, options, paths, start)) for start in starts]
+    if min(linear, default=-1) >= 0 and linear != first:
+        return [first, linear]
+    return [first]
+
+
+def best_end(ends: Sequence[tuple[list[int], float, int]]) -> list[int]:
+    """Of the walks' ends (assignment, monotone edges in all, most junction triangles
+    turned over), the one that turns fewer over, then keeps more monotone (by more than
+    half an edge); the first on a tie."""
     best = ends[0]
     for end in ends[1:]:
         if end[2] < best[2] or (end[2] == best[2] and end[1] > best[1] + 0.5):
