@@ -31,7 +31,7 @@ def test_the_landmark_rule_gives_17_distinct_points_on_every_stage() -> None:
 def test_known_cases_come_with_the_same_and_with_other_connectivity() -> None:
     cases = val.known_cases(level=3)
     names = [c.name for c in cases]
-    assert len(cases) == 10 and len(set(names)) == 10
+    assert len(cases) == 14 and len(set(names)) == 14
     for c in cases:
         assert c.truth is not None
         # the target is the truth's end, on either mesh

@@ -112,6 +112,22 @@ def _truths() -> dict[str, Composite]:
                 Bend(Frame([0.1, -1.5, 0.0], [0.0, 0.3, 0.0]), 0.25),
             )
         ),
+        # a limb twisted and bent in its own frame, then stretched and turned 77 degrees
+        # as a whole: in either order of the twist and the bend
+        "turned, twisted first": Composite(
+            (
+                Twist(Frame([0.0, 0.0, 0.0], [0.0, 0.0, 0.0]), 0.3),
+                Bend(Frame([0.1, -2.0, 0.0], [0.0, 0.3, 0.0]), 0.25),
+                PolarAffine(c, [0.3, 0.5, 0.0], [0.5, 0.0, 1.25], np.diag([1.3, 1.5, 1.1])),
+            )
+        ),
+        "turned, bent first": Composite(
+            (
+                Bend(Frame([0.1, -2.0, 0.0], [0.0, 0.3, 0.0]), 0.25),
+                Twist(Frame([0.0, 0.0, 0.0], [0.0, 0.0, 0.0]), 0.3),
+                PolarAffine(c, [0.3, 0.5, 0.0], [0.5, 0.0, 1.25], np.diag([1.3, 1.5, 1.1])),
+            )
+        ),
         "growth": Composite(
             (
                 PolarAffine(c, [0.0, 3.0, 0.0], [0.0, 0.0, 0.2], np.diag([1.6, 3.5, 1.4])),

@@ -59,8 +59,14 @@ def test_recovers_a_composition_on_the_whole_path() -> None:
     fit = fit_landmarks(P, true.apply(P, 1.0))
     assert fit.residual_rms < 1e-7
     assert fit.best.active == ("affine", "twist")
-    # the linear path would be far off: the recovered path follows the true one
-    assert _path_error(fit.deformation, true) < 1e-3
+    # the recovered path follows the true one much closer than the linear path does
+    # (within the limb the landmarks do not fix where the twist's origin sits along
+    # its axis: moved, it turns the limb about that axis, which the affine then undoes)
+    H = true.apply(CLOUD, 1.0)
+    linear = max(
+        float(np.abs(CLOUD + t * (H - CLOUD) - true.apply(CLOUD, t)).max()) for t in PATH_T
+    )
+    assert _path_error(fit.deformation, true) < 0.5 * linear
 
 
 def test_reports_all_six_orders() -> None:
@@ -171,3 +177,49 @@ def test_the_model_groups_combine_to_the_whole_fit() -> None:
     assert parts.order == whole.order
     assert parts.residuals == whole.residuals
     assert np.array_equal(parts.landmark_residuals, whole.landmark_residuals)
+
+
+def test_a_limb_twisted_bent_and_turned_as_a_whole_is_recovered() -> None:
+    """A limb twisted and bent in its own frame, then stretched and turned 77 degrees:
+    the fit from every stage at rest reaches the landmarks exactly in the true order
+    (the staged start alone ended 2.5% of the landmark radius short), and its path
+    keeps closer to the true one than the linear path does."""
+    from embryo_viewer.core.warp.landmarks import shape_sample
+    from embryo_viewer.validation.known import _body, _spread, _truths
+
+    truth = _truths()["turned, twisted first"]
+    body = _body(3, 0.0)
+    lm = body.V[_spread(body.V, 16)]
+    fit = fit_landmarks(lm, truth.apply(lm, 1.0), shape=shape_sample(body.V))
+    assert fit.residual_rms < 1e-6 * fit.scale
+    assert fit.best.active == ("twist", "bend", "affine")
+    V, H = body.V, truth.apply(body.V, 1.0)
+
+    def off(path: object) -> float:
+        return max(
+            float(np.linalg.norm(path(t) - truth.apply(V, t), axis=1).mean())  # type: ignore[operator]
+            for t in PATH_T
+        )
+
+    assert off(lambda t: fit.deformation.apply(V, t)) < 0.8 * off(lambda t: V + t * (H - V))
+
+
+def test_a_frame_beyond_the_shape_or_beside_its_axis_is_counted() -> None:
+    """A twist whose origin lies beyond the shape along its axis turns the whole shape
+    (rigid motion the penalty would not see); a bend whose axis line runs beside the
+    shape stretches it along the axis. Both are counted in the fit's residuals; a frame
+    within the shape and on its axis costs nothing."""
+    from embryo_viewer.core.warp.fit_problem import limits
+
+    shape = np.c_[0.2 * np.cos(np.arange(40)), np.linspace(-2.0, 2.0, 40), np.zeros(40)]
+
+    def extra(kind: str, origin: list) -> np.ndarray:
+        p = np.r_[origin, [0.0, 0.0, 0.0], [0.3]][None]
+        with_penalty = limits((kind,), p, shape, 4, penalty=0.01)[1][0]
+        without = limits((kind,), p, shape, 4)[1][0]
+        return with_penalty[len(without) :]
+
+    assert np.all(extra("twist", [0.0, 0.5, 0.0]) < 1e-3)  # within the shape
+    assert extra("twist", [0.0, 5.0, 0.0]).max() > 0.005  # 3 beyond its end
+    assert np.all(extra("bend", [0.0, -2.0, 0.0]) < 1e-3)  # from its base, on its axis
+    assert extra("bend", [1.0, -2.0, 0.0]).max() > 0.005  # its axis line beside it

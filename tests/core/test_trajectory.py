@@ -175,3 +175,26 @@ def test_a_path_that_still_turns_some_over_is_no_reason_to_leave_linear() -> Non
     assert 0 < _flips(partial, V, H, F)[0] < _flips(LINEAR, V, H, F)[0]
     ranked = [Scored(LINEAR, 0.0, 0.0, 1000, 1000), Scored(partial, 0.0, 1.0, 990, 1000)]
     assert shortlist(V, H, ranked, F, partial)[0].trajectory.label == "linear"
+
+
+def test_a_path_that_swings_out_and_back_is_refused() -> None:
+    """Nearly a whole turn about the body's long axis ends close to where it began: no
+    edge changes length on the way, so the criterion alone would take it over the
+    linear morph of the small turn that is left; but every vertex goes round a circle
+    instead of across its chord, and the choice refuses it."""
+    whole_turn = [0.0, 2.0 * np.pi - 0.3, 0.0]
+    turn = Composite((PolarAffine(BODY.V.mean(axis=0), np.zeros(3), whole_turn, np.eye(3)),))
+    H = turn.apply(BODY.V, 1.0)
+    swing = Trajectory(turn, "additive", "swing")
+    assert _ratio(TrajectoryEvaluator(swing, BODY.V, H)) == 1.0
+    assert _ratio(TrajectoryEvaluator(LINEAR, BODY.V, H)) < 0.9
+    choice = choose_trajectory(BODY.V, H, BODY.edges, None, BODY.F, candidates=[swing])
+    assert choice.chosen.is_linear
+    scored = next(c for c in choice.candidates if c.trajectory is swing)
+    assert "times as long as the linear morph's" in scored.refused
+    # the same turn the short way round keeps its path and is taken
+    short = Composite((PolarAffine(BODY.V.mean(axis=0), np.zeros(3), [0, -0.3, 0], np.eye(3)),))
+    taken = choose_trajectory(
+        BODY.V, H, BODY.edges, None, BODY.F, candidates=[Trajectory(short, "additive", "short")]
+    )
+    assert taken.chosen.label == "short"

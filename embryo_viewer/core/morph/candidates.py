@@ -29,6 +29,7 @@ __all__ = [
     "RMS_BAND",
     "SAMPLE_EDGES",
     "SAMPLE_STEPS",
+    "TRAVEL_LIMIT",
     "Choice",
     "Scored",
     "candidates_of",
@@ -54,6 +55,14 @@ SAMPLE_EDGES = 2000
 
 
 SAMPLE_STEPS = 50
+
+
+#: no candidate may move the sample's vertices, on average, more than this many times as
+#: far as the linear morph does (straight from V to H): a rigid turn of up to half a turn
+#: moves a point along an arc at most pi/2 times its chord (a half circle over its
+#: diameter), and so does a bend or a twist within their limits; a longer path swings
+#: out and comes back
+TRAVEL_LIMIT = np.pi / 2
 
 
 @dataclass(frozen=True)
@@ -176,10 +185,41 @@ def monotone_edges(
     """(e,) bool: the edges (e, 2) of W(t) whose length keeps one sign of change over
     t = k / steps (the criterion's rule,
     :func:`~embryo_viewer.core.evaluate.criterion.monotone_mask`)."""
-    frames = evaluate.frames(np.arange(steps + 1) / steps)
+    return _monotone_on(evaluate.frames(np.arange(steps + 1) / steps), edges)
+
+
+def _monotone_on(frames: np.ndarray, edges: np.ndarray) -> np.ndarray:
+    """(e,) bool: the monotone edges (e, 2) of the path ``frames`` (s, n, 3)."""
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
     d = frames[:, edges[:, 0]] - frames[:, edges[:, 1]]
     return monotone_mask(edge_rates(np.sqrt(np.einsum("sek,sek->se", d, d))))
+
+
+def travel(frames: np.ndarray) -> float:
+    """The mean length of the vertices' paths ``frames`` (s, n, 3), model units."""
+    if frames.shape[1] == 0:
+        return 0.0
+    step = np.diff(frames, axis=0)
+    return float(np.sqrt(np.einsum("snk,snk->sn", step, step)).sum(axis=0).mean())
+
+
+def _counted(
+    trial: Scored, frames: np.ndarray, edges: np.ndarray, straight: float, size: float
+) -> Scored:
+    """``trial`` with its monotone edges (e, 2) on ``frames`` (s, n, 3) counted, or
+    refused when its path is longer than :data:`TRAVEL_LIMIT` times ``straight`` (the
+    linear morph's mean path)."""
+    far = travel(frames)
+    if far > TRAVEL_LIMIT * straight + 1e-9 * size:
+        why = (
+            f"its path is {far / straight:.2f} times as long as the linear morph's"
+            f" (at most {TRAVEL_LIMIT:.2f})"
+            if straight > 0
+            else "it moves a piece that the linear morph leaves in place"
+        )
+        return replace(trial, judged=len(edges), refused=why)
+    count = int(np.count_nonzero(_monotone_on(frames, edges)))
+    return replace(trial, count=count, judged=len(edges))
 
 
 def score(
@@ -189,13 +229,18 @@ def score(
     trials: Sequence[Scored],
     faces: np.ndarray | None = None,
 ) -> list[Scored]:
-    """``trials`` with their monotone edges counted on ``edges`` (e, 2) of V -> H; a
-    body form whose W'(1)^-1 does not bring H back is refused. An ARAP form is
-    evaluated on the whole piece (``faces`` (f, 3)), the others on the edges' ends."""
+    """``trials`` with their monotone edges counted on ``edges`` (e, 2) of V -> H, each
+    walked over the sample's steps; a body form whose W'(1)^-1 does not bring H back is
+    refused, and so is a path that travels further than :data:`TRAVEL_LIMIT` times the
+    linear morph's. An ARAP form is evaluated on the whole piece (``faces`` (f, 3)),
+    the others on the edges' ends."""
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
     used, local = np.unique(edges, return_inverse=True)
     local = local.reshape(-1, 2)
     size = float(np.ptp(V, axis=0).max()) if len(V) else 1.0
+    ts = np.arange(SAMPLE_STEPS + 1) / SAMPLE_STEPS
+    gap = H[used] - V[used]
+    straight = float(np.sqrt(np.einsum("ij,ij->i", gap, gap)).mean()) if len(used) else 0.0
     out = []
     for trial in trials:
         if trial.trajectory.form == "arap":
@@ -205,15 +250,13 @@ def score(
             if whole.inverse_error() > INVERSE_TOL * size or whole._arap is None:
                 out.append(replace(trial, judged=len(local), refused="W'(1) cannot be undone on H"))
                 continue
-            count = int(np.count_nonzero(monotone_edges(whole, edges)))
-            out.append(replace(trial, count=count, judged=len(local)))
+            out.append(_counted(trial, whole.frames(ts)[:, used], local, straight, size))
             continue
         ev = TrajectoryEvaluator(trial.trajectory, V[used], H[used])
         if not np.isfinite(ev.correction).all() or ev.inverse_error() > INVERSE_TOL * size:
             out.append(replace(trial, judged=len(local), refused="W'(1) cannot be undone on H"))
             continue
-        count = int(np.count_nonzero(monotone_edges(ev, local)))
-        out.append(replace(trial, count=count, judged=len(local)))
+        out.append(_counted(trial, ev.frames(ts), local, straight, size))
     return out
 
 

@@ -37,7 +37,7 @@ from embryo_viewer.core.warp.fit_problem import (
     stage_apply,
     stretch_matrix,
 )
-from embryo_viewer.core.warp.fit_starts import NFEV, staged_init
+from embryo_viewer.core.warp.fit_starts import NFEV, neutral_init, staged_init
 from embryo_viewer.core.warp.landmarks import (
     Normalised,
     normalise,
@@ -149,6 +149,17 @@ class FitResult:
 # --------------------------------------------------------------------------- validation
 
 
+def _short_way(rotvec: np.ndarray) -> np.ndarray:
+    """The rotation vector (3,) of the same rotation with its angle within pi: the
+    affine's rotation is interpolated by its angle, and the fit leaves the angle free
+    (rigid motion is not penalised), so that the same end is not reached the long
+    way round."""
+    angle = float(np.linalg.norm(rotvec))
+    if angle <= np.pi:
+        return rotvec
+    return rotvec * (1.0 - 2.0 * np.pi * np.ceil((angle - np.pi) / (2.0 * np.pi)) / angle)
+
+
 def _to_world(
     order: Sequence[str], params: np.ndarray, x: np.ndarray, mean: np.ndarray, scale: float
 ) -> Composite:
@@ -160,7 +171,9 @@ def _to_world(
             nxt, centre = affine_apply(p, cur)
             stretch = stretch_matrix(p)[0]
             steps.append(
-                PolarAffine(mean + scale * centre[0], scale * p[0, :3], p[0, 3:6], stretch)
+                PolarAffine(
+                    mean + scale * centre[0], scale * p[0, :3], _short_way(p[0, 3:6]), stretch
+                )
             )
         elif kind == "twist":
             nxt = stage_apply(kind, p, cur)
@@ -190,8 +203,12 @@ def _fit_model(
     # the rigid variant of the affine start leaves more to the twist and the bend;
     # it only makes a difference when the affine stage comes first
     variants = (False, True) if model[0] == "affine" and len(model) > 1 else (False,)
-    for rigid in variants:
-        p0 = staged_init(model, x, y, rigid_affine=rigid, shape=shape, cache=cache)
+    starts = [
+        staged_init(model, x, y, rigid_affine=rigid, shape=shape, cache=cache) for rigid in variants
+    ]
+    if len(model) > 1:  # every stage from rest too (a single stage's starts include it)
+        starts.append(neutral_init(model, x, y))
+    for p0 in starts:
         p = prob.solve(p0, max_nfev=NFEV["joint"])
         cost = float(np.sum(prob.fun(p) ** 2))
         if cost < best_cost:

@@ -117,15 +117,17 @@ def _penalty_groups(order: Sequence[str]) -> np.ndarray:
     """The groups of penalised parameters, (g, 3) int64 indices (a group of one
     parameter padded with ``n``, the index of a zero appended to the parameters).
 
-    Affine: the rotation vector, and the log principal stretches; twist: theta;
-    bend: k. The translation is motion, not deformation; the rigid frames and the
-    stretch's axes are free.
+    Affine: the log principal stretches; twist: theta; bend: k. The translation and
+    the rotation are motion, not deformation, and so are the rigid frames and the
+    stretch's axes: free. A rotation counted here would be moved out of sight into the
+    frame of a twist or a bend (one whose origin slides along its axis turns the body
+    with it), where it follows another path: :func:`limits` counts what a frame
+    carries that way instead.
     """
     n = sum(NPARAM[kind] for kind in order)
     groups, i = [], 0
     for kind in order:
         if kind == "affine":
-            groups.append([i + 3, i + 4, i + 5])
             groups.append([i + 9, i + 10, i + 11])
         else:
             groups.append([i + 6, n, n])
@@ -175,12 +177,28 @@ def _rotations(order: Sequence[str], params: np.ndarray) -> list[np.ndarray]:
     return [mats[:, j] for j in range(len(vecs))]
 
 
+def _smooth_root(v: np.ndarray) -> np.ndarray:
+    """sqrt(2 v) for v >= 0, smoothed near 0 (by :data:`_DELTA`): a residual whose
+    square is about 2 v, the penalty's group-L1 form."""
+    return np.sqrt(2.0 * (np.sqrt(v * v + _DELTA**2) - _DELTA))
+
+
 def limits(
-    order: Sequence[str], params: np.ndarray, x: np.ndarray, k: int
+    order: Sequence[str], params: np.ndarray, x: np.ndarray, k: int, penalty: float = 0.0
 ) -> tuple[np.ndarray, np.ndarray]:
     """params (B, n), x (k + m, 3) landmarks then shape sample -> (B, k, 3) landmarks
     after all stages at t = 1, and (B, f) residuals that grow when a bend or a twist
-    leaves its limits over the shape (:data:`BEND_LIMIT`, :data:`MAX_SWEEP`)."""
+    leaves its limits over the shape (:data:`BEND_LIMIT`, :data:`MAX_SWEEP`).
+
+    With ``penalty`` > 0 the residuals also hold the rigid motion and the stretch a
+    twist or a bend would carry out of sight of the penalty on the affine's stretches
+    (:meth:`Problem._penalty_residual`), each ``penalty`` times the root of twice its
+    size, as the penalty's own groups: a frame whose origin lies beyond the shape along
+    its axis turns the whole shape with it (``|rate|`` times the gap, radians), and a
+    bend whose axis line runs beside the shape stretches it along the axis by
+    ``1 - k x`` on average (its log). Within the shape and centred on its axis neither
+    costs anything; beyond, the affine gives them where they are counted.
+    """
     cur = np.broadcast_to(x, (len(params), *x.shape))
     rots = iter(_rotations(order, params))
     limits = []
@@ -193,9 +211,17 @@ def limits(
         rate = p[:, 6:7]
         span = loc[..., 1].max(axis=1, keepdims=True) - loc[..., 1].min(axis=1, keepdims=True)
         limits.append(FOLD_WEIGHT * np.maximum(np.abs(rate) * span - MAX_SWEEP, 0.0))
+        if penalty:  # the turn of the shape's nearest point when the origin lies beyond it
+            lo = loc[..., 1].min(axis=1, keepdims=True)
+            hi = loc[..., 1].max(axis=1, keepdims=True)
+            gap = np.maximum(np.maximum(lo, -hi), 0.0)
+            limits.append(penalty * _smooth_root(np.abs(rate) * gap))
         if kind == "bend":  # the limits and the bend from one change of frame
             kx = rate * loc[..., 0]
             limits.append(FOLD_WEIGHT * np.maximum(np.abs(kx) - BEND_LIMIT, 0.0))
+            if penalty:  # the stretch along the axis the bend gives the shape on average
+                grow = np.log(np.maximum(1.0 - kx.mean(axis=1, keepdims=True), 0.1))
+                limits.append(penalty * _smooth_root(np.abs(grow)))
             cur = _bend_local(p, loc, m)
         else:
             cur = _twist_local(p, loc, m)
@@ -225,7 +251,8 @@ class Problem:
         self.n = sum(NPARAM[k] for k in self.order)
 
     def _landmark_residual(self, params: np.ndarray) -> np.ndarray:
-        z, folds = limits(self.order, params, self.pts, self.k)  # (B, k, 3), (B, f)
+        # (B, k, 3), (B, f)
+        z, folds = limits(self.order, params, self.pts, self.k, self.penalty)
         if self.align:  # residual after the best affine map (for staged inits)
             a = np.concatenate([z, np.ones((*z.shape[:2], 1))], axis=2)
             sol = np.linalg.lstsq(a[0], self.y, rcond=None)[0] if len(a) == 1 else None
