@@ -198,6 +198,8 @@ def fig4_figure(
     axes[0].set_title("(a) source and observed edges")
     plot_rates(axes[1], rates["linear"], labels, "(b) linear interpolation", ylim)
     title = f"(c) proposed ({trajectory_title(morphs['proposed'])})"
+    if len(title) > 44:  # wider than its panel: the trajectory on a line of its own
+        title = title.replace(" (", "\n(", 1)
     plot_rates(axes[2], rates["proposed"], labels, title, ylim)
     return fig, rates
 
