@@ -59,6 +59,11 @@ __all__ = [
 KINDS = ("affine", "twist", "bend")
 ORDERS: tuple[tuple[str, ...], ...] = tuple(itertools.permutations(KINDS))
 
+#: refine every sequence of two or three stages from all of them at rest too
+#: (:func:`~embryo_viewer.core.warp.fit_starts.neutral_init`), not only from the
+#: staged starts
+REST_START = True
+
 #: orders whose RMS is within max(TIE_REL * best, TIE_ABS * scale) of the best tie
 TIE_REL = 0.5
 TIE_ABS = 1e-6
@@ -206,7 +211,7 @@ def _fit_model(
     starts = [
         staged_init(model, x, y, rigid_affine=rigid, shape=shape, cache=cache) for rigid in variants
     ]
-    if len(model) > 1:  # every stage from rest too (a single stage's starts include it)
+    if REST_START and len(model) > 1:  # a single stage's starts include its rest
         starts.append(neutral_init(model, x, y))
     for p0 in starts:
         p = prob.solve(p0, max_nfev=NFEV["joint"])

@@ -128,6 +128,8 @@ def _penalty_groups(order: Sequence[str]) -> np.ndarray:
     groups, i = [], 0
     for kind in order:
         if kind == "affine":
+            if not FRAMES_COUNTED:  # the rotation counted instead (benchmarks compare)
+                groups.append([i + 3, i + 4, i + 5])
             groups.append([i + 9, i + 10, i + 11])
         else:
             groups.append([i + 6, n, n])
@@ -162,6 +164,13 @@ MAX_SWEEP = np.pi
 
 
 FOLD_WEIGHT = 10.0
+
+
+#: count what a twist's or a bend's frame carries from outside the shape (its turn, a
+#: bend's mean stretch: :func:`limits`) and leave the affine's rotation free; False
+#: penalises the rotation instead and leaves the frames free (what
+#: ``benchmarks/fit_frames.py`` compares against)
+FRAMES_COUNTED = True
 
 
 def _rotations(order: Sequence[str], params: np.ndarray) -> list[np.ndarray]:
@@ -252,7 +261,9 @@ class Problem:
 
     def _landmark_residual(self, params: np.ndarray) -> np.ndarray:
         # (B, k, 3), (B, f)
-        z, folds = limits(self.order, params, self.pts, self.k, self.penalty)
+        z, folds = limits(
+            self.order, params, self.pts, self.k, self.penalty if FRAMES_COUNTED else 0.0
+        )
         if self.align:  # residual after the best affine map (for staged inits)
             a = np.concatenate([z, np.ones((*z.shape[:2], 1))], axis=2)
             sol = np.linalg.lstsq(a[0], self.y, rcond=None)[0] if len(a) == 1 else None

@@ -1,0 +1,66 @@
+"""The fit's starts and penalty, run by hand: the whole-embryo build of stage 18 -> 19
+(the bundled pair at 30,000 faces, and the same stages generated at 40,000; linear and
+proposed, the build's 2 workers), alternately with the fit as it is and with the
+staged starts alone, the affine's rotation penalised, the frames free and no limit on a
+path's length (``fit.REST_START``, ``fit_problem.FRAMES_COUNTED``,
+``candidates.TRAVEL_LIMIT``), in one process::
+
+    .venv/bin/python benchmarks/fit_frames.py
+
+Prints a Markdown table (docs/benchmarks.md shows one). Nothing of the product changes.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+# isort: off
+# the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
+import embryo_viewer  # noqa: E402, F401
+import numpy as np  # noqa: E402
+
+# isort: on
+
+import embryo_viewer.core.morph.candidates as candidates  # noqa: E402
+import embryo_viewer.core.warp.fit as fit  # noqa: E402
+import embryo_viewer.core.warp.fit_problem as fit_problem  # noqa: E402
+from benchmarks.stage18_19 import whole_embryo_cases  # noqa: E402
+from embryo_viewer.core.evaluate.criterion import evaluate_trajectory  # noqa: E402
+from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
+
+RUNS = 3
+
+
+def _set(now: bool) -> None:
+    fit.REST_START = now
+    fit_problem.FRAMES_COUNTED = now
+    candidates.TRAVEL_LIMIT = np.pi / 2 if now else np.inf
+
+
+def main() -> None:
+    cases = whole_embryo_cases()
+    print("| stage 18 -> 19 | fit | seconds | proposed monotone |")
+    print("|---|---|---:|---:|")
+    for label, (src, dst, la, lb, names, spec) in cases.items():
+        for _ in range(RUNS):
+            for now in (False, True):
+                _set(now)
+                t0 = time.perf_counter()
+                morphs = build_morphs(
+                    src, dst, la, lb, names, ("linear", "proposed"), partitions=spec
+                )
+                seconds = time.perf_counter() - t0
+                ratio = evaluate_trajectory(
+                    morphs["proposed"].evaluate, src.edges, 100
+                ).monotone_edge_ratio
+                name = "as it is" if now else "staged starts, rotation penalised"
+                print(f"| {label} | {name} | {seconds:.2f} | {ratio:.3f} |", flush=True)
+    _set(True)
+
+
+if __name__ == "__main__":
+    main()
