@@ -8,8 +8,9 @@ S = U diag(exp(l)) U^T and bounds on l are bounds on the principal stretches; tw
 bend, a frame's origin (3) and rotation vector (3), then the rate or curvature (1).
 
 :class:`Problem` is the landmark residual at t = 1, the limits of the bends and twists
-over the mesh's sample, and a group-L1 penalty on the size of each deformation, with
-their bounds (:data:`STRETCH_RANGE`, :data:`MAX_RATE`, :data:`BEND_LIMIT`,
+over the mesh's sample, and a group-L1 penalty on the size of each deformation (rigid
+motion free, what a twist's or a bend's frame carries from outside the shape counted:
+:func:`limits`), with their bounds (:data:`STRETCH_RANGE`, :data:`MAX_RATE`, :data:`BEND_LIMIT`,
 :data:`MAX_SWEEP`).
 """
 
