@@ -33,7 +33,6 @@ __all__ = [
     "Choice",
     "Scored",
     "candidates_of",
-    "monotone_edges",
     "rank",
     "reference_of",
     "sample_edges",
@@ -179,17 +178,10 @@ def with_arap(ranked: Sequence[Scored]) -> list[Scored]:
     return out
 
 
-def monotone_edges(
-    evaluate: TrajectoryEvaluator, edges: np.ndarray, steps: int = SAMPLE_STEPS
-) -> np.ndarray:
-    """(e,) bool: the edges (e, 2) of W(t) whose length keeps one sign of change over
-    t = k / steps (the criterion's rule,
-    :func:`~embryo_viewer.core.evaluate.criterion.monotone_mask`)."""
-    return _monotone_on(evaluate.frames(np.arange(steps + 1) / steps), edges)
-
-
 def _monotone_on(frames: np.ndarray, edges: np.ndarray) -> np.ndarray:
-    """(e,) bool: the monotone edges (e, 2) of the path ``frames`` (s, n, 3)."""
+    """(e,) bool: the edges (e, 2) of the path ``frames`` (s, n, 3) whose length keeps
+    one sign of change (the criterion's rule,
+    :func:`~embryo_viewer.core.evaluate.criterion.monotone_mask`)."""
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
     d = frames[:, edges[:, 0]] - frames[:, edges[:, 1]]
     return monotone_mask(edge_rates(np.sqrt(np.einsum("sek,sek->se", d, d))))

@@ -219,11 +219,10 @@ def limits(
             continue
         loc, m = _local(p, cur, next(rots))
         rate = p[:, 6:7]
-        span = loc[..., 1].max(axis=1, keepdims=True) - loc[..., 1].min(axis=1, keepdims=True)
-        limits.append(FOLD_WEIGHT * np.maximum(np.abs(rate) * span - MAX_SWEEP, 0.0))
+        lo = loc[..., 1].min(axis=1, keepdims=True)  # the shape's extent along the axis
+        hi = loc[..., 1].max(axis=1, keepdims=True)
+        limits.append(FOLD_WEIGHT * np.maximum(np.abs(rate) * (hi - lo) - MAX_SWEEP, 0.0))
         if penalty:  # the turn of the shape's nearest point when the origin lies beyond it
-            lo = loc[..., 1].min(axis=1, keepdims=True)
-            hi = loc[..., 1].max(axis=1, keepdims=True)
             gap = np.maximum(np.maximum(lo, -hi), 0.0)
             limits.append(penalty * _smooth_root(np.abs(rate) * gap))
         if kind == "bend":  # the limits and the bend from one change of frame
