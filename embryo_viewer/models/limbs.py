@@ -53,8 +53,16 @@ HAND_WIDTH = {12: 0.05, 13: 0.065, 16: 0.11, 18: 0.13, 23: 0.15}  # half width o
 RIDGE_LENGTH = {12: 0.15, 13: 0.19, 15: 0.2, 16: 0.16}
 RIDGE_THICKNESS = {12: 0.05, 13: 0.06, 15: 0.08, 16: 0.09}
 ELBOW = {17: 0.0, 18: 35.0, 20: 55.0, 23: 85.0}  # flexion, degrees
-LIMB_VENTRAL = {13: 5.0, 16: 22.0, 18: 22.0, 23: 30.0}  # towards ventral, degrees
-LIMB_CAUDAL = {13: 0.0, 16: 20.0, 23: 30.0}  # towards caudal
+#: the limb's direction from its root, in the limb's stage: out of the flank (13-15),
+#: then ventro-caudally (16 on), so that the hands come to lie over the heart
+LIMB_VENTRAL = {13: 5.0, 15: 15.0, 16: 46.0, 17: 44.0, 18: 40.0, 19: 40.0, 23: 42.0}  # degrees
+LIMB_CAUDAL = {13: 0.0, 16: 30.0, 23: 30.0}  # towards caudal, degrees
+#: how far the plane in which the elbow (the knee) flexes leans lateral (> 0) or medial
+#: (< 0) of ventral, in the limb's stage: lateral while the limbs stand out (the
+#: elbow's lean keeps the hands off the chest), the knee's turning medial so that the
+#: feet approach each other by 23, as the hands do
+FLEX_LATERAL = {17: 0.55, 19: 0.4, 23: 0.3}
+KNEE_LATERAL = {17: 0.55, 19: 0.2, 22: -0.4}
 PALM = {19: 0.5, 21: 0.42, 23: 0.30}  # palm length / hand length: the web regresses
 FINGER_RADIUS = 0.022
 DIGIT_SPREAD = (-36.0, -14.0, 0.0, 13.0, 26.0)  # thumb first
@@ -124,7 +132,8 @@ def limb(
         plate *= FOOT_WIDTH
     # the plane in which the elbow flexes: the limb direction and ventral
     b = n_in - (n_in @ d) * d
-    b = _unit(_unit(b) + 0.55 * x - (0.55 * x @ d) * d)  # ventral, kept lateral
+    lean = sched(s, FLEX_LATERAL if upper else KNEE_LATERAL) * x
+    b = _unit(_unit(b) + lean - (lean @ d) * d)
     along = _unit(tan - (tan @ d) * d)  # the body's axis across the limb
     prims: list[Primitive] = []
     flex = np.radians(sched(s, ELBOW))

@@ -126,6 +126,44 @@ def test_the_upper_limb_bud_at_13_is_a_ridge_along_the_body_beside_the_heart() -
     assert abs(bud.mean(0)[1] - heart[1]) < 0.15 * greatest_length(m.V)
 
 
+def landmarks(s: int) -> dict[str, np.ndarray]:
+    data = json.loads((SERIES / INDEX["stages"][str(s)]["landmarks"]).read_text())
+    return {d["name"]: np.array(d["position"]) for d in data["landmarks"]}
+
+
+@pytest.mark.parametrize("s", [16, 17])
+def test_the_upper_limbs_at_16_and_17_are_directed_ventro_caudally(s: int) -> None:
+    """From the shoulder to the tip of the hand plate, each upper limb points more
+    towards the ventral side than out of the flank, and towards the tail: the paddles
+    lie along the sides of the heart, not standing out sideways."""
+    sk = build_skeleton(float(s))
+    _, caudal, ventral, _ = sk.spine.at(sk.spine.where("thorax", 0.45))
+    marks = landmarks(s)
+    for side in ("l", "r"):
+        v = marks[f"{side}_fingertip"] - marks[f"{side}_shoulder"]
+        v /= np.linalg.norm(v)
+        assert v @ ventral > 1.3 * abs(v[0]), (side, v)
+        assert v @ caudal > 0.3, (side, v)
+
+
+def test_the_hands_and_the_feet_approach_each_other_from_20_to_23() -> None:
+    """The forearms come over the chest and the legs towards the midline: the gap
+    between the two middle fingers' tips, and between the two middle toes' tips,
+    narrows at every stage from 20 on, and at 23 the fingertips are closer together
+    than the shoulders and the toes than the ankles."""
+
+    def gap(marks: dict[str, np.ndarray], name: str) -> float:
+        return float(np.linalg.norm(marks[f"l_{name}"] - marks[f"r_{name}"]))
+
+    marks = [landmarks(s) for s in (20, 21, 22, 23)]
+    for name in ("fingertip", "toetip"):
+        gaps = [gap(m, name) for m in marks]
+        assert np.all(np.diff(gaps) < 0), (name, gaps)
+    last = marks[-1]
+    assert gap(last, "fingertip") < 0.9 * gap(last, "shoulder")
+    assert gap(last, "toetip") < 0.6 * gap(last, "ankle")
+
+
 @pytest.mark.parametrize("s", [20, 21, 23])
 def test_the_right_hand_and_foot_are_mirror_images_with_the_thumb_and_big_toe_cranial(
     s: int,
