@@ -13,7 +13,7 @@ import numpy as np
 
 from embryo_viewer.core.geometry.mesh import Mesh
 
-__all__ = ["SKIN_RGB", "render_strip"]
+__all__ = ["SKIN_RGB", "face_on", "render_strip"]
 
 SKIN_RGB = (0.93, 0.80, 0.72)
 
@@ -26,17 +26,27 @@ def _polydata(mesh: Mesh):  # type: ignore[no-untyped-def]
     )
 
 
+def face_on(points: np.ndarray, towards: Sequence[float]) -> tuple[float, float, float]:
+    """The direction to see ``points`` (n, 3) face on from: their least principal axis
+    (the normal of the plane they lie closest to), on the side of ``towards`` (3,)."""
+    centred = points - points.mean(axis=0)
+    axis = np.linalg.eigh(centred.T @ centred)[1][:, 0]
+    axis = axis if axis @ np.asarray(towards, dtype=float) >= 0.0 else -axis
+    return (float(axis[0]), float(axis[1]), float(axis[2]))
+
+
 def render_strip(
     meshes: Sequence[Mesh],
     labels: Sequence[str],
     path: str | os.PathLike[str],
     tile: tuple[int, int] = (300, 340),
-    view: tuple[float, float, float] = (1.0, 0.15, 0.1),
+    view: tuple[float, float, float] | Sequence[tuple[float, float, float]] = (1.0, 0.15, 0.1),
     points: Sequence[dict[str, np.ndarray]] | None = None,
     footer: str = "",
     columns: int | None = None,
 ) -> None:
-    """Render ``meshes`` side by side, each titled, from the same direction, to a PNG.
+    """Render ``meshes`` side by side, each titled, to a PNG: all from the direction
+    ``view`` (3,), or each from its own (one direction per mesh).
 
     Deterministic: fixed window size, camera direction, lighting and one
     sample per pixel.
@@ -44,6 +54,7 @@ def render_strip(
     import pyvista as pv
 
     n = len(meshes)
+    views = [tuple(view)] * n if np.ndim(view) == 1 else [tuple(v) for v in view]
     cols = min(columns or n, n)
     rows = -(-n // cols)
     pl = pv.Plotter(
@@ -62,7 +73,7 @@ def render_strip(
             pts = np.array(list(points[i].values()))
             pl.add_points(pts, color="#0072B2", point_size=9, render_points_as_spheres=True)
         pl.add_text(label, position="upper_edge", font_size=11, color="black")
-        pl.view_vector(view, viewup=(0.0, 1.0, 0.0))
+        pl.view_vector(views[i], viewup=(0.0, 1.0, 0.0))
         pl.reset_camera()
         pl.camera.zoom(0.85)
     if footer:

@@ -148,12 +148,14 @@ def cmd_fig6(args: argparse.Namespace) -> int:
 
 #: the directions the series is seen from: its left side, its ventral side
 STRIP_VIEWS = {"lateral": (1.0, 0.15, 0.1), "frontal": (0.1, 0.15, 1.0)}
+#: the side the limbs are seen from (each face on: ``render.face_on``)
+LIMB_VIEW = (0.2, 0.3, 1.0)
 
 
 def cmd_strip(args: argparse.Namespace) -> int:
 
     from embryo_viewer.io.meshes import read_mesh
-    from embryo_viewer.render import render_strip
+    from embryo_viewer.render import face_on, render_strip
 
     folder = Path(args.dir) if args.dir else bundled_series()
     index_path = folder / "models.json"
@@ -168,7 +170,10 @@ def cmd_strip(args: argparse.Namespace) -> int:
         labels.append(f"stage {stage}\n{meta['age_days']:g} d, {meta['crown_rump_length_mm']:g} mm")
         lms = json.loads((folder / entry["landmarks"]).read_text())["landmarks"]
         points.append({d["name"]: np.array(d["position"]) for d in lms} if args.landmarks else {})
-    view = (0.2, 0.3, 1.0) if args.limbs else STRIP_VIEWS[args.view]
+    # a limb face on, so that its elbow's bend and its digits are seen in profile
+    view = (
+        [face_on(m.V, LIMB_VIEW) for m in meshes] if args.limbs else STRIP_VIEWS[args.view]
+    )
     render_strip(
         meshes,
         labels,

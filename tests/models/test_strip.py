@@ -33,3 +33,17 @@ def test_an_unknown_view_is_refused(capsys: pytest.CaptureFixture) -> None:
         main(["strip", "--view", "dorsal"])
     assert exc.value.code == 2
     assert "invalid choice: 'dorsal'" in capsys.readouterr().err
+
+
+def test_a_limb_is_seen_face_on_from_the_side_asked_for() -> None:
+    """``strip --limbs`` shows each limb face on: along the normal of the plane its
+    points lie closest to, on the side of the default direction."""
+    from embryo_viewer.render import face_on
+
+    rng = np.random.default_rng(0)
+    flat = rng.normal(size=(400, 3)) * [1.0, 0.3, 0.02]  # a plate in the x-y plane
+    turn = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+    normal = turn @ [0.0, 0.0, 1.0]
+    for towards in (normal, -normal):
+        view = np.array(face_on(flat @ turn.T + 5.0, towards))
+        assert view @ towards > 0.999
