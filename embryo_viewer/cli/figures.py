@@ -114,6 +114,17 @@ def cmd_fig4(args: argparse.Namespace) -> int:
     return 0
 
 
+def _morph_view(project: Any) -> tuple[float, float, float]:
+    """The one direction every frame of a project's morph is seen from: a limb (an open
+    surface) as its target is seen face on (where the morph goes: the digits in
+    profile); a whole embryo from the left."""
+    from embryo_viewer.render import face_on
+
+    if project.source.report.boundary_loops:
+        return face_on(project.target.V, LIMB_VIEW)
+    return STRIP_VIEWS["lateral"]
+
+
 def _render_frames(args: argparse.Namespace, times: Sequence[float], methods: Sequence[str]) -> int:
     from embryo_viewer.core.geometry.mesh import Mesh
     from embryo_viewer.render import render_strip
@@ -125,7 +136,7 @@ def _render_frames(args: argparse.Namespace, times: Sequence[float], methods: Se
         for t in times:
             meshes.append(Mesh(morphs[method].evaluate(t), project.source.F))
             labels.append(f"{method}, t = {t:g}")
-    view = (0.2, 0.3, 1.0) if project.source.report.boundary_loops else (1.0, 0.15, 0.1)
+    view = _morph_view(project)
     render_strip(
         meshes,
         labels,
@@ -171,9 +182,7 @@ def cmd_strip(args: argparse.Namespace) -> int:
         lms = json.loads((folder / entry["landmarks"]).read_text())["landmarks"]
         points.append({d["name"]: np.array(d["position"]) for d in lms} if args.landmarks else {})
     # a limb face on, so that its elbow's bend and its digits are seen in profile
-    view = (
-        [face_on(m.V, LIMB_VIEW) for m in meshes] if args.limbs else STRIP_VIEWS[args.view]
-    )
+    view = [face_on(m.V, LIMB_VIEW) for m in meshes] if args.limbs else STRIP_VIEWS[args.view]
     render_strip(
         meshes,
         labels,
@@ -213,7 +222,7 @@ def cmd_screenshot(args: argparse.Namespace) -> int:
         chosen = list(every) if args.pane == "all" else [args.pane]
         meshes = [every[k][0] for k in chosen]
         labels = [every[k][1] for k in chosen]
-    view = (0.2, 0.3, 1.0) if project.source.report.boundary_loops else (1.0, 0.15, 0.1)
+    view = _morph_view(project)
     render_strip(
         meshes,
         labels,

@@ -55,7 +55,7 @@ RIDGE_THICKNESS = {12: 0.05, 13: 0.06, 15: 0.08, 16: 0.09}
 ELBOW = {17: 0.0, 18: 35.0, 20: 55.0, 23: 85.0}  # flexion, degrees
 #: the limb's direction from its root, in the limb's stage: out of the flank (13-15),
 #: then ventro-caudally (16 on), so that the hands come to lie over the heart
-LIMB_VENTRAL = {13: 5.0, 15: 15.0, 16: 46.0, 17: 44.0, 18: 40.0, 19: 40.0, 23: 42.0}  # degrees
+LIMB_VENTRAL = {13: 5.0, 15: 15.0, 16: 44.0, 17: 44.0, 18: 40.0, 19: 40.0, 23: 42.0}  # degrees
 LIMB_CAUDAL = {13: 0.0, 16: 30.0, 23: 30.0}  # towards caudal, degrees
 #: how far the plane in which the elbow (the knee) flexes leans lateral (> 0) or medial
 #: (< 0) of ventral, in the limb's stage: lateral while the limbs stand out (the

@@ -20,22 +20,21 @@ pytestmark = pytest.mark.slow
 
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 #: triangles of W(1) folded against a neighbour by the disk maps, measured with the
-#: mending switched off (2026-12-21, the pinned kernels, boundary arc lengths of the curve,
-#: each free finger's tip a landmark, the late body filled out, the heads widened); the
-#: mending may mend some, never add any
+#: mending switched off (2026-12-24, the pinned kernels, boundary arc lengths of the curve,
+#: each free finger's tip a landmark, the late body filled out, the heads widened, the
+#: limbs directed ventro-caudally); the mending may mend some, never add any
 FOLDS_BEFORE_MENDING = {
-    "stage17_18": 35,
-    "stage18_19": 126,
-    "stage19_20": 26,
-    "stage20_21": 60,
-    "stage21_22": 17,
+    "stage17_18": 93,
+    "stage18_19": 114,
+    "stage19_20": 11,
+    "stage20_21": 43,
+    "stage21_22": 64,
 }
-#: left after the mending where more than a tenth of them stays, measured: the mending
-#: follows the W' that H is built from, and the upper limbs of 20 -> 21 and 21 -> 22
-#: meet their few landmarks (4 and 8) exactly with a twist and a bend that bend the
-#: limb hard between them (the right upper limb of 20 -> 21: all 17, the left of
-#: 21 -> 22: both)
-FOLDS_LEFT = {"stage20_21": 17, "stage21_22": 2}
+#: left after the mending where more than a tenth of them stays, measured: none on
+#: these pairs (the mending follows the W' that H is built from, so a piece that meets
+#: its few landmarks with a twist and a bend that bend it hard between them can keep
+#: some; a pair that does is named here with its count)
+FOLDS_LEFT: dict[str, int] = {}
 
 
 @pytest.mark.parametrize("pair", sorted(FOLDS_BEFORE_MENDING))
@@ -73,9 +72,9 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
     assert q.hausdorff_target_to_result < 0.01
     assert q.min_triangle_quality > 1e-3
     assert q.flipped_faces == 0
-    # the pleats mended: the disk maps leave 72 (the fingers' among them), a tenth or
+    # the pleats mended: the disk maps leave 45 (the fingers' among them), a tenth or
     # less is left (none today; 20 when only the middle finger's tip was a landmark)
-    assert q.folded_faces <= 7
+    assert q.folded_faces <= 4
 
 
 @pytest.mark.parametrize(
