@@ -6,7 +6,9 @@ xvfb-run -s "-screen 0 1600x1000x24 -noreset" .venv/bin/python scripts/app_scree
 
 from __future__ import annotations
 
+import os
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -15,6 +17,9 @@ from PySide6.QtWidgets import QApplication
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+# autosaves of its own: a window left behind by another run (or by the user's own
+# session) would otherwise be offered for recovery in a dialog nobody answers
+os.environ["EMBRYO_VIEWER_AUTOSAVE_DIR"] = tempfile.mkdtemp(prefix="embryo-viewer-shots-")
 
 # isort: off
 # the package first: it pins numpy's and OpenBLAS's kernels as the product runs them
@@ -111,7 +116,7 @@ def main() -> None:
     w.landmark_dock.table.selectRow(4)
     w.state.set_t(0.5)
     _shot(app, w, "app_tools.png")
-    w.state.undo_stack.setClean()
+    w.state.undo_stack.set_clean()
     w.close()
     # strip mode and partition painting on the whole embryo
     w = _window(app, "resources/embryo/stage18_19.evp.json")
@@ -120,7 +125,7 @@ def main() -> None:
     w.strip_box.setChecked(False)
     _paint(w)
     _shot(app, w, "app_partitions.png")
-    w.state.undo_stack.setClean()
+    w.state.undo_stack.set_clean()
     w.close()
     # the chain timeline
     w = _window(app, "resources/embryo/chain_13_23.evc.json", lambda w: len(w.chain_pairs) >= 2)
