@@ -25,16 +25,25 @@ def chain_window(qtbot):  # type: ignore[no-untyped-def]
 
 def _at(w, qtbot, T: float):  # type: ignore[no-untyped-def]
     """Where the intermediate pane shows skin (h, w) bool (not the background, the
-    caption, the scale bar or the coloured observed edges), and its camera, at chain
-    time T."""
+    caption, the scale bar or the coloured observed edges), and its camera (6,), at
+    chain time T. Skin is told by its hue, lit or in shade (green and blue in the skin
+    colour's proportions to red), so that the triangles' shading, which follows each
+    stage's own triangulation, does not count as the embryo moving."""
     w.set_chain_time(T)
     pane = w.panes["intermediate"]
     pane.flush()
-    img = np.asarray(pane.plotter.screenshot(return_img=True)).astype(int)
+    img = np.asarray(pane.plotter.screenshot(return_img=True)).astype(float)
     r, g, b = img[..., 0], img[..., 1], img[..., 2]
-    skin = (r > 120) & (g > 80) & (b > 60) & (r > b + 15) & (r >= g) & (r < 250)
+    red = np.maximum(r, 1.0)
+    skin = (r > 40) & (r < 250) & (g > 0.72 * red) & (g < 0.95 * red)
+    skin &= (b > 0.6 * red) & (b < 0.9 * red)
     cam = pane.plotter.camera
-    return skin, (tuple(cam.position), tuple(cam.focal_point))
+    return skin, np.array([*cam.position, *cam.focal_point])
+
+
+def _same_camera(a: np.ndarray, b: np.ndarray) -> bool:
+    """The same camera, to the last bits VTK's own arithmetic leaves."""
+    return bool(np.allclose(a, b, rtol=1e-12, atol=1e-12))
 
 
 def _jump(a: np.ndarray, b: np.ndarray) -> tuple[float, float, float]:
@@ -52,27 +61,32 @@ def test_true_size_holds_the_camera_across_every_stage_boundary(chain_window, qt
     w.true_size_action.setChecked(True)
     pane = w.panes["intermediate"]
     assert pane.scale_bar is not None and pane.scale_bar.label.endswith(" mm")
-    cameras = set()
+    cameras = []
     for k in range(1, len(w.chain.projects)):
         before, cam_before = _at(w, qtbot, k - 1e-4)
         after, cam_after = _at(w, qtbot, k)
-        cameras |= {cam_before, cam_after}
+        cameras += [cam_before, cam_after]
         area, shift, shared = _jump(before, after)
         # the same embryo in the same place (the edges of a picture of a few thousand
         # pixels move by the two stages' triangulations, nothing more)
         assert area < 0.03 and shift < 1.5 and shared > 0.93, (k, area, shift, shared)
-    assert len(cameras) == 1  # one camera for the whole chain
+    assert all(_same_camera(c, cameras[0]) for c in cameras)  # one camera for the chain
     assert pane.caption().replace("\n", ", ") == w.chain.plain_label(w.chain_time())
 
 
 def test_per_pane_framing_reframes_at_a_boundary(chain_window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    """What the true size mode removes: with each pair framed on its own, the embryo
-    jumps in size where the stages meet."""
+    """What the true size mode removes: with each pair framed on its own, the camera
+    changes at every boundary and the embryo jumps where the stages meet (by more
+    than the true size mode allows anywhere)."""
     w = chain_window
-    before, cam_before = _at(w, qtbot, 3 - 1e-4)
-    after, cam_after = _at(w, qtbot, 3)
-    area, shift, _ = _jump(before, after)
-    assert cam_before != cam_after and (area > 0.05 or shift > 2.0), (area, shift)
+    jumps = []
+    for k in range(1, len(w.chain.projects)):
+        before, cam_before = _at(w, qtbot, k - 1e-4)
+        after, cam_after = _at(w, qtbot, k)
+        assert not _same_camera(cam_before, cam_after), k
+        jumps.append(_jump(before, after))
+    area, shift, _ = np.max(jumps, axis=0)
+    assert area > 0.03 and shift > 2.0, jumps
 
 
 def test_the_embryo_grows_at_true_size(chain_window, qtbot) -> None:  # type: ignore[no-untyped-def]
