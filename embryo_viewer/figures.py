@@ -16,6 +16,7 @@ from matplotlib.collections import PolyCollection
 from matplotlib.figure import Figure
 
 from embryo_viewer.core.evaluate.criterion import edge_lengths, edge_rates
+from embryo_viewer.core.geometry.axes import principal_axes
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.morph import Morph
 from embryo_viewer.io.atomic import atomic_write_bytes
@@ -51,8 +52,7 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], dpi: int = 150) -> No
 
 def _view_basis(V: np.ndarray) -> np.ndarray:
     """(3, 3) rows: screen x, screen y, depth (towards the viewer), from principal axes."""
-    c = V - V.mean(axis=0)
-    _, _, vt = np.linalg.svd(c, full_matrices=False)
+    vt = principal_axes(V)[1]
     up, right = vt[0], vt[1]  # longest extent vertical
     if up[1] < 0:
         up = -up

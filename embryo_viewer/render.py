@@ -11,6 +11,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from embryo_viewer.core.geometry.axes import principal_axes
 from embryo_viewer.core.geometry.mesh import Mesh
 
 __all__ = ["SKIN_RGB", "face_on", "render_strip"]
@@ -29,8 +30,7 @@ def _polydata(mesh: Mesh):  # type: ignore[no-untyped-def]
 def face_on(points: np.ndarray, towards: Sequence[float]) -> tuple[float, float, float]:
     """The direction to see ``points`` (n, 3) face on from: their least principal axis
     (the normal of the plane they lie closest to), on the side of ``towards`` (3,)."""
-    centred = points - points.mean(axis=0)
-    axis = np.linalg.eigh(centred.T @ centred)[1][:, 0]
+    axis = principal_axes(points)[1][-1]
     axis = axis if axis @ np.asarray(towards, dtype=float) >= 0.0 else -axis
     return (float(axis[0]), float(axis[1]), float(axis[2]))
 

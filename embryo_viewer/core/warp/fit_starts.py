@@ -10,6 +10,7 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.linalg import polar
 
+from embryo_viewer.core.geometry.axes import principal_axes
 from embryo_viewer.core.geometry.rotations import frame_with_axes, matrix_to_rotvec
 from embryo_viewer.core.warp.fit_problem import (
     PENALTY,
@@ -50,18 +51,11 @@ def best_affine(x: np.ndarray, y: np.ndarray, rigid: bool) -> np.ndarray:
     return np.concatenate([cy - cx, matrix_to_rotvec(q), matrix_to_rotvec(u), logs])
 
 
-def _principal_axes(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The centroid (3,) of ``x`` (k, 3) and its principal directions (3, 3), as rows,
-    the longest first: the axes a twist's or a bend's start is laid along."""
-    centre = x.mean(axis=0)
-    return centre, np.linalg.svd(x - centre)[2]
-
-
 def init_nonlinear(
     kind: str, x: np.ndarray, y: np.ndarray, align: bool, shape: np.ndarray
 ) -> np.ndarray:
     """Best starting parameters for a twist or bend stage from several axes."""
-    centre, axes = _principal_axes(x)
+    centre, axes = principal_axes(x)
     frames = []
     for i in range(3):
         if kind == "twist":
@@ -125,7 +119,7 @@ def neutral_init(order: Sequence[str], x: np.ndarray, y: np.ndarray) -> np.ndarr
     stretched and turned 77 degrees as a whole, the staged start ended 2.5% of the
     landmark radius short, the start from rest reached the landmarks.
     """
-    centre, axes = _principal_axes(x)
+    centre, axes = principal_axes(x)
     parts = []
     for kind in order:
         if kind == "affine":
