@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -23,6 +26,13 @@ PAIR_FILES = (
 SERIES = Path(__file__).resolve().parents[1] / "resources" / "embryo"
 #: the bundled chain of stages 13 -> 23
 CHAIN = SERIES / "chain_13_23.evc.json"
+
+
+def series_landmarks(name: str) -> dict[str, np.ndarray]:
+    """A bundled model's landmarks (``name``: its ``*.landmarks.json`` in the series),
+    name -> (3,) float64."""
+    data = json.loads((SERIES / name).read_text())
+    return {d["name"]: np.array(d["position"]) for d in data["landmarks"]}
 
 
 def copy_pair(folder: Path) -> Path:

@@ -22,6 +22,7 @@ from embryo_viewer.models.anatomy import (
     sched,
 )
 from embryo_viewer.models.embryo import normalisation
+from tests.resources import series_landmarks
 
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 INDEX = json.loads((SERIES / "models.json").read_text())
@@ -127,8 +128,7 @@ def test_the_upper_limb_bud_at_13_is_a_ridge_along_the_body_beside_the_heart() -
 
 
 def landmarks(s: int) -> dict[str, np.ndarray]:
-    data = json.loads((SERIES / INDEX["stages"][str(s)]["landmarks"]).read_text())
-    return {d["name"]: np.array(d["position"]) for d in data["landmarks"]}
+    return series_landmarks(INDEX["stages"][str(s)]["landmarks"])
 
 
 @pytest.mark.parametrize("s", [16, 17])

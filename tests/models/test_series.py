@@ -16,6 +16,7 @@ from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.io.markups import read_markups
 from embryo_viewer.io.meshes import read_mesh
 from embryo_viewer.models.anatomy import STAGES
+from tests.resources import series_landmarks
 
 SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 INDEX = json.loads((SERIES / "models.json").read_text())
@@ -27,8 +28,7 @@ def stage_mesh(stage: int) -> Mesh:
 
 
 def landmarks(entry: dict) -> dict[str, np.ndarray]:
-    data = json.loads((SERIES / entry["landmarks"]).read_text())
-    return {d["name"]: np.array(d["position"]) for d in data["landmarks"]}
+    return series_landmarks(entry["landmarks"])
 
 
 def partitions(name: str) -> np.ndarray:
