@@ -27,7 +27,7 @@ FOLDS_BEFORE_MENDING = {
     "stage17_18": 93,
     "stage18_19": 114,
     "stage19_20": 11,
-    "stage20_21": 43,
+    "stage20_21": 36,
     "stage21_22": 64,
 }
 #: left after the mending where more than a tenth of them stays, measured: none on

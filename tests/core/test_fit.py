@@ -12,6 +12,7 @@ from embryo_viewer.core.geometry.rotations import rotvec_to_matrix
 from embryo_viewer.core.morph.morph import Morph
 from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
 from embryo_viewer.core.warp.fit import ORDERS, TIE_REL, FitCancelled, fit_landmarks, order_name
+from embryo_viewer.core.warp.landmarks import flat_within
 from embryo_viewer.errors import FitError
 from tests.shapes import limb_cloud, limb_landmarks
 
@@ -223,3 +224,16 @@ def test_a_frame_beyond_the_shape_or_beside_its_axis_is_counted() -> None:
     assert extra("twist", [0.0, 5.0, 0.0]).max() > 0.005  # 3 beyond its end
     assert np.all(extra("bend", [0.0, -2.0, 0.0]) < 1e-3)  # from its base, on its axis
     assert extra("bend", [1.0, -2.0, 0.0]).max() > 0.005  # its axis line beside it
+
+
+@pytest.mark.parametrize("h", [0.05, 0.2, 0.6])
+def test_landmarks_are_flat_within_a_tolerance_by_their_rms_distance_from_the_best_plane(
+    h: float,
+) -> None:
+    # a saddle over a square: the best plane is z = 0 and every corner lies h from it,
+    # turned and moved anywhere
+    pts = np.array([[1, 1, h], [1, -1, -h], [-1, -1, h], [-1, 1, -h]], dtype=float)
+    turn = rotvec_to_matrix(np.array([0.3, -1.1, 0.7]))
+    pts = pts @ turn.T + np.array([5.0, -2.0, 3.0])
+    assert flat_within(pts, 1.01 * h)
+    assert not flat_within(pts, 0.99 * h)

@@ -117,9 +117,13 @@ def test_closest_faces_pick_the_brute_force_face_even_on_shared_vertices() -> No
 
 @pytest.mark.slow
 @pytest.mark.parametrize("workers", ["1", "2"])
-def test_a_partition_with_degenerate_landmarks_falls_back_to_the_fit_of_all(
+def test_a_partition_with_landmarks_in_one_plane_falls_back_to_the_fit_of_all(
     workers: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    """Four landmarks at one height, one of them a quarter of a mesh edge above: in one
+    plane to within how far snapping to a vertex moves a landmark (half an edge), so
+    they fix no stretch across it; the top's five, spread about one edge from their
+    best plane, are fitted on their own."""
     from embryo_viewer.core.geometry.closest import closest_points
 
 
@@ -145,8 +149,8 @@ def test_a_partition_with_degenerate_landmarks_falls_back_to_the_fit_of_all(
     lm_t = closest_points(dst.V, dst.F, lm_s)[0]
     morph = build_partitioned_morphs(src, dst, lm_s, lm_t, spec=PartitionSpec(ls, lt))["proposed"]
     scope = {p.pid: p.fit_scope for p in morph.pieces}
-    assert "degenerate" in scope[0]
-    assert all("landmarks of the partition" in scope[pid] for pid in (1, 2, 3))
+    assert "lie in one plane, within half a mesh edge" in scope[0]
+    assert scope[1] == "5 landmarks of the partition"
     end = morph.evaluate(1.0)
     _, _, d = closest_points(dst.V, dst.F, end)
     assert d.max() < 1e-9

@@ -232,6 +232,12 @@ class Mesh:
         return e
 
     @cached_property
+    def mean_edge_length(self) -> float:
+        """The mean length of the edges (model units)."""
+        e = self.edges
+        return float(np.linalg.norm(self.V[e[:, 0]] - self.V[e[:, 1]], axis=1).mean())
+
+    @cached_property
     def face_areas(self) -> np.ndarray:
         """(m,) float64 triangle areas."""
         a, b, c = (self.V[self.F[:, i]] for i in range(3))

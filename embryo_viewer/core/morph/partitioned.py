@@ -5,8 +5,9 @@
    (ears) are given to the partition across for the morph
    (:func:`~embryo_viewer.core.correspond.partitions.smooth_junctions`).
 2. W'_p is fitted per partition from the landmarks that snap into it (a
-   partition with fewer than 4 usable landmarks uses the fit over all
-   landmarks, and says so).
+   partition with fewer than 4 usable landmarks, or with landmarks in one plane to
+   within :data:`FLAT_EDGES` of a mesh edge, uses the fit over all landmarks, and
+   says so).
 3. H_p: harmonic-map correspondence of the W'_p-deformed source partition onto
    the target partition (:mod:`correspond`); then, on the whole morph's path,
    the triangles turned over on it, or ending it degenerate, are mended on the target
@@ -56,8 +57,13 @@ from embryo_viewer.core.warp.fit import (
     fit_landmarks,
     fit_model_group,
 )
-from embryo_viewer.core.warp.landmarks import shape_sample
+from embryo_viewer.core.warp.landmarks import flat_within, shape_sample
 from embryo_viewer.errors import FitError, InputError
+
+#: a partition's own landmarks whose RMS distance from their best plane is less than
+#: this many mean edge lengths of the mesh (about how far snapping a point to its
+#: nearest vertex moves it) are in one plane: its fit is the one over all landmarks
+FLAT_EDGES = 0.5
 
 __all__ = ["build_partitioned_morphs"]
 
@@ -151,8 +157,20 @@ def build_partitioned_morphs(
     inside = {pid: np.flatnonzero(ps == pid) for pid in ids}
     # W' is fitted for both methods: the linear baseline uses the same correspondence
     # H(W'(1) v) as the proposed one (as in the paper)
-    own = [pid for pid in ids if 4 <= len(inside[pid]) < len(src_lm)]
-    need_all = any(len(inside[pid]) < 4 or len(inside[pid]) == len(src_lm) for pid in ids)
+    # a partition's own landmarks in one plane to within how far snapping them to a
+    # vertex moves them leave its stretch across the plane undetermined: the fit over
+    # all landmarks then
+    flat = [
+        pid
+        for pid in ids
+        if 4 <= len(inside[pid]) < len(src_lm)
+        and (
+            flat_within(src_lm[inside[pid]], FLAT_EDGES * source.mean_edge_length)
+            or flat_within(dst_lm[inside[pid]], FLAT_EDGES * target.mean_edge_length)
+        )
+    ]
+    own = [pid for pid in ids if 4 <= len(inside[pid]) < len(src_lm) and pid not in flat]
+    need_all = any(pid not in own for pid in ids)
     # the fit over all landmarks (the longest, in its independent model groups) first,
     # then the partitions' own fits
     n_groups = len(MODEL_GROUPS) if need_all else 0
@@ -283,7 +301,12 @@ def build_partitioned_morphs(
             global_fit = global_fit or _fit_job(_fit_partition, src_lm, dst_lm, labels, whole_shape)
             if not isinstance(global_fit, FitResult):
                 raise global_fit
-        if pid in own:  # coplanar or degenerate inside the partition
+        if pid in flat:
+            chosen[pid] = (
+                global_fit,
+                f"all landmarks (the partition's {k} lie in one plane, within half a mesh edge)",
+            )
+        elif pid in own:  # its own fit failed: degenerate inside the partition
             chosen[pid] = (global_fit, "all landmarks (those of the partition are degenerate)")
         elif k == len(src_lm):
             chosen[pid] = (global_fit, f"all {k} landmarks (all in this partition)")

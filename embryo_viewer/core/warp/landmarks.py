@@ -11,7 +11,7 @@ import numpy as np
 
 from embryo_viewer.errors import FitError
 
-__all__ = ["Normalised", "normalise", "shape_sample", "validate_landmarks"]
+__all__ = ["Normalised", "flat_within", "normalise", "shape_sample", "validate_landmarks"]
 
 
 def validate_landmarks(
@@ -55,6 +55,22 @@ def validate_landmarks(
                 "must not be coplanar to fit a 3D deformation"
             )
     return src, dst
+
+
+def flat_within(points: np.ndarray, tolerance: float) -> bool:
+    """True when ``points`` (k, 3) lie in one plane to within ``tolerance`` (model units):
+    their RMS distance from the plane that fits them best is less.
+
+    A landmark snapped to a mesh's nearest vertex moves by up to about half an edge;
+    landmarks no further than that from one plane (points of a midline, a limb's chain
+    of joints in its flexion plane) leave the stretch across the plane to where they
+    were snapped.
+    """
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if len(pts) < 4:
+        return True
+    least = float(np.linalg.svd(pts - pts.mean(axis=0), compute_uv=False)[2])
+    return least / np.sqrt(len(pts)) < tolerance
 
 
 def _check_orientation(x: np.ndarray, y: np.ndarray) -> None:
