@@ -69,6 +69,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     for name, v in sorted(prop["residuals"].items(), key=lambda kv: kv[1]):
         mark = "  <- fitted for H" if name == prop["order"] else ""
         print(f"  {name:20s}{v:14.6g}{mark}")
+    parts = prop.get("partitions") or {}
+    if parts:
+        print("fit of each partition (the landmarks it used):")
+        for name, part in parts.items():
+            print(f"  {name}: {part['fit']}, order {part['order']}")
     print("trajectory chosen by the criterion:")
     for name, c in prop["trajectory"].items():
         print(f"  {name}: {c['reason']}")

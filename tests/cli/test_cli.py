@@ -137,6 +137,24 @@ def test_evaluate_table(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     assert "trajectory chosen by the criterion:" in out
 
 
+
+def test_evaluate_table_says_which_fit_each_partition_used(
+    capsys: pytest.CaptureFixture,
+) -> None:
+    # the bundled 18 -> 19 (its saved build): the head's five landmarks span it, the
+    # dorsal trunk's four lie along the midline
+    project = Path(__file__).resolve().parents[2] / "resources/embryo/stage18_19.evp.json"
+    assert main(["evaluate", str(project), "--steps", "10"]) == 0
+    out = capsys.readouterr().out
+    lines = out.splitlines()
+    first = lines.index("fit of each partition (the landmarks it used):")
+    fits = dict(ln.strip().split(": ", 1) for ln in lines[first + 1 : first + 9])
+    assert fits["head"].startswith("5 landmarks of the partition, order ")
+    assert fits["trunk (dorsal)"].startswith(
+        "all landmarks (the partition's 4 lie in one plane, within half a mesh edge)"
+    )
+    assert fits["tail"].startswith("all landmarks (the partition has 1)")
+
 def test_fig3_and_fig4_write_pngs(tmp_path: Path, demo_project_path: Path) -> None:
     assert main(["fig3", "-o", str(tmp_path / "f3.png")]) == 0
     assert (tmp_path / "f3.png").read_bytes()[:8] == PNG
