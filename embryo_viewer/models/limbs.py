@@ -63,8 +63,19 @@ LIMB_CAUDAL = {13: 0.0, 16: 30.0, 23: 30.0}  # towards caudal, degrees
 #: feet approach each other by 23, as the hands do
 FLEX_LATERAL = {17: 0.55, 19: 0.4, 23: 0.3}
 KNEE_LATERAL = {17: 0.55, 19: 0.2, 22: -0.4}
-PALM = {19: 0.5, 21: 0.42, 23: 0.30}  # palm length / hand length: the web regresses
+#: palm length / hand length: the web regresses, the fingers stay short (their free
+#: part about a third of the hand at 23)
+PALM = {19: 0.5, 21: 0.46, 23: 0.38}
+#: ... and the sole's against the foot, the toes' shorter still
+SOLE = {19: 0.5, 21: 0.42, 23: 0.30}
 FINGER_RADIUS = 0.022
+#: a free finger's radius at its base (in the palm) and at its tip, against
+#: FINGER_RADIUS: thick, tapering slightly along its free part (the radius is
+#: interpolated along the whole finger, most of it inside the plate). Measured: a
+#: taper of 1.3 to 1 along the free part alone, or 1.15 to 1, took the stage 18 -> 23
+#: limb pair's proposed morph from 0.76 to 0.69 or 0.58 of its edges monotone and
+#: left 22 -> 23's fingertips 0.6% of the diagonal from their targets instead of 0.1%
+FINGER_TAPER = (1.25, 1.0)
 DIGIT_SPREAD = (-36.0, -14.0, 0.0, 13.0, 26.0)  # thumb first
 #: the digits by name, in the order of DIGIT_SPREAD (and of ``LimbAxes.tips``)
 DIGITS = ("thumb", "index", "middle", "ring", "little")
@@ -75,7 +86,7 @@ DIGIT_OFFSET = (-0.9, -0.45, 0.0, 0.45, 0.9)
 #: the toes against the fingers: length, spread, and the foot's width
 TOE_LENGTH, TOE_SPREAD, FOOT_WIDTH = 0.45, 0.25, 0.85
 #: how far the toes stand free of the foot plate (raw units; rays inside it before)
-TOE_FREE = {17.5: -0.01, 19.0: 0.0, 20.0: 0.02, 22.0: 0.04}
+TOE_FREE = {17.5: -0.01, 19.0: 0.0, 20.0: 0.005, 22.0: 0.015}
 #: the toes' radius against the fingers', and how far apart they stand (of the plate)
 TOE_RADIUS, TOE_OFFSET = 1.3, 0.8
 #: the notches between the digital rays at the plate's rim (their size; 0: none):
@@ -177,7 +188,7 @@ def limb(
         # the thumb and the big toe are: a mirror image on the right, not a left hand
         w_dir = side * _unit(np.cross(hand_dir, b))
         thick_dir = np.cross(w_dir, hand_dir)
-        palm_frac = sched(s, PALM) if s >= 19 else 0.5
+        palm_frac = sched(s, PALM if upper else SOLE) if s >= 19 else 0.5
         plen = palm_frac * hand
         palm = wrist + hand_dir * plen
         rim = plen + 0.02
@@ -208,10 +219,13 @@ def limb(
                 rr = FINGER_RADIUS if s >= FREE_DIGITS else min(FINGER_RADIUS, 0.9 * thickness)
                 if not upper:
                     rr *= TOE_RADIUS * (1.25 if spread == DIGIT_SPREAD[0] else 1.0)
+                ra, rb = rr, rr
+                if upper and s >= FREE_DIGITS:
+                    ra, rb = rr * FINGER_TAPER[0], rr * FINGER_TAPER[1]
                 tip = base + ddir * length
                 prims.append(
                     Capsule(
-                        label, 0.012 if s >= FREE_DIGITS else 0.03, tuple(base), tuple(tip), rr, rr
+                        label, 0.012 if s >= FREE_DIGITS else 0.03, tuple(base), tuple(tip), ra, rb
                     )
                 )
                 tips.append(tip + ddir * rr)

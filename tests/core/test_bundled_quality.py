@@ -22,13 +22,14 @@ SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
 #: triangles of W(1) folded against a neighbour by the disk maps, measured with the
 #: mending switched off (2026-12-24, the pinned kernels, boundary arc lengths of the curve,
 #: each free finger's tip a landmark, the late body filled out, the heads widened, the
-#: limbs directed ventro-caudally); the mending may mend some, never add any
+#: limbs directed ventro-caudally, the fingers short and tapering); the mending may mend
+#: some, never add any
 FOLDS_BEFORE_MENDING = {
     "stage17_18": 93,
     "stage18_19": 114,
-    "stage19_20": 11,
-    "stage20_21": 36,
-    "stage21_22": 64,
+    "stage19_20": 33,
+    "stage20_21": 26,
+    "stage21_22": 37,
 }
 #: left after the mending where more than a tenth of them stays, measured: none on
 #: these pairs (the mending follows the W' that H is built from, so a piece that meets
@@ -72,9 +73,9 @@ def test_the_fingertips_of_stage_23_are_reached() -> None:
     assert q.hausdorff_target_to_result < 0.01
     assert q.min_triangle_quality > 1e-3
     assert q.flipped_faces == 0
-    # the pleats mended: the disk maps leave 45 (the fingers' among them), a tenth or
+    # the pleats mended: the disk maps leave 22 (the fingers' among them), a tenth or
     # less is left (none today; 20 when only the middle finger's tip was a landmark)
-    assert q.folded_faces <= 4
+    assert q.folded_faces <= 2
 
 
 @pytest.mark.parametrize(

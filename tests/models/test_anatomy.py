@@ -18,6 +18,7 @@ from embryo_viewer.models.anatomy import (
     GL_RANGE_MM,
     HEART_AT,
     STAGES,
+    Skeleton,
     build_skeleton,
     sched,
 )
@@ -92,9 +93,7 @@ def test_the_late_body_fills_out_with_a_wide_head_and_a_round_trunk() -> None:
     assert trunk23 > trunk20 and trunk23 >= 0.75
 
 
-def test_at_13_the_crown_is_the_head_above_the_heart_and_the_head_as_wide_as_a_real_one() -> (
-    None
-):
+def test_at_13_the_crown_is_the_head_above_the_heart_and_the_head_as_wide_as_a_real_one() -> None:
     m, labels = stage(13)
     sk = build_skeleton(13.0)
     heart = to_model(13, sk.marks["heart"])
@@ -345,3 +344,34 @@ def test_the_notches_between_the_rays_cut_the_hand_plate_at_20() -> None:
     assert near.any() and field_at(rest, raw[near]).min() < -0.01
     late = build_skeleton(23.0)
     assert not [p for p in late.primitives if isinstance(p, Pit) and p.label == "upper_limb_r"]
+
+
+def _thickness(sk: Skeleton, start: np.ndarray, along: np.ndarray, across: np.ndarray) -> float:
+    """How far from ``start`` (3,) + ``along`` the generator's surface lies towards
+    ``across`` (raw units; the first point outside its field)."""
+    from embryo_viewer.models.sdf import field_at
+
+    r = np.linspace(0.0, 0.1, 2001)
+    outside = field_at(sk.primitives, start + along + r[:, None] * across) > 0.0
+    return float(r[np.argmax(outside)])
+
+
+def test_the_fingers_at_23_are_short_thick_and_taper_to_their_tips() -> None:
+    """The middle finger of each hand stands free of the plate by less than a third of
+    the hand's length (wrist to fingertip); across the hand's plane it is thicker at
+    its base than near its tip, and at its base nearly as thick as half its free
+    length: a short, tapering finger, not a long thin rod."""
+    sk = build_skeleton(23.0)
+    for tag in ("l", "r"):
+        hand = sk.limbs[f"upper_limb_{tag}"]
+        along = hand.directions["hand"]
+        across = np.cross(hand.directions["width"], along)  # out of the hand's plane
+        tip = hand.tips[2]  # the middle finger's, on the palm's axis
+        free = float((tip - hand.palm) @ along) - hand.rim
+        length = float((tip - hand.wrist) @ along)
+        assert 0.0 < free < length / 3.0
+        base, near_tip = (
+            _thickness(sk, hand.palm, (hand.rim + f * free) * along, across) for f in (0.2, 0.75)
+        )
+        assert base > 1.05 * near_tip
+        assert 2.0 * base > 0.45 * free
