@@ -61,15 +61,19 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             cells.append(f"{v:14.6f}" if isinstance(v, float) else f"{v:14d}")
         print(f"{key:28s}{''.join(cells)}")
     prop = result["proposed"]
+    parts = prop.get("partitions") or {}
+    # with partitions, the order and residuals below are those of the largest one's fit
+    largest = max(parts, key=lambda name: parts[name]["vertices"]) if parts else None
+    whose = f" (the fit of its largest partition, {largest})" if largest else ""
     print(
-        f"\nproposed: order {prop['order']} (W' = {' then '.join(prop['order'].split('-'))}), "
+        f"\nproposed{whose}: order {prop['order']} "
+        f"(W' = {' then '.join(prop['order'].split('-'))}), "
         f"landmark fit RMS {prop['fit_residual_rms']:.6g}"
     )
     print("fit RMS of every order:")
     for name, v in sorted(prop["residuals"].items(), key=lambda kv: kv[1]):
         mark = "  <- fitted for H" if name == prop["order"] else ""
         print(f"  {name:20s}{v:14.6g}{mark}")
-    parts = prop.get("partitions") or {}
     if parts:
         print("fit of each partition (the landmarks it used):")
         for name, part in parts.items():

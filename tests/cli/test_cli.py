@@ -154,6 +154,8 @@ def test_evaluate_table_says_which_fit_each_partition_used(
         "all landmarks (the partition's 4 lie in one plane, within half a mesh edge)"
     )
     assert fits["tail"].startswith("all landmarks (the partition has 1)")
+    # the order shown first is the largest partition's, and says so
+    assert "proposed (the fit of its largest partition, head): order " in out
 
 def test_fig3_and_fig4_write_pngs(tmp_path: Path, demo_project_path: Path) -> None:
     assert main(["fig3", "-o", str(tmp_path / "f3.png")]) == 0
