@@ -12,8 +12,14 @@ def trajectory_summary(morph) -> str:  # type: ignore[no-untyped-def]
 
 
 def trajectory_reasons(morph) -> str:  # type: ignore[no-untyped-def]
-    """Why each piece's trajectory won, one line a piece (the method box's tooltip)."""
-    return "\n".join(f"{name}: {c.reason}" for name, c in morph.choices.items() if c)
+    """Why each piece's trajectory won, one line a piece (the method box's tooltip); with
+    partitions, each line says which landmarks the piece's fit used, and why."""
+    scope = {morph.name(p): p.fit_scope for p in morph.pieces} if morph.spec is not None else {}
+    return "\n".join(
+        f"{name}{f' (fit: {scope[name]})' if name in scope else ''}: {c.reason}"
+        for name, c in morph.choices.items()
+        if c
+    )
 
 
 def fit_summary(fit) -> str:  # type: ignore[no-untyped-def]

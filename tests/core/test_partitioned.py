@@ -151,6 +151,14 @@ def test_a_partition_with_landmarks_in_one_plane_falls_back_to_the_fit_of_all(
     scope = {p.pid: p.fit_scope for p in morph.pieces}
     assert "lie in one plane, within half a mesh edge" in scope[0]
     assert scope[1] == "5 landmarks of the partition"
+    # the app's method box says so too, partition by partition
+    from embryo_viewer.app.summaries import trajectory_reasons
+
+    lines = trajectory_reasons(morph).splitlines()
+    assert len(lines) == len(morph.pieces)
+    for p in morph.pieces:
+        assert any(ln.startswith(f"{morph.name(p)} (fit: {p.fit_scope}): ") for ln in lines)
+    assert any("(fit: all landmarks (the partition's 4 lie in one plane" in ln for ln in lines)
     end = morph.evaluate(1.0)
     _, _, d = closest_points(dst.V, dst.F, end)
     assert d.max() < 1e-9
