@@ -63,18 +63,17 @@ LIMB_CAUDAL = {13: 0.0, 16: 30.0, 23: 30.0}  # towards caudal, degrees
 #: feet approach each other by 23, as the hands do
 FLEX_LATERAL = {17: 0.55, 19: 0.4, 23: 0.3}
 KNEE_LATERAL = {17: 0.55, 19: 0.2, 22: -0.4}
-#: palm length / hand length: the web regresses, the fingers stay short (their free
-#: part about a third of the hand at 23)
+#: palm length / hand length: the web regresses, the fingers stay short (the middle
+#: finger stands free by 0.28 of the hand's length at 23)
 PALM = {19: 0.5, 21: 0.46, 23: 0.38}
 #: ... and the sole's against the foot, the toes' shorter still
 SOLE = {19: 0.5, 21: 0.42, 23: 0.30}
 FINGER_RADIUS = 0.022
 #: a free finger's radius at its base (in the palm) and at its tip, against
 #: FINGER_RADIUS: thick, tapering slightly along its free part (the radius is
-#: interpolated along the whole finger, most of it inside the plate). Measured: a
-#: taper of 1.3 to 1 along the free part alone, or 1.15 to 1, took the stage 18 -> 23
-#: limb pair's proposed morph from 0.76 to 0.69 or 0.58 of its edges monotone and
-#: left 22 -> 23's fingertips 0.6% of the diagonal from their targets instead of 0.1%
+#: interpolated along the whole finger, most of it inside the plate); a steeper taper
+#: of the free part alone cost the limb pair's morph and 22 -> 23's fingertips
+#: (docs/validation.md)
 FINGER_TAPER = (1.25, 1.0)
 DIGIT_SPREAD = (-36.0, -14.0, 0.0, 13.0, 26.0)  # thumb first
 #: the digits by name, in the order of DIGIT_SPREAD (and of ``LimbAxes.tips``)
