@@ -13,7 +13,6 @@ Prints a Markdown table (docs/benchmarks.md shows one). Nothing of the product c
 from __future__ import annotations
 
 import sys
-import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
@@ -28,9 +27,8 @@ import numpy as np  # noqa: E402
 import embryo_viewer.core.morph.candidates as candidates  # noqa: E402
 import embryo_viewer.core.warp.fit as fit  # noqa: E402
 import embryo_viewer.core.warp.fit_problem as fit_problem  # noqa: E402
-from benchmarks.stage18_19 import whole_embryo_cases  # noqa: E402
+from benchmarks.stage18_19 import alternating_builds  # noqa: E402
 from embryo_viewer.core.evaluate.criterion import evaluate_trajectory  # noqa: E402
-from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
 
 RUNS = 3
 
@@ -42,23 +40,17 @@ def _set(now: bool) -> None:
 
 
 def main() -> None:
-    cases = whole_embryo_cases()
     print("| stage 18 -> 19 | fit | seconds | proposed monotone |")
     print("|---|---|---:|---:|")
-    for label, (src, dst, la, lb, names, spec) in cases.items():
-        for _ in range(RUNS):
-            for now in (False, True):
-                _set(now)
-                t0 = time.perf_counter()
-                morphs = build_morphs(
-                    src, dst, la, lb, names, ("linear", "proposed"), partitions=spec
-                )
-                seconds = time.perf_counter() - t0
-                ratio = evaluate_trajectory(
-                    morphs["proposed"].evaluate, src.edges, 100
-                ).monotone_edge_ratio
-                name = "as it is" if now else "staged starts, rotation penalised"
-                print(f"| {label} | {name} | {seconds:.2f} | {ratio:.3f} |", flush=True)
+    variants = [
+        ("staged starts, rotation penalised", lambda: _set(False)),
+        ("as it is", lambda: _set(True)),
+    ]
+    for label, _, name, seconds, case, morphs in alternating_builds(variants, RUNS):
+        ratio = evaluate_trajectory(
+            morphs["proposed"].evaluate, case[0].edges, 100
+        ).monotone_edge_ratio
+        print(f"| {label} | {name} | {seconds:.2f} | {ratio:.3f} |", flush=True)
     _set(True)
 
 

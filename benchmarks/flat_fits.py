@@ -12,7 +12,7 @@ Prints a Markdown table (docs/benchmarks.md shows one). Nothing of the product c
 from __future__ import annotations
 
 import sys
-import time
+from collections.abc import Callable
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
@@ -24,37 +24,35 @@ import embryo_viewer  # noqa: E402, F401
 # isort: on
 
 import embryo_viewer.core.morph.partitioned as partitioned  # noqa: E402
-from benchmarks.stage18_19 import whole_embryo_cases  # noqa: E402
+from benchmarks.stage18_19 import alternating_builds  # noqa: E402
 from embryo_viewer.core.evaluate.criterion import evaluate_trajectory  # noqa: E402
 from embryo_viewer.core.evaluate.quality import morph_quality  # noqa: E402
-from embryo_viewer.core.morph.build import build_morphs  # noqa: E402
 
 RUNS = 3
 AS_BUILT = partitioned.FLAT_EDGES
 
 
+def _flat(edges: float) -> Callable[[], None]:
+    def switch() -> None:
+        partitioned.FLAT_EDGES = edges
+
+    return switch
+
+
 def main() -> None:
-    cases = whole_embryo_cases()
     print(
         "| stage 18 -> 19 | partitions with flat landmarks | seconds | proposed monotone |"
         " flipped on the way |"
     )
     print("|---|---|---:|---:|---:|")
-    for label, (src, dst, la, lb, names, spec) in cases.items():
-        for run in range(RUNS):
-            for flat in (0.0, AS_BUILT):
-                partitioned.FLAT_EDGES = flat
-                t0 = time.perf_counter()
-                morphs = build_morphs(
-                    src, dst, la, lb, names, ("linear", "proposed"), partitions=spec
-                )
-                seconds = time.perf_counter() - t0
-                proposed = morphs["proposed"].evaluate
-                ratio = evaluate_trajectory(proposed, src.edges, 100).monotone_edge_ratio
-                # the flips once a label (they do not change between runs)
-                flips = morph_quality(src, dst, proposed).flipped_faces if run == 0 else "″"
-                name = "fitted on their own" if flat == 0.0 else "fit over all (as built)"
-                print(f"| {label} | {name} | {seconds:.2f} | {ratio:.3f} | {flips} |", flush=True)
+    variants = [("fitted on their own", _flat(0.0)), ("fit over all (as built)", _flat(AS_BUILT))]
+    for label, run, name, seconds, case, morphs in alternating_builds(variants, RUNS):
+        src, dst = case[0], case[1]
+        proposed = morphs["proposed"].evaluate
+        ratio = evaluate_trajectory(proposed, src.edges, 100).monotone_edge_ratio
+        # the flips once a label (they do not change between runs)
+        flips = morph_quality(src, dst, proposed).flipped_faces if run == 0 else "″"
+        print(f"| {label} | {name} | {seconds:.2f} | {ratio:.3f} | {flips} |", flush=True)
     partitioned.FLAT_EDGES = AS_BUILT
 
 

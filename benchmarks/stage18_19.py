@@ -6,7 +6,8 @@ process with one function replaced by a hook, until the hook has what it needs."
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Iterator
+import time
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -34,6 +35,21 @@ def whole_embryo_cases() -> dict[str, tuple[Any, ...]]:
     spec = PartitionSpec(a.partitions, b.partitions, dict(PARTITION_NAMES))
     cases["40,000 faces"] = (a.mesh, b.mesh, la, lb, names, spec)
     return cases
+
+
+def alternating_builds(
+    variants: Sequence[tuple[str, Callable[[], None]]], runs: int
+) -> Iterator[tuple[str, int, str, float, Any, dict[str, Any]]]:
+    """Linear and proposed built on each case of :func:`whole_embryo_cases`, ``runs``
+    times, each time once per variant (its switch called first, so that the variants
+    alternate in this process): (case label, run, variant name, seconds, case, morphs)."""
+    for label, case in whole_embryo_cases().items():
+        for run in range(runs):
+            for name, switch in variants:
+                switch()
+                t0 = time.perf_counter()
+                morphs = build_morphs(*case[:5], ("linear", "proposed"), partitions=case[5])
+                yield label, run, name, time.perf_counter() - t0, case, morphs
 
 
 @contextmanager

@@ -69,6 +69,8 @@ def evaluate_report(
             }
             row["junction_ears_moved"] = morph.spec.ears_moved
         if morph.fit is not None:
+            if morph.spec is not None:
+                row["fit_of"] = morph.name(morph.largest)  # whose the order below is
             row["order"] = "-".join(morph.fit.order)
             row["fit_residual_rms"] = morph.fit.residual_rms
             row["residuals"] = morph.fit.residuals

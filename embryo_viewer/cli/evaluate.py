@@ -63,8 +63,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     prop = result["proposed"]
     parts = prop.get("partitions") or {}
     # with partitions, the order and residuals below are those of the largest one's fit
-    largest = max(parts, key=lambda name: parts[name]["vertices"]) if parts else None
-    whose = f" (the fit of its largest partition, {largest})" if largest else ""
+    whose = f" (the fit of its largest partition, {prop['fit_of']})" if "fit_of" in prop else ""
     print(
         f"\nproposed{whose}: order {prop['order']} "
         f"(W' = {' then '.join(prop['order'].split('-'))}), "

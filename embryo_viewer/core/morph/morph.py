@@ -81,6 +81,7 @@ class Morph:
         pieces: the pieces; spec: the partitions they are (None: one piece, the
             whole mesh); faces: (m, 3) int64 the source's triangles (the ARAP morph
             is solved on them).
+        largest: the piece with the most vertices.
         fit, warp, choice: those of the largest piece (proposed only, else None);
             ``fits`` and ``choices`` hold every piece's by name.
     """
@@ -113,6 +114,7 @@ class Morph:
             pieces[0].verts, np.arange(len(self.V))
         )
         largest = max(pieces, key=lambda p: len(p.verts))
+        self.largest = largest
         proposed = method == "proposed"
         self.fit = largest.fit if proposed else None
         self.warp = largest.warp if proposed else None

@@ -160,16 +160,14 @@ def build_partitioned_morphs(
     # a partition's own landmarks in one plane to within how far snapping them to a
     # vertex moves them leave its stretch across the plane undetermined: the fit over
     # all landmarks then
+    enough = [pid for pid in ids if 4 <= len(inside[pid]) < len(src_lm)]
     flat = [
         pid
-        for pid in ids
-        if 4 <= len(inside[pid]) < len(src_lm)
-        and (
-            flat_within(src_lm[inside[pid]], FLAT_EDGES * source.mean_edge_length)
-            or flat_within(dst_lm[inside[pid]], FLAT_EDGES * target.mean_edge_length)
-        )
+        for pid in enough
+        if flat_within(src_lm[inside[pid]], FLAT_EDGES * source.mean_edge_length)
+        or flat_within(dst_lm[inside[pid]], FLAT_EDGES * target.mean_edge_length)
     ]
-    own = [pid for pid in ids if 4 <= len(inside[pid]) < len(src_lm) and pid not in flat]
+    own = [pid for pid in enough if pid not in flat]
     need_all = any(pid not in own for pid in ids)
     # the fit over all landmarks (the longest, in its independent model groups) first,
     # then the partitions' own fits
