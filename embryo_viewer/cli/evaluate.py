@@ -43,6 +43,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         return 0
     keys = [
         "monotone_edge_ratio",
+        "robust_monotone_ratio",
         "edges",
         "non_monotone_edges",
         "max_sign_changes",

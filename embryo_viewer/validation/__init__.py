@@ -17,6 +17,8 @@ Three kinds of case, each a source and a target mesh with landmark pairs:
 Metrics, per method (:func:`run_case`):
 
 - ``monotone``: the monotone edge ratio over the source's edges (100 steps);
+- ``robust``: the same with give-backs up to a thousandth of an edge's length ignored
+  (:data:`~embryo_viewer.core.evaluate.criterion.GIVE_BACK`);
 - ``mid_error``: the symmetric mean surface distance between W(0.5) and the real
   middle stage or the truth ``T(0.5)``, over the latter's bounding-box diagonal;
 - ``overshoot``: how far the size (RMS radius about the centroid) leaves the range
@@ -133,6 +135,7 @@ def path_metrics(
     flips = path_triangles(evaluate, src.F, STEPS, quality=False)[0]
     return {
         "monotone": crit.monotone_edge_ratio,
+        "robust": crit.robust_monotone_ratio,
         "mid_error": None if mid_error is None else float(mid_error),
         "overshoot": over,
         "flips": float(flips),
@@ -178,7 +181,7 @@ def run_case(
     return out
 
 
-COLUMNS = ("monotone", "mid_error", "overshoot", "flips", "end_error", "seconds")
+COLUMNS = ("monotone", "robust", "mid_error", "overshoot", "flips", "end_error", "seconds")
 
 
 def table_rows(results: Sequence[CaseResult]) -> list[dict[str, object]]:

@@ -10,6 +10,7 @@ from embryo_viewer.core.evaluate.criterion import (
     edge_rates,
     evaluate_trajectory,
     monotone_mask,
+    robust_monotone_mask,
     sign_changes,
 )
 from embryo_viewer.core.warp.deform import PolarAffine
@@ -86,3 +87,42 @@ def test_fig3_linear_is_not_monotone_and_proposed_is() -> None:
     assert r[0] < -1e-3 and r[-1] > 1e-3
     np.testing.assert_allclose(prop.observed_rates, 0.0, atol=1e-12)
     assert lin.observed_rates.shape == (100, 1)
+
+
+def test_the_robust_rule_ignores_give_backs_under_a_thousandth_of_the_length() -> None:
+    # lengths of 5 edges over 5 steps
+    lengths = np.array(
+        [
+            [1.0, 1.0, 1.0, 1.0, 1.0],
+            [1.0001, 1.2, 0.9, 1.01, 1.5],
+            [0.9999, 1.1994, 0.8, 1.0, 1.5],
+            [1.0002, 1.3, 0.8009, 1.02, 1.2],
+            [1.0, 1.4, 0.7, 1.03, 1.6],
+        ]
+    )
+    r = edge_rates(lengths)
+    # 0: noise of 1e-4 on a rigid edge; 1: grows, gives back 0.05% once;
+    # 2: shrinks, comes back 0.11%; 3: grows, gives back 1%; 4: a real swing
+    np.testing.assert_array_equal(monotone_mask(r), [False, False, False, False, False])
+    np.testing.assert_array_equal(robust_monotone_mask(r), [True, True, False, False, False])
+    # a looser give-back takes in the 0.11% and the 1%, never the swing of 20%
+    np.testing.assert_array_equal(
+        robust_monotone_mask(r, give_back=0.011), [True, True, True, True, False]
+    )
+    # the streaming form agrees, and counts the paper's rule alongside
+    acc = RateAccumulator(5)
+    for row in lengths:
+        acc.add_lengths(row)
+    np.testing.assert_array_equal(acc.robust_monotone, robust_monotone_mask(r))
+    np.testing.assert_array_equal(acc.monotone, monotone_mask(r))
+
+
+def test_the_robust_ratio_is_reported_beside_the_papers() -> None:
+    rng = np.random.default_rng(1)
+    P = rng.normal(size=(40, 3))
+    edges = np.array([[i, i + 1] for i in range(39)])
+    noise = rng.normal(scale=1e-6, size=(101, 40, 3))  # a rigid body, jittered
+    res = evaluate_trajectory(lambda t: P + noise[round(t * 100)], edges, 100)
+    assert res.monotone_edge_ratio < 0.2  # the paper's rule judges the jitter
+    assert res.robust_monotone_ratio == 1.0
+    assert res.summary()["robust_monotone_ratio"] == 1.0

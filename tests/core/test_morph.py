@@ -91,9 +91,11 @@ def test_a_copy_and_a_restriction_give_the_same_positions(method: str) -> None:
     local[keep] = np.arange(len(keep))
     faces = local[src.F[(local[src.F] >= 0).all(axis=1)]]
     part = m.restricted(keep, faces)
+    # the ARAP morph, and a piece on an ARAP form, is solved on the stand-in's triangles
+    solved = method == "arap" or any(p.trajectory.form == "arap" for p in m.pieces)
     for t in TS:
         np.testing.assert_array_equal(copy.evaluate(t), m.evaluate(t))
-        if method != "arap":  # the ARAP morph is solved on the stand-in's triangles
+        if not solved:
             np.testing.assert_allclose(part.evaluate(t), m.evaluate(t)[keep], rtol=0, atol=1e-12)
     np.testing.assert_array_equal(part.evaluate(1.0), dst.V[keep])
 

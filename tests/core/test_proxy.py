@@ -46,9 +46,16 @@ def test_the_stand_ins_morph_is_the_morph_at_its_vertices(path) -> None:  # type
     proxy = cluster_proxy(project.source.V, project.source.F, 2000)
     for method in ("linear", "proposed"):
         whole, part = morphs[method], morphs[method].restricted(proxy.keep, proxy.faces)
+        # a piece on an ARAP form is solved on the stand-in's triangles: the others'
+        # vertices are exactly the morph's
+        exact = np.ones(project.source.n_vertices, dtype=bool)
+        for p in whole.pieces:
+            if p.trajectory.form == "arap":
+                exact[p.verts] = False
+        exact = exact[proxy.keep]
         for t in (0.0, 0.25, 0.5, 0.9, 1.0):
             np.testing.assert_allclose(
-                part.evaluate(t), whole.evaluate(t)[proxy.keep], rtol=0, atol=1e-12
+                part.evaluate(t)[exact], whole.evaluate(t)[proxy.keep][exact], rtol=0, atol=1e-12
             )
     arap = morphs["arap"].restricted(proxy.keep, proxy.faces)  # solved on the stand-in
     np.testing.assert_array_equal(arap.evaluate(1.0), morphs["arap"].evaluate(1.0)[proxy.keep])

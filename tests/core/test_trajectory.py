@@ -188,13 +188,53 @@ def test_a_path_that_swings_out_and_back_is_refused() -> None:
     swing = Trajectory(turn, "additive", "swing")
     assert _ratio(TrajectoryEvaluator(swing, BODY.V, H)) == 1.0
     assert _ratio(TrajectoryEvaluator(LINEAR, BODY.V, H)) < 0.9
-    choice = choose_trajectory(BODY.V, H, BODY.edges, None, BODY.F, candidates=[swing])
+    forms = ("additive", "body")
+    choice = choose_trajectory(BODY.V, H, BODY.edges, None, BODY.F, forms, candidates=[swing])
     assert choice.chosen.is_linear
     scored = next(c for c in choice.candidates if c.trajectory is swing)
     assert "times as long as the linear morph's" in scored.refused
+    # with the default forms the ARAP morph joins: it turns the short way, and is taken
+    default = choose_trajectory(BODY.V, H, BODY.edges, None, BODY.F, candidates=[swing])
+    assert default.chosen.label == "arap"
     # the same turn the short way round keeps its path and is taken
     short = Composite((PolarAffine(BODY.V.mean(axis=0), np.zeros(3), [0, -0.3, 0], np.eye(3)),))
     taken = choose_trajectory(
         BODY.V, H, BODY.edges, None, BODY.F, candidates=[Trajectory(short, "additive", "short")]
     )
     assert taken.chosen.label == "short"
+
+
+def test_the_default_choice_takes_arap_where_it_keeps_more_edges_monotone() -> None:
+    """A twist: the default's candidates include the ARAP morph and ARAP composed with
+    the best fitted W', so the default is at least as monotone as the ARAP method."""
+    twist = Composite((Twist(Frame([0.0, -2.0, 0.0], [0.0, 0.0, 0.0]), 0.8),))
+    target = Mesh(twist.apply(BODY.V, 1.0), BODY.F)
+    lm = BODY.V[np.linspace(0, BODY.n_vertices - 1, 16).astype(int)]
+    morphs = build_morphs(BODY, target, lm, twist.apply(lm, 1.0))
+    prop, arap = morphs["proposed"], morphs["arap"]
+    assert prop.choice is not None
+    labels = {c.trajectory.label for c in prop.choice.candidates}
+    assert "arap" in labels  # the ARAP morph is one of the candidates
+    assert any(  # and ARAP composed with a fitted W'
+        c.trajectory.form == "arap" and c.trajectory.warp is not None
+        for c in prop.choice.candidates
+    )
+    assert _ratio(prop.evaluate) >= _ratio(arap.evaluate) - 0.01
+    assert _ratio(prop.evaluate) > _ratio(morphs["linear"].evaluate) + 0.05
+
+
+def test_the_choice_judges_a_rigid_part_by_its_motion_not_its_noise() -> None:
+    """A rotation onto a target whose correspondence jitters by 1e-5 of the body: the
+    fitted rotation's edges keep their length to within the jitter. The paper's rule
+    counts the jitter as sign changes on nearly every edge; the choice's (robust) rule
+    sees the rotation keep them, and takes it over the linear morph."""
+    rng = np.random.default_rng(3)
+    H = ROT.apply(BODY.V, 1.0) + rng.normal(scale=1e-5, size=BODY.V.shape)
+    choice = choose_trajectory(
+        BODY.V, H, BODY.edges, None, BODY.F, candidates=[Trajectory(ROT, "additive", "rot")]
+    )
+    rot = next(c for c in choice.candidates if c.trajectory.label == "rot")
+    assert rot.ratio > 0.95
+    assert choice.chosen.label == "rot"
+    ev = TrajectoryEvaluator(choice.chosen, BODY.V, H)
+    assert evaluate_trajectory(ev, BODY.edges, 100).robust_monotone_ratio > 0.95

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from embryo_viewer.core.evaluate.criterion import edge_rates, monotone_mask
+from embryo_viewer.core.evaluate.criterion import edge_rates, robust_monotone_mask
 from embryo_viewer.core.morph.trajectory import (
     ARAP,
     FORMS,
@@ -180,11 +180,13 @@ def with_arap(ranked: Sequence[Scored]) -> list[Scored]:
 
 def _monotone_on(frames: np.ndarray, edges: np.ndarray) -> np.ndarray:
     """(e,) bool: the edges (e, 2) of the path ``frames`` (s, n, 3) whose length keeps
-    one sign of change (the criterion's rule,
-    :func:`~embryo_viewer.core.evaluate.criterion.monotone_mask`)."""
+    one sign of change, give-backs of a thousandth of their length ignored (the
+    criterion's robust rule,
+    :func:`~embryo_viewer.core.evaluate.criterion.robust_monotone_mask`): the choice
+    does not judge a rigid part by its noise."""
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
     d = frames[:, edges[:, 0]] - frames[:, edges[:, 1]]
-    return monotone_mask(edge_rates(np.sqrt(np.einsum("sek,sek->se", d, d))))
+    return robust_monotone_mask(edge_rates(np.sqrt(np.einsum("sek,sek->se", d, d))))
 
 
 def travel(frames: np.ndarray) -> float:

@@ -35,6 +35,7 @@ from embryo_viewer.core.morph.candidates import (
     with_arap,
 )
 from embryo_viewer.core.morph.trajectory import (
+    ARAP,
     CORRECTIONS,
     INVERSE_TOL,
     LINEAR,
@@ -266,13 +267,17 @@ def report(chosen: Scored, scored: Sequence[Scored], listed: Sequence[Scored]) -
 def explain(chosen: Scored, scored: Sequence[Scored]) -> str:
     """One sentence: what won, on how many edges, against linear and the best."""
     linear = next(s for s in scored if s.trajectory.is_linear)
+    arap = next((s for s in scored if s.trajectory is ARAP and not s.refused), None)
     top = max((s for s in scored if not s.refused), key=lambda s: s.ratio)
     why = (
         f"{chosen.trajectory.label}: monotone on {chosen.ratio:.3f} of {chosen.judged} "
         f"sampled edges (linear {linear.ratio:.3f}"
     )
-    if top is not chosen and top is not linear:
-        why += f", {top.trajectory.label} {top.ratio:.3f}"
+    for other in (arap, top):  # the ARAP method's score, and the best one's
+        if other is not None and other is not chosen and other is not linear:
+            why += f", {other.trajectory.label} {other.ratio:.3f}"
+            if other is top:
+                break
     why += ")"
     if chosen.trajectory.warp is None:
         why += "; no fitted W' keeps more edges monotone"

@@ -16,7 +16,7 @@ from embryo_viewer.core.correspond.partitions import (
 )
 from embryo_viewer.core.evaluate.criterion import (
     edge_rates,
-    monotone_mask,
+    robust_monotone_mask,
 )
 from embryo_viewer.core.evaluate.quality import degenerate_below, flip_history, path_triangles
 from embryo_viewer.core.geometry.mesh import Mesh
@@ -75,10 +75,11 @@ class Junctions:
 
     def monotone_edges(self, acc: np.ndarray, which: np.ndarray | None = None) -> np.ndarray:
         """(e,) bool: the sampled junction edges (those of ``which``, when given) that keep
-        one sign of change on the mean paths ``acc`` (:meth:`mean_paths`)."""
+        one sign of change on the mean paths ``acc`` (:meth:`mean_paths`), by the
+        criterion's robust rule as the pieces' candidates are scored."""
         e = self.edges if which is None else self.edges[which]
         lengths = np.linalg.norm(acc[:, e[:, 0]] - acc[:, e[:, 1]], axis=2)
-        return monotone_mask(edge_rates(lengths))
+        return robust_monotone_mask(edge_rates(lengths))
 
     def total(self, ratios: Sequence[float], junction_monotone: int) -> float:
         """The monotone edges of the whole morph: each piece's interior ones (its ratio

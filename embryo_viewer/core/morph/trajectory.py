@@ -41,10 +41,13 @@ __all__ = [
 ]
 
 FORMS = ("additive", "body", "arap")
-#: the project setting: which forms of the correction the choice may take
+#: the project setting: which forms of the correction the choice may take ("auto", the
+#: default, and "all": every form, the ARAP morph and ARAP composed with the fitted W'
+#: among them; "fitted": the fitted W' with the additive or the body correction only)
 CORRECTIONS = {
-    "auto": ("additive", "body"),
+    "auto": FORMS,
     "all": FORMS,
+    "fitted": ("additive", "body"),
     "additive": ("additive",),
     "body": ("body",),
     "arap": ("arap",),
