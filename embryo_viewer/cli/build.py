@@ -23,21 +23,31 @@ from embryo_viewer.core.morph.morph import METHODS
 
 
 def cmd_morph(args: argparse.Namespace) -> int:
-    from embryo_viewer.io.atomic import atomic_write_text
+    from embryo_viewer.io.frames import frames_folder
     from embryo_viewer.io.meshes import write_ply
 
     check_steps(args.steps)
     project = open_project(args.project, args)
     morph = built_morphs(project, [args.method], args)[args.method]
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     names = []
-    with progress_bar(args.steps + 1, "writing frames") as bar:
+    with frames_folder(out) as tmp, progress_bar(args.steps + 1, "writing frames") as bar:
         for k in range(args.steps + 1):
             name = f"frame_{k:04d}.ply"
-            write_ply(out / name, morph.evaluate(k / args.steps), project.source.F)
+            write_ply(tmp / name, morph.evaluate(k / args.steps), project.source.F)
             names.append(name)
             bar.update()
+        _write_index(tmp, args, morph, names)
+    print(f"wrote {len(names)} frames ({args.method}) to {out}")
+    return 0
+
+
+def _write_index(tmp: Path, args: argparse.Namespace, morph: Any, names: list[str]) -> None:
+    """The folder's ``frames.json``: the method, the times and names of the frames, the
+    project and the fitted W'."""
+    from embryo_viewer.io.atomic import atomic_write_text
+    from embryo_viewer.io.frames import INDEX
+
     info: dict[str, Any] = {
         "method": args.method,
         "steps": args.steps,
@@ -49,9 +59,7 @@ def cmd_morph(args: argparse.Namespace) -> int:
         info["order"] = list(morph.fit.order)
         info["residual_rms"] = morph.fit.residual_rms
         info["warp"] = morph.fit.deformation.to_dict()
-    atomic_write_text(out / "frames.json", json.dumps(info, indent=2) + "\n")
-    print(f"wrote {len(names)} frames ({args.method}) to {out}")
-    return 0
+    atomic_write_text(tmp / INDEX, json.dumps(info, indent=2) + "\n")
 
 
 def cmd_precompute(args: argparse.Namespace) -> int:

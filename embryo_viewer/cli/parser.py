@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
+import threading
 import traceback
 from collections.abc import Sequence
 from pathlib import Path
@@ -50,6 +52,8 @@ ORDER = [
 #: the arguments that name a file written, and those that name a folder written into
 OUTPUT_FILES = ("output", "csv", "json", "markdown", "plot")
 OUTPUT_DIRS = ("out",)
+#: the arguments that name what a command reads (a project, a chain, a series folder)
+INPUTS = ("project", "dir")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -72,18 +76,36 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _check_outputs(args: argparse.Namespace) -> None:
-    """Every output the command names can be written (checked before any work)."""
-    from embryo_viewer.io.outputs import check_output
+    """Every output the command names can be written, none of them is one of its inputs
+    or another of its outputs (checked before any work: :mod:`embryo_viewer.io.outputs`)."""
+    from embryo_viewer.io.frames import check_folder
+    from embryo_viewer.io.outputs import check_outputs, inputs_of
 
-    for name in OUTPUT_FILES + OUTPUT_DIRS:
-        value = getattr(args, name, None)
-        if isinstance(value, str) and value:
-            check_output(Path(value), folder=name in OUTPUT_DIRS)
+    outputs = [
+        (Path(value), name in OUTPUT_DIRS)
+        for name in OUTPUT_FILES + OUTPUT_DIRS
+        if isinstance(value := getattr(args, name, None), str) and value
+    ]
+    if not outputs:
+        return
+    named = [getattr(args, name, None) for name in INPUTS]
+    check_outputs(outputs, inputs_of(p for p in named if isinstance(p, str) and p))
+    for path, folder in outputs:
+        if folder:  # a folder of frames: new, empty, or an earlier run's
+            check_folder(path)
+
+
+def _exit_on_sigterm(signum: int, frame: object) -> None:
+    """SIGTERM ends the command as Ctrl-C does: what it was writing is removed."""
+    raise SystemExit(128 + signum)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    batch = getattr(args.func, "__module__", "") != app.__name__  # the app has its own
+    if batch and threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _exit_on_sigterm)
     try:
         _check_outputs(args)
         return int(args.func(args))

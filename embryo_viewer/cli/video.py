@@ -19,17 +19,8 @@ from embryo_viewer.errors import InputError
 
 
 def cmd_video(args: argparse.Namespace) -> int:
-    import signal
-
-    # asked to stop (the app's Cancel): unwind, so that the unfinished file is removed
-    old = signal.signal(signal.SIGTERM, lambda *_: sys.exit(128 + signal.SIGTERM))
-    try:
-        return _video(args)
-    finally:
-        signal.signal(signal.SIGTERM, old)
-
-
-def _video(args: argparse.Namespace) -> int:
+    """Asked to stop (SIGTERM: the app's Cancel), the command unwinds
+    (:func:`embryo_viewer.cli.parser.main`), so that the unfinished file is removed."""
     from embryo_viewer.video import check_video_output, clip_of, write_video
 
     size = parse_size(args.size)

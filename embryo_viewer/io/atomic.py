@@ -2,7 +2,8 @@
 
 A crash at any moment leaves either the old file or the new one, never a
 half-written file. Saving through a symbolic link replaces the file it points to
-(the link stays). A temporary file that a killed save left behind
+(the link stays); a path that names anything but a regular file (a device, a FIFO,
+a socket, a folder) is refused, never replaced. A temporary file that a killed save left behind
 (``.<name>.<random>.tmp``, untouched for :data:`STALE_TMP` seconds) is removed at the
 next save of the same file.
 """
@@ -11,11 +12,18 @@ from __future__ import annotations
 
 import glob
 import os
+import stat
 import tempfile
 import time
 from pathlib import Path
 
-__all__ = ["atomic_write_bytes", "atomic_write_text"]
+from embryo_viewer.errors import InputError
+
+__all__ = ["IsNotRegular", "atomic_write_bytes", "atomic_write_text"]
+
+
+class IsNotRegular(InputError):
+    """An output path that names a device, FIFO, socket or folder."""
 
 
 #: a temporary file of a save older than this (seconds) is a killed save's leftover
@@ -27,6 +35,7 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
     target = Path(path)
     if target.is_symlink():
         target = target.resolve()
+    _refuse_special(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     _remove_stale(target)
     try:
@@ -58,6 +67,19 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
         pass
     finally:
         os.close(dir_fd)
+
+
+def _refuse_special(target: Path) -> None:
+    """A device, FIFO, socket or folder at ``target`` is never replaced (a rename onto
+    it would put a regular file in its place)."""
+    try:
+        mode = os.stat(target).st_mode
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        raise OSError(exc.errno, exc.strerror, str(target)) from exc
+    if not stat.S_ISREG(mode):
+        raise IsNotRegular(f"{target}: is not a regular file; it is never replaced")
 
 
 def _remove_stale(target: Path) -> None:

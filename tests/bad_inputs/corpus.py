@@ -267,6 +267,17 @@ _chain_case("pairs that are not the stages'", _shifted)
 _chain_case("one stage", lambda d: d.__setitem__("stages", d["stages"][:1]))
 
 
+def _stage_value(i: int, key: str, value: Any) -> Callable[[dict[str, Any]], None]:
+    return lambda d: d["stages"][i].__setitem__(key, value)
+
+
+_chain_case("a negative crown-rump length", _stage_value(4, "crown_rump_length_mm", -3.0))
+_chain_case("a zero crown-rump length", _stage_value(0, "crown_rump_length_mm", 0))
+_chain_case("a crown-rump length that shrinks", _stage_value(5, "crown_rump_length_mm", 9.0))
+_chain_case("an age that goes back", _stage_value(7, "age_days", 40.0))
+_chain_case("an age of a thousand digits", _stage_value(2, "age_days", 10**1000))
+
+
 # --------------------------------------------------------------------------- arguments
 def _args(name: str, make: Callable[[Path], list[str]]) -> None:
     CASES[f"argument: {name}"] = make
@@ -313,3 +324,7 @@ _args(
     "-o a name too long",
     lambda tmp: ["fig4", str(demo(tmp)), "-o", str(tmp / ("y" * 300 + ".png"))],
 )
+
+
+# the output policy's cases
+from tests.bad_inputs import outputs as _outputs  # noqa: E402, F401
