@@ -100,11 +100,33 @@ class Chain:
 
 
 def _number(value: Any, where: str) -> float | None:
+    """A positive finite number (an age or a length), or None when not given."""
     if value is None:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ProjectError(f"{where} must be a number, got {value!r}")
-    return float(value)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ProjectError(f"{where} must be a number, got {value!r:.40}")
+    try:
+        number = float(value)
+    except OverflowError:
+        number = math.inf
+    if not math.isfinite(number) or number <= 0:
+        raise ProjectError(f"{where} must be a positive finite number, got {value!r:.40}")
+    return number
+
+
+def _check_increasing(p: Path, stages: list[ChainStage]) -> None:
+    """Ages and crown-rump lengths, where two consecutive stages give them, increase."""
+    for i in range(1, len(stages)):
+        a, b = stages[i - 1], stages[i]
+        for what, x, y in (
+            ("age_days", a.age_days, b.age_days),
+            ("crown_rump_length_mm", a.crl_mm, b.crl_mm),
+        ):
+            if x is not None and y is not None and y <= x:
+                raise ProjectError(
+                    f"{p}: stages[{i}].{what}: {y:g} is not more than stage {a.stage}'s {x:g}; "
+                    "an embryo grows older and longer from stage to stage"
+                )
 
 
 def load_chain(path: str | os.PathLike[str]) -> Chain:
@@ -154,6 +176,7 @@ def load_chain(path: str | os.PathLike[str]) -> Chain:
                 f"{p}: stages[{i}]: stage {cur} comes after stage {prev}; list the stages "
                 "in increasing order"
             )
+    _check_increasing(p, stages)
     projects: list[Path] = []
     for i, name in enumerate(raw_projects):
         where = f"{p}: projects[{i}] ({stages[i].stage} → {stages[i + 1].stage})"

@@ -1,8 +1,9 @@
 """Reading and writing meshes: PLY, OBJ, STL, OFF, VTK, VTP.
 
 ``read_mesh`` returns a validated :class:`~embryo_viewer.core.geometry.mesh.Mesh`
-(polygons fan-triangulated). PLY, OBJ and STL are read with meshio (pure
-Python, so a malformed file gives an error rather than a crash), OFF by
+(polygons fan-triangulated). PLY is read with plyfile (any elements and properties
+beside the vertices and faces, ``vertex_indices`` or ``vertex_index``), OBJ by
+:func:`_read_obj` (relative indices, ``w`` coordinates), STL with meshio, OFF by
 :func:`_read_off`, VTK and VTP with pyvista. ``write_ply`` writes binary
 little-endian PLY with float64 coordinates, atomically.
 """
@@ -89,6 +90,94 @@ def _read_meshio(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
     return np.asarray(m.points, dtype=np.float64), np.concatenate(faces), split
 
 
+#: names of a PLY face's list of vertex indices (both are written by common tools)
+_PLY_FACE_LISTS = ("vertex_indices", "vertex_index")
+
+
+def _read_ply(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
+    """Points, triangles and the polygons split, of a PLY file (ASCII or binary; any
+    other elements and properties ignored), read with plyfile."""
+    from plyfile import PlyData
+
+    with path.open("rb") as fh:
+        data = PlyData.read(fh)
+    names = [e.name for e in data.elements]
+    if "vertex" not in names:
+        raise MeshError(f"{path}: the PLY file has no 'vertex' element")
+    vertex = data["vertex"].data
+    missing = [c for c in "xyz" if c not in (vertex.dtype.names or ())]
+    if missing:
+        raise MeshError(f"{path}: the PLY vertices have no {', '.join(missing)} property")
+    V = np.column_stack([np.asarray(vertex[c], dtype=np.float64) for c in "xyz"])
+    if "face" not in names:
+        return V, np.zeros((0, 3), dtype=np.int64), 0
+    face = data["face"].data
+    key = next((k for k in _PLY_FACE_LISTS if k in (face.dtype.names or ())), None)
+    if key is None:
+        raise MeshError(f"{path}: the PLY faces have no vertex_indices (or vertex_index) list")
+    F, split = _polygons(path, [np.asarray(f, dtype=np.int64) for f in face[key]])
+    return V, F, split
+
+
+def _polygons(path: Path, faces: list[np.ndarray]) -> tuple[np.ndarray, int]:
+    """(m, 3) int64 triangles of polygons of any sizes (fans from each one's first
+    vertex, in the polygons' order), and how many had more than 3 sides."""
+    sizes = np.fromiter((len(f) for f in faces), dtype=np.int64, count=len(faces))
+    if not len(sizes):
+        return np.zeros((0, 3), dtype=np.int64), 0
+    if sizes.min() < 3:
+        j = int(np.flatnonzero(sizes < 3)[0])
+        raise MeshError(f"{path}: face {j} has {sizes[j]} vertices (at least 3 needed)")
+    split = int(np.count_nonzero(sizes > 3))
+    if (sizes == sizes[0]).all():
+        return _fan(np.stack(faces)), split
+    tris = [(f[0], f[i], f[i + 1]) for f in faces for i in range(1, len(f) - 1)]
+    return np.array(tris, dtype=np.int64).reshape(-1, 3), split
+
+
+def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
+    """Points, triangles and the polygons split, of a Wavefront OBJ file: ``v x y z
+    [w]`` (a ``w`` ignored), ``f`` with ``i``, ``i/t``, ``i//n`` or ``i/t/n`` corners,
+    indices from 1 or relative (negative: from the last vertex read so far); every
+    other statement ignored. Raises MeshError naming the line."""
+    points: list[list[float]] = []
+    faces: list[np.ndarray] = []
+    with path.open("rb") as fh:
+        text = fh.read().decode("utf-8", "replace")
+    for k, line in enumerate(text.splitlines(), start=1):
+        words = line.split("#", 1)[0].split()
+        if not words:
+            continue
+        if words[0] == "v":
+            try:
+                xyz = [float(w) for w in words[1:4]]
+            except ValueError:
+                xyz = []
+            if len(xyz) != 3 or len(words) > 5:
+                raise MeshError(f"{path}: line {k}: a vertex is 3 numbers (and an optional w)")
+            points.append(xyz)
+        elif words[0] == "f":
+            faces.append(_obj_face(path, k, words[1:], len(points)))
+    V = np.array(points, dtype=np.float64).reshape(-1, 3)
+    F, split = _polygons(path, faces)
+    return V, F, split
+
+
+def _obj_face(path: Path, line: int, corners: list[str], seen: int) -> np.ndarray:
+    """The 0-based vertex indices of one ``f`` statement; ``seen`` vertices read so far."""
+    out = []
+    for c in corners:
+        head = c.split("/", 1)[0]
+        try:
+            i = int(head)
+        except ValueError:
+            raise MeshError(f"{path}: line {line}: {c[:20]!r} is not a vertex index") from None
+        if i == 0 or i < -seen:
+            raise MeshError(f"{path}: line {line}: vertex index {i} names no vertex read so far")
+        out.append(i - 1 if i > 0 else seen + i)
+    return np.array(out, dtype=np.int64)
+
+
 def _read_off(path: Path, size: int) -> tuple[np.ndarray, np.ndarray, int]:
     """Points, triangles and the polygons split, of an OFF file of ``size`` bytes (also
     COFF, NOFF: the columns after x y z ignored; faces of any size, their colours
@@ -156,8 +245,10 @@ def _read_pyvista(path: Path) -> tuple[np.ndarray, np.ndarray, int]:
     return np.asarray(surf.points, dtype=np.float64), faces.astype(np.int64), split
 
 
-#: bytes read to find a header's end
+#: bytes read at a time to find a header's end, and the most read (a PLY header holds
+#: comments and obj_info lines, which some tools write by the thousand)
 _HEADER_BYTES = 1 << 16
+_HEADER_LIMIT = 1 << 24
 
 
 def _check_header(p: Path, suffix: str) -> int:
@@ -174,14 +265,26 @@ def _check_header(p: Path, suffix: str) -> int:
         raise MeshError(f"{p}: the file is empty")
     if suffix != ".ply":
         return info.st_size
-    with p.open("rb") as fh:
-        head = fh.read(_HEADER_BYTES)
+    head = _ply_header(p)
     if not head.startswith(b"ply"):
         raise MeshError(f"{p}: not a PLY file (it does not start with 'ply')")
     if b"end_header" not in head:
         raise MeshError(f"{p}: the PLY header is cut short (no 'end_header')")
     _check_ply_counts(p, head, info.st_size)
     return info.st_size
+
+
+def _ply_header(p: Path) -> bytes:
+    """The file's start, up to the end of its PLY header (or :data:`_HEADER_LIMIT`)."""
+    head = b""
+    with p.open("rb") as fh:
+        while len(head) < _HEADER_LIMIT:
+            chunk = fh.read(_HEADER_BYTES)
+            head += chunk
+            ended = b"end_header" in head[-len(chunk) - 16 :]
+            if not chunk or not head.startswith(b"ply") or ended:
+                break
+    return head
 
 
 #: bytes of a PLY scalar property by type name
@@ -239,6 +342,10 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
             V, F, split = _read_pyvista(p)
         elif suffix == ".off":
             V, F, split = _read_off(p, size)
+        elif suffix == ".ply":
+            V, F, split = _read_ply(p)
+        elif suffix == ".obj":
+            V, F, split = _read_obj(p)
         else:
             V, F, split = _read_meshio(p)
     except MeshError:

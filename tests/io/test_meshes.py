@@ -171,3 +171,63 @@ def test_an_off_file_mixing_triangles_and_quads_reads(tmp_path: Path) -> None:
     bad.write_text("OFF\n3 1 0\n0 0 0\n1 0 x\n0 1 0\n3 0 1 2\n")
     with pytest.raises(MeshError, match=r"bad.off: line 4: vertex 1 is not 3 numbers"):
         read_mesh(bad)
+
+
+def test_a_ply_with_vertex_index_an_extra_element_and_a_long_header_reads(
+    tmp_path: Path,
+) -> None:
+    """What other tools write: the face list named ``vertex_index``, elements besides
+    the vertices and faces (edges, a material), float32 coordinates with colours, and
+    a header over 64 kB of comments (written with plyfile)."""
+    from plyfile import PlyData, PlyElement
+
+    vert = np.array(
+        [(*p, 200, 10, 10) for p in V],
+        dtype=[
+            ("x", "f4"),
+            ("y", "f4"),
+            ("z", "f4"),
+            ("red", "u1"),
+            ("green", "u1"),
+            ("blue", "u1"),
+        ],
+    )
+    face = np.array([(list(f),) for f in F], dtype=[("vertex_index", "i4", (3,))])
+    edge = np.array([(0, 1), (1, 2)], dtype=[("vertex1", "i4"), ("vertex2", "i4")])
+    for text in (True, False):
+        data = PlyData(
+            [
+                PlyElement.describe(vert, "vertex"),
+                PlyElement.describe(edge, "edge"),
+                PlyElement.describe(face, "face"),
+            ],
+            text=text,
+            comments=["x" * 70 for _ in range(1200)],  # 85 kB of header
+        )
+        path = tmp_path / f"other_{text}.ply"
+        data.write(str(path))
+        m = read_mesh(path)
+        np.testing.assert_allclose(m.V, V.astype(np.float32))
+        np.testing.assert_array_equal(m.F, F)
+        # and VTK reads the same file alike
+        np.testing.assert_allclose(np.asarray(pv.read(str(path)).points), m.V)
+
+
+def test_an_obj_with_relative_indices_and_w_reads_as_meshio_reads_its_own(
+    tmp_path: Path,
+) -> None:
+    meshio.write(str(tmp_path / "own.obj"), meshio.Mesh(V, [("triangle", F)]))
+    own = read_mesh(tmp_path / "own.obj")
+    lines = ["# relative indices, a w coordinate, texture and normal corners"]
+    lines += [f"v {float(x)!r} {float(y)!r} {float(z)!r} 1.0" for x, y, z in V]
+    lines += ["vt 0 0", "vn 0 0 1", "g part", "usemtl skin"]
+    n = len(V)
+    lines += [" ".join(["f"] + [f"{i - n}/1/1" for i in f]) for f in F]
+    (tmp_path / "rel.obj").write_text("\n".join(lines) + "\n")
+    rel = read_mesh(tmp_path / "rel.obj")
+    np.testing.assert_array_equal(rel.V, own.V)
+    np.testing.assert_array_equal(rel.F, own.F)
+    # a relative index before that many vertices is named with its line
+    (tmp_path / "bad.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n")
+    with pytest.raises(MeshError, match="line 4: vertex index -4"):
+        read_mesh(tmp_path / "bad.obj")
