@@ -42,3 +42,32 @@ def test_a_kernel_the_environment_asks_for_is_kept() -> None:
     if core != "None":
         assert core == "Zen"
         assert flag == "False"  # not the pinned kernels: said so
+
+
+def test_a_process_that_loaded_numpy_first_reads_the_shipped_builds(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """A notebook imports numpy before the package: its kernels are the processor's, and
+    it still reads a project's saved build (built on the pinned kernels), so it neither
+    rebuilds the pair nor writes over the shipped build."""
+    import shutil
+    from pathlib import Path
+
+    demo = Path(__file__).resolve().parents[1] / "resources" / "demo" / "limb"
+    for f in demo.iterdir():
+        shutil.copy(f, tmp_path / f.name)
+    shipped = (tmp_path / "limb.morphs.npz").read_bytes()
+    script = (
+        "import numpy, sys; import embryo_viewer; "
+        "from embryo_viewer.reproducible import pinned; "
+        "from embryo_viewer.io.project import load_project; "
+        f"p = load_project({str(tmp_path / 'limb.evp.json')!r}); "
+        "from embryo_viewer.io.morph_cache import read_cache; "
+        "m, path, note = read_cache(p); print(pinned(), path is not None, repr(note))"
+    )
+    env = {k: v for k, v in os.environ.items() if not k.startswith("OPENBLAS_CORETYPE")}
+    env["EMBRYO_VIEWER_CACHE_DIR"] = str(tmp_path / "cache")
+    out = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True)
+    flag, found, note = out.stdout.split(maxsplit=2)
+    if sys.platform == "linux" and os.uname().machine == "x86_64":
+        assert flag == "False"  # numpy came first: the processor's kernels
+    assert found == "True", note
+    assert (tmp_path / "limb.morphs.npz").read_bytes() == shipped

@@ -1,7 +1,8 @@
 """Reading and writing meshes: PLY, OBJ, STL, OFF, VTK, VTP.
 
 ``read_mesh`` returns a validated :class:`~embryo_viewer.core.geometry.mesh.Mesh`
-(polygons fan-triangulated). PLY is read with plyfile (any elements and properties
+(polygons fan-triangulated; faces wound against their neighbours, or a surface facing
+inwards, turned, with a note that says so). PLY is read with plyfile (any elements and properties
 beside the vertices and faces, ``vertex_indices`` or ``vertex_index``), OBJ by
 :func:`_read_obj` (relative indices, ``w`` coordinates), STL with meshio, OFF by
 :func:`_read_off`, VTK and VTP with pyvista. ``write_ply`` writes binary
@@ -12,6 +13,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import stat
 import sys
 import warnings
@@ -22,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.geometry.orientation import orient
 from embryo_viewer.errors import MeshError
 from embryo_viewer.io.atomic import atomic_write_bytes
 
@@ -263,6 +266,8 @@ def _check_header(p: Path, suffix: str) -> int:
         raise MeshError(f"{p}: not a regular file (a pipe or a device?); give a mesh file")
     if info.st_size == 0:
         raise MeshError(f"{p}: the file is empty")
+    if suffix in (".vtk", ".vtp"):
+        _check_vtk_counts(p, suffix, info.st_size)
     if suffix != ".ply":
         return info.st_size
     head = _ply_header(p)
@@ -285,6 +290,40 @@ def _ply_header(p: Path) -> bytes:
             if not chunk or not head.startswith(b"ply") or ended:
                 break
     return head
+
+
+#: a VTK XML file's data may be compressed: it announces at most this many values per
+#: byte of the file (zlib's best ratio is about 1000)
+_VTP_RATIO = 2000
+
+
+def _check_vtk_counts(p: Path, suffix: str, size: int) -> None:
+    """Refuse a VTK file that announces more points or cells than it can hold (the
+    reader would allocate them first): a legacy file's ``POINTS n`` and ``POLYGONS n
+    m`` take at least 4 bytes a value in binary, 2 in ASCII; an XML file's
+    ``NumberOfPoints`` at most :data:`_VTP_RATIO` values a byte."""
+    with p.open("rb") as fh:
+        head = fh.read(_HEADER_BYTES)
+    if suffix == ".vtp":
+        found = re.findall(rb'Number(?:OfPoints|OfPolys|OfCells)="(\d{1,30})"', head)
+        counts = [int(n) for n in found]
+        if counts and 3 * max(counts) > _VTP_RATIO * size:
+            raise MeshError(
+                f"{p}: the file announces {max(counts):,} points or cells but holds {size:,} bytes"
+            )
+        return
+    binary = re.search(rb"^BINARY", head, re.MULTILINE) is not None
+    per_value = 4 if binary else 2
+    need = 0
+    sections = rb"^(POINTS|POLYGONS|TRIANGLE_STRIPS|CELLS|VERTICES|LINES)\s+(\d{1,30})"
+    for m in re.finditer(sections + rb"(?:\s+(\d{1,30}))?", head, re.MULTILINE):
+        n = int(m.group(3) or 0) if m.group(1) != b"POINTS" else 3 * int(m.group(2))
+        need += n * per_value
+    if need > size:
+        raise MeshError(
+            f"{p}: the VTK header announces at least {need:,} bytes of data but the file "
+            f"holds {size:,}"
+        )
 
 
 #: bytes of a PLY scalar property by type name
@@ -373,7 +412,22 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
         )
         index = np.cumsum(used) - 1
         mesh = Mesh(mesh.V[used], index[mesh.F], name=str(p))
-    return replace(mesh, notes=tuple(notes))
+    mesh, said = _oriented(mesh, p)
+    return replace(mesh, notes=tuple(notes + said))
+
+
+def _oriented(mesh: Mesh, p: Path) -> tuple[Mesh, list[str]]:
+    """The mesh with every face wound like its neighbours and facing outwards
+    (:func:`~embryo_viewer.core.geometry.orientation.orient`), and what was turned."""
+    o = orient(mesh.V, mesh.F)
+    said = []
+    if o.turned:
+        said.append(f"{p}: {o.turned} faces were wound against their neighbours; turned")
+    if o.inward:
+        said.append(f"{p}: the surface faced inwards ({o.flipped_inward} faces); turned outwards")
+    if not said:
+        return mesh, said
+    return Mesh(mesh.V, o.F, name=mesh.name), said
 
 
 def ply_bytes(V: np.ndarray, F: np.ndarray) -> bytes:

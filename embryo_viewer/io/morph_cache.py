@@ -125,8 +125,6 @@ def morph_key(project: Project) -> str:
         "mend_folds": project.mend_folds,
         "correction": project.correction,
         "partitions": None if spec is None else sorted(spec.names.items()),
-        # the kernels' last bits are the build's (embryo_viewer.reproducible)
-        "kernels": "pinned" if pinned() else "chosen by the processor",
     }
     h.update(json.dumps(settings, sort_keys=True).encode())
     if spec is not None:
@@ -192,8 +190,21 @@ class CacheUnusable(Exception):
     """A cache file that cannot be used (the message, one line, says why)."""
 
 
-def _entries(path: Path) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
-    """The ``meta`` and the arrays of a cache file (checked to be one of ours)."""
+#: a build holds about half as many bytes as its two meshes; one that declares more than
+#: this many times as many, plus :data:`SLACK`, is refused before anything is inflated
+PER_MESH_BYTE = 16
+SLACK = 16 << 20
+
+
+def budget(project: Project) -> int:
+    """The most bytes, uncompressed, that a build of ``project`` may declare."""
+    mesh = sum(m.V.nbytes + m.F.nbytes for m in (project.source, project.target))
+    return min(MAX_BYTES, PER_MESH_BYTE * mesh + SLACK)
+
+
+def _entries(path: Path, limit: int = MAX_BYTES) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    """The ``meta`` and the arrays of a cache file (checked to be one of ours, its
+    entries declaring at most ``limit`` bytes in all before any is inflated)."""
     try:
         if not path.is_file():
             raise CacheUnusable(f"{path}: not a regular file")
@@ -202,9 +213,12 @@ def _entries(path: Path) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
         if not zipfile.is_zipfile(path):  # (np.load would take an .npy or a pickle too)
             raise CacheUnusable(f"{path}: unreadable (not an .npz file)")
         with np.load(path, allow_pickle=False) as npz:
-            for info in npz.zip.infolist():  # before any entry is read
-                if info.file_size > MAX_BYTES:
-                    raise CacheUnusable(f"{path}: an entry larger than {MAX_BYTES >> 20} MB")
+            declared = sum(info.file_size for info in npz.zip.infolist())  # before reading
+            if declared > limit:
+                raise CacheUnusable(
+                    f"{path}: its entries declare {declared:,} bytes, more than a build of "
+                    f"this project holds (at most {limit:,})"
+                )
             if "meta" not in npz.files:
                 raise CacheUnusable(f"{path}: not a morph cache (no meta entry)")
             raw = npz["meta"]
@@ -255,7 +269,7 @@ def read_cache(
         if not path.exists():
             continue
         try:
-            meta, arrays = _entries(path)
+            meta, arrays = _entries(path, budget(project))
             if meta.get("key") != key:
                 raise CacheUnusable(f"{path}: out of date (the project changed since it was built)")
             try:
@@ -294,6 +308,9 @@ def write_cache(
         "format": CACHE_FORMAT,
         "version": CACHE_VERSION,
         "key": key,
+        # the kernels' last bits are the build's (embryo_viewer.reproducible); a build
+        # serves a process on either kernels, so they are said here and not in the key
+        "kernels": "pinned" if pinned() else "chosen by the processor",
         "arrays": sorted(arrays),
         "record": meta,
     }

@@ -10,6 +10,7 @@ import numpy as np
 
 from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.core.geometry.mesh import Mesh
+from embryo_viewer.core.geometry.orientation import orient
 from embryo_viewer.models.anatomy import Skeleton, build_skeleton
 from embryo_viewer.models.embryo import (
     StageModel,
@@ -95,7 +96,8 @@ def generate_limb(stage: int, faces: int = LIMB_FACES) -> StageModel:
     )
     cut = drop_rim_ears(decimate_open(cut, faces))
     centre, scale = normalisation(sk)
-    mesh = Mesh((cut.V - centre) * scale, cut.F, name=cut.name)
+    V = (cut.V - centre) * scale
+    mesh = Mesh(V, orient(V, cut.F).F, name=cut.name)  # facing outwards
     lms = snap_landmarks(mesh, {k: (v - centre) * scale for k, v in limb_landmarks_18(sk).items()})
     edges = _observed_edges(mesh, sk, centre, scale)
     meta = stage_metadata(stage, scale, centre) | {"part": "right upper limb, cut at the shoulder"}

@@ -88,6 +88,16 @@ MESHES: dict[str, tuple[str, bytes | str]] = {
     ),
     "OFF announcing 10^9 faces": ("m.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n"),
     "garbage VTK": ("m.vtk", "# vtk DataFile Version 2.0\nnonsense\nASCII\n"),
+    "binary VTK announcing 10^9 points": (
+        "m.vtk",
+        b"# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 1000000000 float\n"
+        + bytes(64),
+    ),
+    "VTP announcing 10^9 points": (
+        "m.vtp",
+        '<?xml version="1.0"?><VTKFile type="PolyData"><PolyData><Piece '
+        'NumberOfPoints="1000000000" NumberOfPolys="1"></Piece></PolyData></VTKFile>\n',
+    ),
     "unknown mesh suffix": ("m.xyz", "0 0 0\n"),
 }
 

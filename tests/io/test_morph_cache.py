@@ -129,15 +129,38 @@ def test_every_input_of_the_build_is_in_the_key(edit) -> None:  # type: ignore[n
     assert morph_key(project) != before
 
 
-def test_a_build_on_the_kernels_the_processor_chooses_has_its_own_key(monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    """Unpinned kernels give other last bits (embryo_viewer/reproducible.py): a cache
-    built on the pinned ones is not theirs."""
-    import embryo_viewer.io.morph_cache as morph_cache
-
-    project = load_project(DEMO)
+def test_a_build_serves_a_process_on_either_kernels_and_says_which_built_it(
+    beside_project: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Unpinned kernels give other last bits (embryo_viewer/reproducible.py), but a build
+    is its arrays: a process on the processor's kernels reads the shipped build, whose
+    meta says the kernels that computed it, instead of building and writing over it."""
+    project = load_project(beside_project)
     before = morph_key(project)
     monkeypatch.setattr(morph_cache, "pinned", lambda: False)
-    assert morph_key(project) != before
+    assert morph_key(project) == before
+    shipped = beside(beside_project).read_bytes()
+    found = cached_morphs(load_project(beside_project))
+    assert found.cached and beside(beside_project).read_bytes() == shipped
+    with np.load(beside(beside_project)) as npz:
+        assert json.loads(npz["meta"].tobytes())["kernels"] == "pinned"
+
+
+def test_a_build_declaring_more_than_its_project_holds_is_not_inflated(
+    beside_project: Path,
+) -> None:
+    """A small file whose entries inflate far beyond any build of the project (a zip
+    bomb with the right key) is refused by the sizes it declares, before reading."""
+    path = beside(beside_project)
+
+    def bomb(meta, arrays) -> None:  # type: ignore[no-untyped-def]
+        arrays["pad"] = np.zeros(64 << 20, dtype=np.uint8)  # 64 MB of zeros: 64 kB packed
+        meta["arrays"] = sorted([*meta["arrays"], "pad"])
+
+    _rewrite(path, bomb)
+    assert path.stat().st_size < 1 << 20
+    morphs, found, note = read_cache(load_project(beside_project))
+    assert morphs is None and "declare" in note and str(path) in note
 
 
 def test_what_the_build_does_not_read_keeps_the_key() -> None:

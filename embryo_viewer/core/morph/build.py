@@ -15,6 +15,7 @@ from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.choice import choose_trajectory
 from embryo_viewer.core.morph.morph import METHODS, Morph
 from embryo_viewer.core.morph.partitioned import build_partitioned_morphs
+from embryo_viewer.core.morph.projection import gated
 from embryo_viewer.core.morph.trajectory import CORRECTIONS
 from embryo_viewer.core.warp.fit import fit_landmarks
 from embryo_viewer.core.warp.landmarks import shape_sample
@@ -53,7 +54,7 @@ def build_morphs(
     if correction not in CORRECTIONS:
         raise InputError(f"unknown correction {correction!r}; choose from {', '.join(CORRECTIONS)}")
     if partitions is not None or not source.same_connectivity(target):
-        return build_partitioned_morphs(
+        built = build_partitioned_morphs(
             source,
             target,
             landmarks_source,
@@ -65,6 +66,7 @@ def build_morphs(
             mend_folds,
             correction,
         )
+        return _projected(built, source, progress)
     h = np.array(target.V)  # the same connectivity: each vertex's target is its twin
     V = np.array(source.V)
     out: dict[str, Morph] = {}
@@ -83,4 +85,20 @@ def build_morphs(
             source.V, h, source.edges, fit, source.F, CORRECTIONS[correction]
         )
         out[method] = Morph.whole("proposed", V, h, faces=source.F, fit=fit, choice=choice)
-    return out
+    return _projected(out, source, progress)
+
+
+def _projected(
+    morphs: dict[str, Morph],
+    source: Mesh,
+    progress: Callable[[int, int, str], None] | None,
+) -> dict[str, Morph]:
+    """The build with the proposed morph's monotone projection, where it helps
+    (:func:`~embryo_viewer.core.morph.projection.gated`)."""
+    proposed = morphs.get("proposed")
+    if proposed is None:
+        return morphs
+    projection = gated(proposed.evaluate, source.V, source.edges, source.F)
+    if progress is not None:
+        progress(1, 1, "monotone projection")
+    return {**morphs, "proposed": proposed.projected(projection)}

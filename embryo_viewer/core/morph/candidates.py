@@ -12,7 +12,11 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from embryo_viewer.core.evaluate.criterion import edge_rates, robust_monotone_mask
+from embryo_viewer.core.evaluate.criterion import (
+    edge_rates,
+    monotone_mask,
+    robust_monotone_mask,
+)
 from embryo_viewer.core.morph.trajectory import (
     ARAP,
     FORMS,
@@ -77,12 +81,20 @@ class Scored:
     count: int = 0
     judged: int = 0
     refused: str = ""
+    #: the monotone edges by the paper's rule (``count`` is by the robust one)
+    paper: int = 0
     #: (SAMPLE_STEPS + 1, j, 3) the path of the vertices the caller asked to follow
     path: np.ndarray | None = field(default=None, repr=False, compare=False)
 
     @property
     def ratio(self) -> float:
+        """The monotone ratio on the sample by the criterion's robust rule."""
         return self.count / self.judged if self.judged else 1.0
+
+    @property
+    def paper_ratio(self) -> float:
+        """The monotone ratio on the sample by the paper's rule."""
+        return self.paper / self.judged if self.judged else 1.0
 
 
 @dataclass(frozen=True)
@@ -106,6 +118,7 @@ class Choice:
                 {
                     "trajectory": c.trajectory.label,
                     "monotone_ratio": c.ratio,
+                    "paper_monotone_ratio": c.paper_ratio,
                     "landmark_rms": c.rms,
                     "magnitude": c.magnitude,
                     **({"refused": c.refused} if c.refused else {}),
@@ -178,15 +191,16 @@ def with_arap(ranked: Sequence[Scored]) -> list[Scored]:
     return out
 
 
-def _monotone_on(frames: np.ndarray, edges: np.ndarray) -> np.ndarray:
-    """(e,) bool: the edges (e, 2) of the path ``frames`` (s, n, 3) whose length keeps
-    one sign of change, give-backs of a thousandth of their length ignored (the
+def _monotone_on(frames: np.ndarray, edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(e,) bool twice: the edges (e, 2) of the path ``frames`` (s, n, 3) whose length
+    keeps one sign of change, give-backs of a thousandth of their length ignored (the
     criterion's robust rule,
-    :func:`~embryo_viewer.core.evaluate.criterion.robust_monotone_mask`): the choice
-    does not judge a rigid part by its noise."""
+    :func:`~embryo_viewer.core.evaluate.criterion.robust_monotone_mask`: the choice
+    does not judge a rigid part by its noise), and by the paper's rule."""
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
     d = frames[:, edges[:, 0]] - frames[:, edges[:, 1]]
-    return robust_monotone_mask(edge_rates(np.sqrt(np.einsum("sek,sek->se", d, d))))
+    rates = edge_rates(np.sqrt(np.einsum("sek,sek->se", d, d)))
+    return robust_monotone_mask(rates), monotone_mask(rates)
 
 
 def travel(frames: np.ndarray) -> float:
@@ -212,8 +226,13 @@ def _counted(
             else "it moves a piece that the linear morph leaves in place"
         )
         return replace(trial, judged=len(edges), refused=why)
-    count = int(np.count_nonzero(_monotone_on(frames, edges)))
-    return replace(trial, count=count, judged=len(edges))
+    robust, paper = _monotone_on(frames, edges)
+    return replace(
+        trial,
+        count=int(np.count_nonzero(robust)),
+        paper=int(np.count_nonzero(paper)),
+        judged=len(edges),
+    )
 
 
 def score(
@@ -260,11 +279,15 @@ def _preference(s: Scored) -> tuple[bool, bool, bool, float]:
 
 
 def rank(scored: Sequence[Scored]) -> list[Scored]:
-    """The candidates that are not refused, best first: the most monotone, and within
-    :data:`MONOTONE_TIE` of it a fitted W' before the identity, additive before body,
-    then the least deformation."""
+    """The candidates that are not refused, best first: the most monotone by the robust
+    rule; within :data:`MONOTONE_TIE` of it, those also within the tie of the most
+    monotone of them by the paper's rule are tied (a fitted W' before the identity,
+    additive before body, then the least deformation), then the rest of the band and
+    the others, most monotone first."""
     ok = [s for s in scored if not s.refused]
     top = max(s.ratio for s in ok)
-    tied = [s for s in ok if s.ratio >= top - MONOTONE_TIE]
-    rest = [s for s in ok if s.ratio < top - MONOTONE_TIE]
+    band = [s for s in ok if s.ratio >= top - MONOTONE_TIE]
+    top_paper = max(s.paper_ratio for s in band)
+    tied = [s for s in band if s.paper_ratio >= top_paper - MONOTONE_TIE]
+    rest = [s for s in ok if all(s is not t for t in tied)]
     return sorted(tied, key=_preference) + sorted(rest, key=lambda s: -s.ratio)

@@ -271,7 +271,7 @@ def explain(chosen: Scored, scored: Sequence[Scored]) -> str:
     top = max((s for s in scored if not s.refused), key=lambda s: s.ratio)
     why = (
         f"{chosen.trajectory.label}: monotone on {chosen.ratio:.3f} of {chosen.judged} "
-        f"sampled edges (linear {linear.ratio:.3f}"
+        f"sampled edges ({chosen.paper_ratio:.3f} by the paper's rule; linear {linear.ratio:.3f}"
     )
     for other in (arap, top):  # the ARAP method's score, and the best one's
         if other is not None and other is not chosen and other is not linear:

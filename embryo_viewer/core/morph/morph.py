@@ -10,11 +10,12 @@ connectivity)::
     linear:    W(t) v = v + t (h_v - v)
     arap:      as-rigid-as-possible interpolation of V to H (:mod:`arap`)
 
-so ``W(0) = V`` and ``W(1) = H`` for all. A vertex shared by several pieces (a
-junction) gets the mean of their positions at every t; ``H`` is that mean at t = 1.
-The linear and ARAP morphs are of the whole mesh to the averaged ``H``; the proposed
-one follows each piece's trajectory, chosen by the criterion among the fitted
-sequences and the identity (:mod:`~embryo_viewer.core.morph.choice`).
+so ``W(0) = V`` and ``W(1) = H`` for all. The proposed path may carry the moves of
+its monotone projection (:mod:`~embryo_viewer.core.morph.projection`), 0 at both ends.
+A vertex shared by several pieces (a junction) gets the mean of their positions at
+every t; ``H`` is that mean at t = 1. The linear and ARAP morphs are of the whole mesh
+to the averaged ``H``; the proposed one follows each piece's trajectory, chosen by
+the criterion among the fitted sequences and the identity (:mod:`~embryo_viewer.core.morph.choice`).
 
 A target with the source's connectivity and no partitions is one piece, the whole
 mesh, with ``spec`` None. All solving happens when the morph is built;
@@ -35,6 +36,7 @@ from embryo_viewer.core.correspond.junctions import junction_mean
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.criterion import CriterionResult, evaluate_trajectory
 from embryo_viewer.core.morph.candidates import Choice
+from embryo_viewer.core.morph.projection import Projection
 from embryo_viewer.core.morph.trajectory import ARAP, LINEAR, Trajectory, TrajectoryEvaluator
 from embryo_viewer.core.warp.deform import Composite
 from embryo_viewer.core.warp.fit import FitResult
@@ -93,6 +95,7 @@ class Morph:
         pieces: list[Piece],
         spec: PartitionSpec | None = None,
         faces: np.ndarray | None = None,
+        projection: Projection | None = None,
     ) -> None:
         if method not in METHODS:
             raise ValueError(f"method must be one of {METHODS}, got {method!r}")
@@ -101,6 +104,9 @@ class Morph:
         if not pieces:
             raise ValueError("a morph needs at least one piece")
         self.method = method
+        if projection is not None and method != "proposed":
+            raise ValueError("only the proposed morph is projected")
+        self.projection = projection
         self.V = np.asarray(V, dtype=np.float64)
         self.spec = spec
         self.faces = faces
@@ -191,11 +197,14 @@ class Morph:
                 self._whole = TrajectoryEvaluator(traj, self.V, self.H, self.faces)
             return self._whole(t)
         if self._in_order:  # one piece holding every vertex in order
-            return self._evaluator(0)(t)
-        acc = np.zeros_like(self.V)
-        for i, p in enumerate(self.pieces):
-            acc[p.verts] += self._evaluator(i)(t)
-        acc /= self.counts[:, None]
+            acc = self._evaluator(0)(t)
+        else:
+            acc = np.zeros_like(self.V)
+            for i, p in enumerate(self.pieces):
+                acc[p.verts] += self._evaluator(i)(t)
+            acc /= self.counts[:, None]
+        if self.projection is not None:
+            acc[self.projection.verts] += self.projection.at(t)
         return acc
 
     def _evaluator(self, i: int) -> TrajectoryEvaluator:
@@ -220,7 +229,11 @@ class Morph:
 
     def independent(self) -> Morph:
         """The same morph with evaluators of its own, to evaluate from another thread."""
-        return Morph(self.method, self.V, self.pieces, self.spec, self.faces)
+        return Morph(self.method, self.V, self.pieces, self.spec, self.faces, self.projection)
+
+    def projected(self, projection: Projection | None) -> Morph:
+        """This morph with the monotone ``projection``'s moves added to its path."""
+        return Morph(self.method, self.V, self.pieces, self.spec, self.faces, projection)
 
     def restricted(self, keep: np.ndarray, faces: np.ndarray) -> Morph:
         """This morph of the source vertices ``keep`` (k,) only, with triangles ``faces``
@@ -241,4 +254,5 @@ class Morph:
             own = faces[(position[faces] >= 0).all(axis=1)]
             pieces.append(replace(p, verts=mine[inside], H=p.H[inside], faces=position[own]))
         whole_faces = None if self.faces is None else faces
-        return Morph(self.method, self.V[keep], pieces, self.spec, whole_faces)
+        moves = None if self.projection is None else self.projection.restricted(keep)
+        return Morph(self.method, self.V[keep], pieces, self.spec, whole_faces, moves)

@@ -3,8 +3,9 @@
 What the build settles, and what evaluating, the criterion and the reports need,
 is kept: per piece the targets ``H``, the fits (every order and sequence, with their
 residuals), the correspondence's counts and the trajectory's choice with its scored
-candidates; for the whole mesh the partition labels the morph used (the project's,
-with the junction ears given across). What a morph rebuilds cheaply from its
+candidates; the proposed path's monotone projection (its moves at the keyframes); for
+the whole mesh the partition labels the morph used (the project's, with the junction
+ears given across). What a morph rebuilds cheaply from its
 meshes is not kept: the pieces' vertices and triangles, the evaluators, ``H`` of a
 target with the source's connectivity. The disk maps of the correspondences
 (``source_uv``, ``target_uv``) are not kept either: nothing downstream of the build
@@ -31,6 +32,7 @@ from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.candidates import Choice, Scored
 from embryo_viewer.core.morph.morph import METHODS, Morph, Piece
+from embryo_viewer.core.morph.projection import Projection
 from embryo_viewer.core.morph.trajectory import FORMS, Trajectory
 from embryo_viewer.core.warp.deform import Composite, deformation_from_dict
 from embryo_viewer.core.warp.fit import FitResult, OrderFit
@@ -88,6 +90,7 @@ def _choice(c: Choice) -> dict[str, Any]:
                 "rms": float(s.rms),
                 "magnitude": float(s.magnitude),
                 "count": int(s.count),
+                "paper": int(s.paper),
                 "judged": int(s.judged),
                 "refused": s.refused,
             }
@@ -115,6 +118,7 @@ def record_of(
     proposed = morphs.get("proposed")
     if proposed is None:
         return None
+    moves, moved = _projection(proposed.projection)
     if proposed.spec is None:
         assert proposed.fit is not None and proposed.choice is not None
         meta = {
@@ -122,8 +126,9 @@ def record_of(
             "kind": "whole",
             "fit": _fit(proposed.fit),
             "choice": _choice(proposed.choice),
+            "projection": moves,
         }
-        return meta, {}
+        return meta, moved
     fits: list[FitResult] = []
     index: dict[int, int] = {}
     pieces = []
@@ -156,8 +161,46 @@ def record_of(
         "ears_moved": int(spec.ears_moved),
         "fits": [_fit(f) for f in fits],
         "pieces": pieces,
+        "projection": moves,
+    }
+    return meta, {**arrays, **moved}
+
+
+def _projection(p: Projection | None) -> tuple[dict[str, Any] | None, dict[str, np.ndarray]]:
+    if p is None:
+        return None, {}
+    meta = {"before": float(p.before), "after": float(p.after), "largest": float(p.largest)}
+    arrays = {
+        "projection_verts": np.asarray(p.verts, dtype=np.int64),
+        "projection_moves": np.asarray(p.moves, dtype=np.float64),
     }
     return meta, arrays
+
+
+def _projection_of(meta: Any, arrays: dict[str, np.ndarray], n: int) -> Projection | None:
+    """The recorded projection of a morph of ``n`` vertices (None: none recorded)."""
+    if meta is None:
+        return None
+    if not isinstance(meta, dict):
+        raise RecordError("the projection is not an object")
+    verts = arrays.get("projection_verts")
+    if verts is None or verts.dtype != np.int64 or verts.ndim != 1:
+        raise RecordError("the projection's vertices are missing or not int64 (j,)")
+    if len(verts) and (verts.min() < 0 or verts.max() >= n or np.any(np.diff(verts) <= 0)):
+        raise RecordError("the projection's vertices are not increasing indices of the source")
+    moves = arrays.get("projection_moves")
+    if moves is None or moves.ndim != 3 or moves.shape[1:] != (len(verts), 3) or len(moves) < 2:
+        raise RecordError("the projection's moves are missing or not (k + 1, j, 3)")
+    moves = _array(arrays, "projection_moves", np.float64, moves.shape)
+    if np.any(moves[0]) or np.any(moves[-1]):
+        raise RecordError("the projection moves a vertex at t = 0 or t = 1")
+    return Projection(
+        verts,
+        moves,
+        _number(meta.get("before"), "the projection's ratio before"),
+        _number(meta.get("after"), "the projection's ratio after"),
+        _number(meta.get("largest"), "the projection's largest move"),
+    )
 
 
 # ------------------------------------------------------------------ back
@@ -258,6 +301,7 @@ def _choice_of(d: Any, what: str) -> Choice:
                 _count(c["count"], what),
                 _count(c["judged"], what),
                 _text(c["refused"], what),
+                _count(c["paper"], what),
             )
             for c in d["candidates"]
         )
@@ -325,8 +369,9 @@ def morphs_from_record(
             raise RecordError("a record of one piece for meshes of their own connectivity")
         fit = _fit_of(meta.get("fit"), "the fit")
         choice = _choice_of(meta.get("choice"), "the choice")
+        projection = _projection_of(meta.get("projection"), arrays, len(V))
         h = np.array(target.V)
-        return {
+        out = {
             m: Morph.whole(
                 m,
                 V,
@@ -337,6 +382,7 @@ def morphs_from_record(
             )
             for m in methods
         }
+        return _with_projection(out, projection)
     if meta.get("kind") != "partitioned":
         raise RecordError("a record of an unknown kind")
     labels = _array(arrays, "spec_source", np.int64, (source.n_faces,))
@@ -382,4 +428,11 @@ def morphs_from_record(
                 faces=sub.F,
             )
         )
-    return {m: Morph(m, V, pieces, spec, source.F) for m in methods}
+    projection = _projection_of(meta.get("projection"), arrays, len(V))
+    return _with_projection({m: Morph(m, V, pieces, spec, source.F) for m in methods}, projection)
+
+
+def _with_projection(morphs: dict[str, Morph], projection: Projection | None) -> dict[str, Morph]:
+    if projection is None or "proposed" not in morphs:
+        return morphs
+    return {**morphs, "proposed": morphs["proposed"].projected(projection)}
