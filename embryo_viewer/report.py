@@ -75,6 +75,15 @@ def evaluate_report(
             row["fit_residual_rms"] = morph.fit.residual_rms
             row["residuals"] = morph.fit.residuals
         if method == "proposed":
+            p = morph.projection
+            row["projection"] = None if p is None else {
+                "vertices": len(p.verts),
+                "keyframes": p.keyframes,
+                "robust_monotone_before": p.before,
+                "robust_monotone_after": p.after,
+                "largest_move_over_diagonal": p.largest,
+                "text": p.describe(),
+            }
             row["trajectory"] = {
                 name: c.to_dict() for name, c in morph.choices.items() if c is not None
             }

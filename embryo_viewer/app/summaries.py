@@ -13,13 +13,17 @@ def trajectory_summary(morph) -> str:  # type: ignore[no-untyped-def]
 
 def trajectory_reasons(morph) -> str:  # type: ignore[no-untyped-def]
     """Why each piece's trajectory won, one line a piece (the method box's tooltip); with
-    partitions, each line says which landmarks the piece's fit used, and why."""
+    partitions, each line says which landmarks the piece's fit used, and why; a last
+    line says what the monotone projection moved, where it was kept."""
     scope = {morph.name(p): p.fit_scope for p in morph.pieces} if morph.spec is not None else {}
-    return "\n".join(
+    lines = [
         f"{name}{f' (fit: {scope[name]})' if name in scope else ''}: {c.reason}"
         for name, c in morph.choices.items()
         if c
-    )
+    ]
+    if morph.projection is not None:  # the last line: the whole path's
+        lines.append(morph.projection.describe())
+    return "\n".join(lines)
 
 
 def fit_summary(fit) -> str:  # type: ignore[no-untyped-def]

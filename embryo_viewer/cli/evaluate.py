@@ -81,6 +81,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     print("trajectory chosen by the criterion:")
     for name, c in prop["trajectory"].items():
         print(f"  {name}: {c['reason']}")
+    moved = prop.get("projection")
+    print(moved["text"] if moved else "monotone projection: not kept (it did not help)")
     return 0
 
 

@@ -91,6 +91,7 @@ def test_evaluate_json_and_table(demo_project_path: Path, capsys: pytest.Capture
     for method in data.values():
         for key in (
             "monotone_edge_ratio",
+            "robust_monotone_ratio",
             "edges",
             "non_monotone_edges",
             "max_sign_changes",
@@ -109,6 +110,8 @@ def test_evaluate_json_and_table(demo_project_path: Path, capsys: pytest.Capture
     assert "linear" in chosen["reason"]
     best = max(c["monotone_ratio"] for c in chosen["candidates"] if "refused" not in c)
     assert chosen["candidates"][0]["monotone_ratio"] >= best - 0.01
+    assert "paper_monotone_ratio" in chosen["candidates"][0]
+    assert "projection" in data["proposed"]
 
 
 def test_evaluate_table(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
@@ -135,6 +138,10 @@ def test_evaluate_table(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     linear, proposed, arap = (float(v) for v in line.split()[1:])
     assert proposed == 1.0 and arap == 1.0 and linear < 1.0
     assert "trajectory chosen by the criterion:" in out
+    # the robust ratio beside the paper's, and what the projection did (nothing here:
+    # the proposed path is monotone already)
+    assert any(ln.startswith("robust_monotone_ratio") for ln in out.splitlines())
+    assert "monotone projection: not kept (it did not help)" in out
 
 
 

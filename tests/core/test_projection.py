@@ -132,3 +132,13 @@ def test_every_build_goes_through_the_gate(monkeypatch) -> None:  # type: ignore
     monkeypatch.setattr(build_module, "gated", spy)
     _built(_case("bend"))
     assert calls == [1]
+
+
+def test_the_app_and_evaluate_say_what_the_projection_moved() -> None:
+    from embryo_viewer.app.summaries import trajectory_reasons
+
+    proposed = _built(_case("twist"))["proposed"]
+    assert proposed.projection is not None
+    last = trajectory_reasons(proposed).splitlines()[-1]
+    assert last == proposed.projection.describe()
+    assert f"{len(proposed.projection.verts):,} vertices moved" in last
