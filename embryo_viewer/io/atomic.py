@@ -19,7 +19,7 @@ from pathlib import Path
 
 from embryo_viewer.errors import InputError
 
-__all__ = ["IsNotRegular", "atomic_write_bytes", "atomic_write_text"]
+__all__ = ["IsNotRegular", "atomic_write_bytes", "atomic_write_text", "mode_for"]
 
 
 class IsNotRegular(InputError):
@@ -43,7 +43,7 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
     except OSError as exc:
         raise OSError(exc.errno, exc.strerror, str(target)) from exc
     try:
-        os.chmod(tmp, _mode_for(target))
+        os.chmod(tmp, mode_for(target))
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
             fh.flush()
@@ -92,14 +92,15 @@ def _remove_stale(target: Path) -> None:
             pass  # gone already, or not ours to remove
 
 
-def _mode_for(target: Path) -> int:
-    """The existing file's mode, or what a new file gets under the current umask."""
+def mode_for(target: Path, new: int = 0o666) -> int:
+    """The existing file's (or folder's) mode, or what a new one of mode ``new`` gets
+    under the current umask."""
     try:
         return target.stat().st_mode & 0o7777
     except FileNotFoundError:
         umask = os.umask(0)
         os.umask(umask)
-        return 0o666 & ~umask
+        return new & ~umask
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:

@@ -21,6 +21,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from embryo_viewer.errors import InputError
+from embryo_viewer.io.atomic import mode_for
 
 __all__ = ["FRAME_NAME", "INDEX", "check_folder", "frames_folder", "is_earlier_run"]
 
@@ -96,7 +97,7 @@ def frames_folder(out: str | os.PathLike[str]) -> Iterator[Path]:
         _remove_stale(out)
         tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
         try:
-            os.chmod(tmp, _folder_mode(out))
+            os.chmod(tmp, mode_for(out, new=0o777))
             yield tmp
             _move_into_place(tmp, out)
         except OSError as exc:
@@ -113,16 +114,6 @@ def _named_for(exc: OSError, tmp: Path, out: Path) -> OSError:
     if isinstance(name, str) and Path(name).is_relative_to(tmp):
         name = str(out / Path(name).relative_to(tmp))
     return OSError(exc.errno, exc.strerror, name)
-
-
-def _folder_mode(out: Path) -> int:
-    """The existing folder's mode, or what a new folder gets under the current umask."""
-    try:
-        return out.stat().st_mode & 0o7777
-    except FileNotFoundError:
-        umask = os.umask(0)
-        os.umask(umask)
-        return 0o777 & ~umask
 
 
 def _move_into_place(tmp: Path, out: Path) -> None:

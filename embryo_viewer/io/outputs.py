@@ -137,6 +137,8 @@ def inputs_of(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
     a project or chain names (mesh, partition and landmark files, its pairs' projects,
     and the saved build beside each project), followed :data:`DEPTH` levels deep. A
     file that cannot be read as JSON names nothing (its reader says what is wrong)."""
+    from embryo_viewer.io.morph_cache import beside
+
     out: list[Path] = []
     todo = [(Path(p), 0) for p in paths]
     while todo:
@@ -150,11 +152,9 @@ def inputs_of(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
         out.append(path)
         if depth >= DEPTH or not path.name.endswith(".json"):
             continue
-        from embryo_viewer.io.morph_cache import beside
-
-        out_build = beside(path)
-        if _stat_quiet(out_build) is not None:
-            out.append(out_build)
+        build = beside(path)  # the saved build a project is read with
+        if _stat_quiet(build) is not None:
+            out.append(build)
         for name in _strings(_json_quiet(path, info.st_size)):
             named = Path(name) if Path(name).is_absolute() else path.parent / name
             todo.append((named, depth + 1))

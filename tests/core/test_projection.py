@@ -39,10 +39,13 @@ def test_the_projection_keeps_the_ends_and_bounds_its_moves() -> None:
     lengths = np.sqrt(np.einsum("kjc,kjc->kj", p.moves, p.moves))
     assert lengths.max() <= MAX_MOVE * diagonal * (1 + 1e-12)
     assert p.largest == lengths.max() / diagonal
-    # the path between keyframes is the straight blend of theirs
+    # the moves pass through the keyframes', and their speed has no jump at one
     k = p.keyframes
-    mid = 0.5 * (p.moves[3] + p.moves[4])
-    np.testing.assert_allclose(p.at(3.5 / k), mid, atol=1e-15)
+    np.testing.assert_allclose(p.at(3 / k), p.moves[3], atol=1e-15)
+    h = 1e-6
+    before = (p.at(3 / k) - p.at(3 / k - h)) / h
+    after = (p.at(3 / k + h) - p.at(3 / k)) / h
+    np.testing.assert_allclose(before, after, atol=1e-3 * np.abs(p.moves).max() * k + 1e-12)
     assert "monotone projection" in p.describe()
 
 

@@ -9,19 +9,22 @@ end length: a box that H always satisfies. :func:`project` walks the keyframes
 alone; an edge with further to go made to go at least :data:`PACE` of what is left, so
 that one held at its extreme does not wobble between keyframes) back to it, by a few
 Jacobi sweeps that move only the vertices of such edges, each vertex's move at most
-:data:`MAX_MOVE` of the diagonal. Between keyframes the moves
-are interpolated linearly; they are 0 at t = 0 and t = 1, so W(0) = V and W(1) = H
-stay exact. The projection is kept only where it helps (the gate): when the whole
-morph then keeps more edges monotone by the robust rule and turns no more triangles
-over on the way, and the paper's rule finds at most :data:`PAPER_SLACK` fewer.
+:data:`MAX_MOVE` of the diagonal. Between keyframes the moves follow the
+cubic spline through them (their speed changes smoothly, so no edge's rate jumps at a
+keyframe); they are 0 at t = 0 and t = 1, so W(0) = V and W(1) = H stay exact. The
+projection is kept only where it helps (the gate): when the whole morph then keeps
+more edges monotone by the robust rule and turns no more triangles over on the way,
+and the paper's rule finds at most :data:`PAPER_SLACK` fewer.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 
 from embryo_viewer.core.evaluate.criterion import GIVE_BACK, edge_lengths, evaluate_trajectory
 from embryo_viewer.core.evaluate.quality import path_triangles
@@ -79,12 +82,18 @@ class Projection:
     def keyframes(self) -> int:
         return len(self.moves) - 1
 
+    @cached_property
+    def _spline(self) -> CubicSpline:
+        ts = np.arange(self.keyframes + 1) / self.keyframes
+        return CubicSpline(ts, self.moves, axis=0)
+
     def at(self, t: float) -> np.ndarray:
-        """(j, 3) float64 the moves at time t, linear between keyframes."""
-        s = min(max(float(t), 0.0), 1.0) * self.keyframes
-        k = min(int(s), self.keyframes - 1)
-        w = s - k
-        return (1.0 - w) * self.moves[k] + w * self.moves[k + 1]
+        """(j, 3) float64 the moves at time t: the cubic spline through the keyframes'
+        (so that the moves' speed, and the edges' rates, change smoothly)."""
+        t = float(t)
+        if t <= 0.0 or t >= 1.0:  # exactly none at the ends
+            return np.zeros(self.moves.shape[1:])
+        return np.asarray(self._spline(t))
 
     def restricted(self, keep: np.ndarray) -> Projection | None:
         """The moves of the vertices ``keep`` (k,) in their new indices (None: none)."""
