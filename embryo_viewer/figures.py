@@ -302,24 +302,12 @@ def fig3_figure(steps: int = 100) -> Figure:
 
 def load_series_distances(series_dir: str | os.PathLike[str]) -> dict[int, dict[str, float]]:
     """Fig. 2 distances of every stage of a written series (``models.json``)."""
-    import json
     from pathlib import Path
 
     from embryo_viewer.core.geometry.geodesic import feature_distances
-    from embryo_viewer.errors import InputError
-    from embryo_viewer.io.meshes import read_mesh
+    from embryo_viewer.io.series_folder import read_series
 
-    root = Path(series_dir)
-    index_path = root / "models.json"
-    if not index_path.exists():
-        raise InputError(f"{root}: no models.json here; write a series with 'embryo-viewer demo'")
-    index = json.loads(index_path.read_text())
-    out: dict[int, dict[str, float]] = {}
-    for stage, entry in sorted(index["stages"].items(), key=lambda kv: int(kv[0])):
-        mesh = read_mesh(root / entry["mesh"])
-        lms = json.loads((root / entry["landmarks"]).read_text())["landmarks"]
-        out[int(stage)] = feature_distances(mesh, {d["name"]: np.array(d["position"]) for d in lms})
-    return out
+    return {m.stage: feature_distances(m.mesh, m.landmarks) for m in read_series(Path(series_dir))}
 
 
 FIG2_STYLE = {

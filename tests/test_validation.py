@@ -93,6 +93,7 @@ def test_the_validate_command_writes_its_table(tmp_path) -> None:  # type: ignor
 def test_a_case_with_nothing_to_judge_its_middle_against_prints_a_dash() -> None:
     metrics = {
         "monotone": 0.5,
+        "robust": 0.6,
         "mid_error": None,
         "overshoot": 0.0,
         "flips": 2.0,
@@ -100,5 +101,5 @@ def test_a_case_with_nothing_to_judge_its_middle_against_prints_a_dash() -> None
         "seconds": 1.0,
     }
     r = val.CaseResult("stage13_14", "bundled", {"linear": metrics})
-    assert "| stage13_14 | linear | 0.500 | – | 0.000 | 2 |" in val.table_markdown([r])
+    assert "| stage13_14 | linear | 0.500 | 0.600 | – | 0.000 | 2 |" in val.table_markdown([r])
     json.dumps(val.table_rows([r]), allow_nan=False)  # strict JSON

@@ -6,7 +6,6 @@ from __future__ import annotations
 import argparse
 import csv
 import io
-import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -14,7 +13,6 @@ from typing import Any
 import numpy as np
 
 from embryo_viewer.cli.common import (
-    PROG,
     built_morphs,
     bundled_series,
     check_steps,
@@ -163,24 +161,22 @@ STRIP_VIEWS = {"lateral": (1.0, 0.15, 0.1), "frontal": (0.1, 0.15, 1.0)}
 LIMB_VIEW = (0.2, 0.3, 1.0)
 
 
+def _age_and_length(m: Any) -> str:
+    """"30 d, 5 mm" of a series model (what it gives of them)."""
+    parts = [f"{m.age_days:g} d" if m.age_days else "", f"{m.crl_mm:g} mm" if m.crl_mm else ""]
+    return ", ".join(p for p in parts if p)
+
+
 def cmd_strip(args: argparse.Namespace) -> int:
 
-    from embryo_viewer.io.meshes import read_mesh
+    from embryo_viewer.io.series_folder import read_series
     from embryo_viewer.render import face_on, render_strip
 
     folder = Path(args.dir) if args.dir else bundled_series()
-    index_path = folder / "models.json"
-    if not index_path.exists():
-        raise InputError(f"{folder}: no models.json here; write a series with '{PROG} demo'")
-    index = json.loads(index_path.read_text())
-    group = index["limbs"] if args.limbs else index["stages"]
-    meshes, labels, points = [], [], []
-    for stage, entry in sorted(group.items(), key=lambda kv: int(kv[0])):
-        meshes.append(read_mesh(folder / entry["mesh"]))
-        meta = entry["metadata"]
-        labels.append(f"stage {stage}\n{meta['age_days']:g} d, {meta['crown_rump_length_mm']:g} mm")
-        lms = json.loads((folder / entry["landmarks"]).read_text())["landmarks"]
-        points.append({d["name"]: np.array(d["position"]) for d in lms} if args.landmarks else {})
+    models = read_series(folder, "limbs" if args.limbs else "stages")
+    meshes = [m.mesh for m in models]
+    labels = [f"stage {m.stage}\n{_age_and_length(m)}" for m in models]
+    points = [m.landmarks if args.landmarks else {} for m in models]
     # a limb face on, so that its elbow's bend and its digits are seen in profile
     view = [face_on(m.V, LIMB_VIEW) for m in meshes] if args.limbs else STRIP_VIEWS[args.view]
     render_strip(

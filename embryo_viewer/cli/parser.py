@@ -95,6 +95,15 @@ def _check_outputs(args: argparse.Namespace) -> None:
             check_folder(path)
 
 
+def _check_text(args: argparse.Namespace) -> None:
+    """No argument holds a NUL byte (no path or name can)."""
+    for name, value in vars(args).items():
+        values = value if isinstance(value, list) else [value]
+        if any(isinstance(v, str) and "\0" in v for v in values):
+            option = name.replace("_", "-")
+            raise InputError(f"{option}: a NUL byte in an argument (no path or name holds one)")
+
+
 def _exit_on_sigterm(signum: int, frame: object) -> None:
     """SIGTERM ends the command as Ctrl-C does: what it was writing is removed."""
     raise SystemExit(128 + signum)
@@ -107,6 +116,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if batch and threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _exit_on_sigterm)
     try:
+        _check_text(args)
         _check_outputs(args)
         return int(args.func(args))
     except InputError as exc:

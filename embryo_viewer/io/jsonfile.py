@@ -9,6 +9,7 @@ the file holds.
 from __future__ import annotations
 
 import json
+import math
 import stat
 from pathlib import Path
 from typing import Any
@@ -23,6 +24,8 @@ MAX_BYTES = 1 << 30
 
 def check_regular(path: Path, what: str, error: type[InputError] = InputError) -> None:
     """Raise ``error`` unless ``path`` is an existing regular file."""
+    if "\0" in str(path):
+        raise error(f"{str(path)!r}: a path may not hold a NUL byte")
     try:
         info = path.stat()
     except FileNotFoundError as exc:
@@ -52,13 +55,65 @@ def read_json_object(path: Path, what: str, error: type[InputError] = InputError
     except OSError as exc:
         raise error(f"{path}: cannot read the {what} ({exc.strerror})") from exc
     try:
-        data = json.loads(text)
+        data = json.loads(
+            text, parse_int=_integer, parse_float=_real, parse_constant=_not_a_number
+        )
     except json.JSONDecodeError as exc:
         raise error(
             f"{path}: line {exc.lineno} column {exc.colno}: malformed JSON ({exc.msg})"
         ) from exc
+    except _Unusable as exc:
+        raise error(f"{path}: {exc}") from None
     except RecursionError as exc:
         raise error(f"{path}: JSON nested too deeply to be a {what}") from exc
     if not isinstance(data, dict):
         raise error(f"{path}: a {what} must hold a JSON object")
+    bad = _bad_text(data)
+    if bad:
+        raise error(f"{path}: a string holds {bad}; not a {what}")
     return data
+
+
+#: the most digits of an integer in a file we read (every such integer fits an int64)
+MAX_DIGITS = 18
+
+
+class _Unusable(ValueError):
+    """A number no file of ours holds (the message says which)."""
+
+
+def _integer(text: str) -> int:
+    if len(text.lstrip("-")) > MAX_DIGITS:
+        raise _Unusable(f"an integer of {len(text.lstrip('-'))} digits is out of range")
+    return int(text)
+
+
+def _real(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise _Unusable("a number is out of range (beyond a float's)")
+    return value
+
+
+def _not_a_number(text: str) -> float:
+    raise _Unusable(f"{text} is not a number JSON allows")
+
+
+def _bad_text(data: Any) -> str:
+    """What no string of ours may hold ("a NUL byte", "a lone surrogate"), or ""."""
+    stack = [data]
+    while stack:
+        item = stack.pop()
+        if isinstance(item, str):
+            if "\0" in item:
+                return "a NUL byte"
+            try:
+                item.encode("utf-8")
+            except UnicodeEncodeError:
+                return "a lone surrogate (an unpaired \\ud800-\\udfff escape)"
+        elif isinstance(item, dict):
+            stack.extend(item.keys())
+            stack.extend(item.values())
+        elif isinstance(item, list):
+            stack.extend(item)
+    return ""

@@ -365,8 +365,14 @@ def read_mesh(path: str | os.PathLike[str]) -> Mesh:
             non-finite coordinates or face indices out of range.
     """
     p = Path(path)
-    if not p.exists():
-        raise MeshError(f"{p}: no such file")
+    if "\0" in str(p):
+        raise MeshError(f"{str(p)!r}: a path may not hold a NUL byte")
+    try:
+        os.stat(p)
+    except FileNotFoundError:
+        raise MeshError(f"{p}: no such file") from None
+    except OSError as exc:  # a symbolic link loop, a part of the path that is a file
+        raise MeshError(f"{p}: cannot read ({exc.strerror})") from None
     if p.is_dir():
         raise MeshError(f"{p}: is a directory, not a mesh file")
     suffix = p.suffix.lower()

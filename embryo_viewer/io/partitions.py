@@ -41,6 +41,8 @@ def _labels(value: Any, path: Path, side: str) -> np.ndarray:
     if isinstance(value, list):
         if not all(isinstance(v, int) and not isinstance(v, bool) for v in value):
             raise ProjectError(f"{where} must be a list of integers (one per face)")
+        if value and max(abs(min(value)), abs(max(value))) > LABEL_LIMIT:
+            raise ProjectError(f"{where} holds a label beyond {LABEL_LIMIT:,}")
         return np.array(value, dtype=np.int64)
     if not isinstance(value, str):
         raise ProjectError(f"{where} must be a list of integers or a file name")
@@ -54,6 +56,7 @@ def _labels(value: Any, path: Path, side: str) -> np.ndarray:
     except ProjectError as exc:
         raise ProjectError(f"{where}: {exc}") from exc
     if f.suffix.lower() == ".npy":
+        _check_npy_size(f, where)
         try:
             arr = np.load(f, allow_pickle=False)
         except (ValueError, OSError, EOFError) as exc:
@@ -68,7 +71,34 @@ def _labels(value: Any, path: Path, side: str) -> np.ndarray:
     arr = np.asarray(arr).ravel()
     if arr.size and not np.all(np.equal(np.mod(arr, 1), 0)):
         raise ProjectError(f"{where}: {f} must hold integers (one partition id per face)")
+    if arr.size and np.abs(arr).max() > LABEL_LIMIT:
+        raise ProjectError(f"{where}: {f} holds a label beyond {LABEL_LIMIT:,}")
     return arr.astype(np.int64)
+
+
+#: the largest label read (a partition id; far more than any mesh has faces)
+LABEL_LIMIT = 2**31 - 1
+
+
+def _check_npy_size(f: Path, where: str) -> None:
+    """Refuse a .npy file whose header announces more data than the file holds (loading
+    it would allocate that much first)."""
+    from numpy.lib import format as npy
+
+    try:
+        with f.open("rb") as fh:
+            version = npy.read_magic(fh)
+            read = npy.read_array_header_1_0 if version == (1, 0) else npy.read_array_header_2_0
+            shape, _, dtype = read(fh)  # the header only
+            offset = fh.tell()
+    except (ValueError, OSError, EOFError, SyntaxError) as exc:
+        raise ProjectError(f"{where}: {f} is not a numpy array file of labels") from exc
+    need = int(np.prod(shape, dtype=object)) * dtype.itemsize
+    if need > f.stat().st_size - offset:
+        raise ProjectError(
+            f"{where}: {f} announces {need:,} bytes of labels but holds "
+            f"{f.stat().st_size - offset:,}"
+        )
 
 
 def _text_labels(f: Path, where: str) -> np.ndarray:
@@ -96,6 +126,8 @@ def _text_labels(f: Path, where: str) -> np.ndarray:
                 raise ProjectError(
                     f"{where}: {f} line {k}: not an integer label (one partition id per face)"
                 )
+            if abs(number) > LABEL_LIMIT:
+                raise ProjectError(f"{where}: {f} line {k}: a label beyond {LABEL_LIMIT:,}")
             values.append(int(number))
     return np.array(values, dtype=np.int64)
 

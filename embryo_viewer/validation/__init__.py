@@ -200,7 +200,7 @@ def table_markdown(results: Sequence[CaseResult]) -> str:
     for row in table_rows(results):
         cells = []
         for c in COLUMNS:
-            if row[c] is None:  # nothing to judge the middle against
+            if row.get(c) is None:  # nothing to judge the middle against (or not measured)
                 cells.append("–")
                 continue
             v = float(row[c])  # type: ignore[arg-type]

@@ -338,3 +338,4 @@ _args(
 
 # the output policy's cases
 from tests.bad_inputs import outputs as _outputs  # noqa: E402, F401
+from tests.bad_inputs import values as _values  # noqa: E402, F401

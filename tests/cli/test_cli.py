@@ -326,8 +326,8 @@ def test_mend_folds_flag_asks_the_build_for_it(
         (["morph", "{p}", "--steps", "0", "--out", "{o}"], "--steps must be between 1"),
         (["evaluate", "{p}", "--eps", "nan"], "--eps must be a finite number"),
         (["evaluate", "{p}", "--eps", "inf"], "--eps must be a finite number"),
-        (["screenshot", "{p}", "--size", "0x0", "-o", "{o}/s.png"], "--size: width and height"),
-        (["screenshot", "{p}", "--size", "60000x60000", "-o", "{o}/s.png"], "--size: width"),
+        (["screenshot", "{p}", "--size", "0x0", "-o", "{o}.png"], "--size: width and height"),
+        (["screenshot", "{p}", "--size", "60000x60000", "-o", "{o}.png"], "--size: width"),
     ],
 )
 def test_out_of_bounds_arguments_are_one_line_errors_with_exit_2(
@@ -339,7 +339,7 @@ def test_out_of_bounds_arguments_are_one_line_errors_with_exit_2(
     assert captured.out == ""
     lines = captured.err.strip().splitlines()
     assert len(lines) == 1 and match in lines[0]
-    assert not (tmp_path / "out").exists()  # nothing written
+    assert not (tmp_path / "out").exists() and not (tmp_path / "out.png").exists()
 
 
 def test_evaluate_json_is_strict_json() -> None:

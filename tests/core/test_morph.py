@@ -53,9 +53,14 @@ def test_the_same_connectivity_build_is_one_piece_per_method() -> None:
         "arap": TrajectoryEvaluator(ARAP, src.V, dst.V, src.F),
         "proposed": TrajectoryEvaluator(prop.pieces[0].trajectory, src.V, dst.V, src.F),
     }
+    # (the proposed one with its monotone projection's moves added, where it has them)
+    moves = prop.projection
     for method, ev in own.items():
         for t in TS:
-            np.testing.assert_array_equal(morphs[method].evaluate(t), ev(t))
+            expected = ev(t)
+            if method == "proposed" and moves is not None and 0.0 < t < 1.0:
+                expected[moves.verts] += moves.at(t)
+            np.testing.assert_array_equal(morphs[method].evaluate(t), expected)
 
 
 def test_the_partitioned_build_gives_every_method_its_pieces() -> None:

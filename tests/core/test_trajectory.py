@@ -235,6 +235,7 @@ def test_the_choice_judges_a_rigid_part_by_its_motion_not_its_noise() -> None:
     )
     rot = next(c for c in choice.candidates if c.trajectory.label == "rot")
     assert rot.ratio > 0.95
-    assert choice.chosen.label == "rot"
-    ev = TrajectoryEvaluator(choice.chosen, BODY.V, H)
+    assert rot.paper_ratio < rot.ratio - 0.2  # the jitter, counted by the paper's rule
+    assert choice.chosen.warp is ROT  # the rotation, in one form of its correction
+    ev = TrajectoryEvaluator(choice.chosen, BODY.V, H, BODY.F)
     assert evaluate_trajectory(ev, BODY.edges, 100).robust_monotone_ratio > 0.95
