@@ -13,6 +13,7 @@ stage. An overlay says the stage (or t), the age and the crown-rump length.
 
 from __future__ import annotations
 
+import io
 import os
 import tempfile
 from collections.abc import Callable, Sequence
@@ -24,6 +25,7 @@ import numpy as np
 
 from embryo_viewer.core.geometry.mesh import vertex_normals
 from embryo_viewer.errors import InputError
+from embryo_viewer.io.atomic import mode_for
 from embryo_viewer.render import SKIN_RGB
 
 if TYPE_CHECKING:
@@ -116,6 +118,25 @@ def _bounds(points: Sequence[np.ndarray]) -> np.ndarray:
     return np.array([lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]])
 
 
+def _check_written(tmp: Path, out: Path, n: int) -> None:
+    """Raise OSError (naming ``out``) unless the video ``tmp`` holds its ``n`` frames:
+    an encoder stopped by a full disk or a file-size limit leaves a file cut short
+    without saying so."""
+    import errno
+
+    import imageio.v3 as iio
+
+    try:
+        frames = sum(1 for _ in iio.imiter(tmp))
+    except Exception:  # an unreadable file is a cut one
+        frames = -1
+    if frames != n:
+        raise OSError(
+            errno.EIO, f"the video was cut short while written ({max(frames, 0)} of {n} frames; "
+            "a full disk?)", str(out)
+        )
+
+
 def write_video(
     clip: Clip,
     path: str | os.PathLike[str],
@@ -186,6 +207,7 @@ def write_video(
     fd, tmp_name = tempfile.mkstemp(prefix=f".{out.name}.", suffix=suffix, dir=out.parent)
     os.close(fd)
     tmp = Path(tmp_name)
+    os.chmod(tmp, mode_for(out))  # the mode a new file gets (mkstemp's is 0600)
     shown = -1
     try:
         if suffix == ".mp4":
@@ -199,8 +221,9 @@ def write_video(
                 ffmpeg_log_level="error",
                 quality=7,
             )
-        else:
-            writer = imageio.get_writer(tmp, format="GIF", duration=1000.0 / fps, loop=0)
+        else:  # in memory (pillow holds every frame till the end anyway), then written
+            gif = io.BytesIO()
+            writer = imageio.get_writer(gif, format="GIF", duration=1000.0 / fps, loop=0)
         with writer:
             for i, T in enumerate(times):
                 k, t = clip.locate(T)
@@ -221,7 +244,14 @@ def write_video(
                 writer.append_data(pl.screenshot(return_img=True)[..., :3])
                 if progress is not None:
                     progress(i + 1, n)
+        if suffix != ".mp4":
+            tmp.write_bytes(gif.getvalue())  # (a full disk fails here, once, and is named)
+        _check_written(tmp, out, n)
         os.replace(tmp, out)
+    except OSError as exc:  # the encoder's: named by the file meant
+        if exc.filename and exc.filename != str(tmp):
+            raise
+        raise OSError(exc.errno, exc.strerror, str(out)) from exc
     finally:
         pl.close()
         tmp.unlink(missing_ok=True)

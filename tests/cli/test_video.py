@@ -80,3 +80,48 @@ def test_bad_video_arguments(tmp_path: Path, capfd, extra: list[str], match: str
     err = capfd.readouterr().err.strip().splitlines()
     assert len(err) == 1 and match in err[0]
     assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize("suffix", [".mp4", ".gif"])
+def test_a_video_cut_short_by_a_full_disk_is_an_error_and_no_file(
+    tmp_path: Path, suffix: str
+) -> None:
+    """RLIMIT_FSIZE in a child stands for a full disk: the encoder stops, and the video
+    must not be left as if written (it was 'wrote x.mp4', exit 0, a 4 kB file)."""
+    import os
+    import resource
+    import subprocess
+    import sys
+
+    for f in DEMO.parent.iterdir():
+        shutil.copy(f, tmp_path / f.name)
+    out = tmp_path / f"x{suffix}"
+
+    def limited() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+
+    argv = [
+        "video",
+        str(tmp_path / "limb.evp.json"),
+        "-o",
+        str(out),
+        "--fps",
+        "8",
+        "--seconds",
+        "1",
+        "--size",
+        "160x120",
+    ]
+    child = subprocess.run(
+        [sys.executable, "-m", "embryo_viewer.cli", *argv],
+        capture_output=True,
+        text=True,
+        preexec_fn=limited,
+        timeout=300,
+        env={**os.environ, "EMBRYO_VIEWER_CACHE_DIR": str(tmp_path / "cache")},
+    )
+    errors = [ln for ln in child.stderr.splitlines() if "embryo-viewer: error" in ln]
+    assert child.returncode == 2, child.stderr[-500:]
+    assert len(errors) == 1 and str(out) in errors[0] and "Traceback" not in child.stderr
+    assert not out.exists()
+    assert not [p.name for p in tmp_path.iterdir() if p.name.startswith(".x")]
