@@ -21,3 +21,9 @@ class ProjectError(InputError):
 
 class FitError(InputError):
     """Landmarks from which no valid deformation can be fitted."""
+
+
+def one_line(text: str) -> str:
+    """``text`` with its control characters (a newline in a file name, a NUL byte, a
+    lone surrogate) escaped: an error is one line whatever the paths it names hold."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)

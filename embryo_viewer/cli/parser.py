@@ -16,7 +16,7 @@ from types import ModuleType
 from embryo_viewer import __version__
 from embryo_viewer.cli import app, build, evaluate, figures, models, video
 from embryo_viewer.cli.common import PROG, parent_parsers
-from embryo_viewer.errors import InputError
+from embryo_viewer.errors import InputError, one_line
 
 #: the modules of the command groups, by name
 GROUPS: dict[str, ModuleType] = {
@@ -122,7 +122,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as exc:
         if args.debug:
             traceback.print_exc()
-        print(f"{PROG}: error: {exc}", file=sys.stderr)
+        print(f"{PROG}: error: {one_line(str(exc))}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)
@@ -137,7 +137,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.debug:
             traceback.print_exc()
         where = exc.filename if exc.filename else "output"
-        print(f"{PROG}: error: {where}: {exc.strerror or exc}", file=sys.stderr)
+        print(f"{PROG}: error: {one_line(f'{where}: {exc.strerror or exc}')}", file=sys.stderr)
         return 2
     except Exception as exc:  # a bug: say so in one line unless --debug
         if args.debug:

@@ -22,7 +22,7 @@ import stat
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
-from embryo_viewer.errors import InputError
+from embryo_viewer.errors import InputError, one_line
 
 __all__ = ["check_output", "check_outputs", "inputs_of"]
 
@@ -42,6 +42,10 @@ SPECIAL = (
 DEPTH = 2
 
 
+def _shown(path: Path | str) -> str:
+    return one_line(os.fspath(path))
+
+
 def _stat(path: Path) -> os.stat_result | None:
     """``os.stat`` of ``path`` (links followed); None when nothing is there.
 
@@ -54,36 +58,37 @@ def _stat(path: Path) -> os.stat_result | None:
         return None
     except OSError as exc:
         if exc.errno == errno.ELOOP:
-            raise InputError(f"{path}: a symbolic link loop") from None
+            raise InputError(f"{_shown(path)}: a symbolic link loop") from None
         if exc.errno == errno.ENAMETOOLONG:
-            raise InputError(f"{path}: a name in the path is too long") from None
+            raise InputError(f"{_shown(path)}: a name in the path is too long") from None
         if exc.errno == errno.ENOTDIR:
-            raise InputError(f"{path}: a part of the path is not a folder") from None
-        raise InputError(f"{path}: {exc.strerror}") from None
+            raise InputError(f"{_shown(path)}: a part of the path is not a folder") from None
+        raise InputError(f"{_shown(path)}: {exc.strerror}") from None
 
 
 def _check_name(path: Path) -> None:
     text = os.fspath(path)
     if "\0" in text:
-        raise InputError(f"{text!r}: a path may not hold a NUL byte")
+        raise InputError(f"{_shown(text)}: a path may not hold a NUL byte")
     try:
         os.fsencode(text)
     except UnicodeEncodeError:
-        raise InputError(f"{text!r}: the path is not valid text for this file system") from None
+        shown = _shown(text)
+        raise InputError(f"{shown}: the path is not valid text for this file system") from None
     for part in path.parts:
         if len(os.fsencode(part)) > NAME_MAX:
-            raise InputError(f"{path}: a name in the path is longer than {NAME_MAX} bytes")
+            raise InputError(f"{_shown(path)}: a name in the path is longer than {NAME_MAX} bytes")
 
 
 def _check_parent(path: Path) -> None:
     parent = path.parent
     info = _stat(parent)
     if info is None:
-        raise InputError(f"{path}: the folder {parent} does not exist")
+        raise InputError(f"{_shown(path)}: the folder {_shown(parent)} does not exist")
     if not stat.S_ISDIR(info.st_mode):
-        raise InputError(f"{path}: {parent} is not a folder")
+        raise InputError(f"{_shown(path)}: {_shown(parent)} is not a folder")
     if not os.access(parent, os.W_OK | os.X_OK):
-        raise InputError(f"{path}: the folder {parent} is not writable")
+        raise InputError(f"{_shown(path)}: the folder {_shown(parent)} is not writable")
 
 
 def check_output(path: Path, folder: bool, inputs: Iterable[Path] = ()) -> None:
@@ -98,15 +103,17 @@ def check_output(path: Path, folder: bool, inputs: Iterable[Path] = ()) -> None:
     if info is not None:
         for test, kind in SPECIAL:
             if test(info.st_mode):
-                raise InputError(f"{path}: is {kind}, not a regular file; give a file name")
+                raise InputError(f"{_shown(path)}: is {kind}, not a regular file; give a file name")
         if folder and not stat.S_ISDIR(info.st_mode):
-            raise InputError(f"{path}: exists and is not a folder")
+            raise InputError(f"{_shown(path)}: exists and is not a folder")
         if not folder and stat.S_ISDIR(info.st_mode):
-            raise InputError(f"{path}: is a folder; give a file name")
+            raise InputError(f"{_shown(path)}: is a folder; give a file name")
         for source in inputs:
             if _same(path, source):
-                also = "" if os.fspath(source) == os.fspath(path) else f" ({source})"
-                raise InputError(f"{path}: is an input of this command{also}; give another name")
+                also = "" if os.fspath(source) == os.fspath(path) else f" ({_shown(source)})"
+                raise InputError(
+                    f"{_shown(path)}: is an input of this command{also}; give another name"
+                )
     _check_parent(path)
 
 
@@ -128,7 +135,7 @@ def check_outputs(outputs: Sequence[tuple[Path, bool]], inputs: Iterable[Path] =
         resolved = Path(os.path.abspath(path)).resolve()
         for other in seen:
             if resolved == other or _same(resolved, other):
-                raise InputError(f"{path}: named for two outputs of this command")
+                raise InputError(f"{_shown(path)}: named for two outputs of this command")
         seen.append(resolved)
 
 
