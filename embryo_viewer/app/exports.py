@@ -6,6 +6,7 @@ import os
 from collections.abc import Callable
 from pathlib import Path
 
+from PySide6.QtCore import QBuffer, QIODevice
 from PySide6.QtWidgets import QFileDialog, QInputDialog, QMainWindow, QMessageBox, QWidget
 
 from embryo_viewer.app.chain_mode import ChainMode
@@ -13,6 +14,9 @@ from embryo_viewer.app.panes import MeshPane
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.status import StatusArea
 from embryo_viewer.app.video_export import VideoExport
+from embryo_viewer.errors import InputError, one_line
+from embryo_viewer.io.atomic import atomic_write_bytes
+from embryo_viewer.io.outputs import check_output, inputs_of
 from embryo_viewer.io.project import Project
 from embryo_viewer.io.recovery import AutosaveSession
 
@@ -56,13 +60,44 @@ class Exports:
         if path:
             self.screenshot(path, what)
 
-    def screenshot(self, path: str | os.PathLike[str], what: str = "all panes") -> None:
-        """Save the panes shown ("all panes"), one pane, or the whole window as a PNG."""
+    def _refused(self, path: str | os.PathLike[str]) -> str:
+        """Why ``path`` may not be written (the output policy of
+        :mod:`embryo_viewer.io.outputs`: not the project, the chain or a file they name,
+        not a device or FIFO, its folder there), or ""."""
+        project = self.state.project
+        read = [p for p in (project and project.path, self._chain_path()) if p is not None]
+        try:
+            check_output(Path(path), folder=False, inputs=inputs_of(read))
+        except InputError as exc:
+            return one_line(str(exc))
+        return ""
+
+    def _chain_path(self) -> Path | None:
+        return None if self.chains.chain is None else self.chains.chain.path
+
+    def screenshot(self, path: str | os.PathLike[str], what: str = "all panes") -> bool:
+        """Save the panes shown ("all panes"), one pane, or the whole window as a PNG
+        (atomically, by the output policy); False, said in a dialog, when refused."""
+        why = self._refused(path)
+        if why:
+            QMessageBox.critical(self.window, "Cannot save the screenshot", why)
+            return False
         widget = self.widget_of(what)
         for pane in self.every_pane():
             pane.flush()  # what is waiting to be drawn is in the picture
-        if not widget.grab().save(str(Path(path))):
-            QMessageBox.critical(self.window, "Cannot save the screenshot", f"{path}: not written")
+        buffer = QBuffer()
+        buffer.open(QIODevice.OpenModeFlag.WriteOnly)
+        if not widget.grab().save(buffer, "PNG"):
+            QMessageBox.critical(self.window, "Cannot save the screenshot", f"{path}: not drawn")
+            return False
+        try:
+            atomic_write_bytes(path, bytes(buffer.data()))
+        except (InputError, OSError) as exc:
+            where = getattr(exc, "filename", None) or path
+            text = str(exc) if isinstance(exc, InputError) else f"{where}: {exc.strerror}"
+            QMessageBox.critical(self.window, "Cannot save the screenshot", one_line(text))
+            return False
+        return True
 
     def video_dialog(self) -> None:
         if self.state.project is None and self.chains.chain is None:
@@ -80,6 +115,10 @@ class Exports:
         command's options (default: the method shown, and compare mode)."""
         if self.video is not None:
             self.status.say("A video is being written already", 5000)
+            return False
+        why = self._refused(path)
+        if why:
+            QMessageBox.critical(self.window, "Cannot export the video", why)
             return False
         source: str | Project | None = self.state.project
         if self.chains.chain is not None:

@@ -302,8 +302,8 @@ class MainWindow(QMainWindow):
     def export_video(self, path: str | os.PathLike[str], options: list[str] | None = None) -> bool:
         return self.exports.export_video(path, options)
 
-    def export_screenshot(self, path: str | os.PathLike[str], what: str = "all panes") -> None:
-        self.exports.screenshot(path, what)
+    def export_screenshot(self, path: str | os.PathLike[str], what: str = "all panes") -> bool:
+        return self.exports.screenshot(path, what)
 
     def chain_time(self) -> float:
         return self.chain_mode.time()

@@ -161,6 +161,30 @@ def test_fit_summary_and_export_screenshot(window, tmp_path) -> None:  # type: i
             assert img.width() > 2 * pane.width()
 
 
+def test_an_export_never_overwrites_an_input_or_a_special_file(window, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """File → Export follows the output policy: the project, the meshes it names and a
+    FIFO are refused with a message, and nothing is written."""
+    import os
+
+    from tests.app.conftest import SHOWN
+
+    project = window.state.project
+    assert project is not None and project.path is not None
+    inputs = [project.path, project.source_path]
+    before = [p.read_bytes() for p in inputs]
+    fifo = tmp_path / "pipe.png"
+    os.mkfifo(fifo)
+    for path in (*inputs, fifo):
+        SHOWN.clear()
+        assert not window.export_screenshot(path)
+        assert SHOWN and SHOWN[0][0] == "critical"
+        assert not window.export_video(path)
+    assert [p.read_bytes() for p in inputs] == before
+    assert fifo.is_fifo()
+    assert window.export_screenshot(tmp_path / "fine.png")  # and an ordinary file is written
+    assert (tmp_path / "fine.png").stat().st_size > 0
+
+
 def test_arap_is_a_method_of_the_app_and_of_compare_mode(window) -> None:  # type: ignore[no-untyped-def]
     window.slider.setValue(400)
     window.method_box.setCurrentText("arap")
