@@ -416,3 +416,21 @@ def test_the_bundled_resources_are_found_from_the_command_line_package() -> None
     assert bundled_demo().is_file() and bundled_demo().name == "limb.evp.json"
     assert (bundled_series() / "models.json").is_file()
     assert default_project().is_file() and default_project().suffixes[-2:] == [".evc", ".json"]
+
+
+def test_a_target_with_every_face_reversed_is_turned_and_morphs_cleanly(
+    tmp_path: Path, capfd: pytest.CaptureFixture
+) -> None:
+    """Every face of the target reversed: it was read as it was, took 10x as long and
+    turned 55% of the faces over on the way with exit 0. Now it is turned outwards when
+    read, with a note, and morphs as the right one does."""
+    demo = Path(__file__).resolve().parents[2] / "resources" / "demo" / "limb"
+    for f in demo.iterdir():
+        shutil.copy(f, tmp_path / f.name)
+    target = read_mesh(tmp_path / "target.ply")
+    write_ply(tmp_path / "target.ply", target.V, target.F[:, ::-1])
+    assert main(["evaluate", str(tmp_path / "limb.evp.json"), "--steps", "20", "--json"]) == 0
+    out, err = capfd.readouterr()
+    assert "faced inwards" in err and "target.ply" in err
+    data = json.loads(out)
+    assert data["proposed"]["flipped_faces"] == 0 and data["linear"]["flipped_faces"] == 0
