@@ -130,7 +130,7 @@ def add_morph(sub: Any, common: argparse.ArgumentParser, building: argparse.Argu
     p.add_argument("--method", choices=list(METHODS), default="proposed")
     p.add_argument("--steps", type=int, default=10, help="N: frames at t = k/N (default 10)")
     p.add_argument("--out", required=True, help="output directory")
-    p.set_defaults(func=cmd_morph)
+    p.set_defaults(func=cmd_morph, frames_out=True)  # --out is a folder of frames
 
 
 def add_precompute(

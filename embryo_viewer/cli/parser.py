@@ -90,9 +90,10 @@ def _check_outputs(args: argparse.Namespace) -> None:
         return
     named = [getattr(args, name, None) for name in INPUTS]
     check_outputs(outputs, inputs_of(p for p in named if isinstance(p, str) and p))
-    for path, folder in outputs:
-        if folder:  # a folder of frames: new, empty, or an earlier run's
-            check_folder(path)
+    if getattr(args, "frames_out", False):  # a folder of frames: new, empty, or an earlier run's
+        for path, folder in outputs:
+            if folder:
+                check_folder(path)
 
 
 def _check_text(args: argparse.Namespace) -> None:

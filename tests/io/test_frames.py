@@ -162,3 +162,20 @@ def test_a_leftover_of_a_killed_run_is_removed_by_the_next(tmp_path: Path) -> No
     os.utime(left, (old, old))
     assert main(["morph", str(project), "--steps", "1", "--out", str(tmp_path / "frames")]) == 0
     assert not left.exists()
+
+
+def test_only_a_folder_of_frames_must_be_new_empty_or_an_earlier_runs(tmp_path: Path) -> None:
+    """`demo --out` writes a series into a folder that holds one already (to write it
+    anew); `morph --out` into such a folder is refused."""
+    import argparse
+
+    from embryo_viewer.cli.parser import _check_outputs
+    from embryo_viewer.errors import InputError
+
+    (tmp_path / "series").mkdir()
+    (tmp_path / "series" / "models.json").write_text("{}\n")
+    series = argparse.Namespace(out=str(tmp_path / "series"))
+    _check_outputs(series)  # a series folder written anew: allowed
+    frames_out = argparse.Namespace(out=str(tmp_path / "series"), frames_out=True)
+    with pytest.raises(InputError, match="not an earlier run's frames"):
+        _check_outputs(frames_out)
