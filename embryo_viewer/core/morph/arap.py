@@ -11,7 +11,8 @@ The positions at t are the least-squares fit of every triangle's gradient to
 once, one vertex of each connected piece held on its straight line; then the whole is
 shifted so that the area-weighted centroid moves on its straight line.
 
-Evaluating a frame is a batched Rodrigues formula, a sparse product and two
+Evaluating a frame is six multiply-adds of precomputed per-triangle terms (the
+Rodrigues formula and the stretch are linear in them), a sparse product and two
 triangular solves with 3 right-hand sides: cheap enough for the slider.
 """
 
@@ -23,7 +24,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial.transform import Rotation
 
 from embryo_viewer.core.geometry.cholesky import factor_spd
-from embryo_viewer.core.warp.basic import rodrigues
+from embryo_viewer.core.warp.basic import skew
 
 __all__ = ["ArapInterpolator"]
 
@@ -36,6 +37,30 @@ def _frames(P: np.ndarray, F: np.ndarray) -> np.ndarray:
     norm = np.linalg.norm(n, axis=1, keepdims=True)
     n = n / np.where(norm > 0, norm, 1.0)
     return np.stack([e1, e2, n], axis=2)
+
+
+def _in_plane(M: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """(m, 3, 3) the gradient targets of maps ``M`` (m, 3, 3): ``M`` restricted to each
+    triangle's plane, ``(M (I - n n^T))^T``, laid out as d x_d / d coord c."""
+    Mn = np.einsum("mij,mj->mi", M, normal)
+    return M.transpose(0, 2, 1) - normal[:, :, None] * Mn[:, None, :]
+
+
+def _target_basis(axis: np.ndarray, S: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """(6, m, 9) the six terms whose weighted sum is the gradient target of ``A(t) = R(t) ((1 - t)
+    I + t S)``, with ``R(t) = cos(t a) I + sin(t a) [k]x + (1 - cos(t a)) k k^T``
+    (Rodrigues, k the unit ``axis`` (m, 3), a the angle): the in-plane parts of ``I,
+    [k]x, k k^T`` (weighted by 1 - t) and of the same times ``S`` (weighted by t), each
+    times cos, sin and 1 - cos. The restriction to the plane is linear, so a frame is
+    six multiply-adds instead of m rotations and products."""
+    m = len(axis)
+    cross = skew(axis)
+    outer = axis[:, :, None] * axis[:, None, :]
+    eye = np.broadcast_to(np.eye(3), (m, 3, 3))
+    rotation_terms = (eye, cross, outer)
+    terms = [_in_plane(r, normal) for r in rotation_terms]
+    terms += [_in_plane(r @ S, normal) for r in rotation_terms]
+    return np.stack(terms).reshape(6, m, 9)
 
 
 class ArapInterpolator:
@@ -62,13 +87,14 @@ class ArapInterpolator:
         R = u @ vt
         S = np.einsum("mji,mjk->mik", R, A)  # R^T A
         S = 0.5 * (S + S.transpose(0, 2, 1))
-        self._rotvec = Rotation.from_matrix(R).as_rotvec()
-        self._S = S
+        rotvec = Rotation.from_matrix(R).as_rotvec()
+        self._angle = np.sqrt(np.einsum("mi,mi->m", rotvec, rotvec))
+        axis = rotvec / np.where(self._angle > 0, self._angle, 1.0)[:, None]
         # gradient of the piecewise-linear hat functions on each source triangle:
         # rows of inv (the first two) give d(barycentric)/dx in the triangle's plane
         g1, g2 = inv[:, 0, :], inv[:, 1, :]
         grads = np.stack([-(g1 + g2), g1, g2], axis=1)  # (m, 3 corners, 3 coords)
-        self._normal = src[:, :, 2]
+        self._basis = _target_basis(axis, S, src[:, :, 2])
         w = np.where(good, area, 0.0)
         rows = (3 * np.arange(m)[:, None, None] + np.arange(3)[None, None, :]).repeat(3, axis=1)
         cols = np.broadcast_to(F[:, :, None], (m, 3, 3))
@@ -95,17 +121,14 @@ class ArapInterpolator:
             return np.array(self.V)
         if t == 1.0:
             return np.array(self.H)
-        R = rodrigues(t * self._rotvec)
-        S = self._S * t
-        S += (1.0 - t) * np.eye(3)
-        A = R @ S
-        # the wanted gradient of each coordinate: A restricted to the triangle's plane,
-        # A (I - n n^T), laid out (3m, 3) as d x_d / d coord c
-        nrm = self._normal
-        An = (A @ nrm[:, :, None])[:, :, 0]
-        target = A.transpose(0, 2, 1) - nrm[:, :, None] * An[:, None, :]
-        target = target.reshape(-1, 3)
-        b = self._GtW @ target
+        # the wanted gradient of each coordinate, A(t) restricted to the triangle's plane,
+        # as the sum of the precomputed terms (:func:`_target_basis`), laid out (3m, 3)
+        phi = t * self._angle
+        cos, sin = np.cos(phi), np.sin(phi)
+        parts = np.stack([cos, sin, 1.0 - cos])
+        weights = np.concatenate([(1.0 - t) * parts, t * parts])  # (6, m), as the basis
+        target = np.einsum("km,kmj->mj", weights, self._basis)
+        b = self._GtW @ target.reshape(-1, 3)
         pinned = (1.0 - t) * self.V[self._pinned] + t * self.H[self._pinned]
         out = np.empty_like(self.V)
         out[self._pinned] = pinned

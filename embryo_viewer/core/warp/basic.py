@@ -27,12 +27,19 @@ __all__ = [
     "bend_xy",
     "bend_xy_inverse",
     "rodrigues",
+    "skew",
     "twist_xz",
 ]
 
 #: [k]x from k (3,): the rows of the flattened 3x3 matrix as entries of k, and their signs
 _CROSS_IDX = np.array([0, 2, 1, 2, 0, 0, 1, 0, 0])
 _CROSS_SIGN = np.array([0.0, -1.0, 1.0, 1.0, 0.0, -1.0, -1.0, 1.0, 0.0])
+
+
+def skew(k: np.ndarray) -> np.ndarray:
+    """Vectors (m, 3) float64 -> their cross-product matrices [k]x (m, 3, 3)."""
+    k = np.asarray(k, dtype=np.float64).reshape(-1, 3)
+    return (k[:, _CROSS_IDX] * _CROSS_SIGN).reshape(-1, 3, 3)
 
 
 def rodrigues(r: np.ndarray) -> np.ndarray:
@@ -44,7 +51,7 @@ def rodrigues(r: np.ndarray) -> np.ndarray:
     k = flat / safe[:, None]
     s, c = np.sin(theta), np.cos(theta)
     # R = c I + s [k]x + (1 - c) k k^T
-    cross = ((s[:, None] * k)[:, _CROSS_IDX] * _CROSS_SIGN).reshape(-1, 3, 3)
+    cross = skew(s[:, None] * k)
     out = (1.0 - c)[:, None, None] * (k[:, :, None] * k[:, None, :]) + cross
     out += c[:, None, None] * np.eye(3)
     return out.reshape(*r.shape[:-1], 3, 3)
