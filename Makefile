@@ -1,11 +1,13 @@
 # embryo-viewer: `make run` opens the main job on the bundled demo, `make test` runs the tests.
 # Both create .venv and install what is missing (Python packages; as root, the
-# Debian packages for the virtual screen).
+# Debian packages for the virtual screen and Node.js); `make test` also installs the
+# npm packages of web/.
 
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
+WEB    := web/node_modules/.installed-stamp
 
 .PHONY: run test lint system-deps benchmarks docs-figures caches clean
 
@@ -18,13 +20,18 @@ $(STAMP): pyproject.toml
 system-deps:
 	@bash scripts/system-deps.sh
 
+# the JavaScript the tests run on the web output (npm, pinned by web/package-lock.json)
+$(WEB): web/package.json web/package-lock.json
+	cd web && npm ci --silent --no-audit --no-fund
+	@touch $(WEB)
+
 run: $(STAMP)
 	$(BIN)/embryo-viewer
 
 lint: $(STAMP)
 	$(BIN)/python -m ruff check embryo_viewer tests benchmarks
 
-test: $(STAMP) system-deps lint
+test: $(STAMP) system-deps $(WEB) lint
 	$(BIN)/python -m pytest
 
 # the saved builds shipped beside the bundled projects (needed after a change to core/)

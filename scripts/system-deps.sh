@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Debian packages for the virtual screen (Xvfb) that the GUI tests and
-# screenshots need. Installs them with apt-get when run as root and any is
-# missing; otherwise says what to install.
+# screenshots need, and Node.js for the web tests. Installs them with apt-get
+# when run as root and any is missing; otherwise says what to install.
 set -euo pipefail
 PKGS="xvfb xauth libxcb-cursor0 libxkbcommon-x11-0 libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 libxcb-xinerama0 libxcb-shape0 libgl1 libegl1"
 missing=""
@@ -11,6 +11,11 @@ if command -v dpkg-query >/dev/null 2>&1; then
   done
 elif ! command -v Xvfb >/dev/null 2>&1; then
   missing="$PKGS"
+fi
+# Node.js and npm run the glTF validator on the exported files (web/package.json);
+# a machine that has them from elsewhere keeps its own
+if ! command -v npm >/dev/null 2>&1; then
+  missing="$missing nodejs npm"
 fi
 if [ -z "$missing" ]; then
   exit 0

@@ -14,7 +14,7 @@ from pathlib import Path
 from types import ModuleType
 
 from embryo_viewer import __version__
-from embryo_viewer.cli import app, build, evaluate, figures, models, video
+from embryo_viewer.cli import app, build, evaluate, export, figures, models, video
 from embryo_viewer.cli.common import PROG, parent_parsers
 from embryo_viewer.errors import InputError, one_line
 
@@ -23,6 +23,7 @@ GROUPS: dict[str, ModuleType] = {
     "app": app,
     "build": build,
     "evaluate": evaluate,
+    "export": export,
     "figures": figures,
     "models": models,
     "video": video,
@@ -33,6 +34,7 @@ ORDER = [
     ("tour", "app"),
     ("screenshot", "figures"),
     ("video", "video"),
+    ("export", "export"),
     ("morph", "build"),
     ("precompute", "build"),
     ("check", "build"),
