@@ -26,7 +26,9 @@ __all__ = [
     "DURATION",
     "MAX_SAMPLES",
     "TOLERANCE",
+    "Part",
     "Sampled",
+    "chain_parts",
     "gltf_bytes",
     "samples",
     "weights_at",
@@ -139,10 +141,23 @@ class _Blob:
         return len(self.accessors) - 1
 
 
-def _document(sampled: Sampled, name: str, extras: dict) -> tuple[object, bytes]:  # type: ignore[type-arg]
+@dataclass(frozen=True)
+class Part:
+    """One morph of a file: its samples, node name and ``extras``, and when it plays on
+    the file's clock (``start`` seconds, for :data:`DURATION`); ``shown`` the seconds it
+    is visible (None: always)."""
+
+    sampled: Sampled
+    name: str
+    extras: dict  # type: ignore[type-arg]
+    start: float = 0.0
+    shown: tuple[float, float] | None = None
+
+
+def _mesh(blob: _Blob, part: Part) -> object:
     import pygltflib as g
 
-    blob = _Blob()
+    sampled = part.sampled
     F = sampled.F
     base = sampled.P[0]
     base_normals = vertex_normals(base, F)
@@ -152,46 +167,67 @@ def _document(sampled: Sampled, name: str, extras: dict) -> tuple[object, bytes]
     targets = []
     for P in sampled.P[1:]:
         dp = blob.add((P - base).astype(np.float32), "VEC3", g.ARRAY_BUFFER)
-        dn = blob.add((vertex_normals(P, F) - base_normals).astype(np.float32), "VEC3",
-                      g.ARRAY_BUFFER)
-        targets.append(g.Attributes(POSITION=dp, NORMAL=dn))
-    k = len(targets)
-    weights = np.zeros((len(sampled.t), k), dtype=np.float32)
-    for i in range(1, len(sampled.t)):
-        weights[i, i - 1] = 1.0  # at sample i, target i alone: its shape exactly
-    times = blob.add((sampled.t * DURATION).astype(np.float32), "SCALAR")
-    values = blob.add(weights.reshape(-1, 1), "SCALAR")  # s x k values, sample by sample
+        dn = (vertex_normals(P, F) - base_normals).astype(np.float32)
+        targets.append(g.Attributes(POSITION=dp, NORMAL=blob.add(dn, "VEC3", g.ARRAY_BUFFER)))
     names = [f"t={x:.4f}" for x in sampled.t[1:]]
+    primitive = g.Primitive(
+        attributes=g.Attributes(POSITION=position, NORMAL=normal), indices=indices,
+        targets=targets,
+    )
+    return g.Mesh(
+        name=part.name, primitives=[primitive], weights=[0.0] * len(targets),
+        extras={"targetNames": names, "t": sampled.t.tolist(), **part.extras},
+    )
+
+
+def _channels(blob: _Blob, part: Part, node: int, samplers: list, channels: list) -> None:  # type: ignore[type-arg]
+    """The part's weights (LINEAR, over its seconds) and, when it is shown for a while
+    only, its scale (STEP: 0 outside, 1 inside)."""
+    import pygltflib as g
+
+    t = part.sampled.t
+    k = len(t) - 1
+    weights = np.zeros((len(t), k), dtype=np.float32)
+    weights[np.arange(1, len(t)), np.arange(k)] = 1.0  # at sample i, target i alone
+    times = blob.add((part.start + t * DURATION).astype(np.float32), "SCALAR")
+    values = blob.add(weights.reshape(-1, 1), "SCALAR")  # s x k values, sample by sample
+    samplers.append(g.AnimationSampler(input=times, output=values, interpolation="LINEAR"))
+    channels.append(g.AnimationChannel(
+        sampler=len(samplers) - 1, target=g.AnimationChannelTarget(node=node, path="weights")
+    ))
+    if part.shown is None:
+        return
+    on, off = part.shown
+    keys = [(0.0, 0.0)] if on > 0 else []
+    keys += [(on, 1.0), (off, 0.0)] if off is not None else [(on, 1.0)]
+    stamps = np.array([k for k, _ in keys], dtype=np.float32)
+    scales = np.repeat(np.array([v for _, v in keys], dtype=np.float32)[:, None], 3, axis=1)
+    samplers.append(g.AnimationSampler(
+        input=blob.add(stamps, "SCALAR"), output=blob.add(scales, "VEC3"), interpolation="STEP"
+    ))
+    channels.append(g.AnimationChannel(
+        sampler=len(samplers) - 1, target=g.AnimationChannelTarget(node=node, path="scale")
+    ))
+
+
+def _document(parts: Sequence[Part], extras: dict) -> tuple[object, bytes]:  # type: ignore[type-arg]
+    import pygltflib as g
+
+    blob = _Blob()
+    meshes, nodes, samplers, channels = [], [], [], []
+    for i, part in enumerate(parts):
+        meshes.append(_mesh(blob, part))
+        shown_at_start = part.shown is None or part.shown[0] <= 0.0
+        nodes.append(g.Node(mesh=i, name=part.name, extras=part.extras,
+                            scale=None if shown_at_start else [0.0, 0.0, 0.0]))
+        _channels(blob, part, i, samplers, channels)
     doc = g.GLTF2(
-        asset=g.Asset(version="2.0", generator="embryo-viewer"),
+        asset=g.Asset(version="2.0", generator="embryo-viewer", extras=extras),
         scene=0,
-        scenes=[g.Scene(nodes=[0])],
-        nodes=[g.Node(mesh=0, name=name)],
-        meshes=[
-            g.Mesh(
-                name=name,
-                primitives=[
-                    g.Primitive(
-                        attributes=g.Attributes(POSITION=position, NORMAL=normal),
-                        indices=indices,
-                        targets=targets,
-                    )
-                ],
-                weights=[0.0] * k,
-                extras={"targetNames": names, **extras},
-            )
-        ],
-        animations=[
-            g.Animation(
-                name="morph",
-                samplers=[g.AnimationSampler(input=times, output=values, interpolation="LINEAR")],
-                channels=[
-                    g.AnimationChannel(
-                        sampler=0, target=g.AnimationChannelTarget(node=0, path="weights")
-                    )
-                ],
-            )
-        ],
+        scenes=[g.Scene(nodes=list(range(len(parts))))],
+        nodes=nodes,
+        meshes=meshes,
+        animations=[g.Animation(name="morph", samplers=samplers, channels=channels)],
         accessors=blob.accessors,
         bufferViews=blob.views,
         buffers=[g.Buffer(byteLength=len(blob.data))],
@@ -199,10 +235,10 @@ def _document(sampled: Sampled, name: str, extras: dict) -> tuple[object, bytes]
     return doc, bytes(blob.data)
 
 
-def gltf_bytes(sampled: Sampled, path: str | os.PathLike[str], name: str = "morph",
+def gltf_bytes(parts: Sequence[Part], path: str | os.PathLike[str],
                extras: dict | None = None) -> bytes:  # type: ignore[type-arg]
-    """The file for ``path``'s kind: ``.glb`` (binary) or ``.gltf`` (JSON, the buffer
-    embedded as a data URI).
+    """The file of ``parts`` for ``path``'s kind: ``.glb`` (binary) or ``.gltf`` (JSON,
+    the buffer embedded as a data URI).
 
     Raises:
         InputError: another suffix.
@@ -212,12 +248,25 @@ def gltf_bytes(sampled: Sampled, path: str | os.PathLike[str], name: str = "morp
     suffix = Path(path).suffix.lower()
     if suffix not in (".glb", ".gltf"):
         raise InputError(f"{path}: the 3D animation is written as .glb or .gltf, not {suffix!r}")
-    doc, data = _document(sampled, name, extras or {})
+    doc, data = _document(parts, extras or {})
     if suffix == ".glb":
         doc.set_binary_blob(data)
         return b"".join(doc.save_to_bytes())
     doc.buffers[0].uri = "data:application/octet-stream;base64," + base64.b64encode(data).decode()
     return doc.to_json().encode("utf-8")
+
+
+def chain_parts(sampled: Sequence[Sampled], names: Sequence[str],
+                extras: Sequence[dict]) -> list[Part]:  # type: ignore[type-arg]
+    """The pairs of a chain one after another on one clock: pair k plays from k x
+    :data:`DURATION` seconds and is shown only then (the last one from then on)."""
+    n = len(sampled)
+    out = []
+    for k, (s, name, more) in enumerate(zip(sampled, names, extras, strict=True)):
+        on = k * DURATION
+        off = None if k == n - 1 else (k + 1) * DURATION
+        out.append(Part(s, name, more, start=on, shown=None if n == 1 else (on, off)))
+    return out
 
 
 def weights_at(times: Sequence[float], weights: np.ndarray, t: float) -> np.ndarray:

@@ -1,5 +1,5 @@
-"""``export``: a project's morph as a glTF 2.0 animation (morph targets) a viewer,
-Blender or a web page plays."""
+"""``export``: a project's morph, or a chain's pairs one after another, as a glTF 2.0
+animation (morph targets) that a viewer, Blender or a web page plays."""
 
 from __future__ import annotations
 
@@ -8,32 +8,65 @@ from typing import Any
 
 import numpy as np
 
-from embryo_viewer.cli.common import built_morphs, open_project
+from embryo_viewer.cli.common import (
+    PROJECT_OR_CHAIN,
+    built_morphs,
+    open_project,
+    progress_bar,
+    projects_of,
+)
 from embryo_viewer.core.morph.morph import METHODS
 from embryo_viewer.errors import InputError
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    from embryo_viewer.gltf import gltf_bytes, samples
+    from embryo_viewer.gltf import Part, chain_parts, gltf_bytes, samples
     from embryo_viewer.io.atomic import atomic_write_bytes
 
     if not args.output.lower().endswith((".glb", ".gltf")):
         raise InputError(f"{args.output}: the 3D animation is written as .glb or .gltf")
     if not (np.isfinite(args.tolerance) and args.tolerance > 0):
         raise InputError(f"--tolerance must be a positive number, got {args.tolerance:g}")
-    project = open_project(args.project, args)
-    morph = built_morphs(project, [args.method], args)[args.method]
-    diagonal = project.source.bbox_diagonal
-    sampled = samples(morph.evaluate, project.source.F, diagonal, args.tolerance)
-    extras = {"method": args.method, "t": sampled.t.tolist(), "chord_error": sampled.error}
-    data = gltf_bytes(sampled, args.output, name=project.path.stem if project.path else "morph",
-                      extras=extras)
+    chain, paths = projects_of(args.project)
+    sampled, names, extras = [], [], []
+    with progress_bar(len(paths), "sampling W(t)") as bar:
+        for k, path in enumerate(paths):
+            project = open_project(str(path), args)
+            morph = built_morphs(project, [args.method], args)[args.method]
+            diagonal = project.source.bbox_diagonal
+            sampled.append(samples(morph.evaluate, project.source.F, diagonal, args.tolerance))
+            names.append(path.name.removesuffix(".evp.json"))
+            extras.append(_pair_extras(chain, k, args.method, sampled[-1].error))
+            bar.update()
+    if chain is None:
+        parts = [Part(sampled[0], names[0], extras[0])]
+        notice = {}
+    else:
+        parts = chain_parts(sampled, names, extras)
+        notice = {"chain": str(chain.description)}
+    data = gltf_bytes(parts, args.output, extras=notice)
     atomic_write_bytes(args.output, data)
+    count = sum(len(s.t) for s in sampled)
+    worst = max(s.error for s in sampled)
     print(
-        f"wrote {args.output} ({len(sampled.t)} samples of W(t), chords within "
-        f"{sampled.error:.2%} of the diagonal, {len(data) / 1e6:.1f} MB)"
+        f"wrote {args.output} ({len(parts)} morph{'s' if len(parts) > 1 else ''}, {count} "
+        f"samples of W(t), chords within {worst:.2%} of the diagonal, {len(data) / 1e6:.1f} MB)"
     )
     return 0
+
+
+def _pair_extras(chain: Any, k: int, method: str, error: float) -> dict[str, Any]:
+    """What a pair's node says: the method, how close its chords are, and for a chain
+    the stages with their ages and crown-rump lengths."""
+    out: dict[str, Any] = {"method": method, "chord_error": error}
+    if chain is not None:
+        for side, stage in (("source", chain.stages[k]), ("target", chain.stages[k + 1])):
+            out[side] = {
+                "stage": stage.stage,
+                "age_days": stage.age_days,
+                "crown_rump_length_mm": stage.crl_mm,
+            }
+    return out
 
 
 def add_export(
@@ -48,7 +81,7 @@ def add_export(
         "the tolerance of it, and write the samples as morph targets with an animation "
         "of their weights (LINEAR), normals per target, float32.",
     )
-    p.add_argument("project", help="project file (*.evp.json)")
+    p.add_argument("project", help=PROJECT_OR_CHAIN)
     p.add_argument("-o", "--output", default="morph.glb", help="out.glb or out.gltf")
     p.add_argument("--method", choices=list(METHODS), default="proposed")
     p.add_argument(

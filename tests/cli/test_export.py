@@ -145,3 +145,67 @@ def test_bad_export_arguments_are_one_line_and_write_nothing(
     err = capfd.readouterr().err.strip().splitlines()
     assert len(err) == 1 and match in err[0]
     assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+def test_a_chain_plays_its_pairs_one_after_another(tmp_path: Path) -> None:
+    """Stages 13, 14, 15: two nodes, each its own mesh and connectivity, pair k playing
+    from k x DURATION and shown only then (scale by STEP), the stages in its extras."""
+    import pygltflib
+
+    series = ROOT / "resources" / "embryo"
+    for name in (
+        "stage13_14.evp.json",
+        "stage14_15.evp.json",
+        "stage13_14.morphs.npz",
+        "stage14_15.morphs.npz",
+        "stage13.ply",
+        "stage14.ply",
+        "stage15.ply",
+        "stage13.partitions.txt",
+        "stage14.partitions.txt",
+        "stage15.partitions.txt",
+    ):
+        shutil.copy(series / name, tmp_path / name)
+    chain = json.loads((series / "chain_13_23.evc.json").read_text())
+    chain["stages"], chain["projects"] = chain["stages"][:3], chain["projects"][:2]
+    path = tmp_path / "three.evc.json"
+    path.write_text(json.dumps(chain))
+    out = tmp_path / "three.glb"
+    assert main(["export", str(path), "-o", str(out)]) == 0
+    doc = pygltflib.GLTF2().load(str(out))
+    blob = doc.binary_blob()
+    assert [n.name for n in doc.nodes] == ["stage13_14", "stage14_15"]
+    assert doc.nodes[1].extras["source"]["stage"] == 14
+    assert doc.nodes[1].extras["target"]["crown_rump_length_mm"] == 8.0
+    assert doc.nodes[0].scale is None and doc.nodes[1].scale == [0.0, 0.0, 0.0]
+    channels = doc.animations[0].channels
+    assert [(c.target.node, c.target.path) for c in channels] == [
+        (0, "weights"),
+        (0, "scale"),
+        (1, "weights"),
+        (1, "scale"),
+    ]
+    step = doc.animations[0].samplers[channels[3].sampler]
+    assert step.interpolation == "STEP"
+    np.testing.assert_allclose(_array(doc, blob, step.input)[:, 0], [0.0, DURATION])
+    np.testing.assert_allclose(_array(doc, blob, step.output)[:, 0], [0.0, 1.0])
+    # pair 1 at its middle plays W(0.5) of 14 -> 15 (its own samplers, on the clock)
+    weights = doc.animations[0].samplers[channels[2].sampler]
+    times = _array(doc, blob, weights.input)[:, 0]
+    assert times[0] == DURATION and times[-1] == 2 * DURATION
+    prim = doc.meshes[1].primitives[0]
+    base = _array(doc, blob, prim.attributes.POSITION).astype(np.float64)
+    k = len(prim.targets)
+    w = weights_at(times, _array(doc, blob, weights.output).reshape(len(times), k), 1.5 * DURATION)
+    shown = base + sum(
+        w[j] * _array(doc, blob, _attribute(t, "POSITION")) for j, t in enumerate(prim.targets)
+    )
+    morph = read_cache(load_project(tmp_path / "stage14_15.evp.json"))[0]["proposed"]
+    diagonal = load_project(tmp_path / "stage14_15.evp.json").source.bbox_diagonal
+    gap = np.linalg.norm(shown - morph.evaluate(0.5), axis=1)
+    assert gap.max() <= 0.002 * diagonal * 1.05
+    if shutil.which("node") and (ROOT / "web" / "node_modules" / "gltf-validator").exists():
+        run = subprocess.run(
+            ["node", str(VALIDATOR), str(out)], capture_output=True, text=True, timeout=120
+        )
+        assert json.loads(run.stdout)["numErrors"] == 0, run.stdout
