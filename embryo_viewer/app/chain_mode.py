@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable
+from pathlib import Path
 
 from embryo_viewer.app.chain_time import ChainTime
 from embryo_viewer.app.fit_control import FitControl
@@ -82,6 +83,14 @@ class ChainMode:
             self.timeline.ruler.hide()
             self.timeline.set_slider_quietly(self.timeline.slider.value(), SLIDER_STEPS)
 
+    def _ours(self, k: int, project: Project) -> bool:
+        """The pair ``k`` read is of the chain shown (a worker's signals are queued: one
+        of a chain left, or of the one before, can arrive after it)."""
+        at = self.timeline_at
+        if at is None or project.path is None or not 0 <= k < len(at.chain.projects):
+            return False
+        return Path(project.path).resolve() == Path(at.chain.projects[k]).resolve()
+
     def cancel(self) -> None:
         if self.worker is not None:
             self.worker.cancel()
@@ -94,6 +103,8 @@ class ChainMode:
             self.status.say("Every pair of the chain is fitted", 10000)
 
     def _on_pair_ready(self, k: int, project: Project, morphs: dict) -> None:
+        if not self._ours(k, project):
+            return  # posted by a chain's worker before the chain was left: not this one's
         assert self.timeline_at is not None
         show = self.timeline_at.read(k, project, morphs)
         self.true_size.pair_read(k, project)
