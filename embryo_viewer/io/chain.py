@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from embryo_viewer.errors import ProjectError
-from embryo_viewer.io.jsonfile import read_json_object
+from embryo_viewer.io.jsonfile import positive_number, read_json_object
 
 __all__ = ["CHAIN_FORMAT", "Chain", "ChainStage", "load_chain"]
 
@@ -101,17 +101,7 @@ class Chain:
 
 def _number(value: Any, where: str) -> float | None:
     """A positive finite number (an age or a length), or None when not given."""
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ProjectError(f"{where} must be a number, got {value!r:.40}")
-    try:
-        number = float(value)
-    except OverflowError:
-        number = math.inf
-    if not math.isfinite(number) or number <= 0:
-        raise ProjectError(f"{where} must be a positive finite number, got {value!r:.40}")
-    return number
+    return positive_number(value, where, ProjectError)
 
 
 def _check_increasing(p: Path, stages: list[ChainStage]) -> None:

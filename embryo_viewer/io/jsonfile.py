@@ -16,7 +16,7 @@ from typing import Any
 
 from embryo_viewer.errors import InputError
 
-__all__ = ["MAX_BYTES", "check_regular", "read_json_object"]
+__all__ = ["MAX_BYTES", "check_regular", "positive_number", "read_json_object"]
 
 #: the largest JSON file read (inline partition labels of a few million faces fit)
 MAX_BYTES = 1 << 30
@@ -117,3 +117,24 @@ def _bad_text(data: Any) -> str:
         elif isinstance(item, list):
             stack.extend(item)
     return ""
+
+
+def positive_number(
+    value: Any, where: str, error: type[InputError] = InputError
+) -> float | None:
+    """``value`` as a positive finite float (an age, a length), None when not given.
+
+    Raises:
+        error: not a number, or not positive and finite (named by ``where``).
+    """
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise error(f"{where} must be a number, got {value!r:.40}")
+    try:
+        number = float(value)
+    except OverflowError:
+        number = math.inf
+    if not math.isfinite(number) or number <= 0:
+        raise error(f"{where} must be a positive finite number, got {value!r:.40}")
+    return number

@@ -4,7 +4,6 @@ line naming the file and the key."""
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -13,7 +12,7 @@ import numpy as np
 
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.errors import InputError
-from embryo_viewer.io.jsonfile import read_json_object
+from embryo_viewer.io.jsonfile import positive_number, read_json_object
 from embryo_viewer.io.meshes import read_mesh
 
 __all__ = ["SeriesModel", "read_series"]
@@ -37,17 +36,6 @@ def _text(value: Any, where: str) -> str:
     if not isinstance(value, str) or not value or "\0" in value:
         raise InputError(f"{where} must be a file name")
     return value
-
-
-def _number(value: Any, where: str) -> float | None:
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise InputError(f"{where} must be a number")
-    number = float(value) if abs(value) < 1e300 else math.inf
-    if not math.isfinite(number) or number <= 0:
-        raise InputError(f"{where} must be a positive finite number")
-    return number
 
 
 def _landmarks(path: Path) -> dict[str, np.ndarray]:
@@ -97,13 +85,8 @@ def read_series(folder: Path, group: str = "stages") -> list[SeriesModel]:
             raise InputError(f"{where}.metadata must be an object")
         mesh = read_mesh(folder / _text(entry.get("mesh"), f"{where}.mesh"))
         points = _landmarks(folder / _text(entry.get("landmarks"), f"{where}.landmarks"))
-        out.append(
-            SeriesModel(
-                int(key),
-                mesh,
-                points,
-                _number(meta.get("age_days"), f"{where}.metadata.age_days"),
-                _number(meta.get("crown_rump_length_mm"), f"{where}.metadata.crown_rump_length_mm"),
-            )
-        )
+        age = positive_number(meta.get("age_days"), f"{where}.metadata.age_days")
+        crl = meta.get("crown_rump_length_mm")
+        crl = positive_number(crl, f"{where}.metadata.crown_rump_length_mm")
+        out.append(SeriesModel(int(key), mesh, points, age, crl))
     return sorted(out, key=lambda m: m.stage)

@@ -23,7 +23,7 @@ from embryo_viewer.io.outputs import check_outputs
 from embryo_viewer.io.project import load_project
 from embryo_viewer.io.series_folder import read_series
 from tests.bad_inputs.corpus import DEMO, SERIES
-from tests.bad_inputs.test_fuzz import FUZZ, mutated, time_limit
+from tests.bad_inputs.test_fuzz import FUZZ, _fuzz_json, mutated, time_limit
 
 #: bytes of address space an example may take beyond what the process holds already
 HEADROOM = 1 << 30
@@ -61,23 +61,12 @@ def _small_series(folder: Path) -> None:
 
 
 def _fuzz_series_file(name: str) -> None:
+    """Mutations of one file of a one-stage series, read as the series."""
     folder = Path(tempfile.mkdtemp())
     try:
         _small_series(folder)
-        target = folder / name
-        seed = json.dumps(json.loads(target.read_text())).encode()
-
-        @FUZZ
-        @given(data=mutated(seed))
-        def fuzz(data: bytes) -> None:
-            target.write_bytes(data)
-            try:
-                with time_limit():
-                    read_series(folder)
-            except InputError as exc:
-                assert "\n" not in str(exc)
-
-        fuzz()
+        files = [p for p in folder.iterdir() if p.name != name]
+        _fuzz_json(files, folder / name, name, lambda path: read_series(path.parent))
     finally:
         shutil.rmtree(folder)
 
