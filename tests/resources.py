@@ -43,3 +43,23 @@ def copy_pair(folder: Path) -> Path:
     for name in PAIR_FILES:
         shutil.copy(SERIES / name, folder / name)
     return folder / "stage19_20.evp.json"
+
+
+def short_chain(folder: Path, stages: int) -> Path:
+    """The bundled chain's first ``stages`` stages (13, 14, ...) with their pairs'
+    projects, meshes, partitions and saved builds copied into ``folder``; returns the
+    chain file."""
+    import json
+    import shutil
+
+    chain = json.loads((SERIES / "chain_13_23.evc.json").read_text())
+    chain["stages"], chain["projects"] = chain["stages"][:stages], chain["projects"][:stages - 1]
+    numbers = [s["stage"] for s in chain["stages"]]
+    names = [f"stage{n}.ply" for n in numbers] + [f"stage{n}.partitions.txt" for n in numbers]
+    for project in chain["projects"]:
+        names += [project, project.replace(".evp.json", ".morphs.npz")]
+    for name in names:
+        shutil.copy(SERIES / name, folder / name)
+    path = folder / "chain.evc.json"
+    path.write_text(json.dumps(chain))
+    return path

@@ -16,6 +16,7 @@ from embryo_viewer.cli import main
 from embryo_viewer.gltf import DURATION, weights_at
 from embryo_viewer.io.morph_cache import read_cache
 from embryo_viewer.io.project import load_project
+from tests.resources import short_chain
 
 ROOT = Path(__file__).resolve().parents[2]
 DEMO = ROOT / "resources" / "demo" / "limb"
@@ -152,24 +153,7 @@ def test_a_chain_plays_its_pairs_one_after_another(tmp_path: Path) -> None:
     from k x DURATION and shown only then (scale by STEP), the stages in its extras."""
     import pygltflib
 
-    series = ROOT / "resources" / "embryo"
-    for name in (
-        "stage13_14.evp.json",
-        "stage14_15.evp.json",
-        "stage13_14.morphs.npz",
-        "stage14_15.morphs.npz",
-        "stage13.ply",
-        "stage14.ply",
-        "stage15.ply",
-        "stage13.partitions.txt",
-        "stage14.partitions.txt",
-        "stage15.partitions.txt",
-    ):
-        shutil.copy(series / name, tmp_path / name)
-    chain = json.loads((series / "chain_13_23.evc.json").read_text())
-    chain["stages"], chain["projects"] = chain["stages"][:3], chain["projects"][:2]
-    path = tmp_path / "three.evc.json"
-    path.write_text(json.dumps(chain))
+    path = short_chain(tmp_path, 3)
     out = tmp_path / "three.glb"
     assert main(["export", str(path), "-o", str(out)]) == 0
     doc = pygltflib.GLTF2().load(str(out))

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import shutil
 from pathlib import Path
 
@@ -10,6 +9,7 @@ import numpy as np
 import pytest
 
 from embryo_viewer.cli import main
+from tests.resources import short_chain
 
 ROOT = Path(__file__).resolve().parents[2]
 DEMO = ROOT / "resources" / "demo" / "limb" / "limb.evp.json"
@@ -40,18 +40,7 @@ def test_a_gif_of_the_limb_has_its_frames_and_is_the_same_every_run(tmp_path: Pa
 def test_an_mp4_of_a_chain_of_two_stages(tmp_path: Path) -> None:
     import imageio.v2 as imageio
 
-    for name in (
-        "stage13.ply",
-        "stage14.ply",
-        "stage13_14.evp.json",
-        "stage13.partitions.txt",
-        "stage14.partitions.txt",
-    ):
-        shutil.copy(SERIES / name, tmp_path / name)
-    chain = json.loads((SERIES / "chain_13_23.evc.json").read_text())
-    chain["stages"], chain["projects"] = chain["stages"][:2], chain["projects"][:1]
-    path = tmp_path / "two.evc.json"
-    path.write_text(json.dumps(chain))
+    path = short_chain(tmp_path, 2)
     out = tmp_path / "two.mp4"
     argv = ["video", str(path), "-o", str(out), "--fps", "5", "--seconds", "2", "--true-size"]
     assert main([*argv, "--size", "320x240"]) == 0
