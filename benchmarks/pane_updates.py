@@ -5,7 +5,8 @@
 For each size (40,000 and 1,000,000 faces) a same-connectivity project (an
 ellipsoid bent and stretched onto its target) is written to a temporary folder and
 opened in the app; its morphs are built once and read from their saved build on
-later runs (the folder is the same on every run).
+later runs (the folder is the same on every run). A project file given instead of a
+size (``resources/embryo/stage19_20.evp.json``) is opened as it is.
 Then, in the same process and alternately:
 
 - **app**: the slider is held down and moved to 200 values in a row, each followed by
@@ -150,14 +151,23 @@ def wait_for_morphs(app: QApplication, w: MainWindow) -> None:
         raise SystemExit("the fit did not finish")
 
 
+def _project_of(case: str) -> Path:
+    """A project file given as such (a bundled stage pair, read from its saved build),
+    or the ellipsoid of that many faces, written to a folder that is the same on every
+    run, so that the morphs saved beside it are read again."""
+    if case.endswith(".json"):
+        return Path(case)
+    faces = int(case)
+    folder = Path(tempfile.gettempdir()) / f"embryo-viewer-pane-bench-{faces}"
+    folder.mkdir(exist_ok=True)
+    return write_project(folder, faces)
+
+
 def main() -> None:
     app = QApplication(sys.argv[:1])
-    sizes = [int(a) for a in sys.argv[1:]] or [40_000, 1_000_000]
-    for faces in sizes:
-        # the same folder on every run, so that the morphs saved beside it are read again
-        folder = Path(tempfile.gettempdir()) / f"embryo-viewer-pane-bench-{faces}"
-        folder.mkdir(exist_ok=True)
-        w = MainWindow(write_project(folder, faces))
+    cases = sys.argv[1:] or ["40000", "1000000"]
+    for case in cases:
+        w = MainWindow(_project_of(case))
         w.resize(1500, 900)
         w.show()
         wait_for_morphs(app, w)
