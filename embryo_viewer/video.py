@@ -16,7 +16,8 @@ from __future__ import annotations
 import io
 import os
 import tempfile
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -137,40 +138,56 @@ def _check_written(tmp: Path, out: Path, n: int) -> None:
         )
 
 
-def write_video(
-    clip: Clip,
-    path: str | os.PathLike[str],
-    fps: int = 25,
-    seconds: float = 4.0,
-    size: tuple[int, int] = (960, 540),
-    methods: Sequence[str] = ("proposed",),
-    true_size: bool = False,
-    view: tuple[float, float, float] = SIDE_VIEW,
-    progress: Callable[[int, int], None] | None = None,
-) -> int:
-    """Render ``clip`` over ``seconds`` at ``fps`` to ``path`` (.mp4 or .gif), one pane
-    per method side by side; returns the number of frames.
-
-    Raises:
-        InputError: an unknown suffix, or a size the encoder cannot take.
-    """
+@contextmanager
+def _encoder(out: Path, fps: int, n: int) -> Iterator[Callable[[np.ndarray], None]]:
+    """The ``append(frame)`` of a video written to ``out`` (.mp4 or .gif): the frames
+    are encoded into a temporary file beside it (a GIF in memory first: pillow holds
+    every frame till the end anyway), which replaces ``out`` once all ``n`` are in and
+    read back; an error names ``out``, and nothing is left behind."""
     import imageio.v2 as imageio
+
+    suffix = out.suffix.lower()
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{out.name}.", suffix=suffix, dir=out.parent)
+    os.close(fd)
+    tmp = Path(tmp_name)
+    os.chmod(tmp, mode_for(out))  # the mode a new file gets (mkstemp's is 0600)
+    gif = io.BytesIO()
+    try:
+        if suffix == ".mp4":
+            writer = imageio.get_writer(
+                tmp,
+                format="FFMPEG",
+                fps=fps,
+                codec="libx264",
+                macro_block_size=2,
+                pixelformat="yuv420p",
+                ffmpeg_log_level="error",
+                quality=7,
+            )
+        else:
+            writer = imageio.get_writer(gif, format="GIF", duration=1000.0 / fps, loop=0)
+        with writer:
+            yield writer.append_data
+        if suffix != ".mp4":
+            tmp.write_bytes(gif.getvalue())  # (a full disk fails here, once, and is named)
+        _check_written(tmp, out, n)
+        os.replace(tmp, out)
+    except OSError as exc:  # the encoder's: named by the file meant
+        if exc.filename and exc.filename != str(tmp):
+            raise
+        raise OSError(exc.errno, exc.strerror, str(out)) from exc
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def _scene(
+    clip: Clip, methods: Sequence[str], size: tuple[int, int]
+) -> tuple[Any, list[Any], list[Any]]:
+    """The off-screen plotter of a video (one pane per method, side by side), its meshes
+    at the clip's start and their titles."""
     import pyvista as pv
 
-    check_video_output(path, size)
-    out = Path(path)
-    suffix = out.suffix.lower()
     w, h = size
-    n = max(2, round(fps * seconds))
-    times = [clip.span * i / (n - 1) for i in range(n)]
-    # the camera's frame: per pair, or (true size) over the whole video
-    sample = {k: [] for k in range(len(clip.faces))}
-    for T in np.linspace(0.0, clip.span, 4 * len(clip.faces) + 1):
-        k, t = clip.locate(T)
-        sample[k] += [clip.positions[k](m, t) for m in methods]
-    frames = {k: _bounds(v) for k, v in sample.items()}
-    whole = _bounds([b.reshape(3, 2).T for b in frames.values()])
-
     pl = pv.Plotter(
         off_screen=True,
         window_size=(w, h),
@@ -196,6 +213,39 @@ def write_video(
     pl.add_text(
         "synthetic models - not medical data", position="lower_left", font_size=8, color="dimgray"
     )
+    return pl, polys, texts
+
+
+def write_video(
+    clip: Clip,
+    path: str | os.PathLike[str],
+    fps: int = 25,
+    seconds: float = 4.0,
+    size: tuple[int, int] = (960, 540),
+    methods: Sequence[str] = ("proposed",),
+    true_size: bool = False,
+    view: tuple[float, float, float] = SIDE_VIEW,
+    progress: Callable[[int, int], None] | None = None,
+) -> int:
+    """Render ``clip`` over ``seconds`` at ``fps`` to ``path`` (.mp4 or .gif), one pane
+    per method side by side; returns the number of frames.
+
+    Raises:
+        InputError: an unknown suffix, or a size the encoder cannot take.
+    """
+    check_video_output(path, size)
+    out = Path(path)
+    n = max(2, round(fps * seconds))
+    times = [clip.span * i / (n - 1) for i in range(n)]
+    # the camera's frame: per pair, or (true size) over the whole video
+    sample = {k: [] for k in range(len(clip.faces))}
+    for T in np.linspace(0.0, clip.span, 4 * len(clip.faces) + 1):
+        k, t = clip.locate(T)
+        sample[k] += [clip.positions[k](m, t) for m in methods]
+    frames = {k: _bounds(v) for k, v in sample.items()}
+    whole = _bounds([b.reshape(3, 2).T for b in frames.values()])
+
+    pl, polys, texts = _scene(clip, methods, size)
 
     def frame_camera(bounds: np.ndarray) -> None:
         for j in range(len(methods)):
@@ -204,27 +254,9 @@ def write_video(
             pl.reset_camera(bounds=bounds)
             pl.camera.zoom(0.9)
 
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{out.name}.", suffix=suffix, dir=out.parent)
-    os.close(fd)
-    tmp = Path(tmp_name)
-    os.chmod(tmp, mode_for(out))  # the mode a new file gets (mkstemp's is 0600)
     shown = -1
     try:
-        if suffix == ".mp4":
-            writer = imageio.get_writer(
-                tmp,
-                format="FFMPEG",
-                fps=fps,
-                codec="libx264",
-                macro_block_size=2,
-                pixelformat="yuv420p",
-                ffmpeg_log_level="error",
-                quality=7,
-            )
-        else:  # in memory (pillow holds every frame till the end anyway), then written
-            gif = io.BytesIO()
-            writer = imageio.get_writer(gif, format="GIF", duration=1000.0 / fps, loop=0)
-        with writer:
+        with _encoder(out, fps, n) as append:
             for i, T in enumerate(times):
                 k, t = clip.locate(T)
                 tris = clip.faces[k]
@@ -241,18 +273,9 @@ def write_video(
                     frame_camera(whole if true_size else frames[k])
                     shown = k
                 pl.render()
-                writer.append_data(pl.screenshot(return_img=True)[..., :3])
+                append(pl.screenshot(return_img=True)[..., :3])
                 if progress is not None:
                     progress(i + 1, n)
-        if suffix != ".mp4":
-            tmp.write_bytes(gif.getvalue())  # (a full disk fails here, once, and is named)
-        _check_written(tmp, out, n)
-        os.replace(tmp, out)
-    except OSError as exc:  # the encoder's: named by the file meant
-        if exc.filename and exc.filename != str(tmp):
-            raise
-        raise OSError(exc.errno, exc.strerror, str(out)) from exc
     finally:
         pl.close()
-        tmp.unlink(missing_ok=True)
     return n
