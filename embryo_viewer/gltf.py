@@ -29,6 +29,8 @@ __all__ = [
     "Part",
     "Sampled",
     "chain_parts",
+    "check_suffix",
+    "check_tolerance",
     "gltf_bytes",
     "samples",
     "weights_at",
@@ -66,6 +68,20 @@ def _gap(evaluate: Callable[[float], np.ndarray], a: float, b: float, Pa: np.nda
     return worst
 
 
+def check_tolerance(tolerance: float) -> None:
+    """Raise InputError unless ``tolerance`` is a positive finite number."""
+    if not (np.isfinite(tolerance) and tolerance > 0):
+        raise InputError(f"--tolerance must be a positive number, got {tolerance:g}")
+
+
+def check_suffix(path: str | os.PathLike[str]) -> str:
+    """``path``'s suffix, ".glb" or ".gltf" (InputError for any other)."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in (".glb", ".gltf"):
+        raise InputError(f"{path}: the 3D animation is written as .glb or .gltf, not {suffix!r}")
+    return suffix
+
+
 def samples(
     evaluate: Callable[[float], np.ndarray],
     F: np.ndarray,
@@ -78,8 +94,7 @@ def samples(
     Raises:
         InputError: the tolerance is not a positive finite number.
     """
-    if not (np.isfinite(tolerance) and tolerance > 0):
-        raise InputError(f"--tolerance must be a positive number, got {tolerance}")
+    check_tolerance(tolerance)
     limit = tolerance * diagonal
     known = {0.0: evaluate(0.0), 1.0: evaluate(1.0)}
     todo = [(0.0, 1.0)]
@@ -245,9 +260,7 @@ def gltf_bytes(parts: Sequence[Part], path: str | os.PathLike[str],
     """
     import base64
 
-    suffix = Path(path).suffix.lower()
-    if suffix not in (".glb", ".gltf"):
-        raise InputError(f"{path}: the 3D animation is written as .glb or .gltf, not {suffix!r}")
+    suffix = check_suffix(path)
     doc, data = _document(parts, extras or {})
     if suffix == ".glb":
         doc.set_binary_blob(data)

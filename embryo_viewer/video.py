@@ -26,7 +26,7 @@ import numpy as np
 
 from embryo_viewer.core.geometry.mesh import vertex_normals
 from embryo_viewer.errors import InputError
-from embryo_viewer.io.atomic import mode_for
+from embryo_viewer.io.atomic import mode_for, named_for
 from embryo_viewer.render import SKIN_RGB
 
 if TYPE_CHECKING:
@@ -173,9 +173,7 @@ def _encoder(out: Path, fps: int, n: int) -> Iterator[Callable[[np.ndarray], Non
         _check_written(tmp, out, n)
         os.replace(tmp, out)
     except OSError as exc:  # the encoder's: named by the file meant
-        if exc.filename and exc.filename != str(tmp):
-            raise
-        raise OSError(exc.errno, exc.strerror, str(out)) from exc
+        raise named_for(exc, tmp, out) from exc
     finally:
         tmp.unlink(missing_ok=True)
 

@@ -6,8 +6,6 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-import numpy as np
-
 from embryo_viewer.cli.common import (
     PROJECT_OR_CHAIN,
     built_morphs,
@@ -16,17 +14,21 @@ from embryo_viewer.cli.common import (
     projects_of,
 )
 from embryo_viewer.core.morph.morph import METHODS
-from embryo_viewer.errors import InputError
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    from embryo_viewer.gltf import Part, chain_parts, gltf_bytes, samples
+    from embryo_viewer.gltf import (
+        Part,
+        chain_parts,
+        check_suffix,
+        check_tolerance,
+        gltf_bytes,
+        samples,
+    )
     from embryo_viewer.io.atomic import atomic_write_bytes
 
-    if not args.output.lower().endswith((".glb", ".gltf")):
-        raise InputError(f"{args.output}: the 3D animation is written as .glb or .gltf")
-    if not (np.isfinite(args.tolerance) and args.tolerance > 0):
-        raise InputError(f"--tolerance must be a positive number, got {args.tolerance:g}")
+    check_suffix(args.output)  # before any work
+    check_tolerance(args.tolerance)
     chain, paths = projects_of(args.project)
     sampled, names, extras = [], [], []
     with progress_bar(len(paths), "sampling W(t)") as bar:

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from embryo_viewer.errors import InputError
 
-__all__ = ["IsNotRegular", "atomic_write_bytes", "atomic_write_text", "mode_for"]
+__all__ = ["IsNotRegular", "atomic_write_bytes", "atomic_write_text", "mode_for", "named_for"]
 
 
 class IsNotRegular(InputError):
@@ -106,3 +106,13 @@ def mode_for(target: Path, new: int = 0o666) -> int:
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
     """Replace ``path`` with UTF-8 ``text`` atomically."""
     atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def named_for(exc: OSError, tmp: Path, out: Path) -> OSError:
+    """``exc`` naming the output ``out`` (or its file) where it names the temporary
+    ``tmp`` written in its place, a file inside it, or nothing."""
+    name = exc.filename
+    if not isinstance(name, str) or Path(name).is_relative_to(tmp):
+        inside = Path(name).relative_to(tmp) if isinstance(name, str) else Path()
+        name = str(out / inside) if inside.parts else str(out)
+    return OSError(exc.errno, exc.strerror, name)

@@ -21,7 +21,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from embryo_viewer.errors import InputError
-from embryo_viewer.io.atomic import mode_for
+from embryo_viewer.io.atomic import mode_for, named_for
 
 __all__ = ["FRAME_NAME", "INDEX", "check_folder", "frames_folder", "is_earlier_run"]
 
@@ -102,18 +102,10 @@ def frames_folder(out: str | os.PathLike[str]) -> Iterator[Path]:
             _move_into_place(tmp, out)
         except OSError as exc:
             shutil.rmtree(tmp, ignore_errors=True)
-            raise _named_for(exc, tmp, out) from exc
+            raise named_for(exc, tmp, out) from exc
         except BaseException:
             shutil.rmtree(tmp, ignore_errors=True)
             raise
-
-
-def _named_for(exc: OSError, tmp: Path, out: Path) -> OSError:
-    """``exc`` naming the file of ``out`` that failed, not its temporary twin."""
-    name = exc.filename
-    if isinstance(name, str) and Path(name).is_relative_to(tmp):
-        name = str(out / Path(name).relative_to(tmp))
-    return OSError(exc.errno, exc.strerror, name)
 
 
 def _move_into_place(tmp: Path, out: Path) -> None:
