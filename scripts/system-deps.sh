@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Debian packages for the virtual screen (Xvfb) that the GUI tests and
-# screenshots need, and Node.js for the web tests. Installs them with apt-get
+# screenshots need, Node.js for the web tests, and Chromium with its WebDriver for
+# the web player's tests in a real browser. Installs them with apt-get
 # when run as root and any is missing; otherwise says what to install.
 set -euo pipefail
-PKGS="xvfb xauth libxcb-cursor0 libxkbcommon-x11-0 libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 libxcb-xinerama0 libxcb-shape0 libgl1 libegl1"
+PKGS="chromium chromium-driver xvfb xauth libxcb-cursor0 libxkbcommon-x11-0 libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0 libxcb-xinerama0 libxcb-shape0 libgl1 libegl1"
 missing=""
 if command -v dpkg-query >/dev/null 2>&1; then
   for p in $PKGS; do

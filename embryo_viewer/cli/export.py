@@ -1,9 +1,11 @@
 """``export``: a project's morph, or a chain's pairs one after another, as a glTF 2.0
-animation (morph targets) that a viewer, Blender or a web page plays."""
+animation (morph targets) that a viewer, Blender or a web page plays, or as a one-file
+offline web player (``.html``) that a student opens in a browser."""
 
 from __future__ import annotations
 
 import argparse
+import time
 from typing import Any
 
 from embryo_viewer.cli.common import (
@@ -17,58 +19,26 @@ from embryo_viewer.core.morph.morph import METHODS
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    from embryo_viewer.gltf import (
-        Part,
-        chain_parts,
-        check_suffix,
-        check_tolerance,
-        gltf_bytes,
-        samples,
-    )
-    from embryo_viewer.io.atomic import atomic_write_bytes
+    from embryo_viewer.share.export import Export, check_export
 
-    check_suffix(args.output)  # before any work
-    check_tolerance(args.tolerance)
+    suffix = check_export(args.output, args.tolerance)  # before any work
     chain, paths = projects_of(args.project)
-    sampled, names, extras = [], [], []
+    methods = ["proposed", "linear"] if args.compare else [args.method]
+    job = Export(chain, methods, args.tolerance, args.true_size)
+    job.check()
+    started = time.perf_counter()
     with progress_bar(len(paths), "sampling W(t)") as bar:
         for k, path in enumerate(paths):
             project = open_project(str(path), args)
-            morph = built_morphs(project, [args.method], args)[args.method]
-            diagonal = project.source.bbox_diagonal
-            sampled.append(samples(morph.evaluate, project.source.F, diagonal, args.tolerance))
-            names.append(path.name.removesuffix(".evp.json"))
-            extras.append(_pair_extras(chain, k, args.method, sampled[-1].error))
+            morphs = built_morphs(project, methods, args)
+            job.add_pair(k, path, project, morphs)
             bar.update()
-    if chain is None:
-        parts = [Part(sampled[0], names[0], extras[0])]
-        notice = {}
-    else:
-        parts = chain_parts(sampled, names, extras)
-        notice = {"chain": str(chain.description)}
-    data = gltf_bytes(parts, args.output, extras=notice)
-    atomic_write_bytes(args.output, data)
-    count = sum(len(s.t) for s in sampled)
-    worst = max(s.error for s in sampled)
+    data = job.write(args.output, suffix)
     print(
-        f"wrote {args.output} ({len(parts)} morph{'s' if len(parts) > 1 else ''}, {count} "
-        f"samples of W(t), chords within {worst:.2%} of the diagonal, {len(data) / 1e6:.1f} MB)"
+        f"wrote {args.output} ({job.summary()}, {len(data) / 1e6:.1f} MB, "
+        f"{time.perf_counter() - started:.1f} s)"
     )
     return 0
-
-
-def _pair_extras(chain: Any, k: int, method: str, error: float) -> dict[str, Any]:
-    """What a pair's node says: the method, how close its chords are, and for a chain
-    the stages with their ages and crown-rump lengths."""
-    out: dict[str, Any] = {"method": method, "chord_error": error}
-    if chain is not None:
-        for side, stage in (("source", chain.stages[k]), ("target", chain.stages[k + 1])):
-            out[side] = {
-                "stage": stage.stage,
-                "age_days": stage.age_days,
-                "crown_rump_length_mm": stage.crl_mm,
-            }
-    return out
 
 
 def add_export(
@@ -78,14 +48,27 @@ def add_export(
     p = sub.add_parser(
         "export",
         parents=[common, building],
-        help="the morph as a glTF 2.0 animation (.glb or .gltf)",
+        help="the morph as a glTF 2.0 animation (.glb, .gltf) or a one-file web player (.html)",
         description="Sample W(t) so that the straight blends between samples stay within "
         "the tolerance of it, and write the samples as morph targets with an animation "
-        "of their weights (LINEAR), normals per target, float32.",
+        "of their weights (LINEAR), normals per target, float32, the landmarks as nodes "
+        "that follow their vertex, and one camera framing all. A chain's pairs play one "
+        "after another on one clock. An .html file is a self-contained offline player "
+        "of that animation (three.js inlined), with a t or stage slider.",
     )
     p.add_argument("project", help=PROJECT_OR_CHAIN)
-    p.add_argument("-o", "--output", default="morph.glb", help="out.glb or out.gltf")
+    p.add_argument("-o", "--output", default="morph.glb", help="out.glb, out.gltf or out.html")
     p.add_argument("--method", choices=list(METHODS), default="proposed")
+    p.add_argument(
+        "--compare",
+        action="store_true",
+        help="linear and proposed side by side (the player switches between them)",
+    )
+    p.add_argument(
+        "--true-size",
+        action="store_true",
+        help="a chain's stages at their crown-rump lengths, in metres (glTF's unit)",
+    )
     p.add_argument(
         "--tolerance",
         type=float,
