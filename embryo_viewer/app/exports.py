@@ -1,4 +1,5 @@
-"""File → Export: a screenshot of the panes, or a video written by a child process."""
+"""File → Export: a screenshot of the panes, or a video or a 3D animation (glTF or a
+one-file web page) written by a child process."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from embryo_viewer.app.chain_mode import ChainMode
 from embryo_viewer.app.panes import MeshPane
 from embryo_viewer.app.state import AppState
 from embryo_viewer.app.status import StatusArea
-from embryo_viewer.app.video_export import VideoExport
+from embryo_viewer.app.child_export import ChildExport
 from embryo_viewer.errors import InputError, one_line
 from embryo_viewer.io.atomic import atomic_write_bytes
 from embryo_viewer.io.outputs import check_output, inputs_of
@@ -25,12 +26,23 @@ __all__ = ["SCREENSHOTS", "Exports"]
 #: what a screenshot can hold
 SCREENSHOTS = ("all panes", "source", "intermediate", "target", "whole window")
 
+#: each export a child process writes: its command, what it is called, the file kinds
+CHILDREN = {
+    "video": ("video", "the video", "Video (*.mp4 *.gif)"),
+    "animation": (
+        "export",
+        "the 3D animation",
+        "Web page, plays offline (*.html);;glTF binary (*.glb);;glTF (*.gltf)",
+    ),
+}
+
 
 class Exports:
-    """Screenshots and videos of what the window shows.
+    """Screenshots, videos and 3D animations of what the window shows.
 
     Attributes:
-        video: the video being written (None when none is).
+        video: the video or 3D animation being written (None when none is).
+        kind: which of :data:`CHILDREN` it is.
     """
 
     def __init__(
@@ -42,13 +54,17 @@ class Exports:
         autosaves: AutosaveSession,
         widget_of: Callable[[str], QWidget],
         every_pane: Callable[[], list[MeshPane]],
+        true_size: Callable[[], bool] = lambda: False,
     ) -> None:
         """``widget_of(what)``: the widget of one of :data:`SCREENSHOTS`;
-        ``every_pane()``: the panes, drawn before a screenshot."""
+        ``every_pane()``: the panes, drawn before a screenshot; ``true_size()``: whether
+        the chain is shown at true size (a 3D animation is exported so)."""
         self.window, self.state, self.status = window, state, status
         self.chains, self.autosaves = chains, autosaves
         self.widget_of, self.every_pane = widget_of, every_pane
-        self.video: VideoExport | None = None
+        self.true_size = true_size
+        self.video: ChildExport | None = None
+        self.kind = "video"
 
     def screenshot_dialog(self) -> None:
         what, ok = QInputDialog.getItem(
@@ -100,46 +116,76 @@ class Exports:
         return True
 
     def video_dialog(self) -> None:
+        self._child_dialog("video")
+
+    def animation_dialog(self) -> None:
+        self._child_dialog("animation")
+
+    def _child_dialog(self, kind: str) -> None:
         if self.state.project is None and self.chains.chain is None:
             return
-        path, _ = QFileDialog.getSaveFileName(
-            self.window, "Export video", "", "Video (*.mp4 *.gif)"
-        )
+        _, noun, kinds = CHILDREN[kind]
+        path, chosen = QFileDialog.getSaveFileName(self.window, f"Export {noun[4:]}", "", kinds)
+        if path and not Path(path).suffix:  # the kind chosen in the dialog names the file
+            path += chosen.split("*")[1].split(" ")[0].rstrip(")")
         if path:
-            self.export_video(path)
+            self.start(kind, path)
 
     def export_video(self, path: str | os.PathLike[str], options: list[str] | None = None) -> bool:
-        """Write a video of the chain, or of the project as it is now (its unsaved edits
-        too: a copy of it is written beside this window's autosave), to ``path`` in a
-        child process, with progress and cancel. ``options``: more of the video
-        command's options (default: the method shown, and compare mode)."""
+        """Write a video (:meth:`start`)."""
+        return self.start("video", path, options)
+
+    def export_animation(
+        self, path: str | os.PathLike[str], options: list[str] | None = None
+    ) -> bool:
+        """Write a 3D animation, ``.glb``, ``.gltf`` or a web page ``.html`` (:meth:`start`)."""
+        return self.start("animation", path, options)
+
+    def _options(self, kind: str) -> list[str]:
+        """The command's options for what the window shows: the method shown or compare
+        mode, and true size."""
+        compare = self.state.view.compare
+        options = ["--compare"] if compare else ["--method", self.state.method]
+        if kind == "animation" and self.true_size():
+            options.append("--true-size")
+        return options
+
+    def start(
+        self, kind: str, path: str | os.PathLike[str], options: list[str] | None = None
+    ) -> bool:
+        """Write ``kind`` (one of :data:`CHILDREN`) of the chain, or of the project as it
+        is now (its unsaved edits too: a copy of it is written beside this window's
+        autosave), to ``path`` in a child process, with progress and cancel.
+        ``options``: more of the command's options (default: the method shown, compare
+        mode, true size)."""
+        command, noun, _ = CHILDREN[kind]
+        title = f"Cannot export {noun}"
         if self.video is not None:
-            self.status.say("A video is being written already", 5000)
+            self.status.say(f"{CHILDREN[self.kind][1].capitalize()} is being written already", 5000)
             return False
         why = self._refused(path)
         if why:
-            QMessageBox.critical(self.window, "Cannot export the video", why)
+            QMessageBox.critical(self.window, title, why)
             return False
         source: str | Project | None = self.state.project
         if self.chains.chain is not None:
             source = str(self.chains.chain.path)
         if source is None:
             return False
-        if options is None:
-            compare = self.state.view.compare
-            options = ["--compare"] if compare else ["--method", self.state.method]
+        options = self._options(kind) if options is None else options
         # not *.evp.json: never taken for an autosave to recover
-        copy = self.autosaves.folder / f"video-{self.autosaves.id}.project.json"
+        copy = self.autosaves.folder / f"{command}-{self.autosaves.id}.project.json"
         try:
-            self.video = VideoExport(source, str(path), options, copy_to=copy)
+            self.video = ChildExport(command, source, str(path), options, copy_to=copy)
         except OSError as exc:
-            QMessageBox.critical(self.window, "Cannot export the video", str(exc))
+            QMessageBox.critical(self.window, title, str(exc))
             return False
+        self.kind = kind
         self.video.progress.connect(self._on_progress)
         self.video.finished_ok.connect(self._done)
         self.video.failed.connect(self._failed)
         self.status.busy(0)
-        self.status.say(f"Writing the video {Path(path).name}: fitting…")
+        self.status.say(f"Writing {noun} {Path(path).name}: fitting…")
         self.video.start()
         return True
 
@@ -155,7 +201,8 @@ class Exports:
 
     def _on_progress(self, done: int, total: int) -> None:
         self.status.step(done, total)
-        self.status.say(f"Writing the video: frame {done} of {total}")
+        step = "frame" if self.kind == "video" else "pair"
+        self.status.say(f"Writing {CHILDREN[self.kind][1]}: {step} {done} of {total}")
 
     def _finished(self) -> None:
         self.status.idle()
@@ -167,8 +214,9 @@ class Exports:
 
     def _failed(self, message: str) -> None:
         self._finished()
+        noun = CHILDREN[self.kind][1]
         if message == "cancelled":
-            self.status.say("Video cancelled", 5000)
+            self.status.say(f"{noun[4:].capitalize()} cancelled", 5000)
             return
-        self.status.say("The video failed: " + message)
-        QMessageBox.warning(self.window, "The video failed", message)
+        self.status.say(f"{noun.capitalize()} failed: " + message)
+        QMessageBox.warning(self.window, f"{noun.capitalize()} failed", message)

@@ -95,6 +95,7 @@ class MainWindow(QMainWindow):
             self.files.autosaves,
             self._widget_of,
             self._every_pane,
+            true_size=lambda: self.true_size.on,
         )
         self._build_menus()
         self.tools = ToolControl(
@@ -164,8 +165,10 @@ class MainWindow(QMainWindow):
         file_menu.addAction(
             self._action("Save project &as…", self.files.save_as_dialog, keys.SaveAs)
         )
-        file_menu.addAction(self._action("Export &screenshot…", self.exports.screenshot_dialog))
-        file_menu.addAction(self._action("Export &video…", self.exports.video_dialog))
+        export = file_menu.addMenu("&Export")
+        export.addAction(self._action("&Screenshot…", self.exports.screenshot_dialog))
+        export.addAction(self._action("&Video…", self.exports.video_dialog))
+        export.addAction(self._action("3D &animation (web page, glTF)…", self.exports.animation_dialog))
         file_menu.addAction(self._action("&Quit", self.close, keys.Quit))
         view = self.menuBar().addMenu("&View")
         view.addAction(self._action("&Reset view", self.reset_view, "R"))
@@ -301,6 +304,11 @@ class MainWindow(QMainWindow):
 
     def export_video(self, path: str | os.PathLike[str], options: list[str] | None = None) -> bool:
         return self.exports.export_video(path, options)
+
+    def export_animation(
+        self, path: str | os.PathLike[str], options: list[str] | None = None
+    ) -> bool:
+        return self.exports.export_animation(path, options)
 
     def export_screenshot(self, path: str | os.PathLike[str], what: str = "all panes") -> bool:
         return self.exports.screenshot(path, what)

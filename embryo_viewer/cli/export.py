@@ -33,6 +33,8 @@ def cmd_export(args: argparse.Namespace) -> int:
             morphs = built_morphs(project, methods, args)
             job.add_pair(k, path, project, morphs)
             bar.update()
+            if args.progress_lines:  # for the app, which runs this command
+                print(f"progress {k + 1} {len(paths)}", flush=True)
     data = job.write(args.output, suffix)
     print(
         f"wrote {args.output} ({job.summary()}, {len(data) / 1e6:.1f} MB, "
@@ -76,4 +78,5 @@ def add_export(
         help="how far the chords between samples may stray from W(t), over the diagonal "
         "(default 0.002; smaller: more samples, a larger file)",
     )
+    p.add_argument("--progress-lines", action="store_true", help=argparse.SUPPRESS)
     p.set_defaults(func=cmd_export)

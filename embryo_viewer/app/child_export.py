@@ -1,8 +1,10 @@
-"""File → Export video…: the ``embryo-viewer video`` command run as a child process.
+"""File → Export → Video… and 3D animation…: the ``embryo-viewer video`` or ``export``
+command run as a child process.
 
-Rendering and encoding a few hundred frames takes a while; a child process keeps the
-window live (its rendering never touches the window's OpenGL context), reports each
-frame on its stdout (``progress k n``) and can be cancelled by ending it.
+Rendering a few hundred frames, or sampling every pair of a chain, takes a while; a
+child process keeps the window live (its rendering never touches the window's OpenGL
+context), reports each step on its stdout (``progress k n``) and can be cancelled by
+ending it (it removes its unfinished file).
 """
 
 from __future__ import annotations
@@ -17,14 +19,14 @@ from PySide6.QtCore import QObject, QProcess, QTimer, Signal
 from embryo_viewer.io.atomic import atomic_write_text
 from embryo_viewer.io.project import Project, project_dict
 
-__all__ = ["VideoExport"]
+__all__ = ["ChildExport"]
 
 
-class VideoExport(QObject):
-    """One export.
+class ChildExport(QObject):
+    """One export by the command ``command`` (``video`` or ``export``).
 
     Signals:
-        progress(int, int): frames done, frames in all.
+        progress(int, int): steps done (frames, pairs), steps in all.
         finished_ok(str): the file written.
         failed(str): the command's one-line message (or why it stopped).
     """
@@ -35,6 +37,7 @@ class VideoExport(QObject):
 
     def __init__(
         self,
+        command: str,
         source: str | Project,
         output: str,
         options: Sequence[str] = (),
@@ -53,10 +56,11 @@ class VideoExport(QObject):
         self.process = QProcess(self)
         self.process.setProgram(sys.executable)
         self.process.setArguments(
-            ["-m", "embryo_viewer.cli", "video", source, "-o", output, "--progress-lines", *options]
+            ["-m", "embryo_viewer.cli", command, source, "-o", output, "--progress-lines", *options]
         )
         self.process.readyReadStandardOutput.connect(self._read)
         self.process.finished.connect(self._finished)
+        self.command = command
         self._cancelled = False
 
     def start(self) -> None:
@@ -91,4 +95,6 @@ class VideoExport(QObject):
         else:
             err = bytes(self.process.readAllStandardError()).decode("utf-8", "replace")
             lines = [x for x in err.strip().splitlines() if "error" in x] or err.splitlines()
-            self.failed.emit(lines[-1] if lines else f"the video command ended with {code}")
+            self.failed.emit(
+                lines[-1] if lines else f"the {self.command} command ended with {code}"
+            )
