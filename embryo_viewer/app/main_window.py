@@ -168,7 +168,9 @@ class MainWindow(QMainWindow):
         export = file_menu.addMenu("&Export")
         export.addAction(self._action("&Screenshot…", self.exports.screenshot_dialog))
         export.addAction(self._action("&Video…", self.exports.video_dialog))
-        export.addAction(self._action("3D &animation (web page, glTF)…", self.exports.animation_dialog))
+        export.addAction(
+            self._action("3D &animation (web page, glTF)…", self.exports.animation_dialog)
+        )
         file_menu.addAction(self._action("&Quit", self.close, keys.Quit))
         view = self.menuBar().addMenu("&View")
         view.addAction(self._action("&Reset view", self.reset_view, "R"))
