@@ -158,6 +158,11 @@ def test_the_chain_page_scrubs_13_to_23_offline(browser, tmp_path: Path) -> None
     _check_clean(browser)
     shots = os.environ.get("EMBRYO_VIEWER_DOC_SHOTS")  # `make docs-figures` keeps the picture
     slide_to(browser, 6.4)
+    # the labels follow the surface: those of the far (right) side are drawn faint
+    faint = browser.execute_script(
+        "return [...document.querySelectorAll('.landmark.behind')].map((e) => e.textContent)"
+    )
+    assert faint and all(name.startswith("r_") for name in faint), faint
     picture = tmp_path / "web-player.png"
     browser.save_screenshot(str(picture))
     if shots:

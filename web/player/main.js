@@ -118,9 +118,42 @@ class Player {
       div.textContent = o.userData.landmark;
       const label = new CSS2DObject(div);
       label.center.set(0, 1);
+      label.userData = { mesh: o.parent, vertex: o.userData.vertex };
       o.add(label);
       this.labelObjects.push(label);
     });
+  }
+
+  // The surface normal (world) at a landmark's vertex as the morph shows it now: the
+  // base normal plus the targets' by their weights (glTF's targets are relative).
+  normalAt(mesh, v, out) {
+    const geometry = mesh.geometry;
+    out.fromBufferAttribute(geometry.attributes.normal, v);
+    const targets = geometry.morphAttributes.normal || [];
+    const weights = mesh.morphTargetInfluences || [];
+    for (let i = 0; i < targets.length; i++) {
+      const w = weights[i];
+      if (w) {
+        out.x += w * targets[i].getX(v);
+        out.y += w * targets[i].getY(v);
+        out.z += w * targets[i].getZ(v);
+      }
+    }
+    return out.transformDirection(mesh.matrixWorld);
+  }
+
+  // A label whose point faces away from the camera (more than a grazing look at the
+  // outline) is on the far side: drawn faint.
+  shadeLabels() {
+    const n = new THREE.Vector3();
+    const p = new THREE.Vector3();
+    for (const label of this.labelObjects) {
+      if (!label.visible) continue;
+      label.getWorldPosition(p);
+      this.normalAt(label.userData.mesh, label.userData.vertex, n);
+      const facing = n.normalize().dot(p.sub(this.camera.position).negate().normalize()) > -0.25;
+      label.element.classList.toggle('behind', !facing);
+    }
   }
 
   setUpControls() {
@@ -147,6 +180,9 @@ class Player {
       option.value = String(i);
       option.label = String(s.stage);
       ticks.appendChild(option);
+      const tick = document.createElement('span');
+      tick.textContent = String(s.stage);
+      $('ticks').appendChild(tick);
     });
     $('notice').textContent = this.info.notice;
     $('notice').hidden = !this.info.notice;
@@ -234,6 +270,7 @@ class Player {
     this.last = now;
     this.orbit.update();
     this.renderer.render(this.scene, this.camera);
+    this.shadeLabels();
     this.labels.render(this.scene, this.camera);
   }
 
