@@ -112,6 +112,8 @@ LAYERS = {
     ),
     "embryo_viewer.validation": ("embryo_viewer.app", "embryo_viewer.cli"),
     "embryo_viewer.models": ("embryo_viewer.app", "embryo_viewer.cli"),
+    "embryo_viewer.share": ("embryo_viewer.app", "embryo_viewer.cli"),
+    "embryo_viewer.framing": ("embryo_viewer.app", "embryo_viewer.cli"),
 }
 ALLOWED_IN_CORE = ("embryo_viewer.core", "embryo_viewer.errors")
 #: the app's document model: no Qt, no widgets
@@ -120,7 +122,7 @@ DOCUMENT = (
     "embryo_viewer.app.edits",
     "embryo_viewer.app.events",
     "embryo_viewer.app.measures",
-    "embryo_viewer.app.framing",
+    "embryo_viewer.framing",
     "embryo_viewer.app.view_state",
     "embryo_viewer.app.tools",
     "embryo_viewer.app.chain_time",

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from embryo_viewer.app.framing import DISTANCE, common_view
+from embryo_viewer.framing import DISTANCE, common_view
 from embryo_viewer.share.sampling import Sampled
 
 __all__ = [

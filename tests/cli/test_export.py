@@ -145,6 +145,10 @@ def test_the_khronos_validator_finds_no_error(tmp_path: Path) -> None:
         (["-o", "{t}/x.glb", "--tolerance", "0"], "--tolerance must be a positive number"),
         (["-o", "{t}/x.glb", "--tolerance", "nan"], "--tolerance must be a positive number"),
         (["-o", "{t}/limb.evp.json"], "is an input of this command"),
+        (["-o", "{t}/none/lesson.html"], "does not exist"),
+        (["-o", "{t}/limb.evp.json/lesson.html"], "is not a folder"),
+        (["-o", "/dev/null"], "a character device"),
+        (["-o", "{t}/x.html", "--tolerance", "-1"], "--tolerance must be a positive number"),
     ],
 )
 def test_bad_export_arguments_are_one_line_and_write_nothing(

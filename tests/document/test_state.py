@@ -48,7 +48,7 @@ def test_the_document_model_loads_no_qt() -> None:
     code = (
         "import sys\n"
         "import embryo_viewer.app.state, embryo_viewer.app.edits, embryo_viewer.app.events\n"
-        "import embryo_viewer.app.measures, embryo_viewer.app.framing\n"
+        "import embryo_viewer.app.measures, embryo_viewer.framing\n"
         "import embryo_viewer.app.view_state, embryo_viewer.app.tools\n"
         "import embryo_viewer.app.chain_time\n"
         "print(','.join(m for m in sys.modules if m.split('.')[0] in "
