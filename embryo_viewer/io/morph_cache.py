@@ -5,11 +5,12 @@ compressed ``.npz`` of its record (:mod:`~embryo_viewer.core.morph.morph_record`
 ``meta`` entry (UTF-8 JSON: the format, its version, the key, the record) and the
 record's arrays. No pickle: the file is read with ``allow_pickle=False``.
 
-The **key** is a SHA-256 of everything the build depends on: the meshes (vertices
-and triangles), the paired landmarks and their names, the partitions (labels and
-names), the mending and correction settings, the record's layout, and the code of
-:mod:`embryo_viewer.core` (its syntax trees without docstrings, so that editing a
-comment keeps the caches and editing the method does not). A cache is used only
+The **key** is a SHA-256 of everything the build's numbers depend on: the meshes
+(vertices and triangles), the paired landmarks and their names, the partitions (labels
+and names), the mending and correction settings, the record's layout, and the core's
+:data:`~embryo_viewer.core.build_version.BUILD_VERSION`, raised with every change that
+alters a build's numbers (a test rebuilds every shipped project to hold it to that), so
+that a refactor of the core keeps every saved build. A cache is used only
 when its key is the key of the project as it is now; one that is stale (the project
 changed since), truncated, corrupt, of another version or not a morph cache at all
 is ignored with a one-line note, and the morph is built again.
@@ -26,7 +27,6 @@ there instead. Builds are read from beside the project, then from the folder.
 
 from __future__ import annotations
 
-import ast
 import hashlib
 import io
 import json
@@ -35,13 +35,12 @@ import re
 import zipfile
 import zlib
 from collections.abc import Sequence
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-import embryo_viewer.core as core_package
+from embryo_viewer.core.build_version import BUILD_VERSION
 from embryo_viewer.core.morph.morph import METHODS
 from embryo_viewer.core.morph.morph_record import (
     RECORD_VERSION,
@@ -57,7 +56,6 @@ __all__ = [
     "CACHE_FORMAT",
     "CACHE_VERSION",
     "cache_folder",
-    "code_digest",
     "morph_key",
     "read_cache",
     "write_cache",
@@ -76,33 +74,6 @@ KEEP = 64
 # ------------------------------------------------------------------ the key
 
 
-def _without_docstrings(tree: ast.AST) -> ast.AST:
-    for node in ast.walk(tree):
-        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
-            body = node.body
-            if (
-                body
-                and isinstance(body[0], ast.Expr)
-                and isinstance(body[0].value, ast.Constant)
-                and isinstance(body[0].value.value, str)
-            ):
-                node.body = body[1:] or [ast.Pass()]
-    return tree
-
-
-@lru_cache(maxsize=1)
-def code_digest() -> str:
-    """SHA-256 (hex) of the code that builds morphs: every module of
-    :mod:`embryo_viewer.core`, as syntax trees without docstrings or comments."""
-    root = Path(core_package.__file__).parent
-    h = hashlib.sha256()
-    for path in sorted(root.rglob("*.py")):
-        tree = _without_docstrings(ast.parse(path.read_bytes(), filename=str(path)))
-        h.update(path.relative_to(root).as_posix().encode())
-        h.update(ast.dump(tree, annotate_fields=False).encode())
-    return h.hexdigest()
-
-
 def _add_array(h: Any, a: np.ndarray) -> None:
     a = np.ascontiguousarray(a)
     h.update(f"{a.dtype.str}{a.shape}".encode())
@@ -112,7 +83,7 @@ def _add_array(h: Any, a: np.ndarray) -> None:
 def morph_key(project: Project) -> str:
     """SHA-256 (hex) of what the build of ``project``'s morphs depends on, as it is now."""
     h = hashlib.sha256()
-    h.update(f"{CACHE_FORMAT}/{CACHE_VERSION}/{RECORD_VERSION}/{code_digest()}".encode())
+    h.update(f"{CACHE_FORMAT}/{CACHE_VERSION}/{RECORD_VERSION}/build {BUILD_VERSION}".encode())
     for mesh in (project.source, project.target):
         _add_array(h, mesh.V)
         _add_array(h, mesh.F)

@@ -171,17 +171,13 @@ def test_what_the_build_does_not_read_keeps_the_key() -> None:
     assert morph_key(project) == before
 
 
-def test_code_digest_ignores_docstrings_and_comments() -> None:
-    def dump(text: str) -> str:
-        import ast
-
-        return ast.dump(morph_cache._without_docstrings(ast.parse(text)))
-
-    a = 'def f(x):\n    """What f is."""\n    return x + 1  # one more\n'
-    b = "def f(x):\n    # a comment\n    return x + 1\n"
-    c = 'def f(x):\n    """What f is."""\n    return x + 2\n'
-    assert dump(a) == dump(b) != dump(c)
-    assert len(morph_cache.code_digest()) == 64
+def test_the_key_follows_the_build_version_not_the_code(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A refactor keeps every saved build; a change of the numbers (its version raised)
+    makes them all stale."""
+    project = load_project(DEMO)
+    before = morph_key(project)
+    monkeypatch.setattr(morph_cache, "BUILD_VERSION", morph_cache.BUILD_VERSION + 1)
+    assert morph_key(project) != before
 
 
 def test_a_stale_cache_is_noted_and_rebuilt(beside_project: Path) -> None:

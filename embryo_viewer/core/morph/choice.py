@@ -35,7 +35,6 @@ from embryo_viewer.core.morph.candidates import (
     with_arap,
 )
 from embryo_viewer.core.morph.trajectory import (
-    ARAP,
     CORRECTIONS,
     INVERSE_TOL,
     LINEAR,
@@ -267,7 +266,7 @@ def report(chosen: Scored, scored: Sequence[Scored], listed: Sequence[Scored]) -
 def explain(chosen: Scored, scored: Sequence[Scored]) -> str:
     """One sentence: what won, on how many edges, against linear and the best."""
     linear = next(s for s in scored if s.trajectory.is_linear)
-    arap = next((s for s in scored if s.trajectory is ARAP and not s.refused), None)
+    arap = next((s for s in scored if s.trajectory.is_arap and not s.refused), None)
     top = max((s for s in scored if not s.refused), key=lambda s: s.ratio)
     why = (
         f"{chosen.trajectory.label}: monotone on {chosen.ratio:.3f} of {chosen.judged} "

@@ -71,6 +71,12 @@ class Trajectory:
         """W(t) is the linear morph (the identity W', not the ARAP form)."""
         return self.warp is None and self.form != "arap"
 
+    @property
+    def is_arap(self) -> bool:
+        """W(t) is the ARAP morph itself (the identity W' with the ARAP correction),
+        wherever the trajectory was made (a copy from a worker process too)."""
+        return self.warp is None and self.form == "arap"
+
 
 LINEAR = Trajectory(None, "additive", "linear")
 #: the identity W' with the ARAP correction: the ARAP morph itself
