@@ -35,6 +35,7 @@ run: $(STAMP)
 
 lint: $(STAMP)
 	$(BIN)/python -m ruff check embryo_viewer tests benchmarks
+	$(BIN)/lint-imports --no-cache
 
 test: $(STAMP) system-deps $(WEB) lint
 	$(BIN)/python -m pytest

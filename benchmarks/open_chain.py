@@ -18,7 +18,7 @@ from PySide6.QtWidgets import QApplication
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from embryo_viewer.app.main_window import MainWindow  # noqa: E402
+from embryo_viewer.app.qt.main_window import MainWindow  # noqa: E402
 from embryo_viewer.builds import cached_morphs  # noqa: E402
 from embryo_viewer.io.project import load_project  # noqa: E402
 

@@ -46,7 +46,7 @@ import numpy as np  # noqa: E402
 import pyvista as pv  # noqa: E402
 from pyvistaqt import QtInteractor  # noqa: E402
 
-from embryo_viewer.app.main_window import MainWindow  # noqa: E402
+from embryo_viewer.app.qt.main_window import MainWindow  # noqa: E402
 from embryo_viewer.core.geometry.mesh import vertex_normals  # noqa: E402
 from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine  # noqa: E402
 from embryo_viewer.io.meshes import write_ply  # noqa: E402

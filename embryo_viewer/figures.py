@@ -24,7 +24,6 @@ from embryo_viewer.io.atomic import atomic_write_bytes
 __all__ = [
     "EDGE_COLOURS",
     "METHOD_COLOURS",
-    "choose_observed_edges",
     "edge_labels",
     "observed_rates",
     "plot_rates",
@@ -90,35 +89,6 @@ def render_mesh(
     ax.autoscale_view()
     ax.set_axis_off()
     return basis
-
-
-def choose_observed_edges(
-    linear: Morph, mesh: Mesh, count: int = 4, steps: int = 100
-) -> np.ndarray:
-    """Pick ``count`` edges that are most non-monotone under linear interpolation.
-
-    Among the edges whose rate changes sign, those with the largest swing
-    (max rate - min rate), spread over the mesh (each at least a tenth of the
-    bounding-box diagonal from the ones already picked). (count, 2) int64.
-    """
-    edges = mesh.edges
-    lengths = np.stack([edge_lengths(linear.evaluate(k / steps), edges) for k in range(steps + 1)])
-    rates = edge_rates(lengths)
-    swing = np.where(
-        (rates.max(axis=0) > 1e-6) & (rates.min(axis=0) < -1e-6),
-        rates.max(axis=0) - rates.min(axis=0),
-        0.0,
-    )
-    order = np.argsort(-swing)
-    mid = 0.5 * (mesh.V[edges[:, 0]] + mesh.V[edges[:, 1]])
-    picked: list[int] = []
-    gap = 0.1 * mesh.bbox_diagonal
-    for i in order:
-        if all(np.linalg.norm(mid[i] - mid[j]) >= gap for j in picked):
-            picked.append(int(i))
-        if len(picked) == count:
-            break
-    return edges[picked]
 
 
 def observed_rates(morph: Morph, pairs: np.ndarray, steps: int = 100) -> np.ndarray:

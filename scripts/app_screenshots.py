@@ -28,7 +28,7 @@ import numpy as np  # noqa: E402
 
 # isort: on
 
-from embryo_viewer.app.main_window import MainWindow  # noqa: E402
+from embryo_viewer.app.qt.main_window import MainWindow  # noqa: E402
 
 OUT = ROOT / "docs" / "img"
 SHOTS = [

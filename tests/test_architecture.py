@@ -116,17 +116,22 @@ LAYERS = {
     "embryo_viewer.framing": ("embryo_viewer.app", "embryo_viewer.cli"),
 }
 ALLOWED_IN_CORE = ("embryo_viewer.core", "embryo_viewer.errors")
-#: the app's document model: no Qt, no widgets
-DOCUMENT = (
-    "embryo_viewer.app.state",
-    "embryo_viewer.app.edits",
-    "embryo_viewer.app.events",
-    "embryo_viewer.app.measures",
-    "embryo_viewer.framing",
-    "embryo_viewer.app.view_state",
-    "embryo_viewer.app.tools",
-    "embryo_viewer.app.chain_time",
-)
+#: the app's document model: no Qt, no widgets (the package, and the cameras' geometry)
+DOCUMENT = tuple(
+    name for name in MODULES if name.startswith("embryo_viewer.app.document")
+) + ("embryo_viewer.framing",)
+
+
+def test_the_app_is_a_document_and_its_views() -> None:
+    """Every module of the app is in its document or its views: the layout says which
+    modules are Qt-free."""
+    app = [n for n in MODULES if n.startswith("embryo_viewer.app.")]
+    loose = [
+        n for n in app
+        if not n.startswith(("embryo_viewer.app.document", "embryo_viewer.app.qt"))
+    ]
+    assert loose == []
+    assert len([n for n in DOCUMENT if ".app.document." in n]) >= 9
 
 
 @pytest.mark.parametrize("layer", sorted(LAYERS))

@@ -1,7 +1,7 @@
 """Every shipped build is what the core builds now, number for number.
 
 Saved builds are keyed by the core's BUILD_VERSION, not its code
-(embryo_viewer/core/build_version.py): this test holds that version to the numbers. It
+(embryo_viewer/core/morph/build_version.py): this test holds that version to the numbers. It
 builds each project shipped with a saved build from scratch and compares every array and
 every value of its record with the shipped one. A change that alters them must raise
 BUILD_VERSION and rebuild the shipped builds (`make caches`); a refactor that changes no

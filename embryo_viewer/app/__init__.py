@@ -1,8 +1,3 @@
-"""The desktop app (PySide6 + pyvistaqt): the only package that imports Qt.
-
-- :mod:`state`: the app state model (project, morphs, t, method) with Qt signals;
-- :mod:`worker`: building the morphs (fitting, harmonic maps) in a worker thread;
-- :mod:`panes`: one VTK pane per mesh (source, intermediate, target);
-- :mod:`fig4_dock`: the Fig. 4 rate plot, drawn by :func:`embryo_viewer.figures.plot_rates`;
-- :mod:`main_window`: the window that puts them together.
-"""
+"""The desktop app: :mod:`~embryo_viewer.app.document` (the project being edited, its
+view state, tools, undo and events, without Qt) and :mod:`~embryo_viewer.app.qt` (the
+widgets, panes, controllers and workers that watch and call it)."""

@@ -33,7 +33,7 @@ def _start_app(project: Path) -> int:
             f"session or under xvfb-run, or try '{PROG} tour'"
         )
     try:
-        from embryo_viewer.app.run import run
+        from embryo_viewer.app.qt.run import run
     except ImportError as exc:
         raise InputError(
             f"the desktop app needs PySide6 and pyvistaqt ({exc}); install them "

@@ -70,7 +70,8 @@ def _parse_edges(values: Sequence[str], n_vertices: int) -> np.ndarray:
 
 
 def cmd_fig4(args: argparse.Namespace) -> int:
-    from embryo_viewer.figures import choose_observed_edges, edge_labels, fig4_figure, save_figure
+    from embryo_viewer.core.evaluate.observed import choose_observed_edges
+    from embryo_viewer.figures import edge_labels, fig4_figure, save_figure
 
     check_steps(args.steps)
     project = open_project(args.project, args)
@@ -80,7 +81,7 @@ def cmd_fig4(args: argparse.Namespace) -> int:
     elif len(project.observed_edges):
         pairs = project.observed_edges
     else:
-        pairs = choose_observed_edges(morphs["linear"], project.source, 4, args.steps)
+        pairs = choose_observed_edges(morphs["linear"].evaluate, project.source, 4, args.steps)
     fig, rates = fig4_figure(project.source, morphs, pairs, args.steps)
     save_figure(fig, args.output)
     print(f"wrote {args.output}")

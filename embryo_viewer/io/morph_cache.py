@@ -8,7 +8,7 @@ record's arrays. No pickle: the file is read with ``allow_pickle=False``.
 The **key** is a SHA-256 of everything the build's numbers depend on: the meshes
 (vertices and triangles), the paired landmarks and their names, the partitions (labels
 and names), the mending and correction settings, the record's layout, and the core's
-:data:`~embryo_viewer.core.build_version.BUILD_VERSION`, raised with every change that
+:data:`~embryo_viewer.core.morph.build_version.BUILD_VERSION`, raised with every change that
 alters a build's numbers (a test rebuilds every shipped project to hold it to that), so
 that a refactor of the core keeps every saved build. A cache is used only
 when its key is the key of the project as it is now; one that is stale (the project
@@ -40,7 +40,7 @@ from typing import Any
 
 import numpy as np
 
-from embryo_viewer.core.build_version import BUILD_VERSION
+from embryo_viewer.core.morph.build_version import BUILD_VERSION
 from embryo_viewer.core.morph.morph import METHODS
 from embryo_viewer.core.morph.morph_record import (
     RECORD_VERSION,

@@ -58,7 +58,7 @@ def _no_modal_questions(monkeypatch) -> None:  # type: ignore[no-untyped-def]
 @pytest.fixture
 def window(qtbot):  # type: ignore[no-untyped-def]
     """The main window on the bundled same-connectivity limb, with the morphs built."""
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     w = MainWindow(DEMO)
     qtbot.addWidget(w)

@@ -119,7 +119,7 @@ def snapshot(project: Any) -> dict[str, Any]:
 def _crash_app(project: str, kind: str) -> None:  # pragma: no cover - run as a script
     from PySide6.QtWidgets import QApplication
 
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     app = QApplication.instance() or QApplication([])
     w = MainWindow(project)

@@ -6,7 +6,7 @@ import numpy as np
 
 
 def open_window(qtbot, path):  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     w = MainWindow(path)
     qtbot.addWidget(w)

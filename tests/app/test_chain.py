@@ -32,7 +32,7 @@ def test_chain_file_and_its_timeline_labels(tmp_path: Path) -> None:
 
 
 def test_scrub_across_stages(qtbot) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     w = MainWindow(CHAIN)
     qtbot.addWidget(w)
@@ -60,7 +60,7 @@ def test_scrub_across_stages(qtbot) -> None:  # type: ignore[no-untyped-def]
 
 
 def test_open_and_recent_dispatch_chains_and_projects(window, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.recent import add_recent
+    from embryo_viewer.app.document.recent import add_recent
 
     opened = []
     files = window.files

@@ -77,8 +77,8 @@ def test_close_can_be_cancelled(qtbot, project: Path, monkeypatch) -> None:  # t
 
 
 def test_new_from_two_meshes_place_fit_save_and_recent(qtbot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import MainWindow
-    from embryo_viewer.app.recent import read_recent
+    from embryo_viewer.app.document.recent import read_recent
+    from embryo_viewer.app.qt.main_window import MainWindow
     from embryo_viewer.io.project import load_project as load
 
     demo = load(DEMO / "limb.evp.json")
@@ -108,7 +108,7 @@ def test_new_from_two_meshes_place_fit_save_and_recent(qtbot, tmp_path: Path) ->
 
 
 def test_recent_list_keeps_newest_first_once(tmp_path: Path) -> None:
-    from embryo_viewer.app.recent import MAX_RECENT, add_recent, read_recent
+    from embryo_viewer.app.document.recent import MAX_RECENT, add_recent, read_recent
 
     files = []
     for k in range(MAX_RECENT + 2):

@@ -77,7 +77,7 @@ def test_unpaired_landmark_is_flagged_and_paired_by_a_click(qtbot, tmp_path) -> 
     import json
     import shutil
 
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     for f in DEMO.parent.iterdir():
         shutil.copy(f, tmp_path / f.name)

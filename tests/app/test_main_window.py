@@ -61,7 +61,7 @@ def test_source_and_target_shown(window) -> None:  # type: ignore[no-untyped-def
 def test_bad_project_gives_a_dialog_not_a_crash(qtbot, tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     from PySide6.QtWidgets import QMessageBox
 
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     seen = []
     monkeypatch.setattr(QMessageBox, "critical", lambda *a, **k: seen.append(a[2]))
@@ -143,7 +143,7 @@ def test_strip_mode_shows_the_morph_at_four_times(window, qtbot) -> None:  # typ
 def test_fit_summary_and_export_screenshot(window, tmp_path) -> None:  # type: ignore[no-untyped-def]
     from PySide6.QtGui import QImage
 
-    from embryo_viewer.app.summaries import fit_summary
+    from embryo_viewer.app.document.summaries import fit_summary
 
     fit = window.state.morphs["proposed"].fit
     text = fit_summary(fit)
@@ -201,7 +201,7 @@ def test_arap_is_a_method_of_the_app_and_of_compare_mode(window) -> None:  # typ
 
 
 def test_the_app_says_which_trajectory_won_and_why(window) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.summaries import trajectory_summary
+    from embryo_viewer.app.document.summaries import trajectory_summary
 
     morph = window.state.morphs["proposed"]
     chosen = morph.choice.label
@@ -250,8 +250,8 @@ def test_the_numbers_follow_a_drag_and_are_exact_when_it_ends(window, qtbot) -> 
 def test_a_large_mesh_is_dragged_as_its_stand_in(qtbot, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     """Above PROXY_ABOVE faces the intermediate pane shows a stand-in while the slider
     is down (its points the morph at its vertices), the whole mesh once released."""
-    import embryo_viewer.app.worker as worker
-    from embryo_viewer.app.main_window import MainWindow
+    import embryo_viewer.app.qt.worker as worker
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     monkeypatch.setattr(worker, "PROXY_ABOVE", 1000)
     monkeypatch.setattr(worker, "PROXY_FACES", 1500)

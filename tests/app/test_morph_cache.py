@@ -17,7 +17,7 @@ def _demo_copy(folder: Path) -> Path:
 
 
 def _open(qtbot, path: Path):  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     w = MainWindow(path)
     qtbot.addWidget(w)
@@ -67,7 +67,7 @@ def test_an_edit_is_fitted_with_what_was_edited(qtbot, tmp_path: Path) -> None: 
 
 
 def test_the_chain_opens_from_its_saved_builds(qtbot) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     w = MainWindow(SERIES / "chain_13_23.evc.json")
     qtbot.addWidget(w)

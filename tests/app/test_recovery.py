@@ -38,7 +38,7 @@ def demo(tmp_path: Path) -> Path:
 
 def _edited(qtbot, path: Path, kind: str):  # type: ignore[no-untyped-def]
     """The project at ``path`` with the edit ``kind`` made through the app's state."""
-    from embryo_viewer.app.state import AppState
+    from embryo_viewer.app.document.state import AppState
 
     state = AppState()
     state.set_project(load_project(path))

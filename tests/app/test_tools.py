@@ -40,7 +40,7 @@ def test_brush_stroke_paints_faces_and_is_one_undo_step(window, qtbot) -> None: 
     assert state.undo_stack.index() == steps_before + 1  # the whole stroke is one step
     assert state.stale
     # the pane shows the partition colours of the labels
-    from embryo_viewer.app.partition_dock import partition_colours
+    from embryo_viewer.app.qt.partition_dock import partition_colours
 
     np.testing.assert_array_equal(pane.face_colours(), partition_colours(labels))
     # the live check: partition 1 is a disk on the source but has no faces on the target
@@ -146,7 +146,7 @@ def test_a_background_drag_still_turns_the_linked_cameras(window, qtbot) -> None
 
 
 def test_the_mend_pleats_switch_is_undoable_and_reaches_the_fit(window) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.worker import FitWorker
+    from embryo_viewer.app.qt.worker import FitWorker
 
     state, action = window.state, window.mend_folds_action
     assert not action.isChecked() and not state.project.mend_folds

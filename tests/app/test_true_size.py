@@ -11,7 +11,7 @@ from tests.resources import SERIES
 
 @pytest.fixture
 def chain_window(qtbot):  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     w = MainWindow(SERIES / "chain_13_23.evc.json")
     qtbot.addWidget(w)
@@ -108,7 +108,7 @@ def test_the_embryo_grows_at_true_size(chain_window, qtbot) -> None:  # type: ig
 
 
 def test_the_scale_bar_is_a_round_length_that_follows_the_zoom(chain_window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    from embryo_viewer.app.scale_bar import nice_length
+    from embryo_viewer.app.qt.scale_bar import nice_length
 
     assert [nice_length(x) for x in (0.7, 1.0, 3.2, 9.99, 45.0)] == [0.5, 1.0, 2.0, 5.0, 20.0]
     w = chain_window

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import gc
 
-from embryo_viewer.app.worker import Worker
+from embryo_viewer.app.qt.worker import Worker
 
 
 class _Probe(Worker):

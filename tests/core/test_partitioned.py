@@ -152,7 +152,7 @@ def test_a_partition_with_landmarks_in_one_plane_falls_back_to_the_fit_of_all(
     assert "lie in one plane, within half a mesh edge" in scope[0]
     assert scope[1] == "5 landmarks of the partition"
     # the app's method box says so too, partition by partition
-    from embryo_viewer.app.summaries import trajectory_reasons
+    from embryo_viewer.app.document.summaries import trajectory_reasons
 
     lines = trajectory_reasons(morph).splitlines()
     assert len(lines) == len(morph.pieces)

@@ -138,7 +138,7 @@ def test_every_build_goes_through_the_gate(monkeypatch) -> None:  # type: ignore
 
 
 def test_the_app_and_evaluate_say_what_the_projection_moved() -> None:
-    from embryo_viewer.app.summaries import trajectory_reasons
+    from embryo_viewer.app.document.summaries import trajectory_reasons
 
     proposed = _built(_case("twist"))["proposed"]
     assert proposed.projection is not None

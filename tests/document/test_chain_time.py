@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from embryo_viewer.app.chain_time import ChainTime
+from embryo_viewer.app.document.chain_time import ChainTime
 from embryo_viewer.io.chain import load_chain
 from tests.resources import CHAIN
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from embryo_viewer.app.state import AppState
+from embryo_viewer.app.document.state import AppState
 from embryo_viewer.io.project import load_project
 from tests.app.edit_kinds import EDITS, snapshot
 from tests.resources import copy_pair
@@ -47,10 +47,11 @@ def _opened(path: Path) -> tuple[AppState, dict[str, list[tuple]]]:
 def test_the_document_model_loads_no_qt() -> None:
     code = (
         "import sys\n"
-        "import embryo_viewer.app.state, embryo_viewer.app.edits, embryo_viewer.app.events\n"
-        "import embryo_viewer.app.measures, embryo_viewer.framing\n"
-        "import embryo_viewer.app.view_state, embryo_viewer.app.tools\n"
-        "import embryo_viewer.app.chain_time\n"
+        "import embryo_viewer.app.document.state, embryo_viewer.app.document.edits\n"
+        "import embryo_viewer.app.document.events\n"
+        "import embryo_viewer.app.document.measures, embryo_viewer.framing\n"
+        "import embryo_viewer.app.document.view_state, embryo_viewer.app.document.tools\n"
+        "import embryo_viewer.app.document.chain_time\n"
         "print(','.join(m for m in sys.modules if m.split('.')[0] in "
         "('PySide6', 'shiboken6', 'pyvista', 'pyvistaqt', 'vtk', 'matplotlib')))\n"
     )

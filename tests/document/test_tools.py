@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.tools import TOOL_HINTS, Strokes
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.document.tools import TOOL_HINTS, Strokes
 from embryo_viewer.io.project import load_project
 from tests.resources import copy_pair
 
@@ -73,6 +73,6 @@ def test_a_brush_stroke_paints_and_an_edge_click_observes_an_edge(strokes: Strok
 
 
 def test_every_tool_has_a_hint() -> None:
-    from embryo_viewer.app.state import TOOLS
+    from embryo_viewer.app.document.state import TOOLS
 
     assert set(TOOL_HINTS) == set(TOOLS)

@@ -1,10 +1,10 @@
-"""The app's Qt-free undo stack and events (embryo_viewer.app.events)."""
+"""The app's Qt-free undo stack and events (embryo_viewer.app.document.events)."""
 
 from __future__ import annotations
 
 import pytest
 
-from embryo_viewer.app.events import Command, Event, UndoStack
+from embryo_viewer.app.document.events import Command, Event, UndoStack
 
 
 class Append(Command):

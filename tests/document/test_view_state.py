@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from embryo_viewer.app.measures import judge_edges
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.view_state import COLOURS
+from embryo_viewer.app.document.measures import judge_edges
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.document.view_state import COLOURS
 from embryo_viewer.builds import cached_morphs
 from embryo_viewer.framing import DISTANCE, common_view, framing
 from embryo_viewer.io.project import load_project

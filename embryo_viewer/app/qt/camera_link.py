@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from embryo_viewer.app.panes import MeshPane
+from embryo_viewer.app.qt.panes import MeshPane
 from embryo_viewer.framing import framing
 
 __all__ = ["CameraLink"]

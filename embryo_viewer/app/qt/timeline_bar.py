@@ -16,8 +16,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from embryo_viewer.app.chain_ruler import ChainRuler
-from embryo_viewer.app.view_state import COLOURS
+from embryo_viewer.app.document.view_state import COLOURS
+from embryo_viewer.app.qt.chain_ruler import ChainRuler
 
 __all__ = ["SLIDER_STEPS", "SPEEDS", "TimelineBar"]
 
@@ -28,7 +28,7 @@ SPEEDS = ("0.25x", "0.5x", "1x", "2x")
 
 class TimelineBar(QWidget):
     """The timeline's widgets; the window connects them to the document and the
-    playback (:mod:`~embryo_viewer.app.playback`)."""
+    playback (:mod:`~embryo_viewer.app.qt.playback`)."""
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 from PySide6.QtWidgets import QMessageBox, QWidget
 
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.status import StatusArea
-from embryo_viewer.app.worker import FitWorker
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.qt.status import StatusArea
+from embryo_viewer.app.qt.worker import FitWorker
 
 __all__ = ["FitControl"]
 
 
 class FitControl:
-    """Fits the document's project (:class:`~embryo_viewer.app.worker.FitWorker`, read
+    """Fits the document's project (:class:`~embryo_viewer.app.qt.worker.FitWorker`, read
     from its saved build when that is up to date) and hands the morphs to the document.
 
     Attributes:

@@ -11,7 +11,7 @@ __all__ = ["run"]
 def run(project_path: str | os.PathLike[str] | None) -> int:
     from PySide6.QtWidgets import QApplication
 
-    from embryo_viewer.app.main_window import MainWindow
+    from embryo_viewer.app.qt.main_window import MainWindow
 
     app = QApplication.instance() or QApplication(sys.argv[:1])
     window = MainWindow(project_path)

@@ -10,11 +10,11 @@ from pathlib import Path
 from PySide6.QtCore import QBuffer, QIODevice
 from PySide6.QtWidgets import QFileDialog, QInputDialog, QMainWindow, QMessageBox, QWidget
 
-from embryo_viewer.app.chain_mode import ChainMode
-from embryo_viewer.app.child_export import ChildExport
-from embryo_viewer.app.panes import MeshPane
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.status import StatusArea
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.qt.chain_mode import ChainMode
+from embryo_viewer.app.qt.child_export import ChildExport
+from embryo_viewer.app.qt.panes import MeshPane
+from embryo_viewer.app.qt.status import StatusArea
 from embryo_viewer.errors import InputError, one_line
 from embryo_viewer.io.atomic import atomic_write_bytes
 from embryo_viewer.io.outputs import check_output, inputs_of

@@ -18,7 +18,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from embryo_viewer.app.state import AppState
+from embryo_viewer.app.document.state import AppState
 
 __all__ = ["LandmarkDock"]
 

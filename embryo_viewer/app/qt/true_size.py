@@ -15,8 +15,8 @@ from typing import Protocol
 import numpy as np
 from PySide6.QtGui import QAction
 
-from embryo_viewer.app.panes import MeshPane
-from embryo_viewer.app.state import AppState
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.qt.panes import MeshPane
 from embryo_viewer.io.chain import Chain
 from embryo_viewer.io.project import Project
 
@@ -24,7 +24,8 @@ __all__ = ["TrueSize"]
 
 
 class Chains(Protocol):
-    """What the mode reads of the chain open (:class:`~embryo_viewer.app.chain_mode.ChainMode`)."""
+    """What the mode reads of the chain open
+    (:class:`~embryo_viewer.app.qt.chain_mode.ChainMode`)."""
 
     chain: Chain | None
     index: int

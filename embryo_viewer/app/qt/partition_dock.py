@@ -26,7 +26,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from embryo_viewer.app.state import AppState
+from embryo_viewer.app.document.state import AppState
 
 __all__ = ["UNASSIGNED_RGB", "PartitionDock", "partition_colours", "partition_rgb"]
 

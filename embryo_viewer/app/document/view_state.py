@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from embryo_viewer.app.events import Event
+from embryo_viewer.app.document.events import Event
 
 __all__ = ["COLOURS", "ViewState"]
 
@@ -19,7 +19,7 @@ COLOURS = ("plain", "change rate", "non-monotone edges")
 class ViewState:
     """Compare mode, the strip and the colouring of the intermediate pane.
 
-    Events (each an :class:`~embryo_viewer.app.events.Event`):
+    Events (each an :class:`~embryo_viewer.app.document.events.Event`):
         compare_changed(bool): linear W(t) shown beside the method's (or no longer).
         strip_changed(bool): the strip of four times shown instead of the three panes.
         colour_changed(str): one of :data:`COLOURS`.

@@ -1,12 +1,12 @@
 """The main window: Source | Intermediate W(t) | Target, the timeline, the docks.
 
-The window lays the widgets out and shows the document (:class:`~embryo_viewer.app.state.AppState`):
-its panes, landmarks, partitions, observed edges and W(t). What happens lives in
-controllers, each in its own module: the cameras (:mod:`~embryo_viewer.app.camera_link`),
-the files (:mod:`~embryo_viewer.app.files`), the fit (:mod:`~embryo_viewer.app.fit_control`),
-chains (:mod:`~embryo_viewer.app.chain_mode`), the slider and playback
-(:mod:`~embryo_viewer.app.playback`), the tools (:mod:`~embryo_viewer.app.tool_control`),
-true size (:mod:`~embryo_viewer.app.true_size`) and exports (:mod:`~embryo_viewer.app.exports`).
+The window lays the widgets out and shows the document
+(:class:`~embryo_viewer.app.document.state.AppState`): its panes, landmarks,
+partitions, observed edges and W(t). What happens lives in controllers, each in its
+own module of this package: the cameras (:mod:`.camera_link`), the files
+(:mod:`.files`), the fit (:mod:`.fit_control`), chains (:mod:`.chain_mode`), the
+slider and playback (:mod:`.playback`), the tools (:mod:`.tool_control`), true size
+(:mod:`.true_size`) and exports (:mod:`.exports`).
 """
 
 from __future__ import annotations
@@ -18,22 +18,22 @@ from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QMainWindow, QSplitter, QStackedWidget, QVBoxLayout, QWidget
 
-from embryo_viewer.app.camera_link import CameraLink
-from embryo_viewer.app.chain_mode import ChainMode
-from embryo_viewer.app.document_view import DocumentView
-from embryo_viewer.app.exports import Exports
-from embryo_viewer.app.fig4_dock import Fig4Dock
-from embryo_viewer.app.files import DocumentFiles
-from embryo_viewer.app.fit_control import FitControl
-from embryo_viewer.app.landmark_dock import LandmarkDock
-from embryo_viewer.app.panes import MeshPane
-from embryo_viewer.app.partition_dock import PartitionDock
-from embryo_viewer.app.playback import Playback
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.status import StatusArea
-from embryo_viewer.app.timeline_bar import TimelineBar
-from embryo_viewer.app.tool_control import ToolControl
-from embryo_viewer.app.true_size import TrueSize
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.qt.camera_link import CameraLink
+from embryo_viewer.app.qt.chain_mode import ChainMode
+from embryo_viewer.app.qt.document_view import DocumentView
+from embryo_viewer.app.qt.exports import Exports
+from embryo_viewer.app.qt.fig4_dock import Fig4Dock
+from embryo_viewer.app.qt.files import DocumentFiles
+from embryo_viewer.app.qt.fit_control import FitControl
+from embryo_viewer.app.qt.landmark_dock import LandmarkDock
+from embryo_viewer.app.qt.panes import MeshPane
+from embryo_viewer.app.qt.partition_dock import PartitionDock
+from embryo_viewer.app.qt.playback import Playback
+from embryo_viewer.app.qt.status import StatusArea
+from embryo_viewer.app.qt.timeline_bar import TimelineBar
+from embryo_viewer.app.qt.tool_control import ToolControl
+from embryo_viewer.app.qt.true_size import TrueSize
 
 __all__ = ["MainWindow"]
 
@@ -263,7 +263,7 @@ class MainWindow(QMainWindow):
         return [*self.panes.values(), *self.strip_panes]
 
     def _widget_of(self, what: str) -> QWidget:
-        """The widget of a screenshot (:data:`~embryo_viewer.app.exports.SCREENSHOTS`)."""
+        """The widget of a screenshot (:data:`~embryo_viewer.app.qt.exports.SCREENSHOTS`)."""
         if what == "whole window":
             return self
         if what == "all panes":

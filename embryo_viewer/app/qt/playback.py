@@ -12,11 +12,11 @@ from typing import Protocol
 
 from PySide6.QtCore import QObject, QTimer
 
-from embryo_viewer.app.chain_mode import ChainMode
-from embryo_viewer.app.fig4_dock import Fig4Dock
-from embryo_viewer.app.panes import MeshPane
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.timeline_bar import SLIDER_STEPS, TimelineBar
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.qt.chain_mode import ChainMode
+from embryo_viewer.app.qt.fig4_dock import Fig4Dock
+from embryo_viewer.app.qt.panes import MeshPane
+from embryo_viewer.app.qt.timeline_bar import SLIDER_STEPS, TimelineBar
 
 __all__ = ["Playback"]
 

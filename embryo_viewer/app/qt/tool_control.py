@@ -1,5 +1,5 @@
 """The mouse tools in the window: the tool actions and buttons, and the panes' mouse
-handlers, which pass each stroke to :class:`~embryo_viewer.app.tools.Strokes`."""
+handlers, which pass each stroke to :class:`~embryo_viewer.app.document.tools.Strokes`."""
 
 from __future__ import annotations
 
@@ -9,11 +9,11 @@ import numpy as np
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import QAbstractButton, QDockWidget
 
-from embryo_viewer.app.panes import MeshPane
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.status import StatusArea
-from embryo_viewer.app.tool_style import MouseHandler
-from embryo_viewer.app.tools import TOOL_HINTS, Strokes
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.document.tools import TOOL_HINTS, Strokes
+from embryo_viewer.app.qt.panes import MeshPane
+from embryo_viewer.app.qt.status import StatusArea
+from embryo_viewer.app.qt.tool_style import MouseHandler
 
 __all__ = ["ToolControl"]
 

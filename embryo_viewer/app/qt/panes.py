@@ -7,7 +7,7 @@ normals: no VTK normals filter runs in the pipeline (pyvista's ``smooth_shading`
 would recompute them on every move). No geometry is computed here.
 
 Tools (landmarks, partition brush, observed edges) get the pane's left-button
-events through :meth:`MeshPane.set_mouse_handler` (:mod:`~embryo_viewer.app.tool_style`).
+events through :meth:`MeshPane.set_mouse_handler` (:mod:`~embryo_viewer.app.qt.tool_style`).
 """
 
 from __future__ import annotations
@@ -19,9 +19,9 @@ from PySide6.QtCore import Qt, QTimer
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 from pyvistaqt import QtInteractor
 
-from embryo_viewer.app.overlays import draw_edges, draw_landmarks, edge_ends
-from embryo_viewer.app.scale_bar import ScaleBar
-from embryo_viewer.app.tool_style import MouseHandler, ToolStyle
+from embryo_viewer.app.qt.overlays import draw_edges, draw_landmarks, edge_ends
+from embryo_viewer.app.qt.scale_bar import ScaleBar
+from embryo_viewer.app.qt.tool_style import MouseHandler, ToolStyle
 from embryo_viewer.core.geometry.mesh import VertexNormals
 
 __all__ = ["MeshPane", "MouseHandler"]

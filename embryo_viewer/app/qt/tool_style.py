@@ -19,7 +19,7 @@ MouseHandler = Callable[[str, np.ndarray, int], None]
 
 
 class Pickable(Protocol):
-    """What the style needs of its pane (:class:`~embryo_viewer.app.panes.MeshPane`)."""
+    """What the style needs of its pane (:class:`~embryo_viewer.app.qt.panes.MeshPane`)."""
 
     def pick(self, x: int, y: int) -> tuple[np.ndarray, int] | None:
         """The surface point (3,) and face under the display position, if any."""

@@ -2,8 +2,8 @@
 partitions and observed edges, W(t) at the current time with its colouring, the
 labels that follow t, compare mode and the strip of four times.
 
-The window (:class:`~embryo_viewer.app.main_window.MainWindow`) lays the widgets out;
-this view fills them from the document (:class:`~embryo_viewer.app.state.AppState`)
+The window (:class:`~embryo_viewer.app.qt.main_window.MainWindow`) lays the widgets out;
+this view fills them from the document (:class:`~embryo_viewer.app.document.state.AppState`)
 whenever it changes. Geometry comes from the core and the document, never from here.
 """
 
@@ -15,20 +15,20 @@ import numpy as np
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QComboBox, QLabel, QSlider, QSplitter, QStackedWidget
 
-from embryo_viewer.app.camera_link import CameraLink
-from embryo_viewer.app.chain_mode import ChainMode
-from embryo_viewer.app.fig4_dock import Fig4Dock
-from embryo_viewer.app.fit_control import FitControl
-from embryo_viewer.app.measures import Judged
-from embryo_viewer.app.panes import MeshPane
-from embryo_viewer.app.partition_dock import PartitionDock, partition_colours
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.status import StatusArea
-from embryo_viewer.app.summaries import fit_summary, trajectory_reasons, trajectory_summary
-from embryo_viewer.app.timeline_bar import TimelineBar
-from embryo_viewer.app.tool_control import ToolControl
-from embryo_viewer.app.true_size import TrueSize
-from embryo_viewer.app.worker import EdgeJudge
+from embryo_viewer.app.document.measures import Judged
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.document.summaries import fit_summary, trajectory_reasons, trajectory_summary
+from embryo_viewer.app.qt.camera_link import CameraLink
+from embryo_viewer.app.qt.chain_mode import ChainMode
+from embryo_viewer.app.qt.fig4_dock import Fig4Dock
+from embryo_viewer.app.qt.fit_control import FitControl
+from embryo_viewer.app.qt.panes import MeshPane
+from embryo_viewer.app.qt.partition_dock import PartitionDock, partition_colours
+from embryo_viewer.app.qt.status import StatusArea
+from embryo_viewer.app.qt.timeline_bar import TimelineBar
+from embryo_viewer.app.qt.tool_control import ToolControl
+from embryo_viewer.app.qt.true_size import TrueSize
+from embryo_viewer.app.qt.worker import EdgeJudge
 
 __all__ = ["STRIP_TIMES", "DocumentView"]
 
@@ -38,7 +38,7 @@ STRIP_TIMES = (0.0, 0.4, 0.6, 1.0)
 
 class Window(Protocol):
     """The parts of the window the view fills
-    (:class:`~embryo_viewer.app.main_window.MainWindow`)."""
+    (:class:`~embryo_viewer.app.qt.main_window.MainWindow`)."""
 
     panes: dict[str, MeshPane]
     strip_panes: list[MeshPane]
@@ -140,13 +140,7 @@ class DocumentView:
             message = f"{fit_summary(fit)}{origin}. {chosen}" + (f" — {note}" if note else "")
             self.w.status.say(message, 15000)
             self.w.method_box.setToolTip(trajectory_reasons(morphs["proposed"]))
-        pairs = self.state.observed_edges
-        if len(pairs) == 0:
-            from embryo_viewer.figures import choose_observed_edges
-
-            assert self.state.project is not None
-            pairs = choose_observed_edges(morphs["linear"], self.state.project.source, 4, 50)
-            self.state.observed_edges = pairs
+        pairs = self.state.shown_observed_edges()
         self.w.fig4.set_data(morphs, pairs)
         self.w.fig4.set_cursor(self.state.t)
         self.refresh_intermediate()

@@ -255,7 +255,7 @@ class EdgeJudge(Worker):
 
     Signals:
         judged(object, str, object): the morph judged, its method and the
-            :class:`~embryo_viewer.app.state.Judged` (None when the judging failed).
+            :class:`~embryo_viewer.app.document.state.Judged` (None when the judging failed).
     """
 
     judged = Signal(object, str, object)
@@ -265,7 +265,7 @@ class EdgeJudge(Worker):
         self.morph, self.method, self.source = morph, method, source
 
     def run(self) -> None:
-        from embryo_viewer.app.measures import judge_edges
+        from embryo_viewer.app.document.measures import judge_edges
 
         try:
             # the copy is made here: its evaluators (an ARAP factorisation) cost time

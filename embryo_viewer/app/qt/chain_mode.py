@@ -11,13 +11,13 @@ import os
 from collections.abc import Callable
 from pathlib import Path
 
-from embryo_viewer.app.chain_time import ChainTime
-from embryo_viewer.app.fit_control import FitControl
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.status import StatusArea
-from embryo_viewer.app.timeline_bar import SLIDER_STEPS, TimelineBar
-from embryo_viewer.app.true_size import TrueSize
-from embryo_viewer.app.worker import ChainWorker
+from embryo_viewer.app.document.chain_time import ChainTime
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.qt.fit_control import FitControl
+from embryo_viewer.app.qt.status import StatusArea
+from embryo_viewer.app.qt.timeline_bar import SLIDER_STEPS, TimelineBar
+from embryo_viewer.app.qt.true_size import TrueSize
+from embryo_viewer.app.qt.worker import ChainWorker
 from embryo_viewer.io.chain import Chain, load_chain
 from embryo_viewer.io.project import Project
 

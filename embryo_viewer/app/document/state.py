@@ -1,7 +1,7 @@
 """The app's document model: what is open, how it is edited and where the timeline is.
 
-Qt-free: its events are :class:`~embryo_viewer.app.events.Event` objects and its undo
-stack an :class:`~embryo_viewer.app.events.UndoStack`, so everything an edit does can
+Qt-free: its events are :class:`~embryo_viewer.app.document.events.Event` objects and its undo
+stack an :class:`~embryo_viewer.app.document.events.UndoStack`, so everything an edit does can
 be tested without a window (``tests/app/test_document.py``). The widgets observe it
 and call its methods; the tool handlers of the panes turn mouse events into its
 ``place``, ``stroke``, ``move_landmark`` and ``toggle_observed_edge``.
@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from embryo_viewer.app.edits import (
+from embryo_viewer.app.document.edits import (
     AddLandmark,
     MoveLandmark,
     PaintFaces,
@@ -24,9 +24,9 @@ from embryo_viewer.app.edits import (
     SetObservedEdges,
     SetPartitionName,
 )
-from embryo_viewer.app.events import Event, UndoStack
-from embryo_viewer.app.measures import Judged
-from embryo_viewer.app.view_state import ViewState
+from embryo_viewer.app.document.events import Event, UndoStack
+from embryo_viewer.app.document.measures import Judged
+from embryo_viewer.app.document.view_state import ViewState
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.criterion import vertex_rates
 from embryo_viewer.core.geometry.closest import closest_points
@@ -46,7 +46,7 @@ UNASSIGNED = -1
 class AppState:
     """Project, built morphs, time t in [0, 1] and the method shown.
 
-    Events (each an :class:`~embryo_viewer.app.events.Event`):
+    Events (each an :class:`~embryo_viewer.app.document.events.Event`):
         project_changed(): a project was opened (morphs are not built yet).
         morphs_changed(): the morphs were (re)built, or cleared.
         t_changed(float): the time moved.
@@ -62,7 +62,7 @@ class AppState:
         selection_changed(): the landmarks selected in the table changed.
 
     How it is shown (compare mode, the strip, the colouring) is ``view``, a
-    :class:`~embryo_viewer.app.view_state.ViewState` with events of its own.
+    :class:`~embryo_viewer.app.document.view_state.ViewState` with events of its own.
     """
 
     def __init__(self) -> None:
@@ -229,6 +229,17 @@ class AppState:
         self.undo_stack.push(RemovePartition(self, pid))
 
     # ------------------------------------------------------------------ observed edges
+    def shown_observed_edges(self) -> np.ndarray:
+        """(k, 2) int64 the edges Fig. 4 shows: the user's, else (once the morphs are
+        built) the 4 most non-monotone under linear, kept for the view but not saved
+        with the project (they are no edit)."""
+        if len(self.observed_edges) == 0 and self.morphs and self.project is not None:
+            from embryo_viewer.core.evaluate.observed import choose_observed_edges
+
+            linear = self.morphs["linear"].evaluate
+            self.observed_edges = choose_observed_edges(linear, self.project.source, 4, 50)
+        return self.observed_edges
+
     def toggle_observed_edge(self, i: int, j: int) -> None:
         """Add the source edge (i, j) to the Fig. 4 edges, or remove it when present."""
         pair = (min(i, j), max(i, j))

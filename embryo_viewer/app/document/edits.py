@@ -1,4 +1,4 @@
-"""Undoable edits of the project: commands (:class:`~embryo_viewer.app.events.Command`)
+"""Undoable edits of the project: commands (:class:`~embryo_viewer.app.document.events.Command`)
 on the document's undo stack, without Qt.
 
 Landmarks (add, remove, rename, move), partitions (a brush stroke, a name, a
@@ -15,7 +15,7 @@ from typing import Protocol
 
 import numpy as np
 
-from embryo_viewer.app.events import Command
+from embryo_viewer.app.document.events import Command
 from embryo_viewer.io.project import Landmark, Project
 
 __all__ = [
@@ -34,7 +34,7 @@ __all__ = [
 
 class Editable(Protocol):
     """What the commands edit and whom they tell (the document,
-    :class:`~embryo_viewer.app.state.AppState`)."""
+    :class:`~embryo_viewer.app.document.state.AppState`)."""
 
     project: Project | None
     observed_edges: np.ndarray

@@ -1,7 +1,7 @@
 """Where a chain's timeline is (Qt-free): the pairs read so far, the pair shown, and
 the chain's time T = k + t, pair k at its time t.
 
-The pairs are read one after the other (:class:`~embryo_viewer.app.worker.ChainWorker`);
+The pairs are read one after the other (:class:`~embryo_viewer.app.qt.worker.ChainWorker`);
 the timeline can only go to a pair that is read.
 """
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from embryo_viewer.app.state import AppState
+from embryo_viewer.app.document.state import AppState
 from embryo_viewer.core.geometry.select import nearest_edge
 
 __all__ = ["TOOL_HINTS", "Strokes"]

@@ -10,12 +10,12 @@ from pathlib import Path
 from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QFileDialog, QMainWindow, QMenu, QMessageBox
 
-from embryo_viewer.app.chain_mode import ChainMode
-from embryo_viewer.app.fit_control import FitControl
-from embryo_viewer.app.recent import add_recent, read_recent
-from embryo_viewer.app.state import AppState
-from embryo_viewer.app.status import StatusArea
-from embryo_viewer.app.worker import ProjectLoader
+from embryo_viewer.app.document.recent import add_recent, read_recent
+from embryo_viewer.app.document.state import AppState
+from embryo_viewer.app.qt.chain_mode import ChainMode
+from embryo_viewer.app.qt.fit_control import FitControl
+from embryo_viewer.app.qt.status import StatusArea
+from embryo_viewer.app.qt.worker import ProjectLoader
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.project import Project, new_project, save_project
 from embryo_viewer.io.recovery import AutosaveSession, Orphan, orphans
@@ -100,7 +100,8 @@ class DocumentFiles:
         QMessageBox.critical(self.window, "Cannot open the project", message)
 
     def open_chain(self, path: str | os.PathLike[str]) -> bool:
-        """Open a chain: one timeline across its stages (:mod:`~embryo_viewer.app.chain_mode`)."""
+        """Open a chain: one timeline across its stages
+        (:mod:`~embryo_viewer.app.qt.chain_mode`)."""
         if not self.may_discard():
             return False
         try:
@@ -131,7 +132,7 @@ class DocumentFiles:
 
     # ------------------------------------------------------------------ dialogs
     def new_dialog(self) -> None:
-        from embryo_viewer.app.new_dialog import NewProjectDialog
+        from embryo_viewer.app.qt.new_dialog import NewProjectDialog
 
         dialog = NewProjectDialog(self.window)
         if dialog.exec():
