@@ -23,6 +23,7 @@ same (averaged) H (:class:`~embryo_viewer.core.morph.morph.Morph`).
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -99,34 +100,34 @@ def _correspondence_job(
     return verts, corr
 
 
-def build_partitioned_morphs(
+class _Progress:
+    """The build's steps counted for ``report(done, total, what)`` (None: not told)."""
+
+    def __init__(self, total: int, report: Callable[[int, int, str], None] | None) -> None:
+        self.total, self.report, self.done = total, report, 0
+
+    def __call__(self, what: str) -> None:
+        self.done += 1
+        if self.report is not None:
+            self.report(self.done, self.total, what)
+
+
+def _partitions(
     source: Mesh,
     target: Mesh,
-    landmarks_source: np.ndarray,
-    landmarks_target: np.ndarray,
-    names: Sequence[str] | None = None,
-    spec: PartitionSpec | None = None,
-    methods: Sequence[str] = ("linear", "proposed"),
-    progress: Callable[[int, int, str], None] | None = None,
-    mend_folds: bool = False,
-    correction: str = "auto",
-) -> dict[str, Morph]:
-    """The morphs of ``source`` onto ``target`` (each with its own connectivity).
-
-    ``correction``: the forms of the correction the proposed trajectory may take
-    (:data:`~embryo_viewer.core.morph.trajectory.CORRECTIONS`).
-
-    ``mend_folds``: mend the pleats too (triangles folded against a neighbour at
-    t = 1; slower, see :func:`mend_pieces`).
+    src_lm: np.ndarray,
+    dst_lm: np.ndarray,
+    labels: Sequence[str],
+    spec: PartitionSpec | None,
+) -> tuple[PartitionSpec, np.ndarray]:
+    """The partitions checked (one, or a closed surface cut in two by its first landmark,
+    when none are given; the source's junction ears given across) and each landmark's
+    partition (k,) int64.
 
     Raises:
-        InputError: bad partitions, landmarks in different partitions on the
-            two sides, a closed surface that cannot be cut automatically, or
-            landmarks that cannot be fitted.
+        InputError: bad partitions, a landmark in different partitions on the two sides,
+            a closed surface without partitions or landmarks.
     """
-    src_lm = np.asarray(landmarks_source, dtype=np.float64).reshape(-1, 3)
-    dst_lm = np.asarray(landmarks_target, dtype=np.float64).reshape(-1, 3)
-    labels = list(names) if names is not None else [f"#{i + 1}" for i in range(len(src_lm))]
     if spec is None:
         one_s = np.zeros(source.n_faces, dtype=np.int64)
         one_t = np.zeros(target.n_faces, dtype=np.int64)
@@ -153,190 +154,287 @@ def build_partitioned_morphs(
     smoothed, moved = smooth_junctions(source, spec.source)
     if moved and all(t.is_disk for t in partition_topology(source, smoothed).values()):
         spec = PartitionSpec(smoothed, spec.target, spec.names, moved)
-    ids = sorted(np.unique(spec.source).tolist())
-    inside = {pid: np.flatnonzero(ps == pid) for pid in ids}
-    # W' is fitted for both methods: the linear baseline uses the same correspondence
-    # H(W'(1) v) as the proposed one (as in the paper)
-    # a partition's own landmarks in one plane to within how far snapping them to a
-    # vertex moves them leave its stretch across the plane undetermined: the fit over
-    # all landmarks then
-    enough = [pid for pid in ids if 4 <= len(inside[pid]) < len(src_lm)]
-    flat = [
-        pid
-        for pid in enough
-        if flat_within(src_lm[inside[pid]], FLAT_EDGES * source.mean_edge_length)
-        or flat_within(dst_lm[inside[pid]], FLAT_EDGES * target.mean_edge_length)
-    ]
-    own = [pid for pid in enough if pid not in flat]
-    need_all = any(pid not in own for pid in ids)
-    # the fit over all landmarks (the longest, in its independent model groups) first,
-    # then the partitions' own fits
-    n_groups = len(MODEL_GROUPS) if need_all else 0
-    whole_shape = shape_sample(source.V)
-    # the tasks by name: ("fit of all", g) the model groups of the fit over all
-    # landmarks (the longest, first), ("fit", pid) a partition's own fit, ("H", pid) its
-    # correspondence, ("mend", pid) its mending on the whole path
-    tasks: dict[tuple[str, int], Task] = {
-        ("fit of all", g): Task(_fit_job, (fit_model_group, src_lm, dst_lm, labels, g, whole_shape))
-        for g in range(n_groups)
-    }
-    for pid in own:
-        tasks["fit", pid] = Task(
-            _fit_job,
-            (
-                _fit_partition,
-                src_lm[inside[pid]],
-                dst_lm[inside[pid]],
-                [labels[i] for i in inside[pid]],
-                shape_sample(source.V[np.unique(source.F[spec.source == pid])]),
-            ),
-        )
-    groups = [("fit of all", g) for g in range(n_groups)]
-    fit_names = list(tasks)
-    # the fits, the correspondences, their mending, the mending across junctions
-    total = len(fit_names) + 2 * len(ids) + 2
-    steps = [0]
-    of_all: list[FitResult | FitError] = []
+    return spec, ps
 
-    def step(what: str) -> None:
-        steps[0] += 1
-        if progress is not None:
-            progress(steps[0], total, what)
 
-    def fit_of_all(parts: list[object]) -> FitResult | FitError:
-        """The fit over all landmarks from its model groups' results (combined once)."""
-        if not of_all:
-            bad = [g for g in parts if isinstance(g, FitError)]
-            of_all.append(
-                bad[0] if bad else _fit_job(combine_model_groups, src_lm, dst_lm, labels, parts)
+#: a task's name: ("fit of all", g) model group g of the fit over all landmarks,
+#: ("fit", pid) a partition's own fit, ("H", pid) its correspondence, ("mend", pid) its
+#: mending on the whole path
+Name = tuple[str, int]
+
+
+class _Plan:
+    """Which fit each partition takes, and the tasks of the build: the fits (the one
+    over all landmarks, in its independent model groups, the longest, first; then the
+    partitions' own), each partition's correspondence as soon as its fit is in, and its
+    mending right after (a free core takes it before the next correspondence, so that a
+    long one is not left to the end); the largest partitions first.
+
+    W' is fitted for both methods: the linear baseline uses the same correspondence
+    H(W'(1) v) as the proposed one (as in the paper). A partition with fewer than 4
+    landmarks, or with its own in one plane to within :data:`FLAT_EDGES` of a mesh edge
+    (its stretch across the plane undetermined), takes the fit over all landmarks.
+    """
+
+    def __init__(
+        self,
+        source: Mesh,
+        target: Mesh,
+        src_lm: np.ndarray,
+        dst_lm: np.ndarray,
+        labels: Sequence[str],
+        spec: PartitionSpec,
+        ps: np.ndarray,
+    ) -> None:
+        self.source, self.target, self.spec = source, target, spec
+        self.src_lm, self.dst_lm, self.labels = src_lm, dst_lm, list(labels)
+        self.ids = sorted(np.unique(spec.source).tolist())
+        self.inside = {pid: np.flatnonzero(ps == pid) for pid in self.ids}
+        enough = [pid for pid in self.ids if 4 <= len(self.inside[pid]) < len(src_lm)]
+        self.flat = [pid for pid in enough if self._flat(pid)]
+        self.own = [pid for pid in enough if pid not in self.flat]
+        self.need_all = any(pid not in self.own for pid in self.ids)
+        self.n_groups = len(MODEL_GROUPS) if self.need_all else 0
+        self.groups: list[Name] = [("fit of all", g) for g in range(self.n_groups)]
+        self.whole_shape = shape_sample(source.V)
+        self.order = sorted(self.ids, key=lambda pid: -int(np.count_nonzero(spec.source == pid)))
+        self.reach = MEND_COVER * target.bbox_diagonal
+        self._of_all: FitResult | FitError | None = None
+        self.fit_names: list[Name] = []
+
+    def _flat(self, pid: int) -> bool:
+        inside = self.inside[pid]
+        return flat_within(
+            self.src_lm[inside], FLAT_EDGES * self.source.mean_edge_length
+        ) or flat_within(self.dst_lm[inside], FLAT_EDGES * self.target.mean_edge_length)
+
+    # ------------------------------------------------------------------ the fits
+    def fit_tasks(self) -> dict[Name, Task]:
+        src, dst, labels = self.src_lm, self.dst_lm, self.labels
+        tasks: dict[Name, Task] = {
+            name: Task(_fit_job, (fit_model_group, src, dst, labels, name[1], self.whole_shape))
+            for name in self.groups
+        }
+        for pid in self.own:
+            inside = self.inside[pid]
+            faces = self.source.F[self.spec.source == pid]
+            shape = shape_sample(self.source.V[np.unique(faces)])
+            tasks["fit", pid] = Task(
+                _fit_job,
+                (_fit_partition, src[inside], dst[inside], [labels[i] for i in inside], shape),
             )
-        return of_all[0]
+        return tasks
 
-    def corr_args(pid: int, fit: object) -> tuple[object, ...] | None:
-        if not isinstance(fit, FitResult):
-            return None  # the fit failed: the choice below settles this partition
-        return (
-            source,
-            target,
-            spec.source,
-            spec.target,
-            pid,
-            fit.deformation,
-            src_lm[inside[pid]],
-            dst_lm[inside[pid]],
-        )
+    def fit_of_all(self, parts: list[object]) -> FitResult | FitError:
+        """The fit over all landmarks from its model groups' results (combined once)."""
+        if self._of_all is None:
+            bad = [g for g in parts if isinstance(g, FitError)]
+            self._of_all = (
+                bad[0]
+                if bad
+                else _fit_job(combine_model_groups, self.src_lm, self.dst_lm, self.labels, parts)
+            )
+        return self._of_all
 
-    def corr_task(pid: int) -> Task:
-        """H of ``pid`` as soon as its fit is in: its own, or the one over all landmarks."""
-        if pid in own:
-            return Task(_correspondence_job, lambda r: corr_args(pid, r[0]), (("fit", pid),))
-        # not in own: need_all is True
-        return Task(_correspondence_job, lambda r: corr_args(pid, fit_of_all(r)), tuple(groups))
-
-    # the largest partitions first, so that the last job to finish is a small one; a
-    # partition's correspondence starts as soon as its fit is done (no wait for the rest)
-    order = sorted(ids, key=lambda pid: -int(np.count_nonzero(spec.source == pid)))
-    reach = MEND_COVER * target.bbox_diagonal
-
-    def warps_of(fits: dict[tuple[str, int], object]) -> dict[int, Composite | None] | None:
-        """Each partition's W' from the fits' results, as chosen below (None when a
-        fit failed, and the choice is left to below)."""
+    def warps_of(self, fits: dict[Name, object]) -> dict[int, Composite | None] | None:
+        """Each partition's W' from the fits' results (None when a fit failed, and the
+        choice is left to :meth:`chosen_fits`)."""
         out: dict[int, Composite | None] = {}
-        for pid in ids:
+        for pid in self.ids:
             own_fit = fits.get(("fit", pid))
             if isinstance(own_fit, FitResult):
                 out[pid] = own_fit.deformation
                 continue
-            whole = fit_of_all([fits[g] for g in groups]) if need_all else None
+            whole = self.fit_of_all([fits[g] for g in self.groups]) if self.need_all else None
             if not isinstance(whole, FitResult):
                 return None
             out[pid] = whole.deformation
         return out
 
-    def mend_task(pid: int) -> Task:
-        """The mending of ``pid`` as soon as its H is in (it needs every fit: the
-        junctions follow the mean of their partitions' W'(t))."""
+    # ------------------------------------------------------------------ H and mending
+    def corr_args(self, pid: int, fit: object) -> tuple[object, ...] | None:
+        """The correspondence job's arguments for ``pid`` with ``fit`` (None: the fit
+        failed, and the choice settles this partition)."""
+        if not isinstance(fit, FitResult):
+            return None
+        inside = self.inside[pid]
+        spec = self.spec
+        return (
+            self.source,
+            self.target,
+            spec.source,
+            spec.target,
+            pid,
+            fit.deformation,
+            self.src_lm[inside],
+            self.dst_lm[inside],
+        )
 
-        def args(r: list[object]) -> tuple[object, ...] | None:
-            corr, warps = r[-1], warps_of(dict(zip(fit_names, r[:-1], strict=True)))
-            if corr is None or warps is None:
-                return None  # mended below, once the fits are settled
-            H = corr[1].H  # type: ignore[index]
-            return (source, target, spec.source, spec.target, pid, H, warps, reach)
+    def _corr_of_own(self, pid: int, results: list[object]) -> tuple[object, ...] | None:
+        return self.corr_args(pid, results[0])
 
-        return Task(mend_job, args, (*fit_names, ("H", pid)))
+    def _corr_of_all(self, pid: int, results: list[object]) -> tuple[object, ...] | None:
+        return self.corr_args(pid, self.fit_of_all(results))
 
-    # each mending listed right after its correspondence: a free core takes it before
-    # the next correspondence, so that a long one (reaching for fingertips) is not
-    # left to the end
-    for pid in order:
-        tasks["H", pid] = corr_task(pid)
-        tasks["mend", pid] = mend_task(pid)
+    def _mend_args(self, pid: int, results: list[object]) -> tuple[object, ...] | None:
+        corr = results[-1]
+        warps = self.warps_of(dict(zip(self.fit_names, results[:-1], strict=True)))
+        if corr is None or warps is None:
+            return None  # mended by mend_pieces, once the fits are settled
+        H = corr[1].H  # type: ignore[index]
+        spec = self.spec
+        return (self.source, self.target, spec.source, spec.target, pid, H, warps, self.reach)
 
-    def finished(name: tuple[str, int], result: object) -> None:
-        if result is None:  # a skipped task: counted when it runs below
-            return
+    def tasks(self) -> dict[Name, Task]:
+        """Every task of the build, by name, in the order they are taken."""
+        tasks = self.fit_tasks()
+        self.fit_names = list(tasks)
+        for pid in self.order:
+            if pid in self.own:
+                tasks["H", pid] = Task(
+                    _correspondence_job, partial(self._corr_of_own, pid), (("fit", pid),)
+                )
+            else:
+                tasks["H", pid] = Task(
+                    _correspondence_job, partial(self._corr_of_all, pid), tuple(self.groups)
+                )
+            # the mending needs every fit: the junctions follow their partitions' mean W'(t)
+            tasks["mend", pid] = Task(
+                mend_job, partial(self._mend_args, pid), (*self.fit_names, ("H", pid))
+            )
+        return tasks
+
+    def steps(self) -> int:
+        """The progress steps: the fits, the correspondences, their mending, the mending
+        across junctions and the choice."""
+        return len(self.fit_names) + 2 * len(self.ids) + 2
+
+    def describe(self, name: Name) -> str:
         kind, key = name
         if kind == "fit of all":
-            step(f"fit of all landmarks, part {key + 1} of {n_groups}")
-        elif kind == "fit":
-            step(f"fit of {spec.name(key)}")
-        else:
-            step(f"{'mending ' if kind == 'mend' else 'partition '}{spec.name(key)}")
+            return f"fit of all landmarks, part {key + 1} of {self.n_groups}"
+        if kind == "fit":
+            return f"fit of {self.spec.name(key)}"
+        return f"{'mending ' if kind == 'mend' else 'partition '}{self.spec.name(key)}"
 
-    ran = run_named(tasks, finished)  # type: ignore[arg-type]
-    early = {pid: ran["H", pid] for pid in order}
-    mended = {pid: ran["mend", pid] for pid in order if ran["mend", pid] is not None}
-    global_fit = fit_of_all([ran[g] for g in groups]) if need_all else None
-    fitted = {pid: ran["fit", pid] for pid in own}
-    chosen: dict[int, tuple[FitResult, str]] = {}
-    for pid in ids:
-        k = len(inside[pid])
-        if pid in own and isinstance(fitted[pid], FitResult):
-            chosen[pid] = (fitted[pid], f"{k} landmarks of the partition")
-            continue
-        if not isinstance(global_fit, FitResult):
-            global_fit = global_fit or _fit_job(_fit_partition, src_lm, dst_lm, labels, whole_shape)
-            if not isinstance(global_fit, FitResult):
-                raise global_fit
-        if pid in flat:
-            chosen[pid] = (
-                global_fit,
-                f"all landmarks (the partition's {k} lie in one plane, within half a mesh edge)",
-            )
-        elif pid in own:  # its own fit failed: degenerate inside the partition
-            chosen[pid] = (global_fit, "all landmarks (those of the partition are degenerate)")
-        elif k == len(src_lm):
-            chosen[pid] = (global_fit, f"all {k} landmarks (all in this partition)")
-        else:
-            chosen[pid] = (global_fit, f"all landmarks (the partition has {k})")
-    # partitions whose own fit failed: their correspondence with the fit they fell back to
-    late = [pid for pid in order if early.get(pid) is None]
-    results = run_jobs(
-        _correspondence_job,
-        [corr_args(pid, chosen[pid][0]) for pid in late],  # type: ignore[misc]
-        lambda i, _: step(f"partition {spec.name(late[i])}"),
-    )
-    done = {
-        **{pid: r for pid, r in early.items() if r is not None},
-        **dict(zip(late, results, strict=True)),
-    }
-    pieces = [
-        Piece(
-            pid,
-            done[pid][0],
-            done[pid][1].H,
-            chosen[pid][0].deformation,
-            chosen[pid][0],
-            chosen[pid][1],
-            done[pid][1],
+    # ------------------------------------------------------------------ the results
+    def chosen_fits(self, ran: dict[Name, Any]) -> dict[int, tuple[FitResult, str]]:
+        """Each partition's fit and why (its own, else the fit over all landmarks).
+
+        Raises:
+            FitError: the fit over all landmarks, needed, failed.
+        """
+        whole = self.fit_of_all([ran[g] for g in self.groups]) if self.need_all else None
+        n = len(self.src_lm)
+        chosen: dict[int, tuple[FitResult, str]] = {}
+        for pid in self.ids:
+            k = len(self.inside[pid])
+            own_fit = ran.get(("fit", pid))
+            if pid in self.own and isinstance(own_fit, FitResult):
+                chosen[pid] = (own_fit, f"{k} landmarks of the partition")
+                continue
+            if not isinstance(whole, FitResult):
+                shape = self.whole_shape
+                whole = whole or _fit_job(
+                    _fit_partition, self.src_lm, self.dst_lm, self.labels, shape
+                )
+                if not isinstance(whole, FitResult):
+                    raise whole
+            if pid in self.flat:
+                why = (
+                    f"all landmarks (the partition's {k} lie in one plane, within half a mesh edge)"
+                )
+            elif pid in self.own:  # its own fit failed: degenerate inside the partition
+                why = "all landmarks (those of the partition are degenerate)"
+            elif k == n:
+                why = f"all {k} landmarks (all in this partition)"
+            else:
+                why = f"all landmarks (the partition has {k})"
+            chosen[pid] = (whole, why)
+        return chosen
+
+    def pieces(
+        self,
+        ran: dict[Name, Any],
+        chosen: dict[int, tuple[FitResult, str]],
+        step: Callable[[str], None],
+    ) -> list[Piece]:
+        """Each partition's piece: its correspondence (run now for the partitions whose
+        own fit failed, with the fit they fell back to) and its fit."""
+        early = {pid: ran["H", pid] for pid in self.order}
+        late = [pid for pid in self.order if early.get(pid) is None]
+        results = run_jobs(
+            _correspondence_job,
+            [self.corr_args(pid, chosen[pid][0]) for pid in late],  # type: ignore[misc]
+            lambda i, _: step(f"partition {self.spec.name(late[i])}"),
         )
-        for pid in ids
-    ]
+        done = {
+            **{pid: r for pid, r in early.items() if r is not None},
+            **dict(zip(late, results, strict=True)),
+        }
+        return [
+            Piece(
+                pid,
+                done[pid][0],
+                done[pid][1].H,
+                chosen[pid][0].deformation,
+                chosen[pid][0],
+                chosen[pid][1],
+                done[pid][1],
+            )
+            for pid in self.ids
+        ]
+
+
+def build_partitioned_morphs(
+    source: Mesh,
+    target: Mesh,
+    landmarks_source: np.ndarray,
+    landmarks_target: np.ndarray,
+    names: Sequence[str] | None = None,
+    spec: PartitionSpec | None = None,
+    methods: Sequence[str] = ("linear", "proposed"),
+    progress: Callable[[int, int, str], None] | None = None,
+    mend_folds: bool = False,
+    correction: str = "auto",
+) -> dict[str, Morph]:
+    """The morphs of ``source`` onto ``target`` (each with its own connectivity), in
+    plain steps: the partitions (:func:`_partitions`); the plan of the fits,
+    correspondences and mending (:class:`_Plan`), run on worker processes; each
+    partition's fit chosen and its piece made; the pieces mended across junctions; the
+    trajectories chosen by the criterion; the morphs assembled.
+
+    ``correction``: the forms of the correction the proposed trajectory may take
+    (:data:`~embryo_viewer.core.morph.trajectory.CORRECTIONS`).
+
+    ``mend_folds``: mend the pleats too (triangles folded against a neighbour at
+    t = 1; slower, see :func:`mend_pieces`).
+
+    Raises:
+        InputError: bad partitions, landmarks in different partitions on the
+            two sides, a closed surface that cannot be cut automatically, landmarks
+            that cannot be fitted, or an unknown method.
+    """
     for method in methods:
         if method not in METHODS:
             raise InputError(f"unknown method {method!r}")
-    pieces = mend_pieces(source, target, spec, pieces, mended, reach, step, mend_folds)
+    src_lm = np.asarray(landmarks_source, dtype=np.float64).reshape(-1, 3)
+    dst_lm = np.asarray(landmarks_target, dtype=np.float64).reshape(-1, 3)
+    labels = list(names) if names is not None else [f"#{i + 1}" for i in range(len(src_lm))]
+    spec, ps = _partitions(source, target, src_lm, dst_lm, labels, spec)
+    plan = _Plan(source, target, src_lm, dst_lm, labels, spec, ps)
+    tasks = plan.tasks()
+    step = _Progress(plan.steps(), progress)
+
+    def finished(name: Name, result: object) -> None:
+        if result is not None:  # a skipped task is counted when it runs, later
+            step(plan.describe(name))
+
+    ran = run_named(tasks, finished)  # type: ignore[arg-type]
+    chosen = plan.chosen_fits(ran)
+    pieces = plan.pieces(ran, chosen, step)
+    mended = {pid: ran["mend", pid] for pid in plan.order if ran["mend", pid] is not None}
+    pieces = mend_pieces(source, target, spec, pieces, mended, plan.reach, step, mend_folds)
     what = "triangles turned over and pleats" if mend_folds else "triangles turned over"
     step(f"{what} mended across junctions")
     if "proposed" in methods:
