@@ -17,7 +17,15 @@ from embryo_viewer.core.geometry.closest import barycentric
 from embryo_viewer.core.geometry.locate import closest_points_fast
 from embryo_viewer.core.geometry.mesh import Mesh, vertex_normals, vertices_around
 
-__all__ = ["STRETCH_LIMIT", "STRETCH_ROUNDS", "guided_map", "nearest_to_folds"]
+__all__ = [
+    "ANCHOR_PULL",
+    "FOLD_ROUNDS",
+    "LAMBDAS",
+    "STRETCH_LIMIT",
+    "STRETCH_ROUNDS",
+    "guided_map",
+    "nearest_to_folds",
+]
 
 
 #: a guided triangle covering more than this many times the target area the spread map
@@ -26,6 +34,16 @@ STRETCH_LIMIT = 3.0
 
 
 STRETCH_ROUNDS = 6
+
+#: rounds of letting go where the map folds, before the stretch rounds
+FOLD_ROUNDS = 12
+
+#: how strongly a landmark vertex is pulled to its landmark's image (a vertex near the
+#: target pulls with 1)
+ANCHOR_PULL = 50.0
+
+#: the smoothing weights tried, the least smoothing first
+LAMBDAS = (0.01, 0.05, 0.25, 1.0)
 
 
 def nearest_to_folds(points: np.ndarray, U: np.ndarray, F: np.ndarray, bad: np.ndarray) -> int:
@@ -67,104 +85,142 @@ def guided_map(
     triangles (0: the result is fold-free).
     """
 
-    q, _, face = closest_points_fast(target.V, target.F, source.V, return_face=True)
-    bary = barycentric(q, *(target.V[target.F[face, i]] for i in range(3)))
-    s = np.einsum("ij,ijk->ik", bary, Ut[target.F[face]])
-    # trust a closest point only where the surfaces face the same way (a point near a
-    # thin part can be closest to its far side)
-    facing = unit_normals(target.V, target.F[face])
-    w = np.einsum("ij,ij->i", vertex_normals(source.V, source.F), facing) > 0.5
-    w = w.astype(np.float64)
-    ring = source.vertex_neighbours
-    # no pull next to the boundary (two rings): a pull there goes to the target's
-    # boundary and would squash the vertex onto it; the smoothing spaces them
-    on_loop = np.zeros(source.n_vertices, dtype=bool)
-    on_loop[loop] = True
-    w[vertices_around(ring, on_loop, 2)] = 0.0
-    if len(anchor_verts):
-        s[anchor_verts] = anchor_uv
-        w[anchor_verts] = 50.0
-    L = L.tocsr()
+    s, w = _pulls(source, loop, target, Ut, anchor_verts, anchor_uv)
     inner = np.setdiff1d(np.arange(source.n_vertices), loop)
     if len(inner) == 0:  # every vertex on the boundary: nothing to guide
         return Us, 0.0, int((signed_areas_2d(Us, source.F) <= 0).sum())
-    Lii = L[inner][:, inner]
-    Lib = L[inner][:, loop]
-    scale = float(np.mean(np.abs(Lii.diagonal())))
-    ub = Us[loop]
+    solver = _Guided(source, loop, inner, Us, L, s, anchor_verts, anchor_uv)
+    tries = [w]
+    if len(anchor_verts):  # then the landmarks alone, if all the pulls cannot be kept
+        wa = np.zeros_like(w)
+        wa[anchor_verts] = ANCHOR_PULL
+        tries.append(wa)
+    for w0 in tries:
+        for lam in LAMBDAS:
+            U = solver.attempt(w0, lam)
+            if U is not None:
+                return U, lam, 0
+    # nothing kept the pulls fold-free: the unguided (warped spread) map, fold-free by
+    # construction (a spread map, then only checked warp steps)
+    return Us, float("inf"), int((signed_areas_2d(Us, source.F) <= 0).sum())
 
-    def solve(weights: np.ndarray, lam: float) -> np.ndarray:
-        """argmin sum w |u - s|^2 + lam u^T (-L) u, boundary fixed: A u = rhs, A symmetric
-        positive definite, factorised (both coordinates in one solve)."""
-        A = (sp.diags(weights[inner]) - (lam / scale) * Lii).tocsc()
-        rhs = weights[inner, None] * s[inner] + (lam / scale) * (Lib @ ub)
-        U = Us.copy()
-        out = solve_spd(A, rhs)
-        U[inner] = out
+
+def _pulls(
+    source: Mesh,
+    loop: np.ndarray,
+    target: Mesh,
+    Ut: np.ndarray,
+    anchor_verts: np.ndarray,
+    anchor_uv: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Where each source vertex is pulled in the disk, (n, 2), and how strongly, (n,):
+    the disk image of its closest target point where the surfaces face the same way
+    (a point near a thin part can be closest to its far side), none within two rings
+    of the boundary (a pull there goes to the target's boundary and would squash the
+    vertex onto it), the landmarks to their images at :data:`ANCHOR_PULL`."""
+    q, _, face = closest_points_fast(target.V, target.F, source.V, return_face=True)
+    bary = barycentric(q, *(target.V[target.F[face, i]] for i in range(3)))
+    s = np.einsum("ij,ijk->ik", bary, Ut[target.F[face]])
+    facing = unit_normals(target.V, target.F[face])
+    w = np.einsum("ij,ij->i", vertex_normals(source.V, source.F), facing) > 0.5
+    w = w.astype(np.float64)
+    on_loop = np.zeros(source.n_vertices, dtype=bool)
+    on_loop[loop] = True
+    w[vertices_around(source.vertex_neighbours, on_loop, 2)] = 0.0
+    if len(anchor_verts):
+        s[anchor_verts] = anchor_uv
+        w[anchor_verts] = ANCHOR_PULL
+    return s, w
+
+
+class _Guided:
+    """The guided map's solves for one source disk: ``argmin sum w |u - s|^2 + lam u^T
+    (-L) u`` with the boundary fixed, and the letting go of pulls."""
+
+    def __init__(
+        self,
+        source: Mesh,
+        loop: np.ndarray,
+        inner: np.ndarray,
+        Us: np.ndarray,
+        L: sp.csr_matrix,
+        s: np.ndarray,
+        anchor_verts: np.ndarray,
+        anchor_uv: np.ndarray,
+    ) -> None:
+        L = L.tocsr()
+        self.F, self.ring, self.n = source.F, source.vertex_neighbours, source.n_vertices
+        self.inner, self.Us, self.s = inner, Us, s
+        self.Lii = L[inner][:, inner]
+        self.Lib = L[inner][:, loop]
+        self.scale = float(np.mean(np.abs(self.Lii.diagonal())))
+        self.ub = Us[loop]
+        self.anchor_verts, self.anchor_uv = anchor_verts, anchor_uv
+        self.base_area = np.maximum(signed_areas_2d(Us, self.F), 1e-300)
+        # the pulls may not undo the landmark warp: no worse than it left the landmarks
+        start = self.anchor_error(Us)
+        self.allowed = max(1.5 * start, start + 0.01)
+
+    def solve(self, weights: np.ndarray, lam: float) -> np.ndarray:
+        """The map with pulls ``weights`` (n,): A u = rhs, A symmetric positive
+        definite, factorised (both coordinates in one solve)."""
+        inner, c = self.inner, lam / self.scale
+        A = (sp.diags(weights[inner]) - c * self.Lii).tocsc()
+        rhs = weights[inner, None] * self.s[inner] + c * (self.Lib @ self.ub)
+        U = self.Us.copy()
+        U[inner] = solve_spd(A, rhs)
         return U
 
-    F = source.F
-    base_area = np.maximum(signed_areas_2d(Us, F), 1e-300)
-
-    def anchor_error(U: np.ndarray) -> float:
-        if len(anchor_verts) == 0:
+    def anchor_error(self, U: np.ndarray) -> float:
+        if len(self.anchor_verts) == 0:
             return 0.0
-        return float(np.sqrt(np.mean(np.sum((U[anchor_verts] - anchor_uv) ** 2, axis=1))))
+        d = U[self.anchor_verts] - self.anchor_uv
+        return float(np.sqrt(np.mean(np.sum(d**2, axis=1))))
 
-    # the pulls may not undo the landmark warp: no worse than it left the landmarks
-    start = anchor_error(Us)
-    allowed = max(1.5 * start, start + 0.01)
-
-    def release(ww: np.ndarray, tris: np.ndarray, keep_anchors: bool, U: np.ndarray) -> bool:
+    def release(self, ww: np.ndarray, tris: np.ndarray, keep_anchors: bool, U: np.ndarray) -> bool:
         """Let go of the pulls on the triangles ``tris`` of the map ``U`` and two rings
-        around them."""
-        corners = np.zeros(source.n_vertices, dtype=bool)
-        corners[F[tris].ravel()] = True
-        near = vertices_around(ring, corners, 2)
+        around them (or, when none is left there, of the landmark nearest them, unless
+        ``keep_anchors``); False when nothing was left to let go."""
+        corners = np.zeros(self.n, dtype=bool)
+        corners[self.F[tris].ravel()] = True
+        near = vertices_around(self.ring, corners, 2)
+        anchors = self.anchor_verts
         if keep_anchors:
-            near[anchor_verts] = False
+            near[anchors] = False
         if not (ww[near] > 0).any():
-            held = anchor_verts[ww[anchor_verts] > 0] if not keep_anchors else anchor_verts[:0]
+            held = anchors[ww[anchors] > 0] if not keep_anchors else anchors[:0]
             if len(held) == 0:
                 return False
             # a landmark pulls the map over further away: the one nearest the folds goes
-            ww[held[nearest_to_folds(U[held], U, F, tris)]] = 0.0
+            ww[held[nearest_to_folds(U[held], U, self.F, tris)]] = 0.0
             return True
         ww[near] = 0.0
         return True
 
-    tries = [w]
-    if len(anchor_verts):  # then the landmarks alone, if all the pulls cannot be kept
-        wa = np.zeros_like(w)
-        wa[anchor_verts] = 50.0
-        tries.append(wa)
-    for w0 in tries:
-        for lam in (0.01, 0.05, 0.25, 1.0):
-            ww = w0.copy()
-            kept: np.ndarray | None = None  # the last fold-free map with this lam
-            stretch_rounds = STRETCH_ROUNDS
-            for _ in range(12 + STRETCH_ROUNDS):
-                U = solve(ww, lam)
-                area = signed_areas_2d(U, F)
-                bad = area <= 0
-                if bad.any():
-                    # where the pulls disagree the map folds: let go there
-                    if not release(ww, bad, False, U):
-                        break
-                    continue
-                if anchor_error(U) > allowed:
+    def attempt(self, w0: np.ndarray, lam: float) -> np.ndarray | None:
+        """The map with pulls ``w0`` and ``lam``, letting go where it folds, then where
+        it over-stretches; None when no fold-free map keeps the landmarks close."""
+        ww = w0.copy()
+        kept: np.ndarray | None = None  # the last fold-free map with this lam
+        stretch_rounds = STRETCH_ROUNDS
+        for _ in range(FOLD_ROUNDS + STRETCH_ROUNDS):
+            U = self.solve(ww, lam)
+            area = signed_areas_2d(U, self.F)
+            bad = area <= 0
+            if bad.any():
+                # where the pulls disagree the map folds: let go there
+                if not self.release(ww, bad, False, U):
                     break
-                kept = U
-                # over-stretched: a triangle covering several times the target area the
-                # spread map gave it, while the pulls crowd its neighbours
-                over = area / base_area > STRETCH_LIMIT
-                if stretch_rounds == 0 or not over.any():
-                    return U, lam, 0
-                if not release(ww, over, True, U):
-                    return U, lam, 0
-                stretch_rounds -= 1
-            if kept is not None:
-                return kept, lam, 0
-    # nothing kept the pulls fold-free: the unguided (warped spread) map, fold-free by
-    # construction (a spread map, then only checked warp steps)
-    return Us, float("inf"), int((signed_areas_2d(Us, F) <= 0).sum())
+                continue
+            if self.anchor_error(U) > self.allowed:
+                break
+            kept = U
+            # over-stretched: a triangle covering several times the target area the
+            # spread map gave it, while the pulls crowd its neighbours
+            over = area / self.base_area > STRETCH_LIMIT
+            if stretch_rounds == 0 or not over.any():
+                return U
+            if not self.release(ww, over, True, U):
+                return U
+            stretch_rounds -= 1
+        return kept

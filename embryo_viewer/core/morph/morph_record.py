@@ -363,33 +363,52 @@ def morphs_from_record(
     for method in methods:
         if method not in METHODS:
             raise RecordError(f"unknown method {method!r}")
-    V = np.array(source.V)
     if meta.get("kind") == "whole":
-        if not source.same_connectivity(target):
-            raise RecordError("a record of one piece for meshes of their own connectivity")
-        fit = _fit_of(meta.get("fit"), "the fit")
-        choice = _choice_of(meta.get("choice"), "the choice")
-        projection = _projection_of(meta.get("projection"), arrays, len(V))
-        h = np.array(target.V)
-        out = {
-            m: Morph.whole(
-                m,
-                V,
-                h,
-                faces=source.F,
-                fit=fit if m == "proposed" else None,
-                choice=choice if m == "proposed" else None,
-            )
-            for m in methods
-        }
-        return _with_projection(out, projection)
-    if meta.get("kind") != "partitioned":
+        out = _whole_morphs(meta, source, target, methods)
+    elif meta.get("kind") == "partitioned":
+        spec, pieces = _spec_of(meta, arrays, source, target), []
+        raw_pieces, raw_fits = meta.get("pieces"), meta.get("fits")
+        assert isinstance(raw_pieces, list) and isinstance(raw_fits, list)  # _spec_of checked
+        fits = [_fit_of(f, f"fit {i}") for i, f in enumerate(raw_fits)]
+        pieces = [
+            _piece_of(d, i, arrays, source, spec.source, fits) for i, d in enumerate(raw_pieces)
+        ]
+        out = {m: Morph(m, np.array(source.V), pieces, spec, source.F) for m in methods}
+    else:
         raise RecordError("a record of an unknown kind")
+    return _with_projection(out, _projection_of(meta.get("projection"), arrays, source.n_vertices))
+
+
+def _whole_morphs(
+    meta: dict[str, Any], source: Mesh, target: Mesh, methods: Sequence[str]
+) -> dict[str, Morph]:
+    """The morphs of a record of one piece (one connectivity: vertex i goes to vertex i)."""
+    if not source.same_connectivity(target):
+        raise RecordError("a record of one piece for meshes of their own connectivity")
+    fit = _fit_of(meta.get("fit"), "the fit")
+    choice = _choice_of(meta.get("choice"), "the choice")
+    V, h = np.array(source.V), np.array(target.V)
+    return {
+        m: Morph.whole(
+            m,
+            V,
+            h,
+            faces=source.F,
+            fit=fit if m == "proposed" else None,
+            choice=choice if m == "proposed" else None,
+        )
+        for m in methods
+    }
+
+
+def _spec_of(
+    meta: dict[str, Any], arrays: dict[str, np.ndarray], source: Mesh, target: Mesh
+) -> PartitionSpec:
+    """The partitions of a partitioned record (its pieces checked to be theirs)."""
     labels = _array(arrays, "spec_source", np.int64, (source.n_faces,))
     raw_pieces, raw_fits = meta.get("pieces"), meta.get("fits")
     if not isinstance(raw_pieces, list) or not isinstance(raw_fits, list) or not raw_pieces:
         raise RecordError("no pieces")
-    fits = [_fit_of(f, f"fit {i}") for i, f in enumerate(raw_fits)]
     pids = sorted(int(x) for x in np.unique(labels))
     if [d.get("pid") if isinstance(d, dict) else None for d in raw_pieces] != pids:
         raise RecordError("the pieces are not the partitions of the labels")
@@ -400,36 +419,40 @@ def morphs_from_record(
     ):
         raise RecordError("the partitions' names are not a list of [id, name]")
     names = {int(k): _text(v, f"the name of partition {k}") for k, v in raw_names}
-    spec = PartitionSpec(labels, target_labels, names, _count(meta.get("ears_moved"), "ears moved"))
-    pieces = []
-    for i, d in enumerate(raw_pieces):
-        what = f"piece {i}"
-        sub, verts = submesh(source, labels == d["pid"])
-        H = _array(arrays, f"H{i}", np.float64, (len(verts), 3))
-        k = d.get("fit")
-        if k is not None and (
-            isinstance(k, bool) or not isinstance(k, int) or not 0 <= k < len(fits)
-        ):
-            raise RecordError(f"{what}: no such fit {k!r}")
-        corr = d.get("correspondence")
-        choice = d.get("choice")
-        if choice is None:
-            raise RecordError(f"{what} has no trajectory's choice")
-        pieces.append(
-            Piece(
-                d["pid"],
-                verts,
-                H,
-                _warp(d.get("warp"), what),
-                None if k is None else fits[k],
-                _text(d.get("fit_scope"), what),
-                None if corr is None else _correspondence_of(corr, H, what),
-                choice=_choice_of(choice, what),
-                faces=sub.F,
-            )
-        )
-    projection = _projection_of(meta.get("projection"), arrays, len(V))
-    return _with_projection({m: Morph(m, V, pieces, spec, source.F) for m in methods}, projection)
+    moved = _count(meta.get("ears_moved"), "ears moved")
+    return PartitionSpec(labels, target_labels, names, moved)
+
+
+def _piece_of(
+    d: dict[str, Any],
+    i: int,
+    arrays: dict[str, np.ndarray],
+    source: Mesh,
+    labels: np.ndarray,
+    fits: list[FitResult],
+) -> Piece:
+    """Piece ``i`` of a partitioned record, its entry ``d``."""
+    what = f"piece {i}"
+    sub, verts = submesh(source, labels == d["pid"])
+    H = _array(arrays, f"H{i}", np.float64, (len(verts), 3))
+    k = d.get("fit")
+    if k is not None and (isinstance(k, bool) or not isinstance(k, int) or not 0 <= k < len(fits)):
+        raise RecordError(f"{what}: no such fit {k!r}")
+    corr = d.get("correspondence")
+    choice = d.get("choice")
+    if choice is None:
+        raise RecordError(f"{what} has no trajectory's choice")
+    return Piece(
+        d["pid"],
+        verts,
+        H,
+        _warp(d.get("warp"), what),
+        None if k is None else fits[k],
+        _text(d.get("fit_scope"), what),
+        None if corr is None else _correspondence_of(corr, H, what),
+        choice=_choice_of(choice, what),
+        faces=sub.F,
+    )
 
 
 def _with_projection(morphs: dict[str, Morph], projection: Projection | None) -> dict[str, Morph]:

@@ -181,8 +181,22 @@ class Editor:
         trial_folds = self.folds.folded(trial, H, touched)
         if trial_folds.sum() > self.folds_of(touched).sum():
             return None
-        # nor a lost corner of the target: no target vertex near the moved corners
-        # ends further from the triangles around them (all others keep theirs)
+        # nor a lost corner of the target
+        cover = self._cover_after(trial, moved, around)
+        if cover is None:
+            return None
+        near_t, new_cover = cover
+        return Verdict(
+            trial_bad, near_t, new_cover, around, trial_state, trial_qpath, touched, trial_folds
+        )
+
+    def _cover_after(
+        self, trial: np.ndarray, moved: np.ndarray, around: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray] | None:
+        """The target vertices near the moved corners of ``trial`` and their distances
+        to it, or None when one of them ends further from the triangles around them
+        than it was from H (beyond ``lenient``; all others keep their cover)."""
+        F, H = self.F, self.H
         pts = np.vstack([H[moved], trial[moved]])
         edges = H[F[around]] - H[F[around]][:, [1, 2, 0]]
         reach = float(np.linalg.norm(edges, axis=2).max())
@@ -220,9 +234,7 @@ class Editor:
                     if np.any(now > limit):
                         return None
                     new_cover[sub[worse]] = now
-        return Verdict(
-            trial_bad, near_t, new_cover, around, trial_state, trial_qpath, touched, trial_folds
-        )
+        return near_t, new_cover
 
     def keep(self, trial: np.ndarray, judged: Verdict) -> None:
         """Make ``trial`` H (``judged``: what :meth:`judge` said of it)."""
