@@ -255,6 +255,32 @@ def load_project(
     """
     p = Path(path)
     data = _read_json(p)
+    _check_version(data, p)
+    src_path = _mesh_entry(data, "source", p)
+    dst_path = _mesh_entry(data, "target", p)
+    source = _read_mesh_once(src_path, meshes)
+    target = _read_mesh_once(dst_path, meshes)
+    landmarks = _landmarks(data, p, source, target)
+    _check_settings(data, p)
+    edges = parse_observed_edges(data.get("observed_edges", []), source, str(p))
+    spec = None
+    files: dict[str, tuple[Path, np.ndarray]] = {}
+    if "partitions" in data:
+        spec = parse_partitions(data["partitions"], p, source, target)
+        files = partition_files(data["partitions"], p, spec)
+    # "partitions" is the project's own: saved from what was edited, never kept as read
+    known = {"format", "version", "source", "target", "landmarks", "observed_edges", "partitions"}
+    extra = {k: v for k, v in data.items() if k not in known}
+    # keep unknown keys inside the known objects too
+    for side in ("source", "target"):
+        rest = {k: v for k, v in data[side].items() if k != "mesh"}
+        if rest:
+            extra.setdefault("_side_extra", {})[side] = rest
+    return Project(p, src_path, dst_path, source, target, landmarks, edges, extra, spec, files)
+
+
+def _check_version(data: dict[str, Any], p: Path) -> None:
+    """Raise ProjectError unless ``data`` is a project of a version this program reads."""
     fmt = data.get("format")
     if fmt != FORMAT:
         raise ProjectError(f"{p}: 'format' is {fmt!r}, expected {FORMAT!r}")
@@ -266,11 +292,11 @@ def load_project(
             f"{p}: project version {version} is newer than this program supports "
             f"(version {VERSION}); update embryo-viewer"
         )
-    src_path = _mesh_entry(data, "source", p)
-    dst_path = _mesh_entry(data, "target", p)
-    source = _read_mesh_once(src_path, meshes)
-    target = _read_mesh_once(dst_path, meshes)
 
+
+def _landmarks(data: dict[str, Any], p: Path, source: Mesh, target: Mesh) -> list[Landmark]:
+    """The project's landmarks, each side snapped to its surface (one side may be
+    missing: an unpaired landmark)."""
     raw = data.get("landmarks", [])
     if not isinstance(raw, list):
         raise ProjectError(f"{p}: 'landmarks' must be a list")
@@ -291,7 +317,7 @@ def load_project(
             )
         names.append(name)
         for side in ("source", "target"):
-            if item.get(side) is not None:  # one side missing: an unpaired landmark
+            if item.get(side) is not None:
                 points[side].append((i, _vector(item[side], p, f"{key}.{side} ({name!r})")))
     placed: dict[str, list[np.ndarray | None]] = {}
     for side, mesh in (("source", source), ("target", target)):
@@ -301,8 +327,11 @@ def load_project(
         placed[side] = [None] * len(names)
         for i, v in zip(idx, snapped, strict=True):
             placed[side][i] = v
-    landmarks = [Landmark(n, placed["source"][i], placed["target"][i]) for i, n in enumerate(names)]
+    return [Landmark(n, placed["source"][i], placed["target"][i]) for i, n in enumerate(names)]
 
+
+def _check_settings(data: dict[str, Any], p: Path) -> None:
+    """Raise ProjectError unless the mending and trajectory settings are well formed."""
     mending = data.get("mending", {})
     if not isinstance(mending, dict) or not isinstance(mending.get("folds", False), bool):
         raise ProjectError(f"{p}: 'mending' must be an object like {{\"folds\": true}}")
@@ -312,21 +341,6 @@ def load_project(
             f"{p}: 'trajectory' must be an object like {{\"correction\": \"auto\"}} with "
             f"correction one of {', '.join(CORRECTIONS)}"
         )
-    edges = parse_observed_edges(data.get("observed_edges", []), source, str(p))
-    spec = None
-    files: dict[str, tuple[Path, np.ndarray]] = {}
-    if "partitions" in data:
-        spec = parse_partitions(data["partitions"], p, source, target)
-        files = partition_files(data["partitions"], p, spec)
-    # "partitions" is the project's own: saved from what was edited, never kept as read
-    known = {"format", "version", "source", "target", "landmarks", "observed_edges", "partitions"}
-    extra = {k: v for k, v in data.items() if k not in known}
-    # keep unknown keys inside the known objects too
-    for side in ("source", "target"):
-        rest = {k: v for k, v in data[side].items() if k != "mesh"}
-        if rest:
-            extra.setdefault("_side_extra", {})[side] = rest
-    return Project(p, src_path, dst_path, source, target, landmarks, edges, extra, spec, files)
 
 
 def new_project(

@@ -137,131 +137,181 @@ def limb(
     d = _unit(np.cos(ventral) * x + np.sin(ventral) * n_in + np.tan(caudal) * tan)
     root = c + x * (0.85 * rt) - n_in * (0.25 * rb if upper else 0.1 * rb)
     arm, hand = sched(s, ARM), sched(s, HAND)
-    r0, plate = sched(s, LIMB_RADIUS), sched(s, HAND_WIDTH)
-    if not upper:
-        plate *= FOOT_WIDTH
+    r0 = sched(s, LIMB_RADIUS)
     # the plane in which the elbow flexes: the limb direction and ventral
     b = n_in - (n_in @ d) * d
     lean = sched(s, FLEX_LATERAL if upper else KNEE_LATERAL) * x
     b = _unit(_unit(b) + lean - (lean @ d) * d)
-    along = _unit(tan - (tan @ d) * d)  # the body's axis across the limb
-    prims: list[Primitive] = []
     flex = np.radians(sched(s, ELBOW))
-    tips: list[np.ndarray] = []
     if s < 16.0:
-        # a flat ridge on the flank, elongated along the body, that grows out
+        along = _unit(tan - (tan @ d) * d)  # the body's axis across the limb
+        part = _ridge(s, label, root, d, along, arm, hand)
+    else:
+        part = _arm_and_hand(s, label, upper, side, root, d, b, flex, arm, hand, r0)
+    prims, elbow, d2, wrist, palm, hand_dir, tips, rim, thick_dir = part
+    dorsal = _unit(-n_in + (n_in @ d) * d) if abs(n_in @ d) < 0.999 else thick_dir
+    cut, shoulder = _limb_cut(trunk, root, d, arm, hand, r0, tips)
+    directions = {
+        "upper": d,
+        "fore": d2,
+        "hand": hand_dir,
+        "width": side * _unit(np.cross(hand_dir, b)),
+        "flex": b,
+        "hinge": _unit(np.cross(d, b)),
+        "flex_angle": np.array([flex if s >= 18 else 0.0]),
+    }
+    axes = LimbAxes(root, shoulder, elbow, wrist, tips, palm, dorsal, directions, r0, cut, rim)
+    return prims, axes
+
+
+def _ridge(
+    s: float,
+    label: str,
+    root: np.ndarray,
+    d: np.ndarray,
+    along: np.ndarray,
+    arm: float,
+    hand: float,
+) -> tuple:  # type: ignore[type-arg]
+    """Before stage 16: a flat ridge on the flank, elongated along the body, that grows
+    out (its primitive, no elbow, its wrist, palm, hand direction, tip, rim, thickness
+    direction)."""
+    half = sched(s, RIDGE_LENGTH)
+    thick = sched(s, RIDGE_THICKNESS)
+    reach = 0.5 * (arm + hand) + 0.5 * thick
+    wrist = root + d * (0.65 * (arm + hand))
+    palm = root + d * (0.5 * (arm + hand))
+    thick_dir = _unit(np.cross(d, along))
+    prims: list[Primitive] = [
+        Ellipsoid(
+            label,
+            0.06,
+            tuple(root + d * (0.5 * (arm + hand))),
+            (reach, half, thick),
+            (tuple(d), tuple(along), tuple(thick_dir)),
+        )
+    ]
+    tips = [root + d * (0.5 * (arm + hand) + reach)]
+    return prims, None, d, wrist, palm, d, tips, reach, thick_dir
+
+
+def _arm_and_hand(
+    s: float,
+    label: str,
+    upper: bool,
+    side: float,
+    root: np.ndarray,
+    d: np.ndarray,
+    b: np.ndarray,
+    flex: float,
+    arm: float,
+    hand: float,
+    r0: float,
+) -> tuple:  # type: ignore[type-arg]
+    """From stage 16: the arm (bent at the elbow from 18), the hand or foot plate and,
+    from 17.5, the digits (the same tuple as :func:`_ridge`)."""
+    prims: list[Primitive] = []
+    if s >= 18:
+        elbow = root + d * (0.5 * arm)
+        d2 = _unit(np.cos(flex) * d + np.sin(flex) * b)
+        wrist = elbow + d2 * (0.5 * arm)
+        prims.append(Capsule(label, 0.06, tuple(root), tuple(elbow), r0, 0.85 * r0))
+        prims.append(Capsule(label, 0.05, tuple(elbow), tuple(wrist), 0.85 * r0, 0.7 * r0))
+    else:
         elbow = None
         d2 = d
-        half = sched(s, RIDGE_LENGTH)
-        thick = sched(s, RIDGE_THICKNESS)
-        reach = 0.5 * (arm + hand) + 0.5 * thick
-        wrist = root + d * (0.65 * (arm + hand))
-        palm = root + d * (0.5 * (arm + hand))
-        prims.append(
-            Ellipsoid(
-                label,
-                0.06,
-                tuple(root + d * (0.5 * (arm + hand))),
-                (reach, half, thick),
-                (tuple(d), tuple(along), tuple(_unit(np.cross(d, along)))),
-            )
+        wrist = root + d * arm
+        prims.append(Capsule(label, 0.06, tuple(root), tuple(wrist), r0, 0.8 * r0))
+    hand_dir = d2
+    # across the plate towards its preaxial (cranial, radial or tibial) border, where
+    # the thumb and the big toe are: a mirror image on the right, not a left hand
+    w_dir = side * _unit(np.cross(hand_dir, b))
+    thick_dir = np.cross(w_dir, hand_dir)
+    palm_frac = sched(s, PALM if upper else SOLE) if s >= 19 else 0.5
+    plen = palm_frac * hand
+    palm = wrist + hand_dir * plen
+    rim = plen + 0.02
+    thickness = max(0.6 * r0, 0.04)
+    plate = sched(s, HAND_WIDTH) * (1.0 if upper else FOOT_WIDTH)
+    prims.append(
+        Ellipsoid(
+            label,
+            0.05,
+            tuple(palm),
+            (rim, plate, thickness),
+            (tuple(hand_dir), tuple(w_dir), tuple(thick_dir)),
         )
-        hand_dir = d
-        tips.append(root + d * (0.5 * (arm + hand) + reach))
-        rim = reach
-        thick_dir = _unit(np.cross(d, along))
+    )
+    if s >= 17.5:
+        frame = (palm, hand_dir, w_dir)
+        digits, tips = _digits(s, label, upper, frame, plate, plen, hand, thickness)
+        prims += digits
     else:
-        if s >= 18:
-            elbow = root + d * (0.5 * arm)
-            d2 = _unit(np.cos(flex) * d + np.sin(flex) * b)
-            wrist = elbow + d2 * (0.5 * arm)
-            prims.append(Capsule(label, 0.06, tuple(root), tuple(elbow), r0, 0.85 * r0))
-            prims.append(Capsule(label, 0.05, tuple(elbow), tuple(wrist), 0.85 * r0, 0.7 * r0))
-        else:
-            elbow = None
-            d2 = d
-            wrist = root + d * arm
-            prims.append(Capsule(label, 0.06, tuple(root), tuple(wrist), r0, 0.8 * r0))
-        hand_dir = d2
-        # across the plate towards its preaxial (cranial, radial or tibial) border, where
-        # the thumb and the big toe are: a mirror image on the right, not a left hand
-        w_dir = side * _unit(np.cross(hand_dir, b))
-        thick_dir = np.cross(w_dir, hand_dir)
-        palm_frac = sched(s, PALM if upper else SOLE) if s >= 19 else 0.5
-        plen = palm_frac * hand
-        palm = wrist + hand_dir * plen
-        rim = plen + 0.02
-        thickness = max(0.6 * r0, 0.04)
-        prims.append(
-            Ellipsoid(
-                label,
-                0.05,
-                tuple(palm),
-                (rim, plate, thickness),
-                (tuple(hand_dir), tuple(w_dir), tuple(thick_dir)),
-            )
-        )
-        if s >= 17.5:
-            spread_k = 1.0 if upper else TOE_SPREAD
-            for spread, off in zip(DIGIT_SPREAD, DIGIT_OFFSET, strict=True):
-                a = np.radians(spread_k * (spread if s >= FREE_DIGITS else 0.45 * spread))
-                ddir = _unit(np.cos(a) * hand_dir + np.sin(a) * w_dir)
-                base = palm + w_dir * (off * 0.65 * plate)
-                length = max(hand - plen - FINGER_RADIUS, 0.02) + 0.4 * plen
-                if not upper:
-                    # short toes from the plate's distal half, just free of its rim
-                    base = palm + w_dir * (off * TOE_OFFSET * plate) + hand_dir * (0.35 * plen)
-                    length = 0.65 * plen + 0.02 + sched(s, TOE_FREE)
-                    length = max(length, TOE_LENGTH * 0.5 * plen)
-                if spread == DIGIT_SPREAD[0]:
-                    length *= 0.8 if upper else 1.1  # a short thumb, a big toe
-                rr = FINGER_RADIUS if s >= FREE_DIGITS else min(FINGER_RADIUS, 0.9 * thickness)
-                if not upper:
-                    rr *= TOE_RADIUS * (1.25 if spread == DIGIT_SPREAD[0] else 1.0)
-                ra, rb = rr, rr
-                if upper and s >= FREE_DIGITS:
-                    ra, rb = rr * FINGER_TAPER[0], rr * FINGER_TAPER[1]
-                tip = base + ddir * length
-                prims.append(
-                    Capsule(
-                        label, 0.012 if s >= FREE_DIGITS else 0.03, tuple(base), tuple(tip), ra, rb
-                    )
-                )
-                tips.append(tip + ddir * rr)
-            notch = sched(s, NOTCH if upper else TOE_NOTCH)
-            if notch > 0:  # between the rays, at the plate's rim
-                for a, b in zip(tips[:-1], tips[1:], strict=True):
-                    at = 0.5 * (a + b) - hand_dir * (0.3 * notch)
-                    prims.append(Pit(label, 0.008, Ellipsoid(label, 0.0, tuple(at), (notch,) * 3)))
-        else:
-            tips.append(palm + hand_dir * (plen + 0.02))
-    dorsal = _unit(-n_in + (n_in @ d) * d) if abs(n_in @ d) < 0.999 else thick_dir
-    # the limb partition starts a little beyond where the axis leaves the trunk
+        tips = [palm + hand_dir * (plen + 0.02)]
+    return prims, elbow, d2, wrist, palm, hand_dir, tips, rim, thick_dir
+
+
+def _digits(
+    s: float,
+    label: str,
+    upper: bool,
+    frame: tuple[np.ndarray, np.ndarray, np.ndarray],
+    plate: float,
+    plen: float,
+    hand: float,
+    thickness: float,
+) -> tuple[list[Primitive], list[np.ndarray]]:
+    """The fingers or toes from the plate (``frame``: the palm, the hand's direction and
+    the plate's width direction), with the notches between their rays; and their tips."""
+    palm, hand_dir, w_dir = frame
+    prims: list[Primitive] = []
+    tips: list[np.ndarray] = []
+    spread_k = 1.0 if upper else TOE_SPREAD
+    for spread, off in zip(DIGIT_SPREAD, DIGIT_OFFSET, strict=True):
+        a = np.radians(spread_k * (spread if s >= FREE_DIGITS else 0.45 * spread))
+        ddir = _unit(np.cos(a) * hand_dir + np.sin(a) * w_dir)
+        base = palm + w_dir * (off * 0.65 * plate)
+        length = max(hand - plen - FINGER_RADIUS, 0.02) + 0.4 * plen
+        if not upper:
+            # short toes from the plate's distal half, just free of its rim
+            base = palm + w_dir * (off * TOE_OFFSET * plate) + hand_dir * (0.35 * plen)
+            length = 0.65 * plen + 0.02 + sched(s, TOE_FREE)
+            length = max(length, TOE_LENGTH * 0.5 * plen)
+        if spread == DIGIT_SPREAD[0]:
+            length *= 0.8 if upper else 1.1  # a short thumb, a big toe
+        rr = FINGER_RADIUS if s >= FREE_DIGITS else min(FINGER_RADIUS, 0.9 * thickness)
+        if not upper:
+            rr *= TOE_RADIUS * (1.25 if spread == DIGIT_SPREAD[0] else 1.0)
+        ra, rb = rr, rr
+        if upper and s >= FREE_DIGITS:
+            ra, rb = rr * FINGER_TAPER[0], rr * FINGER_TAPER[1]
+        tip = base + ddir * length
+        blend = 0.012 if s >= FREE_DIGITS else 0.03
+        prims.append(Capsule(label, blend, tuple(base), tuple(tip), ra, rb))
+        tips.append(tip + ddir * rr)
+    notch = sched(s, NOTCH if upper else TOE_NOTCH)
+    if notch > 0:  # between the rays, at the plate's rim
+        for a, b in zip(tips[:-1], tips[1:], strict=True):
+            at = 0.5 * (a + b) - hand_dir * (0.3 * notch)
+            prims.append(Pit(label, 0.008, Ellipsoid(label, 0.0, tuple(at), (notch,) * 3)))
+    return prims, tips
+
+
+def _limb_cut(
+    trunk: list[Primitive],
+    root: np.ndarray,
+    d: np.ndarray,
+    arm: float,
+    hand: float,
+    r0: float,
+    tips: list[np.ndarray],
+) -> tuple[float, np.ndarray]:
+    """Where the limb partition starts (a little beyond where the axis leaves the
+    trunk, along ``d`` from the root) and the shoulder there."""
     ts = np.linspace(0.0, arm + hand + 0.3, 240)
     inside = np.min([p.distance(root + ts[:, None] * d) for p in trunk], axis=0) < 0.0
     exit_at = float(ts[np.argmin(inside)]) if not inside.all() else arm
     reach_all = float(np.max([(t - root) @ d for t in tips]))
     cut = min(exit_at + 0.3 * r0, 0.5 * (exit_at + reach_all))
     shoulder = root + d * (cut + 0.1 * max(arm - cut, 0.0))
-    axes = LimbAxes(
-        root,
-        shoulder,
-        elbow,
-        wrist,
-        tips,
-        palm,
-        dorsal,
-        {
-            "upper": d,
-            "fore": d2,
-            "hand": hand_dir,
-            "width": side * _unit(np.cross(hand_dir, b)),
-            "flex": b,
-            "hinge": _unit(np.cross(d, b)),
-            "flex_angle": np.array([flex if s >= 18 else 0.0]),
-        },
-        r0,
-        cut,
-        rim,
-    )
-    return prims, axes
+    return cut, shoulder
