@@ -233,3 +233,18 @@ def test_the_cycle_check_sees_a_cycle() -> None:
         assert _cycle() is not None
     finally:
         GRAPH["embryo_viewer.core.warp.basic"].discard("embryo_viewer.core.warp.deform")
+
+
+#: the longest function the package may hold, in lines (one that fits on a screen)
+LONGEST = 80
+
+
+def test_every_function_fits_on_a_screen() -> None:
+    long = []
+    for path in PACKAGE.rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                lines = node.end_lineno - node.lineno + 1  # type: ignore[operator]
+                if lines > LONGEST:
+                    long.append(f"{path.relative_to(PACKAGE)}:{node.lineno} {node.name} ({lines})")
+    assert long == []

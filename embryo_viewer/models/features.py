@@ -146,137 +146,167 @@ def surface_features(
     """The features of ``stage`` on the surface of ``body`` (the other primitives),
     placed along ``spine`` and round the eyes of ``marks`` ("eye_l", "eye_r",
     "eye_radius"): each feature's primitives by name (those of ``stage``)."""
-    found: dict[str, list[Primitive]] = {}
-    sides = (1.0, -1.0)
+    surface = _Surface(stage, spine, body, marks)
+    surface.head_and_back()
+    surface.eyes()
+    surface.face()
+    surface.ears_and_tubercle()
+    return surface.found
 
-    def size_of(name: str) -> float:
-        return sched(stage, FEATURES[name])
+
+class _Surface:
+    """The features of one stage, placed on its body's surface, gathered in ``found``
+    (each feature's primitives by name, in the order they are made)."""
+
+    SIDES = (1.0, -1.0)
+
+    def __init__(
+        self, stage: float, spine: Spine, body: list[Primitive], marks: dict[str, np.ndarray]
+    ) -> None:
+        self.stage, self.spine, self.body, self.marks = stage, spine, body, marks
+        self.found: dict[str, list[Primitive]] = {}
+        self.origin, self.out_dir, self.down, self.rf = face_frame(spine)
+
+    def size_of(self, name: str) -> float:
+        return sched(self.stage, FEATURES[name])
+
+    def add(self, name: str) -> list[Primitive]:
+        """The list of feature ``name``'s primitives (made when first asked for)."""
+        return self.found.setdefault(name, [])
 
     def beside_hindbrain(
-        where: float, tilt: float, inset: float | None = None
+        self, where: float, tilt: float, inset: float | None = None
     ) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
         """On each side of the head: where the ray from the hindbrain's axis at share
         ``where`` (moved ``inset`` radii ventrally), sideways and ``tilt`` ventrally, leaves
         the body (3,); the ray (3,); the axis's tangent and ventral normal there (3,)."""
+        spine = self.spine
         p, t, n, r = spine.at(spine.where("hindbrain", where))
         start = p if inset is None else p + n * (inset * r)
-        rays = [_unit(_ACROSS * side + tilt * n) for side in sides]
-        return [(surface_point(body, start, ray), ray, t, n) for ray in rays]
+        rays = [_unit(_ACROSS * side + tilt * n) for side in self.SIDES]
+        return [(surface_point(self.body, start, ray), ray, t, n) for ray in rays]
 
-    size = size_of("otic_pit")
-    if size > 0:
-        out = found.setdefault("otic_pit", [])
-        for at, ray, _, _ in beside_hindbrain(0.45, -0.1):
-            at = at + ray * (0.45 * size)
-            out.append(_round_pit(at, size))
-    size = size_of("somites")
-    if size > 0:
-        out = found.setdefault("somites", [])
-        a, b = spine.bounds["thorax"][0], spine.bounds["sacrum"][1]
-        for k in range(SOMITES):
-            s = a + (b - a) * (SOMITE_SPAN[0] + (SOMITE_SPAN[1] - SOMITE_SPAN[0]) * k / SOMITES)
-            p, t, n, r = spine.at(s)
-            for side in sides:
-                ray = _unit(-n + _ACROSS * side * 0.6)
-                at = surface_point(body, p, ray) - ray * (0.5 * size)
-                out.append(_on_axis("trunk", 0.02, at, (size, 0.6 * size, 0.8 * size), t, n))
-    size = size_of("cervical_sinus")
-    if size > 0:
-        # behind the second arch, where the third and the fourth stand
-        out = found.setdefault("cervical_sinus", [])
-        for at, ray, t, n in beside_hindbrain(0.92, 0.2, inset=0.55):
-            at = at + ray * (0.5 * size)
-            out.append(
-                Pit("head", 0.015, _on_axis("head", 0.0, at, (size, 1.4 * size, 0.9 * size), t, n))
-            )
-    origin, out_dir, down, rf = face_frame(spine)
-    re = float(marks["eye_radius"][0])
-    for tag in ("l", "r"):
-        eye = marks[f"eye_{tag}"]
-        look = marks[f"eye_look_{tag}"]
-        top = surface_point(body, eye, look)
-        size = size_of("lens_pit")
-        if size > 0:
-            out = found.setdefault("lens_pit", [])
-            out.append(_round_pit(top + look * (0.4 * size), size))
-        size = size_of("pigment_ring")
-        if size > 0:
-            out = found.setdefault("pigment_ring", [])
-            out.append(
-                Pit("head", 0.006, Torus("head", 0.0, tuple(top), tuple(look), 0.55 * re, size))
-            )
-        size = size_of("eyelids")
-        if size > 0:
-            # two folds along the eye's long axis (forwards), above and below it, nearer
-            # each other as they grow over it
-            out = found.setdefault("eyelids", [])
-            lift = 1.1 - 8.0 * (size - FEATURES["eyelids"][19])  # how far apart they are
-            along = _unit(out_dir - (out_dir @ look) * look)
-            for sign in (-1.0, 1.0):
-                pts = [
-                    surface_point(body, eye, _unit(look + sign * lift * down + k * along))
-                    - look * (0.4 * size)
-                    for k in (-0.9, 0.0, 0.9)
-                ]
-                for a, b in zip(pts[:-1], pts[1:], strict=True):
-                    out.append(Capsule("head", 0.01, tuple(a), tuple(b), size, size))
-
-    def face_ellipsoid(blend: float, at: np.ndarray, semi: tuple[float, float, float]) -> Ellipsoid:
+    def face_ellipsoid(
+        self, blend: float, at: np.ndarray, semi: tuple[float, float, float]
+    ) -> Ellipsoid:
         """An ellipsoid of the head at ``at`` (3,), its semi-axes ``semi`` across the face,
         down it and out of it."""
-        return Ellipsoid(
-            "head", blend, tuple(at), semi, (tuple(_ACROSS), tuple(down), tuple(out_dir))
-        )
+        axes = (tuple(_ACROSS), tuple(self.down), tuple(self.out_dir))
+        return Ellipsoid("head", blend, tuple(at), semi, axes)
 
-    def on_face(height: float, lateral: float = 0.0) -> np.ndarray:
-        start = origin + down * (height * rf) + _ACROSS * (lateral * rf)
-        return surface_point(body, start, out_dir)
+    def on_face(self, height: float, lateral: float = 0.0) -> np.ndarray:
+        start = self.origin + self.down * (height * self.rf) + _ACROSS * (lateral * self.rf)
+        return surface_point(self.body, start, self.out_dir)
 
-    size = size_of("nasal_pits")
-    if size > 0:
-        out = found.setdefault("nasal_pits", [])
-        for side in sides:
-            at = on_face(FACE_HEIGHTS["nose"], 0.3 * side) + out_dir * (0.3 * size)
-            out.append(_round_pit(at, size))
-    size = size_of("nose")
-    if size > 0:
-        out = found.setdefault("nose", [])
-        at = on_face(FACE_HEIGHTS["nose"]) - out_dir * (0.3 * size)
-        out.append(face_ellipsoid(0.03, at, (0.9 * size, size, 0.8 * size)))
-    mouth = on_face(FACE_HEIGHTS["mouth"])
-    size = size_of("mouth")
-    if size > 0:
-        out = found.setdefault("mouth", [])
-        out.append(
-            Pit(
-                "head",
-                0.01,
-                face_ellipsoid(0.0, mouth + out_dir * (0.02 * rf), (size, 0.06 * rf, 0.12 * rf)),
+    def head_and_back(self) -> None:
+        """The otic pits, the somites and the cervical sinus."""
+        size = self.size_of("otic_pit")
+        if size > 0:
+            out = self.add("otic_pit")
+            for at, ray, _, _ in self.beside_hindbrain(0.45, -0.1):
+                out.append(_round_pit(at + ray * (0.45 * size), size))
+        size = self.size_of("somites")
+        if size > 0:
+            out = self.add("somites")
+            a, b = self.spine.bounds["thorax"][0], self.spine.bounds["sacrum"][1]
+            for k in range(SOMITES):
+                s = a + (b - a) * (SOMITE_SPAN[0] + (SOMITE_SPAN[1] - SOMITE_SPAN[0]) * k / SOMITES)
+                p, t, n, r = self.spine.at(s)
+                for side in self.SIDES:
+                    ray = _unit(-n + _ACROSS * side * 0.6)
+                    at = surface_point(self.body, p, ray) - ray * (0.5 * size)
+                    out.append(_on_axis("trunk", 0.02, at, (size, 0.6 * size, 0.8 * size), t, n))
+        size = self.size_of("cervical_sinus")
+        if size > 0:
+            # behind the second arch, where the third and the fourth stand
+            out = self.add("cervical_sinus")
+            for at, ray, t, n in self.beside_hindbrain(0.92, 0.2, inset=0.55):
+                at = at + ray * (0.5 * size)
+                semi = (size, 1.4 * size, 0.9 * size)
+                out.append(Pit("head", 0.015, _on_axis("head", 0.0, at, semi, t, n)))
+
+    def eyes(self) -> None:
+        """Each eye's lens pit, pigment ring and eyelids."""
+        re = float(self.marks["eye_radius"][0])
+        for tag in ("l", "r"):
+            eye = self.marks[f"eye_{tag}"]
+            look = self.marks[f"eye_look_{tag}"]
+            top = surface_point(self.body, eye, look)
+            size = self.size_of("lens_pit")
+            if size > 0:
+                self.add("lens_pit").append(_round_pit(top + look * (0.4 * size), size))
+            size = self.size_of("pigment_ring")
+            if size > 0:
+                ring = Torus("head", 0.0, tuple(top), tuple(look), 0.55 * re, size)
+                self.add("pigment_ring").append(Pit("head", 0.006, ring))
+            size = self.size_of("eyelids")
+            if size > 0:
+                self.eyelids(eye, look, size)
+
+    def eyelids(self, eye: np.ndarray, look: np.ndarray, size: float) -> None:
+        """Two folds along the eye's long axis (forwards), above and below it, nearer
+        each other as they grow over it."""
+        out = self.add("eyelids")
+        lift = 1.1 - 8.0 * (size - FEATURES["eyelids"][19])  # how far apart they are
+        along = _unit(self.out_dir - (self.out_dir @ look) * look)
+        for sign in (-1.0, 1.0):
+            pts = [
+                surface_point(self.body, eye, _unit(look + sign * lift * self.down + k * along))
+                - look * (0.4 * size)
+                for k in (-0.9, 0.0, 0.9)
+            ]
+            for a, b in zip(pts[:-1], pts[1:], strict=True):
+                out.append(Capsule("head", 0.01, tuple(a), tuple(b), size, size))
+
+    def face(self) -> None:
+        """The nasal pits, the nose, the mouth and its lips, the chin."""
+        out_dir, rf = self.out_dir, self.rf
+        size = self.size_of("nasal_pits")
+        if size > 0:
+            out = self.add("nasal_pits")
+            for side in self.SIDES:
+                at = self.on_face(FACE_HEIGHTS["nose"], 0.3 * side) + out_dir * (0.3 * size)
+                out.append(_round_pit(at, size))
+        size = self.size_of("nose")
+        if size > 0:
+            at = self.on_face(FACE_HEIGHTS["nose"]) - out_dir * (0.3 * size)
+            self.add("nose").append(self.face_ellipsoid(0.03, at, (0.9 * size, size, 0.8 * size)))
+        mouth = self.on_face(FACE_HEIGHTS["mouth"])
+        size = self.size_of("mouth")
+        if size > 0:
+            slit = self.face_ellipsoid(
+                0.0, mouth + out_dir * (0.02 * rf), (size, 0.06 * rf, 0.12 * rf)
             )
-        )
-        lips = size_of("lips")
-        if lips > 0:
-            out = found.setdefault("lips", [])
-            for sign in (-1.0, 1.0):  # each lip thickest in the middle, on the face's curve
-                h = FACE_HEIGHTS["mouth"] + sign * (0.06 + 0.6 * lips / rf)
-                mid = on_face(h) - out_dir * (0.5 * lips)
-                for end in (-1.0, 1.0):
-                    tip = on_face(h, end * 0.8 * size / rf) - out_dir * (0.8 * lips)
-                    out.append(Capsule("head", 0.012, tuple(mid), tuple(tip), lips, 0.4 * lips))
-    size = size_of("chin")
-    if size > 0:
-        out = found.setdefault("chin", [])
-        at = on_face(FACE_HEIGHTS["chin"]) - out_dir * (0.5 * size)
-        out.append(face_ellipsoid(0.03, at, (1.3 * size, 0.8 * size, size)))
-    size = size_of("auricle")
-    if size > 0:
-        out = found.setdefault("auricle", [])
-        for at, _, t, n in beside_hindbrain(0.7, 0.25):
-            out.append(_on_axis("head", 0.02, at, (0.5 * size, 1.4 * size, size), t, n))
-    size = size_of("genital_tubercle")
-    if size > 0:
-        out = found.setdefault("genital_tubercle", [])
-        p, t, n, r = spine.at(spine.where("sacrum", 0.3))
-        at = surface_point(body, p, n) - n * (0.3 * size)
-        out.append(Ellipsoid("trunk", 0.025, tuple(at), (size, size, 1.2 * size)))
-    return found
+            self.add("mouth").append(Pit("head", 0.01, slit))
+            lips = self.size_of("lips")
+            if lips > 0:
+                self.lips(size, lips)
+        size = self.size_of("chin")
+        if size > 0:
+            at = self.on_face(FACE_HEIGHTS["chin"]) - out_dir * (0.5 * size)
+            self.add("chin").append(self.face_ellipsoid(0.03, at, (1.3 * size, 0.8 * size, size)))
+
+    def lips(self, size: float, lips: float) -> None:
+        """Each lip thickest in the middle, on the face's curve (``size``: the mouth's)."""
+        out = self.add("lips")
+        for sign in (-1.0, 1.0):
+            h = FACE_HEIGHTS["mouth"] + sign * (0.06 + 0.6 * lips / self.rf)
+            mid = self.on_face(h) - self.out_dir * (0.5 * lips)
+            for end in (-1.0, 1.0):
+                tip = self.on_face(h, end * 0.8 * size / self.rf) - self.out_dir * (0.8 * lips)
+                out.append(Capsule("head", 0.012, tuple(mid), tuple(tip), lips, 0.4 * lips))
+
+    def ears_and_tubercle(self) -> None:
+        """The auricles and the genital tubercle."""
+        size = self.size_of("auricle")
+        if size > 0:
+            out = self.add("auricle")
+            for at, _, t, n in self.beside_hindbrain(0.7, 0.25):
+                out.append(_on_axis("head", 0.02, at, (0.5 * size, 1.4 * size, size), t, n))
+        size = self.size_of("genital_tubercle")
+        if size > 0:
+            p, t, n, r = self.spine.at(self.spine.where("sacrum", 0.3))
+            at = surface_point(self.body, p, n) - n * (0.3 * size)
+            self.add("genital_tubercle").append(
+                Ellipsoid("trunk", 0.025, tuple(at), (size, size, 1.2 * size))
+            )

@@ -123,6 +123,61 @@ def _pair_partitions(out: Path, a: StageModel, b: StageModel) -> dict[str, Any]:
     return {"source": src, "target": dst, "names": names}
 
 
+def _limb_project(out: Path, limbs: dict[int, StageModel]) -> None:
+    """The limb pair's project (the paper's Fig. 4 and 5)."""
+    a, b = LIMB_STAGES
+    _project(
+        out,
+        f"limb_{a}_{b}.evp.json",
+        f"limb{a}",
+        f"limb{b}",
+        limbs[a],
+        limbs[b],
+        f"right upper limb, stage {a} to {b}, 18 landmarks (the paper's Fig. 4 and 5)",
+        observed=limbs[a].observed_edges,
+    )
+
+
+def _stage_projects(out: Path, models: dict[int, StageModel]) -> None:
+    """A project per consecutive pair of stages, and the chain of them all."""
+    pairs = []
+    for s0, s1 in zip(STAGES[:-1], STAGES[1:], strict=True):
+        name = f"stage{s0}_{s1}.evp.json"
+        _project(
+            out,
+            name,
+            f"stage{s0}",
+            f"stage{s1}",
+            models[s0],
+            models[s1],
+            f"whole embryo, stage {s0} to {s1}",
+            partitions=_pair_partitions(out, models[s0], models[s1]),
+            # pleat-free W(1) (about 1 s more a pair at 30,000 faces); not on the limb
+            # pair, whose pleats are between digits thinner than a source edge
+            mending={"folds": True},
+        )
+        pairs.append(name)
+    stages = [
+        {
+            "stage": s,
+            "mesh": f"stage{s}.ply",
+            "age_days": models[s].metadata["age_days"],
+            "crown_rump_length_mm": models[s].metadata["crown_rump_length_mm"],
+        }
+        for s in STAGES
+    ]
+    _json(
+        out / f"chain_{STAGES[0]}_{STAGES[-1]}.evc.json",
+        {
+            "format": CHAIN_FORMAT,
+            "version": 1,
+            "description": f"whole embryo, stages {STAGES[0]} to {STAGES[-1]} ({NOTE})",
+            "stages": stages,
+            "projects": pairs,
+        },
+    )
+
+
 def write_series(
     out_dir: str | Path,
     faces: int = DEFAULT_FACES,
@@ -157,52 +212,8 @@ def write_series(
         done += 1
         if progress is not None:
             progress(done, total, f"limb {stage}")
-    a, b = LIMB_STAGES
-    _project(
-        out,
-        f"limb_{a}_{b}.evp.json",
-        f"limb{a}",
-        f"limb{b}",
-        limbs[a],
-        limbs[b],
-        f"right upper limb, stage {a} to {b}, 18 landmarks (the paper's Fig. 4 and 5)",
-        observed=limbs[a].observed_edges,
-    )
-    pairs = []
-    for s0, s1 in zip(STAGES[:-1], STAGES[1:], strict=True):
-        name = f"stage{s0}_{s1}.evp.json"
-        _project(
-            out,
-            name,
-            f"stage{s0}",
-            f"stage{s1}",
-            models[s0],
-            models[s1],
-            f"whole embryo, stage {s0} to {s1}",
-            partitions=_pair_partitions(out, models[s0], models[s1]),
-            # pleat-free W(1) (about 1 s more a pair at 30,000 faces); not on the limb
-            # pair, whose pleats are between digits thinner than a source edge
-            mending={"folds": True},
-        )
-        pairs.append(name)
-    _json(
-        out / f"chain_{STAGES[0]}_{STAGES[-1]}.evc.json",
-        {
-            "format": CHAIN_FORMAT,
-            "version": 1,
-            "description": f"whole embryo, stages {STAGES[0]} to {STAGES[-1]} ({NOTE})",
-            "stages": [
-                {
-                    "stage": s,
-                    "mesh": f"stage{s}.ply",
-                    "age_days": models[s].metadata["age_days"],
-                    "crown_rump_length_mm": models[s].metadata["crown_rump_length_mm"],
-                }
-                for s in STAGES
-            ],
-            "projects": pairs,
-        },
-    )
+    _limb_project(out, limbs)
+    _stage_projects(out, models)
     atomic_write_text(
         out / "README.txt",
         "embryo-viewer bundled series: Carnegie stages 13-23.\n"
