@@ -36,6 +36,7 @@ run: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/python -m ruff check embryo_viewer tests benchmarks
 	$(BIN)/lint-imports --no-cache
+	$(BIN)/python -m mypy
 
 test: $(STAMP) system-deps $(WEB) lint
 	$(BIN)/python -m pytest

@@ -54,7 +54,10 @@ def pinned() -> bool:
     try:
         from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
     except ImportError:  # numpy 1.x
-        from numpy.core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+        from numpy.core._multiarray_umath import (  # type: ignore[no-redef]
+            __cpu_dispatch__,
+            __cpu_features__,
+        )
 
     avx512 = [f for f in __cpu_dispatch__ if "512" in f or f == "X86_V4"]
     return os.environ.get("OPENBLAS_CORETYPE") == OPENBLAS_CORE and not any(

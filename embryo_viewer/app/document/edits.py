@@ -16,6 +16,7 @@ from typing import Protocol
 import numpy as np
 
 from embryo_viewer.app.document.events import Command
+from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.io.project import Landmark, Project
 
 __all__ = [
@@ -31,6 +32,12 @@ __all__ = [
     "SetPartitionName",
 ]
 
+
+
+def _spec(state: Editable) -> PartitionSpec:
+    """The partitions being edited (a partition edit is made only when there are some)."""
+    assert state.project is not None and state.project.partitions is not None
+    return state.project.partitions
 
 class Editable(Protocol):
     """What the commands edit and whom they tell (the document,
@@ -61,7 +68,8 @@ class AddLandmark(Command):
         self.state.landmarks_edited()
 
     def undo(self) -> None:
-        self.state.project.landmarks.pop(self.index)  # type: ignore[union-attr]
+        lms = self.state.project.landmarks  # type: ignore[union-attr]
+        lms.pop(len(lms) - 1 if self.index is None else self.index)
         self.state.landmarks_edited()
 
 
@@ -135,7 +143,7 @@ class PaintFaces(Command):
         self.before, self.after = before, after
 
     def _labels(self) -> np.ndarray:
-        spec = self.state.project.partitions  # type: ignore[union-attr]
+        spec = _spec(self.state)
         return spec.source if self.side == "source" else spec.target
 
     def redo(self) -> None:
@@ -151,14 +159,14 @@ class SetPartitionName(Command):
     """Name (or add, when new) partition ``pid``."""
 
     def __init__(self, state: Editable, pid: int, name: str) -> None:
-        spec = state.project.partitions  # type: ignore[union-attr]
+        spec = _spec(state)
         self.old = spec.names.get(pid)
         text = f"name partition {pid} {name!r}" if self.old else f"add partition {name!r}"
         super().__init__(text)
         self.state, self.pid, self.name = state, pid, name
 
     def _set(self, name: str | None) -> None:
-        names = self.state.project.partitions.names  # type: ignore[union-attr]
+        names = _spec(self.state).names
         if name is None:
             names.pop(self.pid, None)
         else:
@@ -176,20 +184,20 @@ class RemovePartition(Command):
     """Unassign every face of partition ``pid`` on both sides and drop its name."""
 
     def __init__(self, state: Editable, pid: int) -> None:
-        spec = state.project.partitions  # type: ignore[union-attr]
+        spec = _spec(state)
         super().__init__(f"remove partition {spec.name(pid)!r}")
         self.state, self.pid, self.name = state, pid, spec.names.get(pid)
         self.faces = {s: np.flatnonzero(getattr(spec, s) == pid) for s in ("source", "target")}
 
     def redo(self) -> None:
-        spec = self.state.project.partitions  # type: ignore[union-attr]
+        spec = _spec(self.state)
         for side, faces in self.faces.items():
             getattr(spec, side)[faces] = -1
         spec.names.pop(self.pid, None)
         self.state.partitions_edited()
 
     def undo(self) -> None:
-        spec = self.state.project.partitions  # type: ignore[union-attr]
+        spec = _spec(self.state)
         for side, faces in self.faces.items():
             getattr(spec, side)[faces] = self.pid
         if self.name is not None:

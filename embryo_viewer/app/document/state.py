@@ -143,7 +143,7 @@ class AppState:
         self.edited()
 
     # ------------------------------------------------------------------ partitions
-    def ensure_partitions(self):  # type: ignore[no-untyped-def]
+    def ensure_partitions(self) -> PartitionSpec:
         """The project's partitions, created as one partition per side when it has none."""
         assert self.project is not None
         if self.project.partitions is None:

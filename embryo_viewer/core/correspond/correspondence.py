@@ -345,6 +345,7 @@ def harmonic_correspondence(
         verts, anchor = np.zeros(0, dtype=np.int64), np.zeros((0, 2))
     Us, lam, folds = guided_map(source, sloop, Us, sspread.L, target, Ut, verts, anchor)
     if has_lm:
+        assert source_landmarks is not None
         moved = _uv_of_points(source, Us, source_landmarks)
         err = float(np.sqrt(np.mean(np.sum((moved - dst_uv) ** 2, axis=1))))
     Us, H, turned = _untangle(source, sloop, Us, target, TriangleLocator(Ut, target.F), Hb)

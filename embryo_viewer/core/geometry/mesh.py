@@ -206,9 +206,9 @@ class Mesh:
         out = np.flatnonzero(((f < 0) | (f >= v.shape[0])).any(axis=1))
         if out.size:
             row = f[out[0]]
-            bad = int(row[(row < 0) | (row >= v.shape[0])][0])
+            missing = int(row[(row < 0) | (row >= v.shape[0])][0])
             raise MeshError(
-                f"{self.name}: face {out[0]} refers to vertex {bad}, but the mesh has "
+                f"{self.name}: face {out[0]} refers to vertex {missing}, but the mesh has "
                 f"vertices 0 to {v.shape[0] - 1} ({out.size} faces out of range)"
             )
         v.setflags(write=False)

@@ -54,8 +54,9 @@ def cluster_proxy(V: np.ndarray, F: np.ndarray, faces: int) -> Proxy:
     h = np.sqrt(max(area, 1e-300) / max(faces / 2.0, 1.0))
     label, k = _clusters(V, VertexNormals(F, len(V))(V), h)
     count = np.bincount(label, minlength=k).astype(np.float64)
-    mean = np.column_stack([np.bincount(label, weights=V[:, d], minlength=k) for d in range(3)])
-    mean /= count[:, None]
+    sums = [np.bincount(label, weights=V[:, d], minlength=k) for d in range(3)]
+    mean: np.ndarray = np.column_stack(sums)
+    mean = mean / count[:, None]
     dist = np.sum((V - mean[label]) ** 2, axis=1)
     order = np.lexsort((dist, label))  # by cell, nearest first
     first = np.ones(len(order), dtype=bool)

@@ -109,8 +109,8 @@ class ArapInterpolator:
         self._free = np.flatnonzero(free)
         self._L_fp = L[self._free][:, self._pinned]
         self._factor = factor_spd(L[self._free][:, self._free] if self._free.size else L)
-        self._weights = np.bincount(F.ravel(), weights=np.repeat(area, 3), minlength=n)
-        self._weights /= max(float(self._weights.sum()), 1e-300)
+        self._weights: np.ndarray = np.bincount(F.ravel(), weights=np.repeat(area, 3), minlength=n)
+        self._weights = self._weights / max(float(self._weights.sum()), 1e-300)
 
     def _centroid(self, P: np.ndarray) -> np.ndarray:
         return self._weights @ P

@@ -256,7 +256,9 @@ def choose_trajectory(
     return Choice(chosen.trajectory, report(chosen, scored, listed), explain(chosen, scored))
 
 
-def report(chosen: Scored, scored: Sequence[Scored], listed: Sequence[Scored]) -> tuple:
+def report(
+    chosen: Scored, scored: Sequence[Scored], listed: Sequence[Scored]
+) -> tuple[Scored, ...]:
     refused = {s.trajectory.label: s for s in listed if s.refused}
     rest = [refused.get(s.trajectory.label, s) for s in scored if s is not chosen]
     rest = [s for s in rest if s.trajectory.label != chosen.trajectory.label]

@@ -326,7 +326,7 @@ def _correspondence_of(d: Any, H: np.ndarray, what: str) -> Correspondence:
             _number(d["landmark_error_uv"], what),
             _count(d["folds"], what),
             _count(d["turned"], what),
-            rounds,  # type: ignore[arg-type]
+            rounds,
         )
     except (KeyError, TypeError) as exc:
         raise RecordError(f"{what}: {exc}") from None

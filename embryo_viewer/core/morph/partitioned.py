@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from functools import partial
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -146,7 +146,7 @@ def _partitions(
     pt = landmark_partitions(target, spec.target, dst_lm)
     for i in np.flatnonzero(ps != pt):
         raise InputError(
-            f"landmark {labels[i]!r} is in partition {spec.name(int(ps[i]))!r} on the "
+            f"landmark {labels[int(i)]!r} is in partition {spec.name(int(ps[i]))!r} on the "
             f"source but in {spec.name(int(pt[i]))!r} on the target"
         )
     # ears of the source junctions would end flattened on the target's junction curves
@@ -430,7 +430,7 @@ def build_partitioned_morphs(
         if result is not None:  # a skipped task is counted when it runs, later
             step(plan.describe(name))
 
-    ran = run_named(tasks, finished)  # type: ignore[arg-type]
+    ran = cast(dict[Name, Any], run_named(tasks, finished))  # type: ignore[arg-type]
     chosen = plan.chosen_fits(ran)
     pieces = plan.pieces(ran, chosen, step)
     mended = {pid: ran["mend", pid] for pid in plan.order if ran["mend", pid] is not None}

@@ -116,7 +116,7 @@ def mend_pieces(
             continue
         turned = int(np.count_nonzero(left[spec.source == p.pid]))
         corr = replace(p.correspondence, H=H[p.pid], turned=turned)
-        out.append(replace(p, H=H[p.pid], correspondence=corr))
+        out.append(replace(p, H=H[p.pid], correspondence=corr))  # type: ignore[type-var]
     return out
 
 

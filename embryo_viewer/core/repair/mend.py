@@ -18,7 +18,7 @@ neighbour; no target vertex newly uncovered.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from functools import partial
 
 import numpy as np
@@ -159,7 +159,7 @@ def mend_clusters(ed: Editor, rounds: int = 4, relax: int = 2, search: bool = Tr
 def _mend_rounds(
     ed: Editor,
     marked: Callable[[], np.ndarray],
-    proposals: list[Callable[[np.ndarray], np.ndarray]],
+    proposals: Sequence[Callable[[np.ndarray], np.ndarray]],
     rounds: int,
     fewer: bool,
     accept: Callable[[Verdict], bool] = lambda judged: True,

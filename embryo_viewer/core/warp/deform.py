@@ -52,7 +52,10 @@ def _vec3(value: Any) -> np.ndarray:
 class Deformation(Protocol):
     """What every basic deformation provides."""
 
-    kind: str
+    @property
+    def kind(self) -> str:
+        """"affine", "twist" or "bend" (read only: the deformations are frozen)."""
+        ...
 
     def apply(self, points: np.ndarray, t: float) -> np.ndarray:
         """Deform ``points`` (n, 3) float64 at time ``t``; returns a new (n, 3) array."""

@@ -25,10 +25,18 @@ from __future__ import annotations
 import itertools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
-from embryo_viewer.core.warp.deform import Bend, Composite, Frame, PolarAffine, Twist
+from embryo_viewer.core.warp.deform import (
+    Bend,
+    Composite,
+    Deformation,
+    Frame,
+    PolarAffine,
+    Twist,
+)
 from embryo_viewer.core.warp.fit_problem import (
     PENALTY,
     Problem,
@@ -169,7 +177,7 @@ def _to_world(
     order: Sequence[str], params: np.ndarray, x: np.ndarray, mean: np.ndarray, scale: float
 ) -> Composite:
     """Build world-unit deformations from normalised parameters (may raise FitError)."""
-    steps = []
+    steps: list[Deformation] = []
     cur = x[None]
     for kind, p in zip(order, split_params(order, params[None]), strict=True):
         if kind == "affine":
@@ -199,7 +207,7 @@ def _fit_model(
     src: np.ndarray,
     dst: np.ndarray,
     shape: np.ndarray,
-    cache: dict[tuple, np.ndarray] | None = None,
+    cache: dict[tuple[Any, ...], np.ndarray] | None = None,
 ) -> OrderFit:
     """Fit one sequence of 1 to 3 stages (normalised x -> y, within the limits over
     the normalised ``shape`` (m, 3)); report in world units."""
@@ -293,7 +301,7 @@ def _fit_models(
     """Fit ``models`` (shortest first); a model with an exact shorter one inside it
     is skipped: it could at best tie with it, and ties go to the shorter one."""
     model_fits: dict[tuple[str, ...], OrderFit] = {}
-    cache: dict[tuple, np.ndarray] = {}
+    cache: dict[tuple[Any, ...], np.ndarray] = {}
     exact = TIE_ABS * lm.scale
     for model in models:
         if should_stop is not None and should_stop():

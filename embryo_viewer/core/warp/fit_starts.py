@@ -6,6 +6,7 @@ before the joint refinement."""
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 from scipy.linalg import polar
@@ -80,7 +81,7 @@ def staged_init(
     y: np.ndarray,
     rigid_affine: bool,
     shape: np.ndarray,
-    cache: dict[tuple, np.ndarray] | None = None,
+    cache: dict[tuple[Any, ...], np.ndarray] | None = None,
 ) -> np.ndarray:
     """Parameters for each stage, each fitted on what the previous ones left.
 
