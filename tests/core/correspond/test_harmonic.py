@@ -22,7 +22,7 @@ from embryo_viewer.errors import InputError
 from embryo_viewer.io.meshes import read_mesh
 from tests.shapes import disk_patch, random_interior
 
-SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+SERIES = Path(__file__).resolve().parents[3] / "resources" / "embryo"
 
 
 def test_laplacian_rows_sum_to_zero_and_symmetric() -> None:

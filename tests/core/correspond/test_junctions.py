@@ -112,7 +112,7 @@ def test_the_boundary_match_keeps_the_midline_of_the_bundled_series_on_its_midli
     point of a source boundary on the midline goes to the target's midline: its
     staircase of mesh edges does not pull it aside (by arc length of the raw edges it
     went up to 0.12 aside, a sixth of the head's width; see boundary_arc_lengths)."""
-    series = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+    series = Path(__file__).resolve().parents[3] / "resources" / "embryo"
     worst = 0.0
     for stage in range(13, 23):
         p = load_project(series / f"stage{stage}_{stage + 1}.evp.json")

@@ -18,7 +18,7 @@ from embryo_viewer.io.project import load_project
 #: whole-embryo builds of every bundled project
 pytestmark = pytest.mark.slow
 
-SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+SERIES = Path(__file__).resolve().parents[3] / "resources" / "embryo"
 #: triangles of W(1) folded against a neighbour by the disk maps, measured with the
 #: mending switched off (2026-12-24, the pinned kernels, boundary arc lengths of the curve,
 #: each free finger's tip a landmark, the late body filled out, the heads widened, the

@@ -99,7 +99,7 @@ def test_closest_faces_pick_the_brute_force_face_even_on_shared_vertices() -> No
     from embryo_viewer.core.geometry.locate import closest_faces
     from embryo_viewer.io.meshes import read_mesh
 
-    mesh = read_mesh(Path(__file__).resolve().parents[2] / "resources" / "embryo" / "stage18.ply")
+    mesh = read_mesh(Path(__file__).resolve().parents[3] / "resources" / "embryo" / "stage18.ply")
     rng = np.random.default_rng(5)
     vi = rng.choice(mesh.n_vertices, 40, replace=False)
     on_vertices = mesh.V[vi]

@@ -60,7 +60,7 @@ def test_reading_a_mesh_that_faces_inwards_turns_it_and_says_so(tmp_path: Path) 
 
 
 def test_the_bundled_meshes_all_face_outwards() -> None:
-    root = Path(__file__).resolve().parents[2] / "resources"
+    root = Path(__file__).resolve().parents[3] / "resources"
     for path in sorted(root.rglob("*.ply")):
         m = read_mesh(path)
         assert not any("turned" in n for n in m.notes), path

@@ -16,7 +16,7 @@ from tests.shapes import disk_patch, random_interior
 #: bundled build: its disk (spread map), and its shoulder, elbow, wrist and five fingertips
 #: with their goals (the target landmarks' images); the wrist, thumb and index finger
 #: have to move 0.13-0.17 while the others move 0.09
-CASE = Path(__file__).resolve().parents[1] / "data" / "landmark_warp_21_22_right_limb.npz"
+CASE = Path(__file__).resolve().parents[2] / "data" / "landmark_warp_21_22_right_limb.npz"
 
 
 def _load() -> tuple[np.ndarray, ...]:

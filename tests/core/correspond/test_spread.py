@@ -20,7 +20,7 @@ from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.io.meshes import read_mesh
 from tests.shapes import disk_patch, random_interior, tube
 
-SERIES = Path(__file__).resolve().parents[2] / "resources" / "embryo"
+SERIES = Path(__file__).resolve().parents[3] / "resources" / "embryo"
 
 
 def _low_density(log_rho: np.ndarray, area: np.ndarray) -> float:
@@ -62,7 +62,7 @@ def test_the_limb_correspondence_covers_the_digits() -> None:
     """Stage-18 limb (a hand plate) onto stage 23 (five digits): every target point is
     near W(1) (within 1.5% of the diagonal; a digit is about 10% long), which a
     harmonic-map correspondence missed by a digit's length. The reach of the mending
-    brings the last of it within 1% (tests/core/test_bundled_quality.py)."""
+    brings the last of it within 1% (tests/core/evaluate/test_bundled_quality.py)."""
     from embryo_viewer.core.geometry.locate import closest_points_fast
     from embryo_viewer.io.project import load_project
 
