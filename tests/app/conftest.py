@@ -26,6 +26,31 @@ def _need_display() -> None:
         pytest.skip("no display (install xvfb to run the GUI tests)")
 
 
+def _vtk_views() -> list[object]:
+    """The pyvista plotters and pyvistaqt interactors alive now and not closed (their
+    render windows and OpenGL contexts held; gc collected first)."""
+    import gc
+
+    import pyvista as pv
+    from pyvistaqt import QtInteractor
+
+    gc.collect()
+    views = [o for o in gc.get_objects() if isinstance(o, (pv.BasePlotter, QtInteractor))]
+    return [o for o in views if not getattr(o, "_closed", False)]
+
+
+@pytest.fixture(autouse=True)
+def _no_leaked_vtk(request: pytest.FixtureRequest):  # type: ignore[no-untyped-def]
+    """A test leaves no VTK view of its own open once its fixtures are done (the idea of
+    pyvistaqt's ``check_gc``): a plotter or interactor left open holds an OpenGL
+    context and its meshes for the rest of the run. (The objects themselves may live
+    on until pytest lets go of the test's fixtures; closed, they hold nothing.)"""
+    before = {id(o) for o in _vtk_views()}
+    yield
+    left = [o for o in _vtk_views() if id(o) not in before]
+    assert not left, f"{request.node.name} left {len(left)} VTK view(s) open: {left[:3]}"
+
+
 @pytest.fixture(autouse=True)
 def _autosave_dir(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.setenv("EMBRYO_VIEWER_AUTOSAVE_DIR", str(tmp_path / "autosave"))
