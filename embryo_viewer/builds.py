@@ -14,10 +14,9 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 from embryo_viewer.core.morph.build import build_morphs
-from embryo_viewer.core.morph.morph import METHODS
+from embryo_viewer.core.morph.morph import METHODS, Morph
 from embryo_viewer.io.morph_cache import morph_key, read_cache, write_cache
 from embryo_viewer.io.partitions import check_ready
 from embryo_viewer.io.project import Project
@@ -29,7 +28,7 @@ def build_project(
     project: Project,
     methods: Sequence[str] = METHODS,
     progress: Callable[[int, int, str], None] | None = None,
-) -> dict[str, Any]:
+) -> dict[str, Morph]:
     """The project's morphs by method (:func:`~embryo_viewer.core.morph.build.build_morphs`
     on its meshes, paired landmarks and partitions, mending pleats if its
     ``mend_folds``, with its trajectory correction).
@@ -67,7 +66,7 @@ class Built:
             found was not used, or why the new one could not be saved.
     """
 
-    morphs: dict[str, Any]
+    morphs: dict[str, Morph]
     cached: bool
     path: Path | None
     note: str = ""

@@ -15,6 +15,7 @@ import numpy as np
 
 from embryo_viewer.core.evaluate.quality import morph_quality
 from embryo_viewer.core.geometry.closest import barycentric, closest_points
+from embryo_viewer.core.morph.morph import Morph
 
 __all__ = ["evaluate_report", "finite", "landmark_residual_rms", "quality_report"]
 
@@ -42,7 +43,7 @@ def quality_report(source: Any, target: Any, morph: Any, steps: int) -> dict[str
 
 def evaluate_report(
     project: Any,
-    morphs: dict[str, Any],
+    morphs: dict[str, Morph],
     steps: int,
     eps: float,
     progress: Callable[[int, int], None] | None = None,

@@ -10,6 +10,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from embryo_viewer.core.morph.morph import Morph
 from embryo_viewer.core.morph.trajectory import CORRECTIONS
 from embryo_viewer.errors import InputError
 
@@ -103,7 +104,7 @@ def open_project(path: str, args: argparse.Namespace | None = None):  # type: ig
 
 def built_morphs(
     project: Any, methods: Sequence[str], args: argparse.Namespace | None = None
-) -> dict[str, Any]:
+) -> dict[str, Morph]:
     """The morphs of ``project``: from its cache when nothing changed since it was
     built (unless ``--no-cache``), else built with a progress bar and saved."""
     from embryo_viewer.builds import cached_morphs

@@ -41,7 +41,7 @@ from typing import Any
 import numpy as np
 
 from embryo_viewer.core.morph.build_version import BUILD_VERSION
-from embryo_viewer.core.morph.morph import METHODS
+from embryo_viewer.core.morph.morph import METHODS, Morph
 from embryo_viewer.core.morph.morph_record import (
     RECORD_VERSION,
     RecordError,
@@ -228,7 +228,7 @@ def _entries(path: Path, limit: int = MAX_BYTES) -> tuple[dict[str, Any], dict[s
 
 def read_cache(
     project: Project, key: str | None = None, methods: Sequence[str] = METHODS
-) -> tuple[dict[str, Any] | None, Path | None, str]:
+) -> tuple[dict[str, Morph] | None, Path | None, str]:
     """The morphs ``methods`` of ``project`` from a cache whose key is the project's.
 
     Returns (morphs, the file read, "") on a hit; (None, None, note) on a miss, the

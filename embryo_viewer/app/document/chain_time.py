@@ -7,8 +7,7 @@ the timeline can only go to a pair that is read.
 
 from __future__ import annotations
 
-from typing import Any
-
+from embryo_viewer.core.morph.morph import Morph
 from embryo_viewer.io.chain import Chain
 from embryo_viewer.io.project import Project
 
@@ -25,10 +24,10 @@ class ChainTime:
 
     def __init__(self, chain: Chain) -> None:
         self.chain = chain
-        self.pairs: dict[int, tuple[Project, dict[str, Any]]] = {}
+        self.pairs: dict[int, tuple[Project, dict[str, Morph]]] = {}
         self.index = -1
 
-    def read(self, k: int, project: Project, morphs: dict[str, Any]) -> bool:
+    def read(self, k: int, project: Project, morphs: dict[str, Morph]) -> bool:
         """Pair ``k`` is read; True when it is to be shown now (the first read, or the
         pair the timeline is on)."""
         self.pairs[k] = (project, morphs)

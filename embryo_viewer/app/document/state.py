@@ -31,7 +31,7 @@ from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.criterion import vertex_rates
 from embryo_viewer.core.geometry.closest import closest_points
 from embryo_viewer.core.geometry.select import brush_faces, fill_faces
-from embryo_viewer.core.morph.morph import METHODS
+from embryo_viewer.core.morph.morph import METHODS, Morph
 from embryo_viewer.io.project import Landmark, Project
 
 __all__ = ["TOOLS", "AppState"]
@@ -81,7 +81,7 @@ class AppState:
         self.selection_changed = Event()
         self.view = ViewState(lambda: self.set_tool("navigate"))
         self.project: Project | None = None
-        self.morphs: dict[str, Any] = {}
+        self.morphs: dict[str, Morph] = {}
         #: (Proxy, {method: morph of its vertices}) for a source above PROXY_ABOVE faces
         self.proxy: Any = None
         self.t = 0.0
@@ -346,7 +346,7 @@ class AppState:
         self.project_changed.emit()
         self.morphs_changed.emit()
 
-    def set_morphs(self, morphs: dict[str, Any], proxy: Any = None) -> None:
+    def set_morphs(self, morphs: dict[str, Morph], proxy: Any = None) -> None:
         """The built morphs by method; ``proxy``: a coarse stand-in of the source and
         its morphs, ``(Proxy, {method: morph})``, for dragging a large mesh (None)."""
         self.morphs = morphs

@@ -19,6 +19,7 @@ from PySide6.QtCore import QThread, QTimer, Signal
 
 from embryo_viewer.builds import cached_morphs
 from embryo_viewer.core.geometry.proxy import Proxy, cluster_proxy
+from embryo_viewer.core.morph.morph import Morph
 from embryo_viewer.core.warp.fit import FitCancelled
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.chain import Chain
@@ -124,7 +125,7 @@ class FitWorker(Worker):
         self.use_cache = use_cache
         self.saved = saved  # as its file says: its build may be saved beside it
         self.cached = False
-        self.proxy: tuple[Proxy, dict[str, Any]] | None = None
+        self.proxy: tuple[Proxy, dict[str, Morph]] | None = None
         self._stop = False
 
     def cancel(self) -> None:
