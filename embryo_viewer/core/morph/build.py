@@ -42,8 +42,10 @@ def build_morphs(
     and one W'. Otherwise the whole method: per-partition W', harmonic-map
     correspondence, averaging at the junctions (:mod:`partitioned`); there
     ``mend_folds`` mends the pleats too (slower; H = V' has none to mend).
-    ``correction`` ("auto", "additive" or "body") is the form of the correction the
-    proposed trajectory may take (:func:`~embryo_viewer.core.morph.choice.choose_trajectory`).
+    ``correction`` (a key of :data:`~embryo_viewer.core.morph.trajectory.CORRECTIONS`)
+    names the forms of the correction the proposed trajectory may take
+    (:func:`~embryo_viewer.core.morph.choice.choose_trajectory`). The methods and the
+    correction are checked here, once, before any work.
 
     Raises:
         InputError: bad partitions, or landmarks that cannot be fitted (FitError).
@@ -59,12 +61,12 @@ def build_morphs(
             target,
             landmarks_source,
             landmarks_target,
-            names,
-            partitions,
-            methods,
-            progress,
-            mend_folds,
-            correction,
+            names=names,
+            spec=partitions,
+            methods=methods,
+            progress=progress,
+            mend_folds=mend_folds,
+            correction=correction,
         )
         return _projected(built, source, progress)
     h = np.array(target.V)  # the same connectivity: each vertex's target is its twin

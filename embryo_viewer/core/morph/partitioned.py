@@ -43,7 +43,7 @@ from embryo_viewer.core.correspond.partitions import (
 )
 from embryo_viewer.core.geometry.mesh import Mesh
 from embryo_viewer.core.morph.joint_choice import choose_trajectories
-from embryo_viewer.core.morph.morph import METHODS, Morph, Piece
+from embryo_viewer.core.morph.morph import Morph, Piece
 from embryo_viewer.core.morph.trajectory import (
     CORRECTIONS,
 )
@@ -410,14 +410,14 @@ def build_partitioned_morphs(
     ``mend_folds``: mend the pleats too (triangles folded against a neighbour at
     t = 1; slower, see :func:`mend_pieces`).
 
+    The methods and the correction are checked by
+    :func:`~embryo_viewer.core.morph.build.build_morphs`, its one caller.
+
     Raises:
         InputError: bad partitions, landmarks in different partitions on the
-            two sides, a closed surface that cannot be cut automatically, landmarks
-            that cannot be fitted, or an unknown method.
+            two sides, a closed surface that cannot be cut automatically, or landmarks
+            that cannot be fitted.
     """
-    for method in methods:
-        if method not in METHODS:
-            raise InputError(f"unknown method {method!r}")
     src_lm = np.asarray(landmarks_source, dtype=np.float64).reshape(-1, 3)
     dst_lm = np.asarray(landmarks_target, dtype=np.float64).reshape(-1, 3)
     labels = list(names) if names is not None else [f"#{i + 1}" for i in range(len(src_lm))]
