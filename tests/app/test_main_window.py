@@ -248,19 +248,20 @@ def test_the_numbers_follow_a_drag_and_are_exact_when_it_ends(window, qtbot) -> 
 
 
 def test_a_large_mesh_is_dragged_as_its_stand_in(qtbot, monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    """Above PROXY_ABOVE faces the intermediate pane shows a stand-in while the slider
+    """Above STAND_IN_ABOVE faces the intermediate pane shows a stand-in while the slider
     is down (its points the morph at its vertices), the whole mesh once released."""
-    import embryo_viewer.app.qt.worker as worker
+    import embryo_viewer.builds as builds
     from embryo_viewer.app.qt.main_window import MainWindow
 
-    monkeypatch.setattr(worker, "PROXY_ABOVE", 1000)
-    monkeypatch.setattr(worker, "PROXY_FACES", 1500)
+    monkeypatch.setattr(builds, "STAND_IN_ABOVE", 1000)
+    monkeypatch.setattr(builds, "STAND_IN_FACES", 1500)
     w = MainWindow(DEMO)
     qtbot.addWidget(w)
     w.show()
     try:
         qtbot.waitUntil(lambda: bool(w.state.morphs), timeout=60_000)
-        stand_in, morphs = w.state.proxy
+        assert w.state.stand_in is not None
+        stand_in = w.state.stand_in.mesh
         assert 700 < len(stand_in.faces) < 3000
         pane = w.panes["intermediate"]
         w.slider.setSliderDown(True)

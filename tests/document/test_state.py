@@ -121,3 +121,29 @@ def test_opening_a_project_forgets_the_edits_of_the_last(pair: Path) -> None:
     state.set_project(load_project(pair))
     assert state.undo_stack.count() == 0 and state.undo_stack.is_clean()
     assert not state.project.landmarks[0].name == "renamed landmark"
+
+
+def test_the_build_comes_to_the_document_whole(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A build reaches the document as one typed Built: its morphs, where they came from
+    and, for a large source, the stand-in the slider drags (its points the morph's at
+    its vertices)."""
+    import embryo_viewer.builds as builds
+    from tests.resources import DEMO
+
+    monkeypatch.setattr(builds, "STAND_IN_ABOVE", 1000)
+    monkeypatch.setattr(builds, "STAND_IN_FACES", 1500)
+    project = load_project(DEMO)
+    built = builds.cached_morphs(project, stand_in=True)
+    assert built.cached and built.stand_in is not None  # the shipped build, read
+    state = AppState()
+    state.set_project(project)
+    state.set_built(built)
+    assert state.build is built and state.morphs is built.morphs
+    state.set_t(0.37)
+    keep = built.stand_in.mesh.keep
+    np.testing.assert_allclose(
+        state.proxy_positions("proposed"), built.morphs["proposed"].evaluate(0.37)[keep]
+    )
+    assert builds.cached_morphs(project).stand_in is None  # only when asked for
+    state.set_project(project)  # another project: its build forgotten
+    assert state.build is None and state.stand_in is None

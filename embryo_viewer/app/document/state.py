@@ -27,6 +27,7 @@ from embryo_viewer.app.document.edits import (
 from embryo_viewer.app.document.events import Event, UndoStack
 from embryo_viewer.app.document.measures import Judged
 from embryo_viewer.app.document.view_state import ViewState
+from embryo_viewer.builds import Built, StandIn
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.evaluate.criterion import vertex_rates
 from embryo_viewer.core.geometry.closest import closest_points
@@ -82,8 +83,10 @@ class AppState:
         self.view = ViewState(lambda: self.set_tool("navigate"))
         self.project: Project | None = None
         self.morphs: dict[str, Morph] = {}
-        #: (Proxy, {method: morph of its vertices}) for a source above PROXY_ABOVE faces
-        self.proxy: Any = None
+        #: what the slider drags for a large source (builds.stand_in_of; None)
+        self.stand_in: StandIn | None = None
+        #: where the morphs came from (None: set without a build, as a chain's pair)
+        self.build: Built | None = None
         self.t = 0.0
         self.method = "proposed"
         self.stale = False
@@ -335,7 +338,8 @@ class AppState:
         self.project = project
         self.morphs = {}
         self._judged = {}
-        self.proxy = None
+        self.stand_in = None
+        self.build = None
         self.undo_stack.clear()
         self.pending_source = None
         self._stroke = None
@@ -346,11 +350,16 @@ class AppState:
         self.project_changed.emit()
         self.morphs_changed.emit()
 
-    def set_morphs(self, morphs: dict[str, Morph], proxy: Any = None) -> None:
-        """The built morphs by method; ``proxy``: a coarse stand-in of the source and
-        its morphs, ``(Proxy, {method: morph})``, for dragging a large mesh (None)."""
+    def set_built(self, built: Built) -> None:
+        """The project's build: its morphs, its stand-in, and where it came from."""
+        self.build = built
+        self.set_morphs(built.morphs, built.stand_in)
+
+    def set_morphs(self, morphs: dict[str, Morph], stand_in: StandIn | None = None) -> None:
+        """The built morphs by method; ``stand_in``: what the slider drags for a large
+        source (None)."""
         self.morphs = morphs
-        self.proxy = proxy
+        self.stand_in = stand_in
         self._judged = {}
         self.landmarks_changed.emit()  # residuals are new
         self.stale = False
@@ -398,9 +407,9 @@ class AppState:
 
     def proxy_positions(self, method: str | None = None) -> np.ndarray | None:
         """(k, 3) the stand-in's positions at the current t (None without one)."""
-        if self.proxy is None:
+        if self.stand_in is None:
             return None
-        return self.proxy[1][method or self.method].evaluate(self.t)
+        return self.stand_in.positions(method or self.method, self.t)
 
     def positions(self, method: str | None = None, t: float | None = None) -> np.ndarray | None:
         """(n, 3) intermediate positions from the core (None before the morphs are built)."""

@@ -65,7 +65,7 @@ class ChainMode:
         self.worker.progress.connect(self._on_progress)
         self.worker.pair_ready.connect(self._on_pair_ready)
         self.worker.failed.connect(self.fits.failed)
-        self.worker.note.connect(self.fits.noted)
+        self.worker.note.connect(lambda message: self.status.say(message, 15000))
         self.worker.finished.connect(self.status.idle)
         self.status.busy(len(chain.projects))
         self.worker.start()

@@ -127,16 +127,17 @@ class DocumentView:
         morphs = self.state.morphs
         if not morphs:
             return
-        if self.state.proxy is not None:
-            stand_in = self.state.proxy[0]
+        if self.state.stand_in is not None:
             self.w.panes["intermediate"].set_proxy(
-                self.state.proxy_positions(self.state.shown_method()), stand_in.faces
+                self.state.proxy_positions(self.state.shown_method()),
+                self.state.stand_in.mesh.faces,
             )
         fit = morphs["proposed"].fit
         if fit is not None:
             chosen = trajectory_summary(morphs["proposed"])
-            origin = " (the saved build)" if self.w.fits.from_saved_build() else ""
-            note = self.w.fits.take_note()
+            build = self.state.build
+            origin = " (the saved build)" if build is not None and build.cached else ""
+            note = build.note if build is not None else ""
             message = f"{fit_summary(fit)}{origin}. {chosen}" + (f" — {note}" if note else "")
             self.w.status.say(message, 15000)
             self.w.method_box.setToolTip(trajectory_reasons(morphs["proposed"]))

@@ -7,23 +7,22 @@ from PySide6.QtWidgets import QMessageBox, QWidget
 from embryo_viewer.app.document.state import AppState
 from embryo_viewer.app.qt.status import StatusArea
 from embryo_viewer.app.qt.worker import FitWorker
+from embryo_viewer.builds import Built
 
 __all__ = ["FitControl"]
 
 
 class FitControl:
     """Fits the document's project (:class:`~embryo_viewer.app.qt.worker.FitWorker`, read
-    from its saved build when that is up to date) and hands the morphs to the document.
+    from its saved build when that is up to date) and hands the build to the document.
 
     Attributes:
         worker: the last fit's worker (None before the first).
-        note: what the saved build said (out of date, not saved), for the fit's summary.
     """
 
     def __init__(self, parent: QWidget, state: AppState, status: StatusArea) -> None:
         self.parent, self.state, self.status = parent, state, status
         self.worker: FitWorker | None = None
-        self.note = ""
 
     def running(self) -> bool:
         return self.worker is not None and self.worker.isRunning()
@@ -44,7 +43,6 @@ class FitControl:
         self.worker.progress.connect(self._on_progress)
         self.worker.finished_ok.connect(self._on_fitted)
         self.worker.failed.connect(self.failed)
-        self.worker.note.connect(self.noted)
         self.worker.cancelled.connect(lambda: self.status.say("Fit cancelled"))
         self.worker.finished.connect(self.status.idle)
         self.status.busy(0)
@@ -62,17 +60,8 @@ class FitControl:
             self.worker.cancel()
             self.worker.wait(30000)
 
-    def from_saved_build(self) -> bool:
-        """The last fit was read from the project's saved build."""
-        return self.worker is not None and self.worker.cached
-
-    def take_note(self) -> str:
-        note, self.note = self.note, ""
-        return note
-
-    def _on_fitted(self, morphs: dict) -> None:
-        assert self.worker is not None
-        self.state.set_morphs(morphs, self.worker.proxy)
+    def _on_fitted(self, built: Built) -> None:
+        self.state.set_built(built)
 
     def _on_progress(self, done: int, total: int, what: str) -> None:
         self.status.step(done, total)
@@ -82,8 +71,3 @@ class FitControl:
         QMessageBox.warning(self.parent, "The fit failed", message)
         self.status.say("The fit failed: " + message)
 
-    def noted(self, message: str) -> None:
-        """A saved build that could not be used (or a new one not saved): said in the
-        status bar now and with the fit's summary."""
-        self.note = message
-        self.status.say(message, 15000)

@@ -80,7 +80,7 @@ class Playback(QObject):
         """A large mesh is dragged as its stand-in (plain colours, one method shown)."""
         pane = self.shown.panes["intermediate"]
         s = self.state
-        if s.proxy is not None and s.view.colour == "plain" and not s.view.compare:
+        if s.stand_in is not None and s.view.colour == "plain" and not s.view.compare:
             pane.update_proxy_points(s.proxy_positions(s.shown_method()))
             pane.show_proxy(True)
 

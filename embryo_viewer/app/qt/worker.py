@@ -18,16 +18,12 @@ from typing import Any
 from PySide6.QtCore import QThread, QTimer, Signal
 
 from embryo_viewer.builds import cached_morphs
-from embryo_viewer.core.geometry.proxy import Proxy, cluster_proxy
-from embryo_viewer.core.morph.morph import Morph
 from embryo_viewer.core.warp.fit import FitCancelled
 from embryo_viewer.errors import InputError
 from embryo_viewer.io.chain import Chain
 from embryo_viewer.io.project import Project
 
 __all__ = [
-    "PROXY_ABOVE",
-    "PROXY_FACES",
     "ChainWorker",
     "EdgeJudge",
     "FitWorker",
@@ -35,9 +31,6 @@ __all__ = [
     "Worker",
 ]
 
-#: a source with more triangles than this is dragged as a stand-in of PROXY_FACES
-PROXY_ABOVE = 200_000
-PROXY_FACES = 40_000
 
 
 def _failure(exc: Exception) -> str:
@@ -100,21 +93,18 @@ class FitWorker(Worker):
 
     Signals:
         progress(int, int, str): done, total, what.
-        finished_ok(dict): the morphs {"linear": ..., "proposed": ..., "arap": ...}.
-        note(str): a line for the status bar (a cache that could not be used or saved).
+        finished_ok(object): the :class:`~embryo_viewer.builds.Built` (the morphs by
+            method, where they came from, the note on a saved build not used or not
+            saved, the stand-in of a large source).
         failed(str): a one-line message for the user.
         cancelled(): the user cancelled.
 
     Attributes:
         cached: after ``finished_ok``, whether the morphs came from a cache.
-        proxy: after ``finished_ok``, for a source of more than :data:`PROXY_ABOVE`
-            faces, ``(Proxy, {method: morph})`` a stand-in of about
-            :data:`PROXY_FACES` triangles to drag the slider with (else None).
     """
 
     progress = Signal(int, int, str)
-    finished_ok = Signal(dict)
-    note = Signal(str)
+    finished_ok = Signal(object)
     failed = Signal(str)
     cancelled = Signal()
 
@@ -125,7 +115,6 @@ class FitWorker(Worker):
         self.use_cache = use_cache
         self.saved = saved  # as its file says: its build may be saved beside it
         self.cached = False
-        self.proxy: tuple[Proxy, dict[str, Morph]] | None = None
         self._stop = False
 
     def cancel(self) -> None:
@@ -139,7 +128,11 @@ class FitWorker(Worker):
     def run(self) -> None:
         try:
             built = cached_morphs(
-                self.project, progress=self._progress, use_cache=self.use_cache, saved=self.saved
+                self.project,
+                progress=self._progress,
+                use_cache=self.use_cache,
+                saved=self.saved,
+                stand_in=True,
             )
         except FitCancelled:
             self.cancelled.emit()
@@ -151,19 +144,7 @@ class FitWorker(Worker):
             self.cancelled.emit()
             return
         self.cached = built.cached
-        source = self.project.source
-        if source.n_faces > PROXY_ABOVE:
-            stand_in = cluster_proxy(source.V, source.F, PROXY_FACES)
-            self.proxy = (
-                stand_in,
-                {
-                    m: morph.restricted(stand_in.keep, stand_in.faces)
-                    for m, morph in built.morphs.items()
-                },
-            )
-        if built.note:
-            self.note.emit(built.note)
-        self.finished_ok.emit(built.morphs)
+        self.finished_ok.emit(built)
 
 
 class ChainWorker(Worker):
