@@ -20,7 +20,6 @@ bit-identically to the one built. A record that does not fit its meshes raises
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -30,21 +29,27 @@ from embryo_viewer.core.correspond.correspondence import Correspondence
 from embryo_viewer.core.correspond.partition_spec import PartitionSpec
 from embryo_viewer.core.correspond.partitions import submesh
 from embryo_viewer.core.geometry.mesh import Mesh
-from embryo_viewer.core.morph.candidates import Choice, Scored
+from embryo_viewer.core.morph.candidates import Choice
 from embryo_viewer.core.morph.morph import METHODS, Morph, Piece
 from embryo_viewer.core.morph.projection import Projection
-from embryo_viewer.core.morph.trajectory import FORMS, Trajectory
-from embryo_viewer.core.warp.deform import Composite, deformation_from_dict
+from embryo_viewer.core.morph.record_values import (
+    RecordError,
+    array_of,
+    choice_of,
+    correspondence_of,
+    count_of,
+    fit_of,
+    number_of,
+    text_of,
+    warp_of,
+)
+from embryo_viewer.core.morph.trajectory import Trajectory
 from embryo_viewer.core.warp.fit import FitResult, OrderFit
 
 __all__ = ["RECORD_VERSION", "RecordError", "morphs_from_record", "record_of"]
 
 #: the layout of a record; a record of another version is not read
 RECORD_VERSION = 1
-
-
-class RecordError(ValueError):
-    """A record that cannot be a morph of the given meshes (the message says why)."""
 
 
 # ------------------------------------------------------------------ to plain data
@@ -191,158 +196,19 @@ def _projection_of(meta: Any, arrays: dict[str, np.ndarray], n: int) -> Projecti
     moves = arrays.get("projection_moves")
     if moves is None or moves.ndim != 3 or moves.shape[1:] != (len(verts), 3) or len(moves) < 2:
         raise RecordError("the projection's moves are missing or not (k + 1, j, 3)")
-    moves = _array(arrays, "projection_moves", np.float64, moves.shape)
+    moves = array_of(arrays, "projection_moves", np.float64, moves.shape)
     if np.any(moves[0]) or np.any(moves[-1]):
         raise RecordError("the projection moves a vertex at t = 0 or t = 1")
     return Projection(
         verts,
         moves,
-        _number(meta.get("before"), "the projection's ratio before"),
-        _number(meta.get("after"), "the projection's ratio after"),
-        _number(meta.get("largest"), "the projection's largest move"),
+        number_of(meta.get("before"), "the projection's ratio before"),
+        number_of(meta.get("after"), "the projection's ratio after"),
+        number_of(meta.get("largest"), "the projection's largest move"),
     )
 
 
 # ------------------------------------------------------------------ back
-
-
-def _number(value: Any, what: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise RecordError(f"{what} is not a number")
-    return float(value)
-
-
-def _count(value: Any, what: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-        raise RecordError(f"{what} is not a count")
-    return value
-
-
-def _text(value: Any, what: str) -> str:
-    if not isinstance(value, str):
-        raise RecordError(f"{what} is not text")
-    return value
-
-
-def _warp(value: Any, what: str) -> Composite | None:
-    if value is None:
-        return None
-    try:
-        warp = deformation_from_dict(value)
-    except (KeyError, TypeError, ValueError) as exc:
-        raise RecordError(f"{what}: not a deformation ({exc})") from None
-    if not isinstance(warp, Composite):
-        raise RecordError(f"{what}: not a sequence of deformations")
-    for step in warp.steps:
-        if not all(math.isfinite(x) for x in _floats(step.to_dict())):
-            raise RecordError(f"{what}: a parameter is not finite")
-    return warp
-
-
-def _floats(value: Any) -> list[float]:
-    """Every number in a deformation's dict."""
-    if isinstance(value, dict):
-        return [x for v in value.values() for x in _floats(v)]
-    if isinstance(value, list):
-        return [x for v in value for x in _floats(v)]
-    return [float(value)] if isinstance(value, (int, float)) else []
-
-
-def _order_fit_of(d: Any, what: str) -> OrderFit:
-    if not isinstance(d, dict):
-        raise RecordError(f"{what} is not a fit")
-    try:
-        return OrderFit(
-            tuple(_text(k, what) for k in d["order"]),
-            _warp(d["deformation"], what),
-            _number(d["rms"], what),
-            _number(d["magnitude"], what),
-            bool(d["valid"]),
-            _text(d["message"], what),
-            tuple(_text(k, what) for k in d["active"]),
-        )
-    except (KeyError, TypeError) as exc:
-        raise RecordError(f"{what}: {exc}") from None
-
-
-def _fit_of(d: Any, what: str) -> FitResult:
-    if not isinstance(d, dict):
-        raise RecordError(f"{what} is not a fit")
-    try:
-        best = _order_fit_of(d["best"], what)
-        if best.deformation is None:
-            raise RecordError(f"{what}: the chosen order has no deformation")
-        return FitResult(
-            best,
-            tuple(_order_fit_of(f, what) for f in d["fits"]),
-            _number(d["scale"], what),
-            np.array([_number(x, what) for x in d["landmark_residuals"]], dtype=np.float64),
-            tuple(_order_fit_of(f, what) for f in d["models"]),
-        )
-    except (KeyError, TypeError) as exc:
-        raise RecordError(f"{what}: {exc}") from None
-
-
-def _trajectory_of(d: Any, what: str) -> Trajectory:
-    if not isinstance(d, dict) or d.get("form") not in FORMS:
-        raise RecordError(f"{what} is not a trajectory")
-    return Trajectory(_warp(d.get("warp"), what), d["form"], _text(d.get("label"), what))
-
-
-def _choice_of(d: Any, what: str) -> Choice:
-    if not isinstance(d, dict) or not isinstance(d.get("candidates"), list):
-        raise RecordError(f"{what} is not a choice")
-    try:
-        candidates = tuple(
-            Scored(
-                _trajectory_of(c["trajectory"], what),
-                _number(c["rms"], what),
-                _number(c["magnitude"], what),
-                _count(c["count"], what),
-                _count(c["judged"], what),
-                _text(c["refused"], what),
-                _count(c["paper"], what),
-            )
-            for c in d["candidates"]
-        )
-        return Choice(_trajectory_of(d["chosen"], what), candidates, _text(d["reason"], what))
-    except (KeyError, TypeError) as exc:
-        raise RecordError(f"{what}: {exc}") from None
-
-
-def _correspondence_of(d: Any, H: np.ndarray, what: str) -> Correspondence:
-    if not isinstance(d, dict):
-        raise RecordError(f"{what} is not a correspondence")
-    try:
-        rounds = tuple(_count(x, what) for x in d["spread_rounds"])
-        if len(rounds) != 2:
-            raise RecordError(f"{what}: two spread rounds expected")
-        empty = np.zeros((0, 2))
-        return Correspondence(
-            H,
-            empty,
-            empty,
-            _number(d["smoothing"], what),
-            _number(d["landmark_error_uv"], what),
-            _count(d["folds"], what),
-            _count(d["turned"], what),
-            rounds,
-        )
-    except (KeyError, TypeError) as exc:
-        raise RecordError(f"{what}: {exc}") from None
-
-
-def _array(
-    arrays: dict[str, np.ndarray], name: str, dtype: Any, shape: tuple[int, ...]
-) -> np.ndarray:
-    a = arrays.get(name)
-    if a is None:
-        raise RecordError(f"array {name!r} is missing")
-    if a.dtype != dtype or a.shape != shape:
-        raise RecordError(f"array {name!r} is {a.dtype} {a.shape}, not {np.dtype(dtype)} {shape}")
-    if a.dtype.kind == "f" and not np.isfinite(a).all():
-        raise RecordError(f"array {name!r} has a non-finite value")
-    return a
 
 
 def morphs_from_record(
@@ -369,7 +235,7 @@ def morphs_from_record(
         spec, pieces = _spec_of(meta, arrays, source, target), []
         raw_pieces, raw_fits = meta.get("pieces"), meta.get("fits")
         assert isinstance(raw_pieces, list) and isinstance(raw_fits, list)  # _spec_of checked
-        fits = [_fit_of(f, f"fit {i}") for i, f in enumerate(raw_fits)]
+        fits = [fit_of(f, f"fit {i}") for i, f in enumerate(raw_fits)]
         pieces = [
             _piece_of(d, i, arrays, source, spec.source, fits) for i, d in enumerate(raw_pieces)
         ]
@@ -385,8 +251,8 @@ def _whole_morphs(
     """The morphs of a record of one piece (one connectivity: vertex i goes to vertex i)."""
     if not source.same_connectivity(target):
         raise RecordError("a record of one piece for meshes of their own connectivity")
-    fit = _fit_of(meta.get("fit"), "the fit")
-    choice = _choice_of(meta.get("choice"), "the choice")
+    fit = fit_of(meta.get("fit"), "the fit")
+    choice = choice_of(meta.get("choice"), "the choice")
     V, h = np.array(source.V), np.array(target.V)
     return {
         m: Morph.whole(
@@ -405,21 +271,21 @@ def _spec_of(
     meta: dict[str, Any], arrays: dict[str, np.ndarray], source: Mesh, target: Mesh
 ) -> PartitionSpec:
     """The partitions of a partitioned record (its pieces checked to be theirs)."""
-    labels = _array(arrays, "spec_source", np.int64, (source.n_faces,))
+    labels = array_of(arrays, "spec_source", np.int64, (source.n_faces,))
     raw_pieces, raw_fits = meta.get("pieces"), meta.get("fits")
     if not isinstance(raw_pieces, list) or not isinstance(raw_fits, list) or not raw_pieces:
         raise RecordError("no pieces")
     pids = sorted(int(x) for x in np.unique(labels))
     if [d.get("pid") if isinstance(d, dict) else None for d in raw_pieces] != pids:
         raise RecordError("the pieces are not the partitions of the labels")
-    target_labels = _array(arrays, "spec_target", np.int64, (target.n_faces,))
+    target_labels = array_of(arrays, "spec_target", np.int64, (target.n_faces,))
     raw_names = meta.get("names")
     if not isinstance(raw_names, list) or not all(
         isinstance(n, list) and len(n) == 2 and isinstance(n[0], int) for n in raw_names
     ):
         raise RecordError("the partitions' names are not a list of [id, name]")
-    names = {int(k): _text(v, f"the name of partition {k}") for k, v in raw_names}
-    moved = _count(meta.get("ears_moved"), "ears moved")
+    names = {int(k): text_of(v, f"the name of partition {k}") for k, v in raw_names}
+    moved = count_of(meta.get("ears_moved"), "ears moved")
     return PartitionSpec(labels, target_labels, names, moved)
 
 
@@ -434,7 +300,7 @@ def _piece_of(
     """Piece ``i`` of a partitioned record, its entry ``d``."""
     what = f"piece {i}"
     sub, verts = submesh(source, labels == d["pid"])
-    H = _array(arrays, f"H{i}", np.float64, (len(verts), 3))
+    H = array_of(arrays, f"H{i}", np.float64, (len(verts), 3))
     k = d.get("fit")
     if k is not None and (isinstance(k, bool) or not isinstance(k, int) or not 0 <= k < len(fits)):
         raise RecordError(f"{what}: no such fit {k!r}")
@@ -446,11 +312,11 @@ def _piece_of(
         d["pid"],
         verts,
         H,
-        _warp(d.get("warp"), what),
+        warp_of(d.get("warp"), what),
         None if k is None else fits[k],
-        _text(d.get("fit_scope"), what),
-        None if corr is None else _correspondence_of(corr, H, what),
-        choice=_choice_of(choice, what),
+        text_of(d.get("fit_scope"), what),
+        None if corr is None else correspondence_of(corr, H, what),
+        choice=choice_of(choice, what),
         faces=sub.F,
     )
 
