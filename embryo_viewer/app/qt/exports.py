@@ -37,6 +37,11 @@ CHILDREN = {
 }
 
 
+def _upper(text: str) -> str:
+    """``text`` with its first letter a capital (the rest as it is: "3D", not "3d")."""
+    return text[:1].upper() + text[1:]
+
+
 class Exports:
     """Screenshots, videos and 3D animations of what the window shows.
 
@@ -161,7 +166,7 @@ class Exports:
         command, noun, _ = CHILDREN[kind]
         title = f"Cannot export {noun}"
         if self.video is not None:
-            self.status.say(f"{CHILDREN[self.kind][1].capitalize()} is being written already", 5000)
+            self.status.say(f"{_upper(CHILDREN[self.kind][1])} is being written already", 5000)
             return False
         why = self._refused(path)
         if why:
@@ -216,7 +221,7 @@ class Exports:
         self._finished()
         noun = CHILDREN[self.kind][1]
         if message == "cancelled":
-            self.status.say(f"{noun[4:].capitalize()} cancelled", 5000)
+            self.status.say(f"{_upper(noun[4:])} cancelled", 5000)
             return
-        self.status.say(f"{noun.capitalize()} failed: " + message)
-        QMessageBox.warning(self.window, f"{noun.capitalize()} failed", message)
+        self.status.say(f"{_upper(noun)} failed: " + message)
+        QMessageBox.warning(self.window, f"{_upper(noun)} failed", message)
