@@ -12,7 +12,7 @@ it never builds.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -130,8 +130,6 @@ def cached_morphs(
     Raises:
         InputError: what the build raises (a failed build is not cached).
     """
-    from dataclasses import replace
-
     built = _cached(project, methods, progress, use_cache, saved)
     if not stand_in:
         return built

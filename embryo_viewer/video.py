@@ -86,8 +86,8 @@ def clip_of(
     stage is scaled so that its greatest extent is its CRL in mm, the scale
     interpolated along each pair as the label's age and length are.
     """
-    extents = [float(np.ptp(p.source.V, axis=0).max()) for p, _ in pairs]
-    extents.append(float(np.ptp(pairs[-1][0].target.V, axis=0).max()))
+    extents = [p.source.greatest_extent for p, _ in pairs]
+    extents.append(pairs[-1][0].target.greatest_extent)
     mm = [1.0] * len(extents)
     if true_size and chain is not None:
         scales = chain.mm_per_unit(list(extents))

@@ -19,13 +19,12 @@ from embryo_viewer.core.morph.morph import METHODS
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    from embryo_viewer.share.export import Export, check_export
+    from embryo_viewer.share.export import Export
 
-    suffix = check_export(args.output, args.tolerance)  # before any work
     chain, paths = projects_of(args.project)
     methods = ["proposed", "linear"] if args.compare else [args.method]
     job = Export(chain, methods, args.tolerance, args.true_size)
-    job.check()
+    suffix = job.check(args.output)  # before any work
     started = time.perf_counter()
     with progress_bar(len(paths), "sampling W(t)") as bar:
         for k, path in enumerate(paths):

@@ -7,34 +7,20 @@ one-file web player ``.html`` (:meth:`Export.write`), whole or not at all.
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
-
-import numpy as np
 
 from embryo_viewer.errors import InputError
 from embryo_viewer.share.gltf import check_suffix, gltf_bytes
 from embryo_viewer.share.sampling import TOLERANCE, check_tolerance, samples
 from embryo_viewer.share.scene import DURATION, Part, camera_for, on_clock, side_by_side
 
-__all__ = ["SYNTHETIC_NOTE", "Export", "check_export"]
+__all__ = ["SYNTHETIC_NOTE", "Export"]
 
 #: what the player says over the bundled (synthetic) series
 SYNTHETIC_NOTE = "synthetic models — not medical data"
-
-
-def check_export(path: str | os.PathLike[str], tolerance: float) -> str:
-    """The output's suffix (``.glb``, ``.gltf`` or ``.html``), the tolerance checked.
-
-    Raises:
-        InputError: another suffix, or a tolerance that is not a positive number.
-    """
-    suffix = check_suffix(path, more=(".html",))
-    check_tolerance(tolerance)
-    return suffix
 
 
 def _stage(stage: Any) -> dict[str, Any]:
@@ -43,15 +29,6 @@ def _stage(stage: Any) -> dict[str, Any]:
         "age_days": stage.age_days,
         "crown_rump_length_mm": stage.crl_mm,
     }
-
-
-def _description(path: Path) -> str:
-    """The project file's description (its own words; '' when it has none)."""
-    try:
-        text = json.loads(Path(path).read_text(encoding="utf-8")).get("description", "")
-    except (OSError, ValueError, AttributeError):
-        return ""
-    return text if isinstance(text, str) else ""
 
 
 class Export:
@@ -76,11 +53,14 @@ class Export:
         self.extents: dict[int, float] = {}
         self.descriptions: list[str] = []
 
-    def check(self) -> None:
-        """Raise InputError when the export cannot be made as asked (before any work)."""
+    def check(self, output: str | os.PathLike[str]) -> str:
+        """The suffix of ``output`` (``.glb``, ``.gltf`` or ``.html``); InputError when
+        the export cannot be made as asked (before any work): another suffix, a
+        tolerance that is not a positive number, true size without a chain's CRLs."""
+        suffix = check_suffix(output, more=(".html",))
         check_tolerance(self.tolerance)
         if not self.true_size:
-            return
+            return suffix
         if self.chain is None:
             raise InputError("--true-size needs a chain (its stages' crown-rump lengths)")
         for stage in self.chain.stages:
@@ -89,6 +69,7 @@ class Export:
                     f"{self.chain.path}: stage {stage.stage} has no crown_rump_length_mm, "
                     "which --true-size needs"
                 )
+        return suffix
 
     def add_pair(self, k: int, path: Path, project: Any, morphs: Mapping[str, Any]) -> None:
         """Pair ``k`` (its project file ``path``, the project, its built morphs by method)
@@ -110,9 +91,10 @@ class Export:
                 extras["target"] = _stage(self.chain.stages[k + 1])
             self.parts.append(Part(sampled, name, method, extras, landmarks=landmarks))
         self.names.append(name)
-        self.extents[k] = float(np.ptp(project.source.V, axis=0).max())
-        self.extents[k + 1] = float(np.ptp(project.target.V, axis=0).max())
-        self.descriptions.append(_description(path))
+        self.extents[k] = project.source.greatest_extent
+        self.extents[k + 1] = project.target.greatest_extent
+        text = project.extra.get("description", "")  # the project file's own words
+        self.descriptions.append(text if isinstance(text, str) else "")
 
     def _scaled(self, parts: list[Part]) -> list[Part]:
         """Each part at its stages' true sizes (metres), linear along t."""

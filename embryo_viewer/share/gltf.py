@@ -169,7 +169,7 @@ def _visibility(anim: _Animation, part: Part, group: int) -> None:
     anim.add(group, "scale", anim.seconds([k for k, _ in keys]), scales, "STEP")
 
 
-def _nodes(blob: _Blob, anim: _Animation, part: Part, mesh: int, first: int) -> list:  # type: ignore[type-arg]
+def _nodes(anim: _Animation, part: Part, mesh: int, first: int) -> list:  # type: ignore[type-arg]
     """The part's nodes from index ``first``: its group, its mesh node, its landmarks;
     with their animation channels."""
     import pygltflib as g
@@ -244,7 +244,7 @@ def _document(parts: Sequence[Part], camera: Camera, extras: dict[str, Any]) -> 
     for i, part in enumerate(parts):
         meshes.append(_mesh(blob, part, index[part.method]))
         groups.append(len(nodes))
-        nodes += _nodes(blob, anim, part, i, len(nodes))
+        nodes += _nodes(anim, part, i, len(nodes))
     cam, cam_node = _camera(camera)
     nodes.append(cam_node)
     doc = g.GLTF2(
@@ -278,7 +278,8 @@ def gltf_bytes(
     """
     import base64
 
-    check_suffix(f"x{suffix}")
+    if suffix not in SUFFIXES:
+        raise InputError(f"a 3D animation is written as .glb or .gltf, not {suffix!r}")
     doc, data = _document(parts, camera, extras or {})
     if suffix == ".glb":
         doc.set_binary_blob(data)

@@ -162,10 +162,11 @@ def side_by_side(
     """The parts of each method moved across the view so that the methods stand side by
     side, in the order of ``methods`` from left to right, :data:`GAP` of a width apart;
     with the view direction (3,) and up (3,) they were placed across."""
-    view, up = common_view([_sample_points(parts)])
+    points = _sample_points(parts)
+    view, up = common_view([points])
     right = np.cross(up, view)
     right = right / np.linalg.norm(right)
-    across = _sample_points(parts) @ right
+    across = points @ right
     width = float(across.max() - across.min()) if len(across) else 0.0
     step = (1.0 + GAP) * width
     centre = 0.5 * (len(methods) - 1)

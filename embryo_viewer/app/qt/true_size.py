@@ -70,8 +70,8 @@ class TrueSize:
 
     def pair_read(self, k: int, project: Project) -> None:
         """Pair ``k`` read: the extents of its two stages."""
-        self.extents[k] = float(np.ptp(project.source.V, axis=0).max())
-        self.extents[k + 1] = float(np.ptp(project.target.V, axis=0).max())
+        self.extents[k] = project.source.greatest_extent
+        self.extents[k + 1] = project.target.greatest_extent
 
     @property
     def on(self) -> bool:

@@ -249,6 +249,12 @@ class Mesh:
         return float(np.linalg.norm(self.V.max(axis=0) - self.V.min(axis=0)))
 
     @cached_property
+    def greatest_extent(self) -> float:
+        """The longest side of the bounding box (model units): what true size makes a
+        stage's crown-rump length (:meth:`~embryo_viewer.io.chain.Chain.mm_per_unit`)."""
+        return float(np.ptp(self.V, axis=0).max())
+
+    @cached_property
     def face_centroids(self) -> np.ndarray:
         """(m, 3) float64 triangle centroids."""
         return self.V[self.F].mean(axis=1)

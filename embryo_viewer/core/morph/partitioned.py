@@ -200,7 +200,8 @@ class _Plan:
         self.order = sorted(self.ids, key=lambda pid: -int(np.count_nonzero(spec.source == pid)))
         self.reach = MEND_COVER * target.bbox_diagonal
         self._of_all: FitResult | FitError | None = None
-        self.fit_names: list[Name] = []
+        #: the fits' tasks, in the order fit_tasks lists them
+        self.fit_names: list[Name] = [*self.groups, *(("fit", pid) for pid in self.own)]
 
     def _flat(self, pid: int) -> bool:
         inside = self.inside[pid]
@@ -288,7 +289,6 @@ class _Plan:
     def tasks(self) -> dict[Name, Task]:
         """Every task of the build, by name, in the order they are taken."""
         tasks = self.fit_tasks()
-        self.fit_names = list(tasks)
         for pid in self.order:
             if pid in self.own:
                 tasks["H", pid] = Task(
