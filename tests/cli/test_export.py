@@ -147,7 +147,6 @@ def test_the_khronos_validator_finds_no_error(tmp_path: Path) -> None:
         (["-o", "{t}/limb.evp.json"], "is an input of this command"),
         (["-o", "{t}/none/lesson.html"], "does not exist"),
         (["-o", "{t}/limb.evp.json/lesson.html"], "is not a folder"),
-        (["-o", "/dev/null"], "a character device"),
         (["-o", "{t}/x.html", "--tolerance", "-1"], "--tolerance must be a positive number"),
     ],
 )
@@ -320,3 +319,33 @@ def test_the_page_holds_the_model_the_player_and_its_licence(tmp_path: Path) -> 
     assert base64.b64decode(model) == (tmp_path / "limb.glb").read_bytes()
     assert "Permission is hereby granted" in text and "three.js 0." in text
     assert not re.search(r"<script[^>]+src=|<link[^>]+href=|https?://(?!www\.w3\.org)", text[:5000])
+
+
+@pytest.mark.parametrize("kind", ["device", "fifo"])
+def test_an_export_onto_a_device_or_a_fifo_is_refused_and_the_node_kept(
+    tmp_path: Path, capfd: pytest.CaptureFixture, kind: str
+) -> None:
+    """The output is checked before any work: a node in its place (the test's own: a
+    character device with /dev/null's numbers, or a FIFO) stays as it was."""
+    import stat
+
+    from tests.bad_inputs.outputs import _own_null
+
+    project = _demo(tmp_path)
+    if kind == "device":
+        node = _own_null(tmp_path).rename(tmp_path / "lesson.html")
+    else:
+        node = tmp_path / "lesson.html"
+        os.mkfifo(node)
+    before = node.stat()
+    capfd.readouterr()
+    assert main(["export", str(project), "-o", str(node)]) == 2
+    err = capfd.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and ("a character device" in err[0] or "a FIFO" in err[0])
+    after = node.stat()
+    assert (after.st_ino, after.st_mode, after.st_rdev) == (
+        before.st_ino,
+        before.st_mode,
+        before.st_rdev,
+    )
+    assert stat.S_ISCHR(after.st_mode) or stat.S_ISFIFO(after.st_mode)
